@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.25)
+# The version lives here and only here: pyproject.toml reads it with a regex, the
+# C++ header is generated from it, and Python sees it as tread.__version__.
+project(tread VERSION 0.1.0 LANGUAGES CXX)
+
+option(TREAD_BUILD_TESTS "Build the GoogleTest suite" OFF)
+option(TREAD_BUILD_PYTHON "Build the nanobind module tread._core" OFF)
+option(TREAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Warnings as errors for tread's own code only (never for GoogleTest or nanobind).
+add_library(tread_warnings INTERFACE)
+target_compile_options(tread_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion
+  -Wnon-virtual-dtor -Wold-style-cast -Werror)
+
+if(TREAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tread/version.hpp @ONLY)
+
+add_library(tread STATIC)
+add_library(tread::tread ALIAS tread)
+target_include_directories(tread PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_link_libraries(tread PRIVATE tread_warnings)
+set_target_properties(tread PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Explicit source lists, one file per layer so each layer owns its list.
+set(TREAD_LAYERS geometry path profile trajectory control kinematics odometry pursuit follow sim)
+foreach(layer IN LISTS TREAD_LAYERS)
+  include(src/tread/${layer}/sources.cmake)
+endforeach()
+
+if(TREAD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(tread_tests)
+  target_link_libraries(tread_tests PRIVATE tread tread_warnings GTest::gtest GTest::gtest_main)
+  foreach(layer IN LISTS TREAD_LAYERS)
+    include(tests/cpp/${layer}/tests.cmake)
+  endforeach()
+  include(tests/cpp/support/tests.cmake)
+  gtest_discover_tests(tread_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(TREAD_BUILD_PYTHON)
+  find_package(Python 3.10 COMPONENTS Interpreter Development.Module REQUIRED)
+  execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
+    OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT)
+  find_package(nanobind CONFIG REQUIRED)
+  nanobind_add_module(_core NB_STATIC
+    bindings/module.cpp
+    bindings/geometry.cpp bindings/path.cpp bindings/profile.cpp bindings/trajectory.cpp
+    bindings/control.cpp bindings/kinematics.cpp bindings/odometry.cpp bindings/pursuit.cpp
+    bindings/follow.cpp bindings/sim.cpp)
+  target_link_libraries(_core PRIVATE tread)
+  target_compile_definitions(_core PRIVATE TREAD_VERSION_STRING="${PROJECT_VERSION}")
+  if(SKBUILD)
+    nanobind_add_stub(_core_stub MODULE _core OUTPUT _core.pyi
+      PYTHON_PATH $<TARGET_FILE_DIR:_core> DEPENDS _core)
+    install(TARGETS _core LIBRARY DESTINATION tread)
+    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION tread)
+  else()
+    # Developer build: lay out an importable package in the build tree
+    # (build/<dir>/python/tread = python/tread + _core), for PYTHONPATH=build/<dir>/python.
+    set(dev_pkg ${CMAKE_CURRENT_BINARY_DIR}/python/tread)
+    set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${dev_pkg})
+    add_custom_target(dev_python ALL
+      COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/python/tread ${dev_pkg}
+      DEPENDS _core)
+  endif()
+endif()

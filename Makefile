@@ -1,0 +1,70 @@
+# Entry points. On a fresh machine `make demo` and `make test` set up everything they need:
+# Debian packages (tools/ensure-system), .venv with requirements-dev.txt, the C++ builds, the package.
+SHELL := /bin/bash
+VENV := .venv
+PY := $(VENV)/bin/python
+JOBS ?= 2
+CMAKE_GEN := -G Ninja
+
+.PHONY: all demo test test-cpp test-asan test-python install embedded bench dev dev-test clean system
+
+all: test
+
+system:
+	@tools/ensure-system host
+
+$(VENV)/.stamp: requirements-dev.txt | system
+	python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -r requirements-dev.txt
+	touch $@
+
+# --- C++ -------------------------------------------------------------------------------------
+build/release/build.ninja: CMakeLists.txt | system
+	cmake -S . -B build/release $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Release -DTREAD_BUILD_TESTS=ON
+
+build/asan/build.ninja: CMakeLists.txt | system
+	cmake -S . -B build/asan $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTREAD_BUILD_TESTS=ON -DTREAD_SANITIZE=ON
+
+test-cpp: build/release/build.ninja
+	cmake --build build/release -j $(JOBS)
+	ctest --test-dir build/release -j $(JOBS) --output-on-failure
+
+test-asan: build/asan/build.ninja
+	cmake --build build/asan -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build/asan -j $(JOBS) --output-on-failure
+
+# --- Python ----------------------------------------------------------------------------------
+install: $(VENV)/.stamp
+	$(PY) -m pip install -q --no-build-isolation --no-deps .
+
+test-python: install
+	$(PY) -m pytest -q tests/python
+
+# --- Main entry points -------------------------------------------------------------------------
+test: test-cpp test-asan test-python
+
+demo: install
+	$(VENV)/bin/tread demo
+
+bench: install
+	$(PY) bench/run.py
+
+# Cross-compile the core for the VEX V5 CPU and print its size.
+embedded:
+	@tools/ensure-system arm
+	cmake -S . -B build/embedded $(CMAKE_GEN) -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=MinSizeRel
+	cmake --build build/embedded -j $(JOBS)
+	arm-none-eabi-size -t build/embedded/libtread.a | tail -n 1
+
+# Fast developer loop: C++ tests and the module in build/dev, pytest against the build tree.
+dev: $(VENV)/.stamp
+	cmake -S . -B build/dev $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Release -DTREAD_BUILD_TESTS=ON -DTREAD_BUILD_PYTHON=ON -DPython_EXECUTABLE=$(abspath $(PY))
+	cmake --build build/dev -j $(JOBS)
+
+dev-test: dev
+	ctest --test-dir build/dev -j $(JOBS) --output-on-failure
+	PYTHONPATH=build/dev/python $(PY) -m pytest -q tests/python
+
+clean:
+	rm -rf build

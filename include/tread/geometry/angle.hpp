@@ -1,0 +1,31 @@
+#pragma once
+/** @file Angle helpers. All angles in radians. */
+#include <numbers>
+
+namespace tread {
+
+inline constexpr double kPi = std::numbers::pi;
+
+/**
+ * Wraps an angle to (-π, π].
+ * @param angle radians, any finite value.
+ * @return the equivalent angle in (-π, π]; NaN stays NaN.
+ * @code
+ * tread::wrap_angle(3 * tread::kPi / 2);  // -π/2
+ * @endcode
+ */
+double wrap_angle(double angle) noexcept;
+
+/** Signed smallest difference target - current, wrapped to (-π, π]. */
+double angle_difference(double target, double current) noexcept;
+
+/** Degrees to radians. */
+constexpr double deg_to_rad(double degrees) noexcept { return degrees * kPi / 180.0; }
+/** Radians to degrees. */
+constexpr double rad_to_deg(double radians) noexcept { return radians * 180.0 / kPi; }
+/** Inches to meters (exact: 1 in = 0.0254 m). */
+constexpr double in_to_m(double inches) noexcept { return inches * 0.0254; }
+/** Meters to inches. */
+constexpr double m_to_in(double meters) noexcept { return meters / 0.0254; }
+
+}  // namespace tread

@@ -1,0 +1,124 @@
+#pragma once
+/**
+ * @file
+ * Path: an immutable curve in the plane, stored as dense samples parameterized by arc length.
+ *
+ * Builders (quintic Hermite, cubic Bezier, injection + smoothing) make Paths; trajectories,
+ * pursuit and plots read them. A Path never changes after it is built.
+ */
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "tread/geometry/pose2.hpp"
+#include "tread/geometry/vec2.hpp"
+
+namespace tread {
+
+/** The state of a path at one arc length. */
+struct PathSample {
+  double s = 0.0;           ///< arc length from the start, meters
+  double x = 0.0;           ///< meters
+  double y = 0.0;           ///< meters
+  double heading = 0.0;     ///< tangent direction of travel along increasing s, radians in (-π, π]
+  double curvature = 0.0;   ///< dheading/ds, 1/m (positive turning left)
+  double dcurvature = 0.0;  ///< dcurvature/ds, 1/m² (0 where the builder does not know it)
+
+  constexpr Vec2 point() const noexcept { return {x, y}; }
+  constexpr Pose2 pose() const noexcept { return {x, y, heading}; }
+  constexpr bool operator==(const PathSample&) const = default;
+};
+
+/** The nearest point of a path to a query point. */
+struct ClosestPoint {
+  PathSample sample;       ///< the nearest point, interpolated on the segment (not only a stored sample)
+  std::size_t index = 0;   ///< index i of the segment [i, i+1] that holds it
+  double distance = 0.0;   ///< distance from the query point, meters
+  /** Signed lateral offset of the query point: positive when it lies left of the path, meters. */
+  double cross_track_error = 0.0;
+};
+
+/** The raw arrays a Path is built from (one entry per sample). */
+struct PathSamples {
+  std::vector<double> s, x, y, heading, curvature, dcurvature;
+};
+
+/**
+ * An immutable arc-length-parameterized curve.
+ *
+ * Samples are dense (by default every 5 mm); queries interpolate linearly between them.
+ * `reversed()` marks a path the robot drives backwards: the geometry and `heading` still describe
+ * the direction of travel; consumers (trajectories, pursuit) face the robot the other way.
+ * @code
+ * tread::Path path = tread::Path::quintic({{0, 0, 0}, {2, 1, 0}});
+ * tread::PathSample mid = path.sample_at_distance(path.length() / 2);
+ * auto nearest = path.closest({1.0, 0.8});
+ * @endcode
+ */
+class Path {
+ public:
+  /**
+   * Builds a path from sample arrays.
+   * @param samples equal-length arrays, at least 2 samples, s starting at 0 and strictly
+   *        increasing, every value finite.
+   * @param knot_s arc length at each waypoint the path was built from (for diagnostics that name
+   *        a waypoint segment); may be empty, otherwise non-decreasing within [0, length].
+   * @param reversed true when the robot drives this path backwards.
+   * @throws InvalidArgument naming the array and index that breaks a rule.
+   */
+  static Path from_samples(PathSamples samples, std::vector<double> knot_s = {}, bool reversed = false);
+
+  /** Total arc length, meters. */
+  double length() const noexcept;
+  /** Number of stored samples. */
+  std::size_t size() const noexcept;
+  /** True when the robot drives this path backwards. */
+  bool reversed() const noexcept;
+  /** The same geometry with the reversed flag set to value. */
+  Path with_reversed(bool value) const;
+
+  std::span<const double> s() const noexcept;
+  std::span<const double> x() const noexcept;
+  std::span<const double> y() const noexcept;
+  std::span<const double> heading() const noexcept;
+  std::span<const double> curvature() const noexcept;
+  std::span<const double> dcurvature() const noexcept;
+  /** Arc length of each waypoint the builder used (empty if unknown), meters. */
+  std::span<const double> knot_s() const noexcept;
+  /** Index of the waypoint segment containing arc length s (0 if no knots are known). */
+  std::size_t segment_at_distance(double s) const noexcept;
+
+  /** The stored sample i (no interpolation); i is clamped to the last sample. */
+  PathSample sample(std::size_t i) const noexcept;
+  /** The state at arc length s, interpolated; s is clamped to [0, length]. */
+  PathSample sample_at_distance(double s) const noexcept;
+
+  /** Nearest point of the whole path to point (global search, cost grows with length). */
+  ClosestPoint closest(Vec2 point) const noexcept;
+
+  /**
+   * Nearest point searched only forward from segment start_index, over at most window_length
+   * meters of path (the monotone arc-length assumption of pure pursuit). Cost depends on the window,
+   * not on the path length. Fallback: if the best point found lies farther than
+   * `recovery_distance` from the query, a global search is run instead (the robot was pushed off
+   * the path, or the window lost it).
+   */
+  ClosestPoint closest_forward(Vec2 point, std::size_t start_index, double window_length,
+                               double recovery_distance) const noexcept;
+
+  /**
+   * The first intersection, at arc length >= min_s, of the circle (center, radius) with the path,
+   * found by line-segment/circle intersection on the stored segments.
+   * @return the intersection point, or std::nullopt if the circle does not cross the path ahead.
+   */
+  std::optional<PathSample> circle_intersection(Vec2 center, double radius, double min_s) const noexcept;
+
+ private:
+  Path() = default;
+  PathSamples samples_;
+  std::vector<double> knot_s_;
+  bool reversed_ = false;
+};
+
+}  // namespace tread

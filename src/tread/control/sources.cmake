@@ -1,0 +1,1 @@
+# Sources of the control layer: target_sources(tread PRIVATE src/tread/control/<file>.cpp ...)

@@ -1,0 +1,1 @@
+# Sources of the follow layer: target_sources(tread PRIVATE src/tread/follow/<file>.cpp ...)

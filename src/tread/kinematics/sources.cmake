@@ -1,0 +1,1 @@
+# Sources of the kinematics layer: target_sources(tread PRIVATE src/tread/kinematics/<file>.cpp ...)

@@ -1,0 +1,1 @@
+# Sources of the profile layer: target_sources(tread PRIVATE src/tread/profile/<file>.cpp ...)

@@ -1,0 +1,1 @@
+# Sources of the sim layer: target_sources(tread PRIVATE src/tread/sim/<file>.cpp ...)

@@ -1,0 +1,1 @@
+# Sources of the trajectory layer: target_sources(tread PRIVATE src/tread/trajectory/<file>.cpp ...)

@@ -1,0 +1,4 @@
+target_sources(tread_tests PRIVATE
+  tests/cpp/geometry/angle_test.cpp
+  tests/cpp/geometry/pose2_test.cpp
+  tests/cpp/geometry/error_test.cpp)

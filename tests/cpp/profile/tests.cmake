@@ -1,0 +1,1 @@
+# Tests of the profile layer: target_sources(tread_tests PRIVATE tests/cpp/profile/<file>_test.cpp ...)

@@ -1,0 +1,1 @@
+# Tests of the sim layer: target_sources(tread_tests PRIVATE tests/cpp/sim/<file>_test.cpp ...)
