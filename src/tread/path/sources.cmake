@@ -1,1 +1,2 @@
-# Sources of the path layer: target_sources(tread PRIVATE src/tread/path/<file>.cpp ...)
+target_sources(tread PRIVATE
+  src/tread/path/path.cpp)

@@ -1,1 +1,2 @@
-# Tests of the path layer: target_sources(tread_tests PRIVATE tests/cpp/path/<file>_test.cpp ...)
+target_sources(tread_tests PRIVATE
+  tests/cpp/path/path_test.cpp)
