@@ -1,29 +1,127 @@
-"""The ``tread`` command."""
+"""The ``tread`` command: plan, plot and simulate routes from route files.
+
+Data goes to files or stdout, diagnostics to stderr. Exit status: 0 on success, 1 on bad input
+(``error: ...``), 2 on usage errors. ``--debug`` shows tracebacks.
+"""
 
 from __future__ import annotations
 
 import argparse
+import pathlib
+import re
 import sys
 
 from . import __version__
+
+
+class CommandError(Exception):
+    """A failure to report as ``error: ...`` with exit status 1."""
+
+
+def _safe_name(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or "path"
+
+
+def _note(message: str) -> None:
+    print(message, file=sys.stderr)
+
+
+def _write_route_paths(route_file: pathlib.Path, out: pathlib.Path, fmt: str, only: str | None,
+                       plot: bool) -> list[pathlib.Path]:
+    """Build every path of a route file; write samples (and a plot). Returns the files written."""
+    from .io import atomic_save_figure, atomic_write_text
+    from .path_export import path_to_csv, path_to_json
+    from .route import load_route
+
+    route = load_route(route_file)
+    specs = [route.path(only)] if only else route.paths
+    built = {spec.name: spec.build() for spec in specs}  # build all before writing anything
+    stem = _safe_name(route_file.stem)
+    written = []
+    for name, path in built.items():
+        target = out / f"{stem}.{_safe_name(name)}.{fmt}"
+        text = path_to_csv(path) if fmt == "csv" else path_to_json(path, name)
+        written.append(atomic_write_text(target, text))
+    if plot:
+        from . import plot as plots
+
+        unit = route.raw.get("units", {}).get("length", "m")
+        fig = plots.plot_paths(built, title=f"{route_file.name}: paths colored by curvature", length_unit=unit)
+        written.append(atomic_save_figure(fig, out / f"{stem}.paths.png", dpi=110))
+        plots.close(fig)
+    return written
+
+
+def _cmd_path(args) -> int:
+    written = _write_route_paths(pathlib.Path(args.route), pathlib.Path(args.out), args.format,
+                                 args.path, not args.no_plot)
+    for file in written:
+        print(file)
+    return 0
+
+
+def _cmd_demo(args) -> int:
+    from .route import builtin_routes
+
+    out = pathlib.Path(args.out)
+    routes = builtin_routes()
+    for name, file in routes.items():
+        written = _write_route_paths(file, out, "csv", None, True)
+        _note(f"{name}: {len(written)} files")
+    print(out.resolve())
+    return 0
+
+
+def _cmd_schema(args) -> int:
+    import json
+
+    from .route import schema
+
+    print(json.dumps(schema(), indent=2))
+    return 0
 
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="tread", description="Plan, simulate and plot robot motion.")
     parser.add_argument("--version", action="version", version=f"tread {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
-    parser.add_subparsers(dest="command", metavar="COMMAND")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    path = commands.add_parser("path", help="build a route file's paths; write samples and a curvature plot")
+    path.add_argument("route", help="route file (JSON, see docs/formats.md)")
+    path.add_argument("--out", default="tread-out", help="output folder (default: tread-out)")
+    path.add_argument("--format", choices=("csv", "json"), default="csv", help="sample file format")
+    path.add_argument("--path", help="only the path with this name")
+    path.add_argument("--no-plot", action="store_true", help="skip the PNG")
+    path.set_defaults(run=_cmd_path)
+
+    demo = commands.add_parser("demo", help="run the built-in routes and write their plots")
+    demo.add_argument("--out", default="tread-demo", help="output folder (default: tread-demo)")
+    demo.set_defaults(run=_cmd_demo)
+
+    schema = commands.add_parser("schema", help="print the route file JSON Schema")
+    schema.set_defaults(run=_cmd_schema)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     """Run the command with argv (default: sys.argv[1:]); return the exit status."""
     parser = _parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exit_:  # argparse: --help/--version exit 0, usage errors exit 2
+        return int(exit_.code or 0)
     if args.command is None:
         parser.print_help(sys.stderr)
         return 2
-    return 0
+    try:
+        return args.run(args)
+    except (ValueError, KeyError, CommandError, OSError) as error:
+        if args.debug:
+            raise
+        message = error.args[0] if isinstance(error, KeyError) and error.args else error
+        print(f"error: {message}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -1,0 +1,178 @@
+"""Route files: versioned JSON holding named paths, their waypoints and builders.
+
+The format is documented in docs/formats.md and checked against the JSON Schema shipped in
+``tread/schemas/route.schema.json``. Every error names the file, the path and the field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import pathlib
+from typing import Any
+
+from . import _core
+
+FORMAT = "tread-route"
+VERSION = 1
+_SCHEMA_FILE = pathlib.Path(__file__).with_name("schemas") / "route.schema.json"
+_LENGTH_TO_M = {"m": 1.0, "in": 0.0254}
+_ANGLE_TO_RAD = {"rad": 1.0, "deg": math.pi / 180.0}
+
+
+class RouteError(ValueError):
+    """A route file that cannot be read, validated or built. The message names where."""
+
+
+@dataclasses.dataclass(frozen=True)
+class PathSpec:
+    """One path of a route, converted to SI units (meters, radians)."""
+
+    name: str
+    builder: str
+    data: dict[str, Any]
+    reversed: bool = False
+    where: str = ""
+
+    def build(self) -> "_core.Path":
+        """Build the tread.Path this spec describes. Raises RouteError naming the path."""
+        try:
+            return _BUILDERS[self.builder](self.data).with_reversed(self.reversed)
+        except ValueError as error:
+            raise RouteError(f"{self.where}: {error}") from None
+
+
+@dataclasses.dataclass(frozen=True)
+class Route:
+    """A parsed and validated route file."""
+
+    paths: list[PathSpec]
+    description: str = ""
+    source: str = "<route>"
+    raw: dict[str, Any] = dataclasses.field(default_factory=dict, repr=False)
+
+    def path(self, name: str) -> PathSpec:
+        """The path called name. Raises KeyError listing the names there are."""
+        for spec in self.paths:
+            if spec.name == name:
+                return spec
+        raise KeyError(f"no path named {name!r} in {self.source}; paths: {[p.name for p in self.paths]}")
+
+    def build(self) -> "dict[str, _core.Path]":
+        """Build every path, by name, in file order."""
+        return {spec.name: spec.build() for spec in self.paths}
+
+
+def schema() -> dict[str, Any]:
+    """The route file's JSON Schema."""
+    return json.loads(_SCHEMA_FILE.read_text())
+
+
+def _field(path_parts) -> str:
+    text = ""
+    for part in path_parts:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text or "(top level)"
+
+
+def _validate(document: Any, source: str) -> None:
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(schema())
+    errors = sorted(validator.iter_errors(document), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
+    if not errors:
+        return
+    # The deepest error is the most specific; report it with its location.
+    error = max(errors, key=lambda e: len(e.absolute_path))
+    if error.validator == "additionalProperties" and error.schema.get("additionalProperties") is False:
+        allowed = sorted(error.schema.get("properties", {}))
+        unknown = sorted(set(error.instance) - set(allowed))
+        message = f"unknown field(s) {unknown}; allowed: {allowed}"
+    else:
+        message = error.message
+    raise RouteError(f"{source}: {_field(error.absolute_path)}: {message}")
+
+
+def _check_finite(values, where: str) -> None:
+    for i, value in enumerate(values):
+        if isinstance(value, (list, tuple)):
+            _check_finite(value, f"{where}[{i}]")
+        elif not math.isfinite(value):
+            raise RouteError(f"{where}[{i}]: must be finite, got {value}")
+
+
+def parse_route(document: Any, source: str = "<route>") -> Route:
+    """Validate a route document (already parsed JSON) and convert it to SI units."""
+    _validate(document, source)
+    units = document.get("units", {})
+    to_m = _LENGTH_TO_M[units.get("length", "m")]
+    to_rad = _ANGLE_TO_RAD[units.get("angle", "rad")]
+    specs = []
+    names = set()
+    for index, raw in enumerate(document["paths"]):
+        where = f"{source}: paths[{index}] ({raw['name']!r})"
+        if raw["name"] in names:
+            raise RouteError(f"{where}.name: duplicate path name {raw['name']!r}")
+        names.add(raw["name"])
+        data: dict[str, Any] = {}
+        if "spacing" in raw:
+            data["spacing"] = raw["spacing"] * to_m
+        if raw["builder"] == "quintic":
+            _check_finite(raw["waypoints"], f"{where}.waypoints")
+            data["poses"] = [(x * to_m, y * to_m, h * to_rad) for x, y, h in raw["waypoints"]]
+            if "tangent_scales" in raw:
+                if len(raw["tangent_scales"]) != len(raw["waypoints"]):
+                    raise RouteError(
+                        f"{where}.tangent_scales: needs one entry per waypoint "
+                        f"({len(raw['waypoints'])}), got {len(raw['tangent_scales'])}")
+                data["tangent_scales"] = list(raw["tangent_scales"])
+        elif raw["builder"] == "bezier":
+            _check_finite(raw["control_points"], f"{where}.control_points")
+            data["points"] = [(x * to_m, y * to_m) for x, y in raw["control_points"]]
+        else:
+            _check_finite(raw["points"], f"{where}.points")
+            data["points"] = [(x * to_m, y * to_m) for x, y in raw["points"]]
+            for key in ("weight_data", "weight_smooth", "tolerance", "max_iterations"):
+                if key in raw:
+                    data[key] = raw[key] * (to_m if key == "tolerance" else 1)
+        specs.append(PathSpec(raw["name"], raw["builder"], data, raw.get("reversed", False), where))
+    return Route(specs, document.get("description", ""), source, document)
+
+
+def load_route(file: str | pathlib.Path) -> Route:
+    """Read, validate and convert a route file. Raises RouteError with the file and field."""
+    file = pathlib.Path(file)
+    try:
+        text = file.read_text()
+    except OSError as error:
+        raise RouteError(f"{file}: cannot read: {error.strerror or error}") from None
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
+    return parse_route(document, str(file))
+
+
+def _build_quintic(data: dict[str, Any]) -> "_core.Path":
+    kwargs = {k: data[k] for k in ("spacing", "tangent_scales") if k in data}
+    return _core.Path.quintic(data["poses"], **kwargs)
+
+
+def _build_bezier(data: dict[str, Any]) -> "_core.Path":
+    kwargs = {k: data[k] for k in ("spacing",) if k in data}
+    return _core.Path.bezier(data["points"], **kwargs)
+
+
+def _build_smoothed(data: dict[str, Any]) -> "_core.Path":
+    keys = ("spacing", "weight_data", "weight_smooth", "tolerance", "max_iterations")
+    return _core.Path.smoothed(data["points"], **{k: data[k] for k in keys if k in data})
+
+
+_BUILDERS = {"quintic": _build_quintic, "bezier": _build_bezier, "smoothed": _build_smoothed}
+
+
+def builtin_routes() -> dict[str, pathlib.Path]:
+    """The route files that ship with tread (used by ``tread demo``), by name."""
+    folder = pathlib.Path(__file__).with_name("routes")
+    return {p.stem: p for p in sorted(folder.glob("*.json"))}

@@ -1,0 +1,102 @@
+import json
+import math
+
+import pytest
+
+from tread.route import RouteError, builtin_routes, load_route, parse_route, schema
+
+
+def route(**path_fields):
+    base = {"name": "p", "builder": "quintic", "waypoints": [[0, 0, 0], [2, 1, 0]]}
+    base.update(path_fields)
+    return {"format": "tread-route", "version": 1, "paths": [base]}
+
+
+def test_units_are_converted_to_si():
+    doc = route(waypoints=[[0, 0, 0], [100, 50, 90]])
+    doc["units"] = {"length": "in", "angle": "deg"}
+    spec = parse_route(doc).paths[0]
+    assert spec.data["poses"][1] == pytest.approx((2.54, 1.27, math.pi / 2))
+
+
+def test_spacing_and_tolerance_take_the_length_unit():
+    doc = {"format": "tread-route", "version": 1, "units": {"length": "in"},
+           "paths": [{"name": "s", "builder": "smoothed", "points": [[0, 0], [10, 0]], "spacing": 2,
+                      "tolerance": 0.001, "weight_smooth": 0.3}]}
+    data = parse_route(doc).paths[0].data
+    assert data["spacing"] == pytest.approx(0.0508)
+    assert data["tolerance"] == pytest.approx(0.0000254)
+    assert data["weight_smooth"] == 0.3
+
+
+def test_unknown_field_names_the_path_and_field():
+    with pytest.raises(RouteError, match=r"r.json: paths\[0\]: unknown field\(s\) \['wayponts'\]"):
+        parse_route(route(wayponts=[]), "r.json")
+
+
+def test_missing_waypoints_is_reported():
+    doc = route()
+    del doc["paths"][0]["waypoints"]
+    with pytest.raises(RouteError, match=r"paths\[0\]: 'waypoints' is a required property"):
+        parse_route(doc, "r.json")
+
+
+def test_bad_pose_points_at_the_waypoint():
+    with pytest.raises(RouteError, match=r"paths\[0\]\.waypoints\[1\]"):
+        parse_route(route(waypoints=[[0, 0, 0], [1, 2]]), "r.json")
+
+
+def test_wrong_version_is_rejected():
+    doc = route()
+    doc["version"] = 2
+    with pytest.raises(RouteError, match="version: 1 was expected"):
+        parse_route(doc, "r.json")
+
+
+def test_non_finite_numbers_are_rejected_with_their_place():
+    with pytest.raises(RouteError, match=r"paths\[0\] \('p'\)\.waypoints\[1\]\[0\]: must be finite, got nan"):
+        parse_route(route(waypoints=[[0, 0, 0], [float("nan"), 1, 0]]), "r.json")
+
+
+def test_duplicate_names_are_rejected():
+    doc = route()
+    doc["paths"].append(dict(doc["paths"][0]))
+    with pytest.raises(RouteError, match="duplicate path name 'p'"):
+        parse_route(doc, "r.json")
+
+
+def test_tangent_scales_need_one_per_waypoint():
+    with pytest.raises(RouteError, match=r"tangent_scales: needs one entry per waypoint \(2\), got 1"):
+        parse_route(route(tangent_scales=[1.0]), "r.json")
+
+
+def test_invalid_json_reports_line_and_column(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text('{\n  "format": "tread-route",\n  "version": 1,,\n}')
+    with pytest.raises(RouteError, match=r"bad.json:3:\d+: invalid JSON"):
+        load_route(bad)
+
+
+def test_missing_file_is_a_route_error(tmp_path):
+    with pytest.raises(RouteError, match="cannot read"):
+        load_route(tmp_path / "nope.json")
+
+
+def test_builtin_routes_are_valid():
+    routes = builtin_routes()
+    assert routes, "tread ships built-in routes"
+    for file in routes.values():
+        parsed = load_route(file)
+        assert parsed.paths
+
+
+def test_schema_is_valid_json_schema():
+    import jsonschema
+
+    jsonschema.Draft202012Validator.check_schema(schema())
+
+
+def test_unknown_path_name_lists_the_names():
+    parsed = parse_route(route())
+    with pytest.raises(KeyError, match=r"no path named 'q'.*\['p'\]"):
+        parsed.path("q")
