@@ -40,7 +40,6 @@ def main(argv: list[str]) -> int:
             sections.append(result.stdout.strip() + "\n")
     report = "\n".join(sections)
     print(report)
-    sys.path.insert(0, str(HERE.parent / "python"))
     try:
         from tread.io import atomic_write_text
     except ImportError:

@@ -34,6 +34,8 @@ class PathSpec:
     data: dict[str, Any]
     reversed: bool = False
     where: str = ""
+    constraints: dict[str, Any] = dataclasses.field(default_factory=dict)
+    """Trajectory constraints in SI units: the file's defaults merged with this path's overrides."""
 
     def build(self) -> "_core.Path":
         """Build the tread.Path this spec describes. Raises RouteError naming the path."""
@@ -102,12 +104,26 @@ def _check_finite(values, where: str) -> None:
             raise RouteError(f"{where}[{i}]: must be finite, got {value}")
 
 
+_ANGULAR_FIELDS = {"max_angular_velocity"}
+
+
+def _constraints_to_si(raw: dict[str, Any], to_m: float, to_rad: float) -> dict[str, Any]:
+    converted: dict[str, Any] = {}
+    for key, value in raw.items():
+        if key == "velocity_zones":
+            converted[key] = [{k: v * to_m for k, v in zone.items()} for zone in value]
+        else:
+            converted[key] = value * (to_rad if key in _ANGULAR_FIELDS else to_m)
+    return converted
+
+
 def parse_route(document: Any, source: str = "<route>") -> Route:
     """Validate a route document (already parsed JSON) and convert it to SI units."""
     _validate(document, source)
     units = document.get("units", {})
     to_m = _LENGTH_TO_M[units.get("length", "m")]
     to_rad = _ANGLE_TO_RAD[units.get("angle", "rad")]
+    defaults = _constraints_to_si(document.get("constraints", {}), to_m, to_rad)
     specs = []
     names = set()
     for index, raw in enumerate(document["paths"]):
@@ -136,7 +152,9 @@ def parse_route(document: Any, source: str = "<route>") -> Route:
             for key in ("weight_data", "weight_smooth", "tolerance", "max_iterations"):
                 if key in raw:
                     data[key] = raw[key] * (to_m if key == "tolerance" else 1)
-        specs.append(PathSpec(raw["name"], raw["builder"], data, raw.get("reversed", False), where))
+        constraints = {**defaults, **_constraints_to_si(raw.get("constraints", {}), to_m, to_rad)}
+        specs.append(PathSpec(raw["name"], raw["builder"], data, raw.get("reversed", False), where,
+                              constraints))
     return Route(specs, document.get("description", ""), source, document)
 
 

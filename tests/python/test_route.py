@@ -100,3 +100,21 @@ def test_unknown_path_name_lists_the_names():
     parsed = parse_route(route())
     with pytest.raises(KeyError, match=r"no path named 'q'.*\['p'\]"):
         parsed.path("q")
+
+
+def test_constraints_merge_defaults_with_path_overrides_in_si():
+    doc = route(constraints={"max_velocity": 20, "velocity_zones": [{"start": 10, "end": 20, "max_velocity": 5}]})
+    doc["units"] = {"length": "in", "angle": "deg"}
+    doc["constraints"] = {"max_velocity": 40, "max_acceleration": 80, "max_angular_velocity": 180}
+    c = parse_route(doc).paths[0].constraints
+    assert c["max_velocity"] == pytest.approx(20 * 0.0254)
+    assert c["max_acceleration"] == pytest.approx(80 * 0.0254)
+    assert c["max_angular_velocity"] == pytest.approx(math.pi)
+    assert c["velocity_zones"][0] == pytest.approx({"start": 0.254, "end": 0.508, "max_velocity": 0.127})
+
+
+def test_unknown_constraint_is_rejected():
+    doc = route()
+    doc["constraints"] = {"max_speed": 1.0}
+    with pytest.raises(RouteError, match=r"constraints: unknown field\(s\) \['max_speed'\]"):
+        parse_route(doc, "r.json")
