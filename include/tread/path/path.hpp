@@ -94,28 +94,80 @@ class Path {
   /** The state at arc length s, interpolated; s is clamped to [0, length]. */
   PathSample sample_at_distance(double s) const noexcept;
 
-  /** Nearest point of the whole path to point (global search, cost grows with length). */
+  /**
+   * Nearest point of the whole path to point: every stored segment [i, i+1] is projected on
+   * (exact on the polyline, not only the nearest stored sample). Cost O(size()); use
+   * closest_forward() per tick.
+   * @param point query point, meters. A non-finite point gives a non-finite distance.
+   * @return the nearest point; ties go to the lowest arc length. cross_track_error is ±distance
+   *         (positive when point lies left of the direction of travel), except beyond either end
+   *         of the path, where it is the lateral component only (the offset perpendicular to the
+   *         end segment).
+   */
   ClosestPoint closest(Vec2 point) const noexcept;
 
   /**
-   * Nearest point searched only forward from segment start_index, over at most window_length
-   * meters of path (the monotone arc-length assumption of pure pursuit). Cost depends on the window,
-   * not on the path length. Fallback: if the best point found lies farther than
-   * `recovery_distance` from the query, a global search is run instead (the robot was pushed off
-   * the path, or the window lost it).
+   * Nearest point searched forward only, from segment start_index over window_length meters of
+   * path (the monotone arc-length assumption of pure pursuit: the robot's nearest point never
+   * moves backwards). Allocation-free.
+   *
+   * Searched: the segments [i, i+1] for i = start_index, start_index + 1, ... while
+   * s[i] < s[start_index] + window_length (at least one segment, never past the end): the window
+   * rounded up to whole segments, so the cost is at most window_length / spacing + 1 segment
+   * projections whatever the path length.
+   * start_index is clamped to the last segment; a negative or NaN window_length searches one
+   * segment.
+   *
+   * Fallback: if the best point found is farther than recovery_distance from point (the robot
+   * was pushed off the path, or the window lost it), the result of the global closest() is
+   * returned instead; that call costs O(size()), and may move backwards. Pass
+   * recovery_distance = infinity to never fall back (NaN never falls back either).
+   *
+   * @param point query point, meters.
+   * @param start_index segment to start from, usually the previous result's index.
+   * @param window_length meters of path to search ahead of s[start_index].
+   * @param recovery_distance meters; a windowed result farther than this triggers the global search.
+   * @return the nearest point in the window (or globally, after a fallback); cross_track_error
+   *         as in closest().
    */
   ClosestPoint closest_forward(Vec2 point, std::size_t start_index, double window_length,
                                double recovery_distance) const noexcept;
 
   /**
    * The first intersection, at arc length >= min_s, of the circle (center, radius) with the path,
-   * found by line-segment/circle intersection on the stored segments.
-   * @return the intersection point, or std::nullopt if the circle does not cross the path ahead.
+   * found by line-segment/circle intersection on the stored segments: the point E + t d of the
+   * segment from E with direction d where |E + t d - center| = radius, 0 <= t <= 1. Segments are
+   * visited in order of increasing arc length; within a segment the crossing with the smaller t
+   * that lies at or after min_s wins. Cost O(log size()) to find min_s plus one projection per
+   * segment until a crossing is found: O(size()) in the worst case (no crossing); use the bounded
+   * overload per tick.
+   * @param center circle center, meters (usually the robot position).
+   * @param radius circle radius, meters (usually the lookahead distance); <= 0 or non-finite
+   *        gives std::nullopt.
+   * @param min_s arc length to start from, meters (usually the closest point's s); clamped to
+   *        [0, length].
+   * @return the intersection point (interpolated sample), or std::nullopt if the circle does not
+   *         cross the path ahead.
    */
   std::optional<PathSample> circle_intersection(Vec2 center, double radius, double min_s) const noexcept;
 
+  /**
+   * As circle_intersection(center, radius, min_s), but searches only the arc-length range
+   * [min_s, max_s]: cost O(log size()) + (max_s - min_s) / spacing segment tests, independent of
+   * the path length beyond max_s. Allocation-free.
+   * @param max_s last arc length searched, meters; values below min_s search nothing.
+   * @return the first crossing with min_s <= s <= max_s, or std::nullopt.
+   */
+  std::optional<PathSample> circle_intersection(Vec2 center, double radius, double min_s,
+                                                double max_s) const noexcept;
+
+  /** The state at parameter t in [0, 1] along the stored segment [i, i+1] (i < size() - 1). */
+  PathSample interpolate(std::size_t i, double t) const noexcept;
+
  private:
   Path() = default;
+  ClosestPoint closest_on_segments(Vec2 point, std::size_t first, std::size_t last) const noexcept;
+  ClosestPoint make_closest(Vec2 point, std::size_t i, double t) const noexcept;
   PathSamples samples_;
   std::vector<double> knot_s_;
   bool reversed_ = false;

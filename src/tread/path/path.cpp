@@ -95,6 +95,17 @@ PathSample Path::sample(std::size_t i) const noexcept {
                     samples_.heading[i],   samples_.curvature[i], samples_.dcurvature[i]};
 }
 
+PathSample Path::interpolate(std::size_t i, double t) const noexcept {
+  const std::vector<double>& arc = samples_.s;
+  const double dheading = angle_difference(samples_.heading[i + 1], samples_.heading[i]);
+  return PathSample{lerp_scalar(arc[i], arc[i + 1], t),
+                    lerp_scalar(samples_.x[i], samples_.x[i + 1], t),
+                    lerp_scalar(samples_.y[i], samples_.y[i + 1], t),
+                    wrap_angle(samples_.heading[i] + dheading * t),
+                    lerp_scalar(samples_.curvature[i], samples_.curvature[i + 1], t),
+                    lerp_scalar(samples_.dcurvature[i], samples_.dcurvature[i + 1], t)};
+}
+
 PathSample Path::sample_at_distance(double s) const noexcept {
   const std::vector<double>& arc = samples_.s;
   if (!(s > 0.0)) return sample(0);  // also catches NaN: the start is the safe answer
@@ -103,13 +114,150 @@ PathSample Path::sample_at_distance(double s) const noexcept {
   const auto it = std::upper_bound(arc.begin(), arc.end(), s);
   const std::size_t i = static_cast<std::size_t>(it - arc.begin()) - 1;
   const double t = (s - arc[i]) / (arc[i + 1] - arc[i]);
-  const double dheading = angle_difference(samples_.heading[i + 1], samples_.heading[i]);
-  return PathSample{s,
-                    lerp_scalar(samples_.x[i], samples_.x[i + 1], t),
-                    lerp_scalar(samples_.y[i], samples_.y[i + 1], t),
-                    wrap_angle(samples_.heading[i] + dheading * t),
-                    lerp_scalar(samples_.curvature[i], samples_.curvature[i + 1], t),
-                    lerp_scalar(samples_.dcurvature[i], samples_.dcurvature[i + 1], t)};
+  PathSample out = interpolate(i, t);
+  out.s = s;
+  return out;
+}
+
+namespace {
+
+/** Projection of a point on one stored segment. */
+struct Projection {
+  double t = 0.0;         // parameter on the segment, in [0, 1]
+  double squared = 0.0;   // squared distance to the point, m^2
+};
+
+Projection project(Vec2 a, Vec2 b, Vec2 point) noexcept {
+  const Vec2 d = b - a;
+  const double length_squared = d.squared_norm();
+  double t = length_squared > 0.0 ? (point - a).dot(d) / length_squared : 0.0;
+  if (!(t > 0.0)) t = 0.0;  // NaN too
+  if (t > 1.0) t = 1.0;
+  const Vec2 foot = a + d * t;
+  return {t, (point - foot).squared_norm()};
+}
+
+/** v / |v|, or the unit vector of heading when v has zero length (coincident samples). */
+Vec2 unit_or_heading(Vec2 v, double heading) noexcept {
+  const double n = v.norm();
+  if (n > 0.0) return v / n;
+  return {std::cos(heading), std::sin(heading)};
+}
+
+}  // namespace
+
+ClosestPoint Path::closest_on_segments(Vec2 point, std::size_t first, std::size_t last) const noexcept {
+  std::size_t best_index = first;
+  Projection best = project({samples_.x[first], samples_.y[first]},
+                            {samples_.x[first + 1], samples_.y[first + 1]}, point);
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    const Projection candidate =
+        project({samples_.x[i], samples_.y[i]}, {samples_.x[i + 1], samples_.y[i + 1]}, point);
+    if (candidate.squared < best.squared) {
+      best = candidate;
+      best_index = i;
+    }
+  }
+  return make_closest(point, best_index, best.t);
+}
+
+ClosestPoint Path::make_closest(Vec2 point, std::size_t i, double t) const noexcept {
+  // A projection that lands on the far end of segment i is the start of segment i+1: report it
+  // there so index always names the segment whose interior (or start) holds the point.
+  if (t >= 1.0 && i + 2 < size()) {
+    ++i;
+    t = 0.0;
+  }
+  ClosestPoint out;
+  out.sample = interpolate(i, t);
+  out.index = i;
+  const Vec2 offset = point - out.sample.point();
+  out.distance = offset.norm();
+  const Vec2 a{samples_.x[i], samples_.y[i]};
+  const Vec2 b{samples_.x[i + 1], samples_.y[i + 1]};
+  Vec2 direction = unit_or_heading(b - a, samples_.heading[i]);
+  const std::size_t last = size() - 2;
+  const bool before_start = i == 0 && t <= 0.0 && offset.dot(direction) < 0.0;
+  const bool after_end = i == last && t >= 1.0 && offset.dot(direction) > 0.0;
+  if (before_start || after_end) {
+    out.cross_track_error = direction.cross(offset);  // lateral component only
+    return out;
+  }
+  if (t <= 0.0 && i > 0) {
+    // On a vertex: the side is judged against the bisector of the two segment directions.
+    const Vec2 previous =
+        unit_or_heading(a - Vec2{samples_.x[i - 1], samples_.y[i - 1]}, samples_.heading[i - 1]);
+    direction = direction + previous;
+  }
+  const double side = direction.cross(offset);
+  out.cross_track_error = side < 0.0 ? -out.distance : (side > 0.0 ? out.distance : 0.0);
+  return out;
+}
+
+ClosestPoint Path::closest(Vec2 point) const noexcept {
+  return closest_on_segments(point, 0, size() - 2);
+}
+
+ClosestPoint Path::closest_forward(Vec2 point, std::size_t start_index, double window_length,
+                                   double recovery_distance) const noexcept {
+  const std::size_t last = size() - 2;
+  const std::size_t first = std::min(start_index, last);
+  const std::vector<double>& arc = samples_.s;
+  const double window = window_length > 0.0 ? window_length : 0.0;  // NaN -> 0
+  const double limit = arc[first] + window;
+  std::size_t end = first;
+  while (end < last && arc[end + 1] < limit) ++end;
+  ClosestPoint best = closest_on_segments(point, first, end);
+  if (best.distance > recovery_distance) return closest(point);
+  return best;
+}
+
+std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius,
+                                                    double min_s) const noexcept {
+  return circle_intersection(center, radius, min_s, length());
+}
+
+std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius, double min_s,
+                                                    double max_s) const noexcept {
+  if (!(std::isfinite(radius) && radius > 0.0) || !std::isfinite(center.x) ||
+      !std::isfinite(center.y) || std::isnan(min_s) || std::isnan(max_s)) {
+    return std::nullopt;
+  }
+  const std::vector<double>& arc = samples_.s;
+  const double start = std::clamp(min_s, 0.0, length());
+  const double stop = std::min(max_s, length());
+  if (stop < start) return std::nullopt;
+  // First segment: the one holding start (the last segment if start is the end).
+  const auto it = std::upper_bound(arc.begin(), arc.end(), start);
+  std::size_t i = std::min(static_cast<std::size_t>(it - arc.begin()), size() - 1) - 1;
+  const double radius_squared = radius * radius;
+  for (; i + 1 < size() && arc[i] <= stop; ++i) {
+    // Segment E + t d, t in [0, 1]; solve |E + t d - C|^2 = r^2 (quadratic a t^2 + 2 b t + c = 0).
+    const Vec2 e{samples_.x[i], samples_.y[i]};
+    const Vec2 d = Vec2{samples_.x[i + 1], samples_.y[i + 1]} - e;
+    const Vec2 f = e - center;
+    const double a = d.squared_norm();
+    const double b = f.dot(d);
+    const double c = f.squared_norm() - radius_squared;
+    const double discriminant = b * b - a * c;
+    if (discriminant < 0.0 || a <= 0.0) continue;
+    const double root = std::sqrt(discriminant);
+    // Numerically stable pair of roots (no cancellation in -b ± root).
+    const double q = b >= 0.0 ? -(b + root) : -(b - root);
+    double t1 = q / a;
+    double t2 = q != 0.0 ? c / q : t1;
+    if (t2 < t1) std::swap(t1, t2);
+    const double segment_length = arc[i + 1] - arc[i];
+    for (const double t : {t1, t2}) {
+      if (t < 0.0 || t > 1.0) continue;
+      const double s = arc[i] + t * segment_length;
+      if (s < start || s > stop) continue;
+      PathSample out = interpolate(i, t);
+      out.s = s;
+      return out;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace tread

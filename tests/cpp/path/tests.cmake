@@ -1,2 +1,3 @@
 target_sources(tread_tests PRIVATE
-  tests/cpp/path/path_test.cpp)
+  tests/cpp/path/path_test.cpp
+  tests/cpp/path/path_query_test.cpp)
