@@ -13,6 +13,7 @@
 
 #include "tread/geometry/pose2.hpp"
 #include "tread/geometry/vec2.hpp"
+#include "tread/path/params.hpp"
 
 namespace tread {
 
@@ -68,6 +69,16 @@ class Path {
    * @throws InvalidArgument naming the array and index that breaks a rule.
    */
   static Path from_samples(PathSamples samples, std::vector<double> knot_s = {}, bool reversed = false);
+
+  /**
+   * Curvature-continuous quintic Hermite spline through poses (heading = direction of travel),
+   * sampled every <= params.spacing meters (QuinticHermiteSpline; docs/paths.md). With two poses
+   * and default params the geometry is WPILib's quintic spline. knot_s holds each pose's arc length.
+   * @param poses at least 2, finite, consecutive positions at least 1e-6 m apart.
+   * @throws InvalidArgument naming the parameter, the value and the waypoint index (also for a
+   *         segment with a cusp).
+   */
+  static Path quintic(const std::vector<Pose2>& poses, const QuinticParams& params = {});
 
   /** Total arc length, meters. */
   double length() const noexcept;

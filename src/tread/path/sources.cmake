@@ -1,2 +1,5 @@
 target_sources(tread PRIVATE
-  src/tread/path/path.cpp)
+  src/tread/path/arc_length.cpp
+  src/tread/path/path.cpp
+  src/tread/path/quintic_hermite.cpp
+  src/tread/path/validate.cpp)

@@ -1,3 +1,4 @@
 target_sources(tread_tests PRIVATE
   tests/cpp/path/path_test.cpp
-  tests/cpp/path/path_query_test.cpp)
+  tests/cpp/path/path_query_test.cpp
+  tests/cpp/path/quintic_hermite_test.cpp)

@@ -1,0 +1,135 @@
+#pragma once
+/**
+ * @file
+ * Arc length of analytic curves and their resampling at uniform arc-length spacing.
+ *
+ * The builders (quintic Hermite, cubic Bezier) describe a curve as segments r_k(u), u in [0, 1].
+ * The arc length s(u) = ∫|r'(u)| du is integrated by adaptive Gauss-Legendre quadrature, and
+ * s(u) = target is inverted by safeguarded Newton iteration (ds/du = |r'(u)|), so every Path
+ * sample sits on the curve at its exact arc length (docs/paths.md, "Arc length and resampling").
+ */
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "tread/geometry/vec2.hpp"
+#include "tread/path/path.hpp"
+
+namespace tread {
+
+/** Position and its first three derivatives with respect to a segment parameter u. */
+struct CurveDerivatives {
+  Vec2 position;  ///< r(u), meters
+  Vec2 d1;        ///< dr/du, meters per unit u
+  Vec2 d2;        ///< d²r/du², meters per unit u²
+  Vec2 d3;        ///< d³r/du³, meters per unit u³
+};
+
+/** Heading, curvature and dcurvature/ds of a curve, from its derivatives (any parameter). */
+struct CurveGeometry {
+  double heading = 0.0;     ///< atan2(r'), radians in (-π, π]
+  double curvature = 0.0;   ///< (r' × r'') / |r'|³, 1/m
+  double dcurvature = 0.0;  ///< dκ/ds, 1/m²
+};
+
+/**
+ * Analytic heading, curvature and dκ/ds (docs/derivations/quintic_hermite.md, eq. 12-13):
+ * κ = (r' × r'') / |r'|³ and dκ/ds = [(r' × r''') |r'|² - 3 (r' × r'')(r' · r'')] / |r'|⁶.
+ * @param d derivatives at one parameter value; |d.d1| must be > 0.
+ */
+CurveGeometry curve_geometry(const CurveDerivatives& d) noexcept;
+
+/**
+ * A curve made of segments r_k(u), u in [0, 1], joined end to start. Builders implement it;
+ * arc_length() and curve_to_path() work on any implementation.
+ */
+class ParametricCurve {
+ public:
+  virtual ~ParametricCurve() = default;
+  /** Number of segments (at least 1). */
+  virtual std::size_t segment_count() const noexcept = 0;
+  /** r and its derivatives on segment k at parameter u in [0, 1]. */
+  virtual CurveDerivatives evaluate(std::size_t segment, double u) const noexcept = 0;
+};
+
+/**
+ * Adaptive Gauss-Legendre quadrature of f over [a, b]: an 8-point rule on the interval is
+ * compared with the sum of the rule on both halves; halves are refined recursively until the two
+ * agree within relative_tolerance of the running total (or a depth of 30 halvings).
+ * @param f integrand, called with values in [a, b].
+ * @param relative_tolerance target relative error (default 1e-13).
+ * @return ∫_a^b f(u) du.
+ * @code
+ * double quarter = tread::integrate_gauss_legendre([](double u) { return std::sqrt(1 - u * u); }, 0, 1);
+ * @endcode
+ */
+template <class F>
+double integrate_gauss_legendre(F&& f, double a, double b, double relative_tolerance = 1e-13);
+
+/** The fixed 8-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 15). */
+template <class F>
+double gauss_legendre_8(F&& f, double a, double b) {
+  constexpr double kNodes[4] = {0.1834346424956498049394761, 0.5255324099163289858177390,
+                                0.7966664774136267395915539, 0.9602898564975362316835609};
+  constexpr double kWeights[4] = {0.3626837833783619829651504, 0.3137066458778872873379622,
+                                  0.2223810344533744705443560, 0.1012285362903762591525314};
+  const double mid = 0.5 * (a + b);
+  const double half = 0.5 * (b - a);
+  double sum = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    sum += kWeights[i] * (f(mid - half * kNodes[i]) + f(mid + half * kNodes[i]));
+  }
+  return sum * half;
+}
+
+namespace detail {
+template <class F>
+double integrate_adaptive(F& f, double a, double b, double whole, double tolerance, int depth) {
+  const double mid = 0.5 * (a + b);
+  const double left = gauss_legendre_8(f, a, mid);
+  const double right = gauss_legendre_8(f, mid, b);
+  const double both = left + right;
+  if (depth >= 30 || std::abs(both - whole) <= tolerance) return both;
+  return integrate_adaptive(f, a, mid, left, 0.5 * tolerance, depth + 1) +
+         integrate_adaptive(f, mid, b, right, 0.5 * tolerance, depth + 1);
+}
+}  // namespace detail
+
+template <class F>
+double integrate_gauss_legendre(F&& f, double a, double b, double relative_tolerance) {
+  const double whole = gauss_legendre_8(f, a, b);
+  // Relative to the magnitude of the estimate, with an absolute floor for integrals near 0.
+  const double tolerance = relative_tolerance * std::max(std::abs(whole), 1e-300);
+  return detail::integrate_adaptive(f, a, b, whole, tolerance, 0);
+}
+
+/**
+ * Arc length of segment k between parameters u0 and u1, by adaptive Gauss-Legendre on |r'(u)|.
+ * @return meters (negative if u1 < u0).
+ */
+double arc_length(const ParametricCurve& curve, std::size_t segment, double u0 = 0.0, double u1 = 1.0);
+
+/**
+ * Samples a curve at uniform arc-length spacing into a Path.
+ *
+ * The total length L is split into n = ceil(L / spacing) equal steps (so the actual step is
+ * L / n <= spacing and the last sample is the curve's end point); each sample's u is found by
+ * Newton iteration on s(u) (safeguarded by bisection), and its heading, curvature and dκ/ds are
+ * computed analytically from the derivatives there. knot_s records the arc length of every
+ * segment joint (the waypoints), including 0 and L.
+ * @param spacing largest arc-length step, meters, finite and > 0.
+ * @param reversed the Path's reversed flag.
+ * @throws InvalidArgument if spacing is not finite and > 0.
+ */
+Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed = false);
+
+/**
+ * Throws if a segment has a cusp: somewhere |r'(u)| < 1e-3 × (segment length), found by scanning
+ * |r'|² at 256 points per segment and refining each local minimum by golden-section search.
+ * @throws InvalidArgument "spline speed |dr/du| must be >= 1e-3 x segment length; the segment
+ *         from this waypoint has a cusp near u = 0.778, got 1.9e-11 (waypoint 0)", naming the
+ *         waypoint that starts the segment.
+ */
+void require_no_cusp(const ParametricCurve& curve);
+
+}  // namespace tread

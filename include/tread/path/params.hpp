@@ -1,0 +1,75 @@
+#pragma once
+/**
+ * @file
+ * Options of the Path builders (quintic Hermite, cubic Bezier, injection + smoothing), kept apart
+ * from the builders so path.hpp can offer them as Path::quintic(), Path::bezier(), Path::smoothed().
+ */
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "tread/geometry/vec2.hpp"
+
+namespace tread {
+
+/** Default arc-length spacing of the samples of an analytic path, meters (5 mm). */
+inline constexpr double kDefaultPathSpacing = 0.005;
+
+/** WPILib's tangent magnitude: |dr/du| at both ends of a segment = 1.2 × its chord length. */
+inline constexpr double kDefaultTangentScale = 1.2;
+
+/** Options of the quintic Hermite builder (docs/paths.md, "Quintic Hermite splines"). */
+struct QuinticParams {
+  /** Largest arc-length step between samples, meters, finite and > 0. */
+  double spacing = kDefaultPathSpacing;
+  /**
+   * Tangent scale λ per waypoint (empty: kDefaultTangentScale everywhere): the first derivative
+   * at waypoint k is λ_k × (unit heading) in the chord-length parameter, so each adjacent segment
+   * leaves or enters it with |dr/du| = λ_k × its chord. Larger values make the path hold the
+   * waypoint's heading longer. Each finite and > 0; one per pose.
+   */
+  std::vector<double> tangent_scales = {};
+  /** True when the robot drives this path backwards (Path::reversed()). */
+  bool reversed = false;
+};
+
+/**
+ * One anchor of a cubic Bezier chain with its control points, the way PathPlanner (`anchor`,
+ * `prevControl`, `nextControl`, meters) and path.jerryio (end-point and control points, after
+ * conversion to meters) store them.
+ */
+struct BezierWaypoint {
+  Vec2 anchor;                       ///< the point the path passes through, meters
+  std::optional<Vec2> prev_control;  ///< control point before the anchor (unused on the first), meters
+  std::optional<Vec2> next_control;  ///< control point after the anchor (unused on the last), meters
+};
+
+/** Options of the cubic Bezier builder. */
+struct BezierParams {
+  /** Largest arc-length step between samples, meters, finite and > 0. */
+  double spacing = kDefaultPathSpacing;
+  /** True when the robot drives this path backwards. */
+  bool reversed = false;
+};
+
+/**
+ * Options of point injection + gradient-descent smoothing (the seed paper's method; docs/paths.md,
+ * "Injection and smoothing"). The iteration is stable exactly when weight_data > 0,
+ * weight_smooth >= 0 and weight_data + 2 weight_smooth < 2.
+ */
+struct SmoothingParams {
+  /** Distance between injected points, meters, finite and > 0. */
+  double spacing = 0.05;
+  /** α: pull of each point toward its injected position, in (0, 2). */
+  double weight_data = 0.1;
+  /** β: pull toward the midpoint of the neighbours, >= 0, with α + 2β < 2. */
+  double weight_smooth = 0.3;
+  /** Stop when no coordinate moves more than this in one sweep, meters, finite and > 0. */
+  double tolerance = 1e-6;
+  /** Iteration cap (sweeps over all points), >= 1. */
+  std::size_t max_iterations = 10000;
+  /** True when the robot drives this path backwards. */
+  bool reversed = false;
+};
+
+}  // namespace tread

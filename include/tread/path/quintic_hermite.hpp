@@ -1,0 +1,64 @@
+#pragma once
+/**
+ * @file
+ * Quintic Hermite splines through poses, curvature-continuous at every interior waypoint.
+ *
+ * Each segment joins two poses with the heading of each as its tangent. First derivatives are
+ * fixed (WPILib's magnitude: 1.2 × chord per segment, eq. 3 of
+ * docs/derivations/quintic_hermite.md); the second derivatives at interior waypoints minimize
+ * ∫|r'''|² over the whole spline in the chord-length parameter (a tridiagonal solve, eq. 9), which
+ * makes the spline C² in that parameter, so curvature is continuous at every waypoint (eq. 11).
+ * The ends have zero second derivative. For two poses the result is exactly WPILib's
+ * quintic spline.
+ */
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "tread/geometry/pose2.hpp"
+#include "tread/path/arc_length.hpp"
+#include "tread/path/params.hpp"
+#include "tread/path/path.hpp"
+
+namespace tread {
+
+/**
+ * A chain of quintic Hermite segments through poses.
+ * @code
+ * auto spline = tread::QuinticHermiteSpline::through({{0, 0, 0}, {2, 1, 0.5}, {4, 0, 0}});
+ * tread::Path path = spline.to_path(0.005);
+ * @endcode
+ */
+class QuinticHermiteSpline final : public ParametricCurve {
+ public:
+  /**
+   * The curvature-continuous spline through poses (heading = direction of travel).
+   * @param poses at least 2, finite, consecutive positions at least 1e-6 m apart.
+   * @param tangent_scales empty (1.2 everywhere) or one finite value > 0 per pose (QuinticParams).
+   * @throws InvalidArgument naming the parameter, the value and the waypoint index; also when a
+   *         segment has a cusp (|dr/du| ≈ 0, e.g. a pose facing back toward the previous one).
+   */
+  static QuinticHermiteSpline through(const std::vector<Pose2>& poses,
+                                      const std::vector<double>& tangent_scales = {});
+
+  std::size_t segment_count() const noexcept override;
+  /** Position and derivatives with respect to u on segment k (u in [0, 1]). */
+  CurveDerivatives evaluate(std::size_t segment, double u) const noexcept override;
+
+  /** The second derivative chosen at waypoint k, with respect to the chord-length parameter, 1/m. */
+  Vec2 knot_second_derivative(std::size_t k) const noexcept;
+
+  /**
+   * Samples the spline every <= spacing meters of arc length.
+   * @throws InvalidArgument if spacing is not finite and > 0.
+   */
+  Path to_path(double spacing = kDefaultPathSpacing, bool reversed = false) const;
+
+ private:
+  /** Monomial coefficients c_0..c_5 of r(u) = Σ c_j u^j on one segment. */
+  using Coefficients = std::array<Vec2, 6>;
+  std::vector<Coefficients> segments_;
+  std::vector<Vec2> knot_second_;  // d²r/dt² at each waypoint, t = chord-length parameter
+};
+
+}  // namespace tread
