@@ -80,6 +80,17 @@ class Path {
    */
   static Path quintic(const std::vector<Pose2>& poses, const QuinticParams& params = {});
 
+  /**
+   * Cubic Bezier chain from a flat list of 3n + 1 points [anchor, next control, previous
+   * control, anchor, ...] (meters), evaluated by De Casteljau and sampled every <= params.spacing
+   * meters (CubicBezierChain). knot_s holds each anchor's arc length.
+   * @throws InvalidArgument naming the parameter, the value and the anchor as "(waypoint k)".
+   */
+  static Path bezier(const std::vector<Vec2>& points, const BezierParams& params = {});
+
+  /** Cubic Bezier chain from anchors with their control points (PathPlanner's waypoints). */
+  static Path bezier(const std::vector<BezierWaypoint>& waypoints, const BezierParams& params = {});
+
   /** Total arc length, meters. */
   double length() const noexcept;
   /** Number of stored samples. */
