@@ -1,1 +1,5 @@
-# Sources of the control layer: target_sources(tread PRIVATE src/tread/control/<file>.cpp ...)
+# Sources of the control layer.
+target_sources(tread PRIVATE
+  src/tread/control/pid_gains.cpp
+  src/tread/control/gain_schedule.cpp
+  src/tread/control/pid.cpp)

@@ -1,1 +1,4 @@
-# Tests of the control layer: target_sources(tread_tests PRIVATE tests/cpp/control/<file>_test.cpp ...)
+# Tests of the control layer.
+target_sources(tread_tests PRIVATE
+  tests/cpp/control/pid_test.cpp
+  tests/cpp/control/gain_schedule_test.cpp)
