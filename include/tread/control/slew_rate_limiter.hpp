@@ -1,0 +1,36 @@
+#pragma once
+/** @file SlewRateLimiter: bounds how fast a command may change. */
+
+namespace tread {
+
+/**
+ * Limits the rate of change of a value (a drive command, a voltage) to max_rate per second.
+ * @code
+ * tread::SlewRateLimiter ramp{24.0};            // at most 24 V/s
+ * double volts = ramp.update(12.0, 0.01);       // 0.24 V on the first tick
+ * @endcode
+ */
+class SlewRateLimiter {
+ public:
+  /**
+   * @param max_rate largest change per second, units/s, > 0 (inf allowed: no limit).
+   * @param initial_value the starting value, finite.
+   * @throws InvalidArgument "max_rate must be > 0, got 0", "initial_value must be finite, got nan".
+   */
+  explicit SlewRateLimiter(double max_rate, double initial_value = 0.0);
+  /**
+   * Moves toward target by at most max_rate*dt.
+   * @return the new value; unchanged when target or dt is not finite or dt <= 0.
+   */
+  double update(double target, double dt) noexcept;
+  /** Jumps to value (ignored unless finite). */
+  void reset(double value = 0.0) noexcept;
+  double value() const noexcept { return value_; }
+  double max_rate() const noexcept { return max_rate_; }
+
+ private:
+  double max_rate_;
+  double value_;
+};
+
+}  // namespace tread
