@@ -1,1 +1,3 @@
-# Sources of the kinematics layer: target_sources(tread PRIVATE src/tread/kinematics/<file>.cpp ...)
+# Sources of the kinematics layer.
+target_sources(tread PRIVATE
+  src/tread/kinematics/differential_kinematics.cpp)

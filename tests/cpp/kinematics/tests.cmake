@@ -1,1 +1,3 @@
-# Tests of the kinematics layer: target_sources(tread_tests PRIVATE tests/cpp/kinematics/<file>_test.cpp ...)
+# Tests of the kinematics layer.
+target_sources(tread_tests PRIVATE
+  tests/cpp/kinematics/differential_kinematics_test.cpp)
