@@ -1,1 +1,3 @@
-# Sources of the sim layer: target_sources(tread PRIVATE src/tread/sim/<file>.cpp ...)
+# Sources of the sim layer.
+target_sources(tread PRIVATE
+  src/tread/sim/dc_motor.cpp)
