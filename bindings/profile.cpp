@@ -1,10 +1,142 @@
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/operators.h>
+#include <nanobind/stl/array.h>
+#include <nanobind/stl/string.h>
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "bindings.hpp"
+#include "tread/error.hpp"
+#include "tread/profile/profile_state.hpp"
+#include "tread/profile/trapezoid_profile.hpp"
 
 namespace nb = nanobind;
+using namespace nb::literals;
 
 namespace tread::bindings {
+namespace {
 
-// The profile layer registers its Python names here.
-void bind_profile(nb::module_& /*m*/) {}
+using Array = nb::ndarray<nb::numpy, double>;
+
+/** A tuple or list of `size` numbers -> their values; ValueError naming `name` otherwise. */
+template <std::size_t N>
+std::array<double, N> read_state(nb::handle value, const char* name, const char* fields) {
+  std::array<double, N> out{};
+  if (!nb::isinstance<nb::sequence>(value) || nb::len(value) != N) {
+    throw InvalidArgument(std::string(name) + " must be a sequence of " + std::to_string(N) +
+                          " numbers (" + fields + "), got " +
+                          nb::cast<std::string>(nb::repr(value)));
+  }
+  for (std::size_t i = 0; i < N; ++i) out[i] = nb::cast<double>(value[i]);
+  return out;
+}
+
+/** Float64 copy of any array-like t, contiguous, with its shape. */
+nb::ndarray<const double, nb::c_contig, nb::device::cpu> as_times(nb::handle t) {
+  nb::object numpy = nb::module_::import_("numpy");
+  nb::object array = numpy.attr("asarray")(t, "dtype"_a = numpy.attr("float64"), "order"_a = "C");
+  return nb::cast<nb::ndarray<const double, nb::c_contig, nb::device::cpu>>(array);
+}
+
+/** A fresh float64 numpy array of the given shape, owning its buffer. */
+struct OutputArray {
+  double* data = nullptr;
+  Array array;
+  OutputArray(std::size_t count, const std::vector<std::size_t>& shape) {
+    auto buffer = std::make_unique<double[]>(count == 0 ? 1 : count);
+    data = buffer.get();
+    nb::capsule owner(buffer.release(), [](void* p) noexcept { delete[] static_cast<double*>(p); });
+    array = Array(data, shape.size(), shape.data(), owner);
+  }
+};
+
+/** Samples profile at every t; returns {"t", "position", "velocity", "acceleration"[, "jerk"]}. */
+template <typename Profile, bool kWithJerk>
+nb::dict sample_many(const Profile& profile, nb::handle t) {
+  auto times = as_times(t);
+  std::vector<std::size_t> shape(times.ndim());
+  for (std::size_t i = 0; i < times.ndim(); ++i) shape[i] = times.shape(i);
+  const std::size_t count = times.size();
+  OutputArray position(count, shape), velocity(count, shape), acceleration(count, shape);
+  OutputArray jerk(kWithJerk ? count : 0, kWithJerk ? shape : std::vector<std::size_t>{0});
+  const double* in = times.data();
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto s = profile.sample(in[i]);
+    position.data[i] = s.position;
+    velocity.data[i] = s.velocity;
+    acceleration.data[i] = s.acceleration;
+    if constexpr (kWithJerk) jerk.data[i] = s.jerk;
+  }
+  nb::dict out;
+  out["position"] = position.array;
+  out["velocity"] = velocity.array;
+  out["acceleration"] = acceleration.array;
+  if constexpr (kWithJerk) out["jerk"] = jerk.array;
+  return out;
+}
+
+}  // namespace
+
+void bind_profile(nb::module_& m) {
+  nb::class_<ProfileState>(m, "ProfileState",
+                           "State of a 1-D profile: position (m), velocity (m/s), acceleration (m/s^2).")
+      .def(nb::init<double, double, double>(), "position"_a = 0.0, "velocity"_a = 0.0,
+           "acceleration"_a = 0.0)
+      .def_rw("position", &ProfileState::position, "meters")
+      .def_rw("velocity", &ProfileState::velocity, "meters per second")
+      .def_rw("acceleration", &ProfileState::acceleration, "meters per second squared")
+      .def(nb::self == nb::self)
+      .def("__iter__", [](const ProfileState& s) {
+        return nb::iter(nb::make_tuple(s.position, s.velocity, s.acceleration));
+      })
+      .def("__repr__", [](const ProfileState& s) {
+        return "ProfileState(position=" + format_number(s.position) +
+               ", velocity=" + format_number(s.velocity) +
+               ", acceleration=" + format_number(s.acceleration) + ")";
+      });
+
+  nb::class_<TrapezoidProfile>(
+      m, "TrapezoidProfile",
+      "Time-optimal 1-D profile with |v| <= max_velocity and |a| <= max_acceleration from "
+      "start=(position, velocity) to goal=(position, velocity). Overshoots and comes back when "
+      "the start is too fast to stop in time.")
+      .def("__init__",
+           [](TrapezoidProfile* self, double max_velocity, double max_acceleration,
+              nb::handle start, nb::handle goal) {
+             const auto s = read_state<2>(start, "start", "position, velocity");
+             const auto g = read_state<2>(goal, "goal", "position, velocity");
+             new (self) TrapezoidProfile(
+                 {.max_velocity = max_velocity, .max_acceleration = max_acceleration},
+                 {.position = s[0], .velocity = s[1]}, {.position = g[0], .velocity = g[1]});
+           },
+           "max_velocity"_a, "max_acceleration"_a, "start"_a, "goal"_a,
+           "Plan the profile; limits in m/s and m/s^2, start and goal as (m, m/s).")
+      .def_prop_ro("duration", &TrapezoidProfile::duration, "Total time, seconds.")
+      .def_prop_ro("max_velocity",
+                   [](const TrapezoidProfile& p) { return p.constraints().max_velocity; })
+      .def_prop_ro("max_acceleration",
+                   [](const TrapezoidProfile& p) { return p.constraints().max_acceleration; })
+      .def_prop_ro("start", [](const TrapezoidProfile& p) {
+        return nb::make_tuple(p.start().position, p.start().velocity);
+      })
+      .def_prop_ro("goal", [](const TrapezoidProfile& p) {
+        return nb::make_tuple(p.goal().position, p.goal().velocity);
+      })
+      .def_prop_ro("phase_durations", &TrapezoidProfile::phase_durations,
+                   "Durations of the accelerate, cruise and decelerate phases, seconds.")
+      .def("sample", &TrapezoidProfile::sample, "t"_a,
+           "State t seconds after the start; t is clamped to [0, duration].")
+      .def("sample_many", &sample_many<TrapezoidProfile, false>, "t"_a,
+           "Sample at every time in t (array-like, seconds). Returns a dict of float64 arrays "
+           "shaped like t: position, velocity, acceleration.")
+      .def("__repr__", [](const TrapezoidProfile& p) {
+        return "TrapezoidProfile(duration=" + format_number(p.duration()) + ")";
+      });
+}
 
 }  // namespace tread::bindings

@@ -1,1 +1,3 @@
-# Sources of the profile layer: target_sources(tread PRIVATE src/tread/profile/<file>.cpp ...)
+# Sources of the profile layer.
+target_sources(tread PRIVATE
+  src/tread/profile/trapezoid_profile.cpp)

@@ -1,1 +1,3 @@
-# Tests of the profile layer: target_sources(tread_tests PRIVATE tests/cpp/profile/<file>_test.cpp ...)
+# Tests of the profile layer.
+target_sources(tread_tests PRIVATE
+  tests/cpp/profile/trapezoid_profile_test.cpp)
