@@ -3,6 +3,7 @@
 #include <nanobind/operators.h>
 #include <nanobind/stl/array.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/list.h>
 
 #include <array>
 #include <cstddef>
@@ -13,6 +14,7 @@
 #include "bindings.hpp"
 #include "tread/error.hpp"
 #include "tread/profile/profile_state.hpp"
+#include "tread/profile/scurve_profile.hpp"
 #include "tread/profile/trapezoid_profile.hpp"
 
 namespace nb = nanobind;
@@ -34,6 +36,21 @@ std::array<double, N> read_state(nb::handle value, const char* name, const char*
   }
   for (std::size_t i = 0; i < N; ++i) out[i] = nb::cast<double>(value[i]);
   return out;
+}
+
+/** (position, velocity[, acceleration]) -> ProfileState; acceleration defaults to 0. */
+ProfileState read_scurve_state(nb::handle value, const char* name) {
+  if (!nb::isinstance<nb::sequence>(value) || (nb::len(value) != 2 && nb::len(value) != 3)) {
+    throw InvalidArgument(std::string(name) +
+                          " must be a sequence of 2 or 3 numbers (position, velocity[, "
+                          "acceleration]), got " +
+                          nb::cast<std::string>(nb::repr(value)));
+  }
+  ProfileState state;
+  state.position = nb::cast<double>(value[0]);
+  state.velocity = nb::cast<double>(value[1]);
+  if (nb::len(value) == 3) state.acceleration = nb::cast<double>(value[2]);
+  return state;
 }
 
 /** Float64 copy of any array-like t, contiguous, with its shape. */
@@ -136,6 +153,73 @@ void bind_profile(nb::module_& m) {
            "shaped like t: position, velocity, acceleration.")
       .def("__repr__", [](const TrapezoidProfile& p) {
         return "TrapezoidProfile(duration=" + format_number(p.duration()) + ")";
+      });
+
+  nb::class_<SCurveState>(m, "SCurveState",
+                          "State of a jerk-limited profile: position (m), velocity (m/s), "
+                          "acceleration (m/s^2), jerk (m/s^3).")
+      .def(nb::init<double, double, double, double>(), "position"_a = 0.0, "velocity"_a = 0.0,
+           "acceleration"_a = 0.0, "jerk"_a = 0.0)
+      .def_rw("position", &SCurveState::position, "meters")
+      .def_rw("velocity", &SCurveState::velocity, "meters per second")
+      .def_rw("acceleration", &SCurveState::acceleration, "meters per second squared")
+      .def_rw("jerk", &SCurveState::jerk, "meters per second cubed")
+      .def(nb::self == nb::self)
+      .def("__iter__", [](const SCurveState& s) {
+        return nb::iter(nb::make_tuple(s.position, s.velocity, s.acceleration, s.jerk));
+      })
+      .def("__repr__", [](const SCurveState& s) {
+        return "SCurveState(position=" + format_number(s.position) +
+               ", velocity=" + format_number(s.velocity) +
+               ", acceleration=" + format_number(s.acceleration) +
+               ", jerk=" + format_number(s.jerk) + ")";
+      });
+
+  nb::class_<SCurveProfile>(
+      m, "SCurveProfile",
+      "Time-optimal jerk-limited 1-D profile from start=(position, velocity, acceleration) to "
+      "goal=(position, velocity, acceleration) with |v| <= max_velocity, |a| <= "
+      "max_acceleration, |jerk| <= max_jerk. A start outside the limits is braked first.")
+      .def("__init__",
+           [](SCurveProfile* self, double max_velocity, double max_acceleration, double max_jerk,
+              nb::handle start, nb::handle goal) {
+             const ProfileState s = read_scurve_state(start, "start");
+             const ProfileState g = read_scurve_state(goal, "goal");
+             new (self) SCurveProfile({.max_velocity = max_velocity,
+                                       .max_acceleration = max_acceleration,
+                                       .max_jerk = max_jerk},
+                                      s, g);
+           },
+           "max_velocity"_a, "max_acceleration"_a, "max_jerk"_a, "start"_a, "goal"_a,
+           "Plan the profile; limits in m/s, m/s^2, m/s^3; start and goal as (m, m/s[, m/s^2]).")
+      .def_prop_ro("duration", &SCurveProfile::duration, "Total time, seconds.")
+      .def_prop_ro("brake_duration", &SCurveProfile::brake_duration,
+                   "Time spent braking back into the limits first, seconds.")
+      .def_prop_ro("max_velocity", [](const SCurveProfile& p) { return p.constraints().max_velocity; })
+      .def_prop_ro("max_acceleration",
+                   [](const SCurveProfile& p) { return p.constraints().max_acceleration; })
+      .def_prop_ro("max_jerk", [](const SCurveProfile& p) { return p.constraints().max_jerk; })
+      .def_prop_ro("start", [](const SCurveProfile& p) {
+        return nb::make_tuple(p.start().position, p.start().velocity, p.start().acceleration);
+      })
+      .def_prop_ro("goal", [](const SCurveProfile& p) {
+        return nb::make_tuple(p.goal().position, p.goal().velocity, p.goal().acceleration);
+      })
+      .def_prop_ro("segments", [](const SCurveProfile& p) {
+        nb::list out;
+        for (std::size_t i = 0; i < p.segment_count(); ++i) {
+          const SCurveSegment& s = p.segment(i);
+          out.append(nb::make_tuple(s.start_time, s.duration, s.jerk));
+        }
+        return out;
+      }, "Constant-jerk pieces as (start_time s, duration s, jerk m/s^3).")
+      .def("sample", &SCurveProfile::sample, "t"_a,
+           "State t seconds after the start; t is clamped to [0, duration].")
+      .def("sample_many", &sample_many<SCurveProfile, true>, "t"_a,
+           "Sample at every time in t (array-like, seconds). Returns a dict of float64 arrays "
+           "shaped like t: position, velocity, acceleration, jerk.")
+      .def("__repr__", [](const SCurveProfile& p) {
+        return "SCurveProfile(duration=" + format_number(p.duration()) + ")";
       });
 }
 

@@ -1,0 +1,483 @@
+#include "tread/profile/scurve_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "tread/error.hpp"
+#include "tread/profile/detail/polynomial_roots.hpp"
+
+// Equation numbers refer to docs/derivations/scurve.md.
+
+namespace tread {
+namespace {
+
+using detail::Polynomial;
+using detail::Roots;
+using detail::roots_in;
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/** Jerk of the seven main pieces in units of +-max_jerk, eq. 2 ("+0-0-0+"). */
+constexpr std::array<double, 7> kPattern{1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0};
+
+struct Kinematics {
+  double p, v, a;
+};
+
+/** Constant-jerk motion for time t, eq. 1. */
+inline Kinematics advance(const Kinematics& s, double jerk, double t) noexcept {
+  return {s.p + t * (s.v + t * (0.5 * s.a + t * jerk / 6.0)), s.v + t * (s.a + 0.5 * jerk * t),
+          s.a + jerk * t};
+}
+
+struct Limits {
+  double v, a, j;
+};
+
+/** A main-profile problem mirrored so that its first jerk is +max_jerk (eq. 3). */
+struct Boundary {
+  double pd, v0, a0, vf, af;
+};
+
+/**
+ * Seven durations of the pattern and, per piece, the acceleration it starts with when that is
+ * known exactly (a limit plateau or the cruise); NaN where it follows from integration.
+ */
+struct Candidate {
+  std::array<double, 7> t{};
+  std::array<double, 7> snap{kNan, kNan, kNan, kNan, kNan, kNan, kNan};
+};
+
+/** Tolerances of the feasibility test, eq. 24. */
+struct Tolerance {
+  double time = 1e-12;           // s: a duration down to -time counts as 0
+  double limit = 1e-12;          // relative excess of a limit that is still inside
+  double position = 1e-8;        // relative to 1 + |distance|
+  double velocity = 1e-8;        // m/s
+  double acceleration = 1e-10;   // m/s^2
+};
+
+/**
+ * Eq. 24: durations non-negative, limits respected where the main profile controls them, and
+ * the goal reached. Clamps tiny negative durations to zero; returns the total time or NaN.
+ */
+double feasible_duration(Candidate& c, const Boundary& b, const Limits& limits,
+                         const Tolerance& tol) noexcept {
+  double total = 0.0;
+  for (double& t : c.t) {
+    if (!(t >= -tol.time) || !std::isfinite(t)) return kNan;
+    t = std::max(t, 0.0);
+    total += t;
+  }
+  const double v_bound = limits.v * (1.0 + tol.limit) + tol.limit;
+  const double a_bound = limits.a * (1.0 + tol.limit) + tol.limit;
+  Kinematics s{0.0, b.v0, b.a0};
+  for (std::size_t k = 0; k < 7; ++k) {
+    const double jerk = kPattern[k] * limits.j;
+    const double t = c.t[k];
+    // The first two pieces may still be coming back from a start that is beyond the velocity
+    // limit (after a brake), so velocity is policed from the third piece on (eq. 24).
+    if (k >= 2 && jerk != 0.0 && t > 0.0) {
+      const double t_zero = -s.a / jerk;  // where the acceleration crosses zero: a v extremum
+      if (t_zero > 0.0 && t_zero < t && std::abs(advance(s, jerk, t_zero).v) > v_bound) return kNan;
+    }
+    s = advance(s, jerk, t);
+    if (k + 1 < 7 && !std::isnan(c.snap[k + 1])) s.a = c.snap[k + 1];
+    if (std::abs(s.a) > a_bound) return kNan;
+    if (k >= 2 && k <= 5 && std::abs(s.v) > v_bound) return kNan;
+  }
+  if (!(std::abs(s.p - b.pd) <= tol.position * (1.0 + std::abs(b.pd)) &&
+        std::abs(s.v - b.vf) <= tol.velocity && std::abs(s.a - b.af) <= tol.acceleration)) {
+    return kNan;
+  }
+  return total;
+}
+
+/** Keeps the shortest feasible candidate over both directions. */
+struct Search {
+  Limits limits;
+  Tolerance tolerance;
+  Boundary boundary{};
+  double direction = 1.0;
+  bool found = false;
+  double best_total = kInf;
+  double best_direction = 1.0;
+  Candidate best{};
+
+  void consider(Candidate c) noexcept {
+    const double total = feasible_duration(c, boundary, limits, tolerance);
+    if (!std::isnan(total) && total < best_total) {
+      found = true;
+      best_total = total;
+      best_direction = direction;
+      best = c;
+    }
+  }
+};
+
+/** Displacement of pieces with the given jerks and durations, from velocity v, accel a. */
+double displacement(const double* jerks, const double* durations, std::size_t count, double v,
+                    double a) noexcept {
+  Kinematics s{0.0, v, a};
+  for (std::size_t k = 0; k < count; ++k) s = advance(s, jerks[k], durations[k]);
+  return s.p;
+}
+
+/** Cruise at +max_velocity, with or without acceleration plateaus on either side (eq. 4-8). */
+void velocity_limited(Search& search) noexcept {
+  const Boundary& b = search.boundary;
+  const double V = search.limits.v, A = search.limits.a, J = search.limits.j;
+  const double m2 = 0.5 * b.a0 * b.a0 + J * (V - b.v0);  // eq. 4
+  const double n2 = 0.5 * b.af * b.af + J * (V - b.vf);  // eq. 6
+  if (m2 < 0.0 || n2 < 0.0) return;
+  Candidate c;
+  const double m = std::sqrt(m2);
+  if (m <= A) {
+    c.t[0] = (m - b.a0) / J;
+    c.t[2] = m / J;
+  } else {  // eq. 5
+    c.t[0] = (A - b.a0) / J;
+    c.t[1] = (V - b.v0 - (2.0 * A * A - b.a0 * b.a0) / (2.0 * J)) / A;
+    c.t[2] = A / J;
+    c.snap[1] = A;
+  }
+  const double n = std::sqrt(n2);
+  if (n <= A) {
+    c.t[4] = n / J;
+    c.t[6] = (n + b.af) / J;
+  } else {  // eq. 7
+    c.t[4] = A / J;
+    c.t[5] = (V - b.vf - (2.0 * A * A - b.af * b.af) / (2.0 * J)) / A;
+    c.t[6] = (A + b.af) / J;
+    c.snap[5] = -A;
+  }
+  c.snap[3] = 0.0;
+  constexpr double kUp[3] = {1.0, 0.0, -1.0};
+  constexpr double kDown[3] = {-1.0, 0.0, 1.0};
+  const double jerks_up[3] = {kUp[0] * J, 0.0, kUp[2] * J};
+  const double jerks_down[3] = {kDown[0] * J, 0.0, kDown[2] * J};
+  const double d_accelerate = displacement(jerks_up, &c.t[0], 3, b.v0, b.a0);
+  const double d_decelerate = displacement(jerks_down, &c.t[4], 3, V, 0.0);
+  c.t[3] = (b.pd - d_accelerate - d_decelerate) / V;  // eq. 8
+  search.consider(c);
+}
+
+/** No limit reached: +J, -J, +J (eq. 9-11). */
+void no_limit(Search& search) noexcept {
+  const Boundary& b = search.boundary;
+  const double A = search.limits.a, J = search.limits.j;
+  const double a0 = b.a0, af = b.af, v0 = b.v0, vf = b.vf;
+  const double h = J * (vf - b.v0) + 0.5 * (a0 * a0 - af * af);  // eq. 9
+  const double J2 = J * J;
+  Polynomial q{};  // eq. 11, monic quartic in the duration y of the -J piece
+  q[4] = 1.0;
+  q[3] = 0.0;
+  q[2] = 2.0 * (2.0 * J * (v0 + vf) - a0 * a0 - af * af) / J2;
+  q[1] = -4.0 * (3.0 * b.pd * J2 + 3.0 * J * (a0 * v0 - af * vf) - a0 * a0 * a0 + af * af * af) /
+         (3.0 * J2 * J);
+  q[0] = -h * h / (J2 * J2);
+  const double y_max = 2.0 * A / J;
+  const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    const double y = roots.values[i];
+    if (!(y > 0.0)) continue;
+    const double sum = h / (J * y);  // a1 + a5, eq. 10
+    const double a1 = 0.5 * (J * y + sum);
+    const double a5 = 0.5 * (sum - J * y);
+    Candidate c;
+    c.t[0] = (a1 - a0) / J;
+    c.t[2] = y;
+    c.t[6] = (af - a5) / J;
+    search.consider(c);
+  }
+}
+
+/** Acceleration plateau at +A on the way up only (eq. 12-13). */
+void first_acceleration_limit(Search& search) noexcept {
+  const Boundary& b = search.boundary;
+  const double A = search.limits.a, J = search.limits.j;
+  const double a0 = b.a0, af = b.af, v0 = b.v0, vf = b.vf, D = b.pd;
+  const double J2 = J * J;
+  const double a0_2 = a0 * a0, af_2 = af * af;
+  const double k = 12.0 * A * A * J * (vf - v0) + 6.0 * A * A * (a0_2 - af_2) + 24.0 * A * D * J2 +
+                   24.0 * A * J * (a0 * v0 - af * vf) - 8.0 * A * (a0_2 * a0 - af_2 * af) +
+                   12.0 * J2 * (v0 * v0 - vf * vf) - 12.0 * J * (a0_2 * v0 - af_2 * vf) +
+                   3.0 * (a0_2 * a0_2 - af_2 * af_2);
+  Polynomial q{};  // eq. 13 in the duration y of the -J piece
+  q[4] = 1.0;
+  q[3] = -2.0 * A / J;
+  q[2] = (A * A + 2.0 * J * vf - af_2) / J2;
+  q[1] = 0.0;
+  q[0] = -k / (12.0 * J2 * J2);
+  const double y_max = 2.0 * A / J;
+  const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    const double y = roots.values[i];
+    Candidate c;
+    c.t[0] = (A - a0) / J;
+    c.t[1] = (2.0 * J2 * y * y - 4.0 * A * J * y + 2.0 * J * (vf - v0) + a0_2 - af_2) /
+             (2.0 * A * J);  // eq. 12
+    c.t[2] = y;
+    c.t[6] = (af - (A - J * y)) / J;
+    c.snap[1] = A;
+    search.consider(c);
+  }
+}
+
+/** Acceleration plateau at -A on the way down only (eq. 14-15). */
+void second_acceleration_limit(Search& search) noexcept {
+  const Boundary& b = search.boundary;
+  const double A = search.limits.a, J = search.limits.j;
+  const double a0 = b.a0, af = b.af, v0 = b.v0, vf = b.vf, D = b.pd;
+  const double J2 = J * J;
+  const double a0_2 = a0 * a0, af_2 = af * af;
+  const double k = 12.0 * A * A * J * (v0 + vf) + 6.0 * A * A * (a0_2 - af_2) - 24.0 * A * D * J2 +
+                   24.0 * A * J * (a0 * v0 + af * vf) + 8.0 * A * (a0_2 * a0 - af_2 * af) +
+                   12.0 * J2 * (v0 * v0 - vf * vf) + 12.0 * J * (a0_2 * v0 + af_2 * vf) +
+                   3.0 * (a0_2 * a0_2 - af_2 * af_2);
+  Polynomial q{};  // eq. 15 in the duration x of the first +J piece
+  q[4] = 1.0;
+  q[3] = 2.0 * (A + 2.0 * a0) / J;
+  q[2] = (A * A + 6.0 * A * a0 + 2.0 * J * v0 + 5.0 * a0_2) / J2;
+  q[1] = 2.0 * (A + a0) * (A * a0 + 2.0 * J * v0 + a0_2) / (J2 * J);
+  q[0] = k / (12.0 * J2 * J2);
+  const double x_max = std::max((A - a0) / J, 0.0);
+  const Roots roots = roots_in(q, 4, 0.0, x_max * (1.0 + 1e-9) + 1e-15);
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    const double x = roots.values[i];
+    Candidate c;
+    c.t[0] = x;
+    c.t[2] = (a0 + J * x + A) / J;
+    c.t[5] = (2.0 * J2 * x * x + 4.0 * J * a0 * x + 2.0 * J * (v0 - vf) + a0_2 + af_2 -
+              2.0 * A * A) /
+             (2.0 * A * J);  // eq. 14
+    c.t[6] = (af + A) / J;
+    c.snap[3] = c.snap[4] = c.snap[5] = -A;
+    search.consider(c);
+  }
+}
+
+/** Plateaus at +A and at -A (eq. 16-17). */
+void both_acceleration_limits(Search& search) noexcept {
+  const Boundary& b = search.boundary;
+  const double A = search.limits.a, J = search.limits.j;
+  const double a0 = b.a0, af = b.af, v0 = b.v0, vf = b.vf, D = b.pd;
+  const double J2 = J * J, A2 = A * A;
+  const double a0_2 = a0 * a0, af_2 = af * af;
+  // eq. 17: w^2 + beta w + gamma = 0 in the duration w of the +A plateau.
+  const double beta = (3.0 * A2 + 2.0 * J * v0 - a0_2) / (A * J);
+  const double k = 48.0 * A2 * A2 + 84.0 * A2 * J * v0 + 12.0 * A2 * J * vf - 42.0 * A2 * a0_2 -
+                   6.0 * A2 * af_2 - 24.0 * A * D * J2 - 24.0 * A * J * a0 * v0 +
+                   24.0 * A * J * af * vf + 8.0 * A * (a0_2 * a0 - af_2 * af) +
+                   12.0 * J2 * (v0 * v0 - vf * vf) - 12.0 * J * (a0_2 * v0 - af_2 * vf) +
+                   3.0 * (a0_2 * a0_2 - af_2 * af_2);
+  const double gamma = k / (24.0 * A2 * J2);
+  const double disc = beta * beta - 4.0 * gamma;
+  if (disc < 0.0) return;
+  // Stable quadratic roots: q = -(beta + sign(beta) sqrt(disc)) / 2; w = q and gamma / q.
+  const double q = -0.5 * (beta + std::copysign(std::sqrt(disc), beta));
+  const double roots[2] = {q, q != 0.0 ? gamma / q : 0.0};
+  for (double w : roots) {
+    Candidate c;
+    c.t[0] = (A - a0) / J;
+    c.t[1] = w;
+    c.t[2] = 2.0 * A / J;
+    c.t[5] = (2.0 * A * J * w + 2.0 * J * (v0 - vf) - a0_2 + af_2) / (2.0 * A * J);  // eq. 16
+    c.t[6] = (af + A) / J;
+    c.snap[1] = A;
+    c.snap[3] = c.snap[4] = c.snap[5] = -A;
+    search.consider(c);
+  }
+}
+
+/** The shortest main profile over both directions (eq. 3, 18). */
+Search solve_main(const Limits& limits, const Tolerance& tolerance, double pd, double v0, double a0,
+                  double vf, double af) noexcept {
+  Search search{limits, tolerance};
+  for (double direction : {1.0, -1.0}) {
+    search.direction = direction;
+    search.boundary = {direction * pd, direction * v0, direction * a0, direction * vf,
+                       direction * af};
+    velocity_limited(search);
+    no_limit(search);
+    first_acceleration_limit(search);
+    second_acceleration_limit(search);
+    both_acceleration_limits(search);
+  }
+  return search;
+}
+
+/** Up to two braking pieces (jerk, duration), and the acceleration they end on exactly. */
+struct Brake {
+  std::array<double, 2> jerk{};
+  std::array<double, 2> duration{};
+  std::array<double, 2> snap{kNan, kNan};  // exact acceleration at the end of each piece
+};
+
+/**
+ * Brake a start whose velocity is, or will inevitably be, above +V (eq. 20-21); the mirror
+ * image handles -V. Jerk -J until the velocity is back at +V or until a switch to +J would
+ * land exactly at -V, whichever is first; if the acceleration reaches -A before, hold it.
+ */
+Brake velocity_brake(double v0, double a0, const Limits& l) noexcept {
+  Brake brake;
+  const double V = l.v, A = l.a, J = l.j;
+  const double t_to_min_acceleration = (a0 + A) / J;
+  const double t_back_at_max = (a0 + std::sqrt(std::max(a0 * a0 + 2.0 * J * (v0 - V), 0.0))) / J;
+  const double t_switch_to_min =
+      (a0 + std::sqrt(std::max(0.5 * a0 * a0 + J * (v0 + V), 0.0))) / J;
+  const double t_first = std::min(t_back_at_max, t_switch_to_min);
+  brake.jerk[0] = -J;
+  if (t_to_min_acceleration < t_first) {
+    const double t = std::max(t_to_min_acceleration, 0.0);
+    const double v_at_min = v0 + t * (a0 - 0.5 * J * t);
+    const double hold = std::min((v_at_min - V) / A, (v_at_min + V) / A - A / (2.0 * J));
+    brake.duration = {t, std::max(hold, 0.0)};
+    brake.snap = {-A, -A};
+  } else {
+    brake.duration[0] = std::max(t_first, 0.0);
+  }
+  return brake;
+}
+
+/** Brake a start with acceleration above +A (eq. 22-23); the mirror image handles -A. */
+Brake acceleration_brake(double v0, double a0, const Limits& l) noexcept {
+  const double V = l.v, A = l.a, J = l.j;
+  const double v_when_zero = v0 + a0 * a0 / (2.0 * J);
+  if (v_when_zero > V) return velocity_brake(v0, a0, l);
+  Brake brake;
+  const double t = (a0 - A) / J;
+  const double v_at_limit = v0 + t * (a0 - 0.5 * J * t);
+  brake.jerk[0] = -J;
+  brake.duration[0] = t;
+  brake.snap[0] = A;
+  if (v_at_limit < -V) {
+    const double hold = std::min((-V - v_at_limit) / A, (V - v_at_limit) / A - A / (2.0 * J));
+    brake.duration[1] = std::max(hold, 0.0);
+    brake.snap[1] = A;
+  }
+  return brake;
+}
+
+Brake mirrored(Brake brake) noexcept {
+  for (std::size_t i = 0; i < 2; ++i) {
+    brake.jerk[i] = -brake.jerk[i];
+    brake.snap[i] = -brake.snap[i];
+  }
+  return brake;
+}
+
+/** Eq. 19: which brake, if any, a start state needs. */
+Brake plan_brake(double v0, double a0, const Limits& l) noexcept {
+  const double V = l.v, A = l.a, J = l.j;
+  const double drift = a0 * a0 / (2.0 * J);  // velocity gained while a is ramped to zero
+  if (a0 > A) return acceleration_brake(v0, a0, l);
+  if (a0 < -A) return mirrored(acceleration_brake(-v0, -a0, l));
+  if ((v0 > V && v0 - drift > -V) || (a0 > 0.0 && v0 + drift > V)) return velocity_brake(v0, a0, l);
+  if ((v0 < -V && v0 + drift < V) || (a0 < 0.0 && v0 - drift < -V)) {
+    return mirrored(velocity_brake(-v0, -a0, l));
+  }
+  return {};
+}
+
+}  // namespace
+
+void SCurveConstraints::validate() const {
+  require_positive("max_velocity", max_velocity);
+  require_positive("max_acceleration", max_acceleration);
+  require_positive("max_jerk", max_jerk);
+}
+
+SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const ProfileState& start,
+                             const ProfileState& goal)
+    : constraints_(constraints), start_(start), goal_(goal) {
+  constraints.validate();
+  const Limits limits{constraints.max_velocity, constraints.max_acceleration, constraints.max_jerk};
+  require_finite("start.position", start.position);
+  require_finite("start.velocity", start.velocity);
+  require_finite("start.acceleration", start.acceleration);
+  require_finite("goal.position", goal.position);
+  require_in_range("goal.velocity", goal.velocity, -limits.v, limits.v);
+  require_in_range("goal.acceleration", goal.acceleration, -limits.a, limits.a);
+  // Eq. 25: the goal must have been inside the velocity limit when its acceleration was zero.
+  const double goal_settled =
+      goal.velocity - goal.acceleration * std::abs(goal.acceleration) / (2.0 * limits.j);
+  if (!(std::abs(goal_settled) <= limits.v)) {
+    throw_invalid("goal.velocity - goal.acceleration * |goal.acceleration| / (2 max_jerk)",
+                  "in [-max_velocity, max_velocity] = [" + format_number(-limits.v) + ", " +
+                      format_number(limits.v) + "]",
+                  goal_settled);
+  }
+
+  // Brake pre-profile (eq. 19-23).
+  const Brake brake = plan_brake(start.velocity, start.acceleration, limits);
+  Kinematics state{start.position, start.velocity, start.acceleration};
+  double t = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (!(brake.duration[i] > 0.0)) continue;
+    segments_[segment_count_++] = {t, brake.duration[i], brake.jerk[i], {state.p, state.v, state.a}};
+    state = advance(state, brake.jerk[i], brake.duration[i]);
+    if (!std::isnan(brake.snap[i])) state.a = brake.snap[i];
+    t += brake.duration[i];
+  }
+  brake_duration_ = t;
+
+  // Main profile (eq. 18); the exact start == goal case needs no motion at all.
+  const double pd = goal.position - state.p;
+  const bool already_there =
+      pd == 0.0 && state.v == goal.velocity && state.a == goal.acceleration;
+  if (!already_there) {
+    Search search = solve_main(limits, Tolerance{}, pd, state.v, state.a, goal.velocity,
+                               goal.acceleration);
+    if (!search.found) {
+      // Rounding in extreme problems (very long brakes, tiny jerk) can push every candidate
+      // just past the strict tolerances; accept the best one within looser ones.
+      Tolerance loose;
+      loose.time = 1e-9;
+      loose.limit = 1e-10;
+      loose.position = 1e-6;
+      loose.velocity = 1e-6;
+      loose.acceleration = 1e-8;
+      search = solve_main(limits, loose, pd, state.v, state.a, goal.velocity, goal.acceleration);
+    }
+    if (!search.found) {
+      throw_invalid_message(
+          "SCurveProfile found no feasible profile from (" + format_number(start.position) +
+          ", " + format_number(start.velocity) + ", " + format_number(start.acceleration) +
+          ") to (" + format_number(goal.position) + ", " + format_number(goal.velocity) + ", " +
+          format_number(goal.acceleration) + ") within the limits; the problem is numerically "
+          "too extreme");
+    }
+    const double s = search.best_direction;
+    for (std::size_t k = 0; k < 7; ++k) {
+      const double tau = search.best.t[k];
+      const double jerk = s * kPattern[k] * limits.j;
+      if (tau > 0.0) {
+        segments_[segment_count_++] = {t, tau, jerk, {state.p, state.v, state.a}};
+        state = advance(state, jerk, tau);
+        t += tau;
+      }
+      if (k + 1 < 7 && !std::isnan(search.best.snap[k + 1])) state.a = s * search.best.snap[k + 1];
+    }
+  }
+  end_ = {state.p, state.v, state.a};
+  duration_ = t;
+}
+
+SCurveState SCurveProfile::sample(double t) const noexcept {
+  if (!(t > 0.0)) t = 0.0;
+  if (t >= duration_ || segment_count_ == 0) {
+    return {end_.position, end_.velocity, end_.acceleration, 0.0};
+  }
+  std::size_t i = segment_count_ - 1;
+  while (i > 0 && t < segments_[i].start_time) --i;
+  const SCurveSegment& seg = segments_[i];
+  const Kinematics s = advance({seg.start.position, seg.start.velocity, seg.start.acceleration},
+                               seg.jerk, t - seg.start_time);
+  return {s.p, s.v, s.a, seg.jerk};
+}
+
+}  // namespace tread
