@@ -13,4 +13,5 @@ void bind_odometry(nanobind::module_& m);
 void bind_pursuit(nanobind::module_& m);
 void bind_follow(nanobind::module_& m);
 void bind_sim(nanobind::module_& m);
+void bind_sim_model(nanobind::module_& m);
 }  // namespace tread::bindings

@@ -28,4 +28,5 @@ NB_MODULE(_core, m) {
   bind_pursuit(m);
   bind_follow(m);
   bind_sim(m);
+  bind_sim_model(m);
 }
