@@ -182,3 +182,26 @@ def test_bad_dt_is_flagged_not_raised():
     sim = make_sim()
     result = sim.step(5.0, 5.0, -1.0)
     assert result.dt_fault and sim.time == 0.0
+
+
+def test_frictionless_drive_matches_wpilib_linear_velocity_model():
+    plant_module = pytest.importorskip("wpimath.system.plant")
+    params = tread.DrivetrainParams.frc_kitbot(rolling_resistance=0.0, wheel_inertia=0.0)
+    motor = params.motor
+    motor.free_current = 0.0  # WPILib's model has no friction torque
+    params.motor = motor
+    peer_motor = plant_module.DCMotor(motor.nominal_voltage, motor.stall_torque,
+                                      motor.stall_current, motor.free_current, motor.free_speed,
+                                      params.motors_per_side)
+    plant = plant_module.LinearSystemId.drivetrainVelocitySystem(
+        peer_motor, params.mass, params.wheel_radius, params.track_width / 2,
+        params.moment_of_inertia, params.gear_ratio)
+    t = np.arange(300) * 0.01
+    volts = np.column_stack([6 + 5 * np.sin(1.3 * t), 6 - 5 * np.cos(0.7 * t)])
+    out = tread.DrivetrainSim(params).run(volts, 0.01)
+    x = np.zeros((2, 1))
+    for i, (left, right) in enumerate(volts):
+        x = np.ravel(plant.calculateX(x, np.array([[left], [right]]), 0.01)).reshape(2, 1)
+        r = params.wheel_radius
+        assert out["left_wheel_angular_velocity"][i] * r == pytest.approx(x[0, 0], abs=1e-9)
+        assert out["right_wheel_angular_velocity"][i] * r == pytest.approx(x[1, 0], abs=1e-9)

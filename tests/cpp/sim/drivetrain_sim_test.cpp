@@ -181,8 +181,11 @@ TEST(DrivetrainSim, Rk4ErrorShrinksSixteenfoldWhenTheStepHalves) {
   auto final_pose = [](double internal_step) {
     DrivetrainParams p = frictionless_v5();
     p.viscous_friction = 2.0;
+    p.mass = 1.0;  // a light robot: fast dynamics, so the truncation error stands clear of rounding
+    p.moment_of_inertia = 0.02;
     p.max_internal_step = internal_step;
     DrivetrainSim sim(p);
+    EXPECT_EQ(sim.internal_step(), internal_step);
     SimStepResult r;
     for (int tick = 0; tick < 150; ++tick) {
       const double t = 0.01 * tick;
