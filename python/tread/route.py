@@ -53,6 +53,21 @@ class Route:
     description: str = ""
     source: str = "<route>"
     raw: dict[str, Any] = dataclasses.field(default_factory=dict, repr=False)
+    robot_config: dict[str, Any] | None = None
+    """The robot section (inline, or read from the robot file it names), still in file units."""
+    robot_units: tuple[float, float] = (1.0, 1.0)
+    """Meters per length unit and radians per angle unit of the robot section's file."""
+
+    def robot(self):
+        """The route's tread.Robot (the FRC kitbot preset when the file has no robot section)."""
+        from .robot import Robot, robot_from_config
+
+        if self.robot_config is None:
+            return Robot.frc_kitbot()
+        try:
+            return robot_from_config(self.robot_config, *self.robot_units, where=f"{self.source}: robot")
+        except ValueError as error:
+            raise RouteError(str(error)) from None
 
     def path(self, name: str) -> PathSpec:
         """The path called name. Raises KeyError listing the names there are."""
@@ -78,22 +93,35 @@ def _field(path_parts) -> str:
     return text or "(top level)"
 
 
-def _validate(document: Any, source: str) -> None:
-    import jsonschema
+def _leaf_errors(errors):
+    """Every error, with those under oneOf/anyOf replaced by their own sub-errors."""
+    for error in errors:
+        if error.context:
+            yield from _leaf_errors(error.context)
+        else:
+            yield error
 
-    validator = jsonschema.Draft202012Validator(schema())
-    errors = sorted(validator.iter_errors(document), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
-    if not errors:
-        return
-    # The deepest error is the most specific; report it with its location.
-    error = max(errors, key=lambda e: len(e.absolute_path))
+
+def _describe(errors, source: str) -> str:
+    """The most specific schema error (the deepest field; a wrong type last), located."""
+    leaves = list(_leaf_errors(errors))
+    error = max(leaves, key=lambda e: (len(e.absolute_path), e.validator != "type"))
     if error.validator == "additionalProperties" and error.schema.get("additionalProperties") is False:
         allowed = sorted(error.schema.get("properties", {}))
         unknown = sorted(set(error.instance) - set(allowed))
         message = f"unknown field(s) {unknown}; allowed: {allowed}"
     else:
         message = error.message
-    raise RouteError(f"{source}: {_field(error.absolute_path)}: {message}")
+    return f"{source}: {_field(error.absolute_path)}: {message}"
+
+
+def _validate(document: Any, source: str, document_schema: dict[str, Any] | None = None) -> None:
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(document_schema or schema())
+    errors = list(validator.iter_errors(document))
+    if errors:
+        raise RouteError(_describe(errors, source))
 
 
 def _check_finite(values, where: str) -> None:
@@ -155,7 +183,44 @@ def parse_route(document: Any, source: str = "<route>") -> Route:
         constraints = {**defaults, **_constraints_to_si(raw.get("constraints", {}), to_m, to_rad)}
         specs.append(PathSpec(raw["name"], raw["builder"], data, raw.get("reversed", False), where,
                               constraints))
-    return Route(specs, document.get("description", ""), source, document)
+    robot_config = document.get("robot")
+    robot_units = (to_m, to_rad)
+    if isinstance(robot_config, str):
+        robot_config, robot_units = _read_robot_file(robot_config, source)
+    return Route(specs, document.get("description", ""), source, document, robot_config, robot_units)
+
+
+def robot_file_schema() -> dict[str, Any]:
+    """JSON Schema of a robot file: format tread-robot, version 1, optional units, robot."""
+    route_schema = schema()
+    return {
+        "$schema": route_schema["$schema"],
+        "type": "object",
+        "required": ["format", "version", "robot"],
+        "additionalProperties": False,
+        "properties": {
+            "format": {"const": "tread-robot"},
+            "version": {"const": 1},
+            "description": {"type": "string"},
+            "units": route_schema["properties"]["units"],
+            "robot": {"$ref": "#/$defs/robot"},
+        },
+        "$defs": route_schema["$defs"],
+    }
+
+
+def _read_robot_file(name: str, source: str) -> tuple[dict[str, Any], tuple[float, float]]:
+    base = pathlib.Path(source).parent if source != "<route>" else pathlib.Path.cwd()
+    file = base / name
+    try:
+        document = json.loads(file.read_text())
+    except OSError as error:
+        raise RouteError(f"{source}: robot: cannot read robot file {file}: {error.strerror or error}") from None
+    except json.JSONDecodeError as error:
+        raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
+    _validate(document, str(file), robot_file_schema())
+    units = document.get("units", {})
+    return document["robot"], (_LENGTH_TO_M[units.get("length", "m")], _ANGLE_TO_RAD[units.get("angle", "rad")])
 
 
 def load_route(file: str | pathlib.Path) -> Route:

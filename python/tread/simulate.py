@@ -17,41 +17,7 @@ from typing import Any, Callable, Protocol
 import numpy as np
 
 from . import _core
-
-
-@dataclasses.dataclass
-class Robot:
-    """A simulated robot: its drivetrain, its sensors and its wheel-level velocity control.
-
-    feedforward=None uses the drivetrain's exact model feedforward (tread.model_feedforward).
-    wheel_kp etc. are the per-wheel velocity PID gains (volts per m/s of wheel speed error).
-    """
-
-    drivetrain: Any
-    sensors: Any = None
-    wheel_kp: float = 2.0
-    wheel_ki: float = 0.0
-    wheel_kd: float = 0.0
-    feedforward: dict[str, float] | None = None
-    use_imu: bool = True
-
-    @classmethod
-    def frc_kitbot(cls, **drivetrain_overrides) -> "Robot":
-        """The FRC kit-of-parts preset (2 CIMs per side, 10.71:1, 6 in wheels)."""
-        return cls(_core.DrivetrainParams.frc_kitbot(**drivetrain_overrides))
-
-    @classmethod
-    def vex_v5(cls, cartridge: str = "blue", **drivetrain_overrides) -> "Robot":
-        """A VEX V5 six-motor drive with the given cartridge ("red", "green", "blue")."""
-        return cls(_core.DrivetrainParams.vex_v5(cartridge, **drivetrain_overrides))
-
-    def feedforward_gains(self) -> dict[str, float]:
-        """Keyword arguments of tread.DifferentialFeedforward for this robot."""
-        return dict(self.feedforward) if self.feedforward is not None else _core.model_feedforward(self.drivetrain)
-
-    @property
-    def track_width(self) -> float:
-        return self.drivetrain.track_width
+from .robot import Robot
 
 
 class ChassisController(Protocol):

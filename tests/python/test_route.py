@@ -118,3 +118,43 @@ def test_unknown_constraint_is_rejected():
     doc["constraints"] = {"max_speed": 1.0}
     with pytest.raises(RouteError, match=r"constraints: unknown field\(s\) \['max_speed'\]"):
         parse_route(doc, "r.json")
+
+
+def test_robot_section_builds_a_robot_in_si():
+    doc = route()
+    doc["units"] = {"length": "in", "angle": "deg"}
+    doc["robot"] = {"preset": "vex_v5", "cartridge": "green",
+                    "drivetrain": {"track_width": 12, "mass": 7.0, "wheel_radius": 1.625},
+                    "sensors": {"imu_heading_noise": 0.1, "seed": 3}, "wheel_pid": {"kp": 1.5}}
+    robot = parse_route(doc).robot()
+    assert robot.drivetrain.track_width == pytest.approx(0.3048)
+    assert robot.drivetrain.wheel_radius == pytest.approx(0.041275)
+    assert robot.drivetrain.mass == 7.0
+    assert robot.sensors.imu_heading_noise == pytest.approx(math.radians(0.1))
+    assert robot.wheel_kp == 1.5
+
+
+def test_robot_file_is_read_relative_to_the_route(tmp_path):
+    (tmp_path / "bot.json").write_text(json.dumps({
+        "format": "tread-robot", "version": 1, "units": {"length": "m"},
+        "robot": {"preset": "frc_kitbot", "drivetrain": {"track_width": 0.6, "motor": "neo"}}}))
+    doc = route()
+    doc["robot"] = "bot.json"
+    (tmp_path / "r.json").write_text(json.dumps(doc))
+    robot = load_route(tmp_path / "r.json").robot()
+    assert robot.drivetrain.track_width == 0.6
+
+
+def test_bad_robot_field_names_the_field():
+    doc = route()
+    doc["robot"] = {"drivetrain": {"mass": 0.0}}
+    with pytest.raises(RouteError, match=r"robot: mass must be finite and > 0, got 0"):
+        parse_route(doc, "r.json").robot()
+    doc["robot"] = {"drivetrain": {"masss": 1.0}}
+    with pytest.raises(RouteError, match=r"robot\.drivetrain: unknown field\(s\) \['masss'\]"):
+        parse_route(doc, "r.json")
+
+
+def test_route_without_robot_uses_the_kitbot():
+    robot = parse_route(route()).robot()
+    assert robot.drivetrain.motors_per_side == 2
