@@ -60,3 +60,72 @@ def plot_paths(paths: dict, title: str = "", length_unit: str = "m"):
 def close(fig) -> None:
     """Release a figure's memory."""
     _pyplot().close(fig)
+
+
+def plot_trajectory(samples: dict, title: str = ""):
+    """Velocity, acceleration, curvature and wheel speeds against time.
+
+    samples: dict of equal-length float64 arrays with keys t, velocity, acceleration, curvature,
+    left_velocity, right_velocity (as Trajectory.sample_many returns). Returns the Figure.
+    """
+    plt = _pyplot()
+    fig, axes = plt.subplots(4, 1, figsize=(8.0, 9.0), sharex=True)
+    t = samples["t"]
+    axes[0].plot(t, samples["velocity"], color="tab:blue")
+    axes[0].set_ylabel("velocity (m/s)")
+    axes[1].plot(t, samples["acceleration"], color="tab:orange")
+    axes[1].set_ylabel("acceleration (m/s²)")
+    axes[2].plot(t, samples["curvature"], color="tab:green")
+    axes[2].set_ylabel("curvature (1/m)")
+    axes[3].plot(t, samples["left_velocity"], label="left")
+    axes[3].plot(t, samples["right_velocity"], label="right")
+    axes[3].set_ylabel("wheel speed (m/s)")
+    axes[3].legend(fontsize=8)
+    axes[3].set_xlabel("time (s)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(title or "trajectory")
+    fig.tight_layout()
+    return fig
+
+
+def plot_simulation(path, telemetry: dict, title: str = "", lookahead_every: int = 10):
+    """A closed-loop run: the path and the driven trace (with lookahead points when recorded),
+    cross-track error, and commanded against measured wheel speeds over time.
+
+    telemetry: dict of float64 arrays with keys t, x, y and, when present, cross_track_error,
+    lookahead_x, lookahead_y, left_target, right_target, left_velocity, right_velocity.
+    """
+    plt = _pyplot()
+    fig = plt.figure(figsize=(9.0, 10.0))
+    grid = fig.add_gridspec(3, 1, height_ratios=[2.2, 1, 1])
+    ax_xy = fig.add_subplot(grid[0])
+    ax_xy.plot(path.x, path.y, color="0.6", lw=4, alpha=0.6, label="path")
+    ax_xy.plot(telemetry["x"], telemetry["y"], color="tab:red", lw=1.2, label="driven (truth)")
+    if "lookahead_x" in telemetry:
+        lx, ly = telemetry["lookahead_x"][::lookahead_every], telemetry["lookahead_y"][::lookahead_every]
+        ax_xy.plot(lx, ly, ".", color="tab:purple", ms=3, label="lookahead points")
+    ax_xy.set_aspect("equal", adjustable="datalim")
+    ax_xy.set_xlabel("x (m)")
+    ax_xy.set_ylabel("y (m)")
+    ax_xy.grid(alpha=0.3)
+    ax_xy.legend(fontsize=8)
+    t = telemetry["t"]
+    ax_e = fig.add_subplot(grid[1])
+    if "cross_track_error" in telemetry:
+        ax_e.plot(t, 100.0 * telemetry["cross_track_error"], color="tab:red")
+    ax_e.set_ylabel("cross-track error (cm)")
+    ax_e.grid(alpha=0.3)
+    ax_w = fig.add_subplot(grid[2], sharex=ax_e)
+    for side, color in (("left", "tab:blue"), ("right", "tab:green")):
+        if f"{side}_target" in telemetry:
+            ax_w.plot(t, telemetry[f"{side}_target"], "--", color=color, lw=1, label=f"{side} target")
+        if f"{side}_velocity" in telemetry:
+            ax_w.plot(t, telemetry[f"{side}_velocity"], color=color, lw=1, label=f"{side} measured")
+    ax_w.set_ylabel("wheel speed (m/s)")
+    ax_w.set_xlabel("time (s)")
+    ax_w.grid(alpha=0.3)
+    ax_w.legend(fontsize=7, ncol=2)
+    fig.suptitle(title or "simulation")
+    fig.tight_layout()
+    return fig
