@@ -30,7 +30,10 @@ struct OdometryTuning {
  */
 void validate_tuning(const OdometryTuning& tuning);
 
-/** Validates a pose given at construction. @throws InvalidArgument "pose.x must be finite, got nan". */
+/**
+ * Validates a pose given at construction.
+ * @throws InvalidArgument "pose.x must be finite, got nan" (and pose.y, pose.heading).
+ */
 void validate_pose(const Pose2& pose);
 
 /** Pose, heading reference, reading guard and motion filters shared by the odometry classes. */
@@ -44,13 +47,13 @@ class OdometryCore {
   OdometryCore(const OdometryTuning& tuning, const Pose2& pose,
                std::optional<double> imu_heading) noexcept;
 
-  /** Shortest tick accepted, s: no control loop runs faster, and it bounds the finite differences. */
+  /** Shortest tick accepted, s: no control loop runs faster; it bounds the finite differences. */
   static constexpr double kMinDt = 1e-6;
 
   /** OdometryFault::invalid_dt unless dt is finite and >= kMinDt. */
   static OdometryFault check_dt(double dt) noexcept;
 
-  /** The largest plausible wheel travel since the last good reading, m (grows per rejected tick). */
+  /** Largest plausible wheel travel since the last good reading, m (grows per rejected tick). */
   double wheel_step_limit() const noexcept;
   /** The largest plausible rotation since the last good reading, rad. */
   double heading_step_limit() const noexcept;
@@ -65,7 +68,9 @@ class OdometryCore {
   OdometryOutput reject(OdometryFault faults, double dt) noexcept;
 
   /**
-   * Integrates an accepted body-frame step along its arc (eq. 7) and updates the filters.
+   * Integrates an accepted body-frame step along its arc (eq. 7) and updates the filters. A step
+   * that would make the pose non-finite (only possible with the jump checks off) is rejected as
+   * OdometryFault::non_finite instead; check the returned output's accepted().
    * @param step body-frame displacement since the last good reading (m, m, rad).
    * @param imu_heading the tick's IMU reading, if any; the heading then follows it exactly and,
    *        the first time, it becomes the reference.

@@ -34,7 +34,9 @@ constexpr OdometryFault operator&(OdometryFault a, OdometryFault b) noexcept {
   return static_cast<OdometryFault>(static_cast<std::uint8_t>(a) & static_cast<std::uint8_t>(b));
 }
 /** Adds the faults of b to a. */
-constexpr OdometryFault& operator|=(OdometryFault& a, OdometryFault b) noexcept { return a = a | b; }
+constexpr OdometryFault& operator|=(OdometryFault& a, OdometryFault b) noexcept {
+  return a = a | b;
+}
 /** True when faults contains every bit of flag (and flag is not none). */
 constexpr bool has_fault(OdometryFault faults, OdometryFault flag) noexcept {
   return flag != OdometryFault::none && (faults & flag) == flag;
@@ -45,11 +47,11 @@ constexpr bool has_fault(OdometryFault faults, OdometryFault flag) noexcept {
  *
  * Velocities are the body motion of the last accepted step divided by its duration, low-pass
  * filtered in the robot frame (so a steady turn reads steady); accelerations are the filtered
- * finite differences of those velocities plus the turning term ω × v, so acceleration_robot is the
- * true acceleration of the tracking center expressed in robot axes (what an ideal accelerometer
- * there would read, minus gravity). Field-frame values are the robot-frame ones rotated by the
- * pose heading (docs/derivations/odometry.md, eq. 11-13). All are zero after a reset: the robot is
- * taken to be at rest there.
+ * finite differences of those velocities plus the turning term ω × v, so acceleration_robot is
+ * the true acceleration of the tracking center expressed in robot axes (what an ideal
+ * accelerometer there reads in the plane). Field-frame values are the robot-frame ones rotated by
+ * the pose heading (docs/derivations/odometry.md, eq. 11-13). All are zero after a reset: the
+ * robot is taken to be at rest there.
  */
 struct OdometryOutput {
   Pose2 pose;                       ///< field pose of the tracking center (m, m, rad)

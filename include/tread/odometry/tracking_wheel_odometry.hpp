@@ -42,7 +42,7 @@ struct TrackingWheelConfig {
    * nullopt when there is one parallel wheel and the heading comes from an IMU.
    */
   std::optional<double> second_parallel_offset = std::nullopt;
-  /** Longitudinal offset of the perpendicular wheel, m, forward positive (finite); nullopt = none. */
+  /** Longitudinal offset of the perpendicular wheel, m, forward positive (finite), or nullopt. */
   std::optional<double> perpendicular_offset = std::nullopt;
   /** Largest plausible travel of one wheel in one tick, m (> 0; inf disables the check). */
   double max_wheel_step = 0.5;

@@ -79,8 +79,10 @@ OdometryOutput OdometryCore::reject(OdometryFault faults, double dt) noexcept {
 OdometryOutput OdometryCore::accept(const Twist2& step, std::optional<double> imu_heading,
                                     double dt) noexcept {
   Pose2 next = output_.pose.exp(step);  // odometry.md, eq. 7
-  // Only reachable with the jump checks disabled and absurd readings; never report a non-finite pose.
-  if (!(std::isfinite(next.x) && std::isfinite(next.y))) return reject(OdometryFault::non_finite, dt);
+  // Only reachable with the jump checks off and absurd readings: never report a non-finite pose.
+  if (!(std::isfinite(next.x) && std::isfinite(next.y))) {
+    return reject(OdometryFault::non_finite, dt);
+  }
   if (imu_heading) {
     if (imu_offset_) {
       // The IMU is the heading source: take its heading exactly rather than the sum of wrapped
@@ -113,8 +115,9 @@ void OdometryCore::update_motion(const Twist2& step, double total_dt) noexcept {
                         (filtered.dtheta - body_velocity_.dtheta) / total_dt};
   const Twist2 rate{body_velocity_rate_.dx + wa * (raw_rate.dx - body_velocity_rate_.dx),
                     body_velocity_rate_.dy + wa * (raw_rate.dy - body_velocity_rate_.dy),
-                    body_velocity_rate_.dtheta + wa * (raw_rate.dtheta - body_velocity_rate_.dtheta)};
-  // A huge step over a tiny dt could overflow; keep the last finite estimate rather than report inf.
+                    body_velocity_rate_.dtheta +
+                        wa * (raw_rate.dtheta - body_velocity_rate_.dtheta)};
+  // A huge step over a tiny dt could overflow: keep the last finite estimate, never report inf.
   if (!finite(filtered) || !finite(rate)) return;
   body_velocity_ = filtered;
   body_velocity_rate_ = rate;

@@ -65,8 +65,10 @@ OdometryOutput TrackingWheelOdometry::update(const TrackingWheelReading& reading
   } else {
     const double o1 = config_.parallel_offset;
     const double d1 = reading.parallel - last_.parallel;
-    const double d2 = config_.second_parallel_offset ? reading.second_parallel - last_.second_parallel : 0.0;
-    const double p = config_.perpendicular_offset ? reading.perpendicular - last_.perpendicular : 0.0;
+    const double d2 =
+        config_.second_parallel_offset ? reading.second_parallel - last_.second_parallel : 0.0;
+    const double p =
+        config_.perpendicular_offset ? reading.perpendicular - last_.perpendicular : 0.0;
     const double wheel_limit = core_.wheel_step_limit();
     if (std::abs(d1) > wheel_limit || std::abs(d2) > wheel_limit || std::abs(p) > wheel_limit) {
       faults |= OdometryFault::jump;
