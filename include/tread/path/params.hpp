@@ -65,7 +65,7 @@ struct SmoothingParams {
   /** β: pull toward the midpoint of the neighbours, >= 0, with α + 2β < 2. */
   double weight_smooth = 0.3;
   /** Stop when no coordinate moves more than this in one sweep, meters, finite and > 0. */
-  double tolerance = 1e-6;
+  double tolerance = 1e-8;
   /** Iteration cap (sweeps over all points), >= 1. */
   std::size_t max_iterations = 10000;
   /** True when the robot drives this path backwards. */

@@ -91,6 +91,14 @@ class Path {
   /** Cubic Bezier chain from anchors with their control points (PathPlanner's waypoints). */
   static Path bezier(const std::vector<BezierWaypoint>& waypoints, const BezierParams& params = {});
 
+  /**
+   * Point injection along the polyline through points, then gradient-descent smoothing with both
+   * endpoints fixed (smooth_polyline(), which also reports the iteration count).
+   * @throws InvalidArgument for bad points or for weights outside the stable range
+   *         (weight_data > 0, weight_smooth >= 0, weight_data + 2 weight_smooth < 2).
+   */
+  static Path smoothed(const std::vector<Vec2>& points, const SmoothingParams& params = {});
+
   /** Total arc length, meters. */
   double length() const noexcept;
   /** Number of stored samples. */
