@@ -19,9 +19,10 @@ namespace tread {
  * A chain of cubic Bezier segments [P0, P1, P2, P3], each ending where the next begins.
  *
  * Joints are G1 when each anchor's two control points are collinear with it (PathPlanner keeps
- * them so); a chain with a kink is accepted (its heading jumps at that anchor), a chain that
- * turns back at an anchor by more than 90 degrees (a PathPlanner reversal) is rejected: split it
- * into two paths there.
+ * them so); a chain with a kink is accepted (its heading jumps at that anchor; path.jerryio files
+ * have kinks up to 137.5 degrees), a chain that turns back at an anchor by more than 170 degrees
+ * (a PathPlanner reversal, 180) is rejected: split it into two paths there. A control point on its
+ * anchor is accepted (the curve stays regular; the tangent there is the limit from inside).
  * @code
  * // A flat list [anchor, next control, prev control, anchor, ...], meters.
  * auto chain = tread::CubicBezierChain::from_points({{0, 0}, {1, 0}, {2, 1}, {3, 1}});

@@ -67,8 +67,12 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
   for (std::vector<double>* v : {&out.s, &out.x, &out.y, &out.heading, &out.curvature, &out.dcurvature}) {
     v->reserve(steps + 1);
   }
-  auto push = [&](double s, const CurveDerivatives& d) {
-    const CurveGeometry g = curve_geometry(d);
+  auto push = [&](double s, std::size_t segment, double u) {
+    const CurveDerivatives d = curve.evaluate(segment, u);
+    // A zero-length control handle stops the parameterization (not the curve) at a segment end:
+    // take heading and curvature a hair inside, where they converge to the end's limit values.
+    const bool stalled = !(d.d1.norm() > 1e-9 * std::max(segment_length[segment], 1e-300));
+    const CurveGeometry g = curve_geometry(stalled ? curve.evaluate(segment, u < 0.5 ? u + 1e-7 : u - 1e-7) : d);
     out.s.push_back(s);
     out.x.push_back(d.position.x);
     out.y.push_back(d.position.y);
@@ -80,7 +84,7 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
   std::size_t k = 0;
   double u_prev = 0.0;      // parameter of the previous sample on segment k
   double sigma_prev = 0.0;  // its arc length from the start of segment k
-  push(0.0, curve.evaluate(0, 0.0));
+  push(0.0, 0, 0.0);
   for (std::size_t j = 1; j <= steps; ++j) {
     const double s = j == steps ? total : step * static_cast<double>(j);
     while (k + 1 < segments && s > knot_s[k + 1]) {
@@ -98,9 +102,8 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
       u = u_prev + (sigma - sigma_prev) / speed(u_prev);
       if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
       const double tolerance = 1e-14 * std::max(1.0, total);
-      for (int iteration = 0; iteration < 60; ++iteration) {
-        const double f = sigma_prev + step_length(speed, u_prev, u) - sigma;
-        if (std::abs(f) <= tolerance) break;
+      double f = sigma_prev + step_length(speed, u_prev, u) - sigma;  // residual at u
+      for (int iteration = 0; iteration < 60 && std::abs(f) > tolerance; ++iteration) {
         if (f > 0.0) {
           hi = u;
         } else {
@@ -110,11 +113,13 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
         if (next == u) break;
         u = next;
+        f = sigma_prev + step_length(speed, u_prev, u) - sigma;
       }
+      // The arc length actually reached at u, so that residuals do not accumulate along the path.
+      sigma_prev = sigma + f;
       u_prev = u;
-      sigma_prev = sigma;
     }
-    push(s, curve.evaluate(k, u));
+    push(s, k, u);
   }
   return Path::from_samples(std::move(out), std::move(knot_s), reversed);
 }
@@ -130,10 +135,6 @@ void require_no_cusp(const ParametricCurve& curve) {
     double worst_u = 0.0;
     double previous = speed_squared(0.0);
     double current = speed_squared(1.0 / kScan);
-    if (previous < worst) {
-      worst = previous;
-      worst_u = 0.0;
-    }
     for (int i = 1; i <= kScan; ++i) {
       const double u = static_cast<double>(i) / kScan;
       const double next = i < kScan ? speed_squared(static_cast<double>(i + 1) / kScan) : current;
@@ -161,10 +162,18 @@ void require_no_cusp(const ParametricCurve& curve) {
             fd = speed_squared(d);
           }
         }
-        const double refined = std::min({fc, fd, current});
-        if (refined < worst) {
+        double refined = fc < fd ? fc : fd;
+        double refined_u = fc < fd ? c : d;
+        if (current < refined) {
+          refined = current;
+          refined_u = u;
+        }
+        // A minimum on a segment end (the speed falls monotonically to it, e.g. a control
+        // point on its anchor) is a stalled parameterization, not a cusp: the curve stays regular.
+        const bool interior = refined_u > 1e-6 && refined_u < 1.0 - 1e-6;
+        if (interior && refined < worst) {
           worst = refined;
-          worst_u = fc < fd ? c : d;
+          worst_u = refined_u;
         }
       }
       previous = current;

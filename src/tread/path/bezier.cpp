@@ -8,6 +8,9 @@
 #include "validate.hpp"
 
 namespace tread {
+namespace {
+constexpr double kMaxJointTurn = 170.0 * kPi / 180.0;
+}  // namespace
 
 CubicBezierChain CubicBezierChain::from_points(const std::vector<Vec2>& points) {
   const std::size_t n = points.size();
@@ -64,13 +67,16 @@ CubicBezierChain CubicBezierChain::from_segments(std::vector<std::array<Vec2, 4>
   CubicBezierChain chain;
   chain.segments_ = std::move(segments);
   require_no_cusp(chain);
-  // A joint that turns back by more than 90 degrees is a reversal (PathPlanner's isReversal).
+  // A joint that turns back by more than 170 degrees is a reversal (PathPlanner's isReversal puts
+  // both controls on one side: exactly 180); sharper-than-usual corners (real path.jerryio files
+  // have up to 137.5 degrees) are kinks and stay.
   for (std::size_t k = 1; k < chain.segments_.size(); ++k) {
     const Vec2 in = chain.evaluate(k - 1, 1.0).d1;
     const Vec2 out = chain.evaluate(k, 0.0).d1;
     const double turn = std::abs(std::atan2(in.cross(out), in.dot(out)));
-    if (turn > kPi / 2) {
-      throw_invalid("heading change at an anchor", "<= pi/2 rad (split a reversal into two paths)", turn, k);
+    if (turn > kMaxJointTurn) {
+      throw_invalid("heading change at an anchor", "<= 170 degrees (split a reversal into two paths)",
+                    rad_to_deg(turn), k);
     }
   }
   return chain;

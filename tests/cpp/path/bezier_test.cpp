@@ -176,7 +176,7 @@ TEST(CubicBezier, RejectsBadInputWithTheAnchorIndex) {
   EXPECT_EQ(message_of([] {
               Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}, {2.0, 0.0}, {1.0, 0.5}, {0.0, 0.5}});
             }),
-            "heading change at an anchor must be <= pi/2 rad (split a reversal into two paths), got 3.141592653589793 (waypoint 1)");
+            "heading change at an anchor must be <= 170 degrees (split a reversal into two paths), got 180 (waypoint 1)");
 }
 
 TEST(CubicBezier, RejectsASegmentWithACusp) {
@@ -187,8 +187,30 @@ TEST(CubicBezier, RejectsASegmentWithACusp) {
                                   "from this waypoint has a cusp near u = 0.5, got "))
       << message;
   EXPECT_TRUE(message.ends_with("(waypoint 0)")) << message;
-  // A control point on its anchor stops the curve there (|dr/du| = 0 at u = 0).
-  const std::string at_end =
-      message_of([] { Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.0}, {2.0, 1.0}}); });
-  EXPECT_NE(at_end.find("cusp near u = 0,"), std::string::npos) << at_end;
+}
+
+TEST(CubicBezier, AcceptsAControlPointOnItsAnchor) {
+  // |dr/du| = 0 at u = 0, but the curve is regular: its tangent there points at P2.
+  const Path path = Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.0}, {2.0, 1.0}});
+  EXPECT_EQ(path.sample(0).point(), (Vec2{0.0, 0.0}));
+  EXPECT_NEAR(path.heading()[0], tread::kPi / 4, 1e-5);
+  for (std::size_t i = 0; i < path.size(); ++i) ASSERT_TRUE(std::isfinite(path.curvature()[i]));
+  // Arc length still exact: compare with a composite Simpson reference.
+  const CubicBezierChain chain = CubicBezierChain::from_points({{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.0}, {2.0, 1.0}});
+  const int n = 200000;
+  double simpson = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double w = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    simpson += w * chain.evaluate(0, static_cast<double>(i) / n).d1.norm();
+  }
+  EXPECT_NEAR(path.length(), simpson / (3.0 * n), 1e-9);
+}
+
+TEST(CubicBezier, KeepsAKinkAsAHeadingJumpAtTheAnchor) {
+  // A 90-degree corner between two straight segments (a path.jerryio polyline).
+  const Path path = Path::bezier(
+      std::vector<Vec2>{{0.0, 0.0}, {1.0 / 3, 0.0}, {2.0 / 3, 0.0}, {1.0, 0.0}, {1.0, 1.0 / 3}, {1.0, 2.0 / 3}, {1.0, 1.0}});
+  EXPECT_NEAR(path.length(), 2.0, 1e-12);
+  EXPECT_NEAR(path.sample_at_distance(0.5).heading, 0.0, 1e-12);
+  EXPECT_NEAR(path.sample_at_distance(1.5).heading, tread::kPi / 2, 1e-12);
 }
