@@ -14,15 +14,29 @@ namespace {
 struct Speed {
   const ParametricCurve* curve;
   std::size_t segment;
-  double operator()(double u) const noexcept { return curve->evaluate(segment, u).d1.norm(); }
+  // sqrt of the squared norm, not hypot: this is the inner loop, and |r'| never over- or underflows.
+  double operator()(double u) const noexcept { return std::sqrt(curve->evaluate(segment, u).d1.squared_norm()); }
 };
 
+/** The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9). */
+double gauss_legendre_5(const Speed& f, double a, double b) {
+  constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.9061798459386639927976269;
+  constexpr double kWeight0 = 0.5688888888888888888888889, kWeight1 = 0.4786286704993664680412915,
+                   kWeight2 = 0.2369268850561890875142640;
+  const double mid = 0.5 * (a + b);
+  const double half = 0.5 * (b - a);
+  return half * (kWeight0 * f(mid) + kWeight1 * (f(mid - half * kNode1) + f(mid + half * kNode1)) +
+                 kWeight2 * (f(mid - half * kNode2) + f(mid + half * kNode2)));
+}
+
 /**
- * ∫_a^b |r'| du for a short interval (one resampling step): the 8-point rule when the interval is
- * small, where its error is far below 1e-15 m for these smooth integrands, else adaptive.
+ * ∫_a^b |r'| du over one resampling step. Steps are short in u (a 5 mm step is ~1/200 to 1/1000
+ * of a segment), where a fixed rule's error (∝ (b - a)^11 for 5 points) is far below 1e-15 m on
+ * these smooth integrands; longer steps use the 8-point rule, then the adaptive one.
  */
 double step_length(const Speed& speed, double a, double b) {
-  if (b - a <= 1.0 / 64.0) return gauss_legendre_8(speed, a, b);
+  if (b - a <= 1.0 / 64.0) return gauss_legendre_5(speed, a, b);
+  if (b - a <= 1.0 / 8.0) return gauss_legendre_8(speed, a, b);
   return integrate_gauss_legendre(speed, a, b);
 }
 
@@ -79,47 +93,64 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
     out.heading.push_back(g.heading);
     out.curvature.push_back(g.curvature);
     out.dcurvature.push_back(g.dcurvature);
+    return d;
   };
 
+  const double tolerance = 1e-14 * std::max(1.0, total);  // arc-length residual accepted, m
   std::size_t k = 0;
   double u_prev = 0.0;      // parameter of the previous sample on segment k
   double sigma_prev = 0.0;  // its arc length from the start of segment k
-  push(0.0, 0, 0.0);
+  CurveDerivatives at_prev = push(0.0, 0, 0.0);
   for (std::size_t j = 1; j <= steps; ++j) {
     const double s = j == steps ? total : step * static_cast<double>(j);
     while (k + 1 < segments && s > knot_s[k + 1]) {
       ++k;
       u_prev = 0.0;
       sigma_prev = 0.0;
+      at_prev = curve.evaluate(k, 0.0);
     }
     const double sigma = std::min(s - knot_s[k], segment_length[k]);
     double u = 1.0;
     if (j < steps && sigma < segment_length[k]) {
-      // Newton on f(u) = sigma_prev + ∫_{u_prev}^{u} |r'| - sigma, kept inside the bracket [lo, hi].
+      // Solve f(u) = sigma_prev + ∫_{u_prev}^{u} |r'| - sigma = 0 by Newton (f' = |r'|), kept in
+      // the bracket [lo, hi] by bisection. Start from the inverse series of s(u) at u_prev:
+      // u ≈ u_prev + Δσ / v - v' Δσ² / (2 v³), v = |r'|, v' = r'·r'' / v.
       const Speed speed{&curve, k};
       double lo = u_prev;
       double hi = 1.0;
-      u = u_prev + (sigma - sigma_prev) / speed(u_prev);
+      const double v = at_prev.d1.norm();
+      const double dv = at_prev.d1.dot(at_prev.d2) / v;
+      const double ds = sigma - sigma_prev;
+      u = u_prev + ds / v - dv * ds * ds / (2.0 * v * v * v);
       if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
-      const double tolerance = 1e-14 * std::max(1.0, total);
       double f = sigma_prev + step_length(speed, u_prev, u) - sigma;  // residual at u
-      for (int iteration = 0; iteration < 60 && std::abs(f) > tolerance; ++iteration) {
+      bool reached = std::abs(f) <= tolerance;
+      for (int iteration = 0; iteration < 60 && !reached; ++iteration) {
         if (f > 0.0) {
           hi = u;
         } else {
           lo = u;
         }
         double next = u - f / speed(u);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) {
+          next = 0.5 * (lo + hi);
+        } else if (std::abs(f) <= 1e-9 * std::max(1.0, total)) {
+          // Quadratic convergence: after this step the residual is ~ v' (f / v)² / 2, below
+          // 1e-17 m, so no need to integrate again.
+          u = next;
+          f = 0.0;
+          break;
+        }
         if (next == u) break;
         u = next;
         f = sigma_prev + step_length(speed, u_prev, u) - sigma;
+        reached = std::abs(f) <= tolerance;
       }
       // The arc length actually reached at u, so that residuals do not accumulate along the path.
       sigma_prev = sigma + f;
       u_prev = u;
     }
-    push(s, k, u);
+    at_prev = push(s, k, u);
   }
   return Path::from_samples(std::move(out), std::move(knot_s), reversed);
 }

@@ -54,7 +54,9 @@ Path Path::from_samples(PathSamples samples, std::vector<double> knot_s, bool re
                             std::to_string(i) + "] = " + format_number(knot_s[i]));
     }
   }
-  for (double& h : samples.heading) h = wrap_angle(h);
+  for (double& h : samples.heading) {
+    if (!(h > -kPi && h <= kPi)) h = wrap_angle(h);  // builders already give (-π, π]
+  }
   Path path;
   path.samples_ = std::move(samples);
   path.knot_s_ = std::move(knot_s);
