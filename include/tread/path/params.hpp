@@ -42,6 +42,15 @@ struct BezierWaypoint {
   Vec2 anchor;                       ///< the point the path passes through, meters
   std::optional<Vec2> prev_control;  ///< control point before the anchor (unused on the first), meters
   std::optional<Vec2> next_control;  ///< control point after the anchor (unused on the last), meters
+
+  /**
+   * A waypoint from its anchor and optional controls. (A constructor rather than an aggregate so
+   * that a braced list of points, `Path::bezier({{0, 0}, {1, 0}, ...})`, is not ambiguous.)
+   */
+  constexpr BezierWaypoint(Vec2 anchor_point, std::optional<Vec2> prev = std::nullopt,
+                           std::optional<Vec2> next = std::nullopt) noexcept
+      : anchor(anchor_point), prev_control(prev), next_control(next) {}
+  bool operator==(const BezierWaypoint&) const = default;
 };
 
 /** Options of the cubic Bezier builder. */
