@@ -42,6 +42,15 @@ struct BezierWaypoint {
   Vec2 anchor;                       ///< the point the path passes through, meters
   std::optional<Vec2> prev_control;  ///< control point before the anchor (unused on the first), meters
   std::optional<Vec2> next_control;  ///< control point after the anchor (unused on the last), meters
+
+  /**
+   * A waypoint from its anchor and optional controls. (A constructor rather than an aggregate so
+   * that a braced list of points, `Path::bezier({{0, 0}, {1, 0}, ...})`, is not ambiguous.)
+   */
+  constexpr BezierWaypoint(Vec2 anchor_point, std::optional<Vec2> prev = std::nullopt,
+                           std::optional<Vec2> next = std::nullopt) noexcept
+      : anchor(anchor_point), prev_control(prev), next_control(next) {}
+  bool operator==(const BezierWaypoint&) const = default;
 };
 
 /** Options of the cubic Bezier builder. */
@@ -65,7 +74,7 @@ struct SmoothingParams {
   /** β: pull toward the midpoint of the neighbours, >= 0, with α + 2β < 2. */
   double weight_smooth = 0.3;
   /** Stop when no coordinate moves more than this in one sweep, meters, finite and > 0. */
-  double tolerance = 1e-6;
+  double tolerance = 1e-8;
   /** Iteration cap (sweeps over all points), >= 1. */
   std::size_t max_iterations = 10000;
   /** True when the robot drives this path backwards. */
