@@ -96,6 +96,16 @@ double feasible_duration(Candidate& c, const Boundary& b, const Limits& limits,
   return total;
 }
 
+/** Position reached by candidate c (durations clamped at 0), in the mirrored frame. */
+double end_position(const Candidate& c, const Boundary& b, const Limits& limits) noexcept {
+  Kinematics s{0.0, b.v0, b.a0};
+  for (std::size_t k = 0; k < 7; ++k) {
+    s = advance(s, kPattern[k] * limits.j, std::max(c.t[k], 0.0));
+    if (k + 1 < 7 && !std::isnan(c.snap[k + 1])) s.a = c.snap[k + 1];
+  }
+  return s.p;
+}
+
 /** Keeps the shortest feasible candidate over both directions. */
 struct Search {
   Limits limits;
@@ -106,6 +116,32 @@ struct Search {
   double best_total = kInf;
   double best_direction = 1.0;
   Candidate best{};
+
+  /**
+   * Eq. 18: the polynomial coefficients lose digits to cancellation when the states are large,
+   * so a root is refined by Newton steps on the position the profile actually reaches
+   * (build(x) gives the candidate for free variable x; scale is its natural size).
+   */
+  template <typename Build>
+  void consider_polished(const Build& build, double x, double scale) noexcept {
+    Candidate c = build(x);
+    const double target = boundary.pd;
+    const double enough = 1e-13 * (1.0 + std::abs(target));
+    double residual = end_position(c, boundary, limits) - target;
+    for (int step = 0; step < 4 && std::abs(residual) > enough && std::isfinite(residual); ++step) {
+      const double h = 1e-7 * (std::abs(x) + scale);
+      const double slope = (end_position(build(x + h), boundary, limits) - target - residual) / h;
+      if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) break;
+      const double next = x - residual / slope;
+      const Candidate trial = build(next);
+      const double trial_residual = end_position(trial, boundary, limits) - target;
+      if (!(std::abs(trial_residual) < std::abs(residual))) break;
+      x = next;
+      c = trial;
+      residual = trial_residual;
+    }
+    consider(c);
+  }
 
   void consider(Candidate c) noexcept {
     const double total = feasible_duration(c, boundary, limits, tolerance);
@@ -162,6 +198,8 @@ void velocity_limited(Search& search) noexcept {
   const double d_accelerate = displacement(jerks_up, &c.t[0], 3, b.v0, b.a0);
   const double d_decelerate = displacement(jerks_down, &c.t[4], 3, V, 0.0);
   c.t[3] = (b.pd - d_accelerate - d_decelerate) / V;  // eq. 8
+  // Position is linear in the cruise time: one correction removes the rounding left.
+  c.t[3] += (b.pd - end_position(c, b, search.limits)) / V;
   search.consider(c);
 }
 
@@ -181,9 +219,7 @@ void no_limit(Search& search) noexcept {
   q[0] = -h * h / (J2 * J2);
   const double y_max = 2.0 * A / J;
   const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
-  for (std::size_t i = 0; i < roots.count; ++i) {
-    const double y = roots.values[i];
-    if (!(y > 0.0)) continue;
+  auto build = [&](double y) {
     const double sum = h / (J * y);  // a1 + a5, eq. 10
     const double a1 = 0.5 * (J * y + sum);
     const double a5 = 0.5 * (sum - J * y);
@@ -191,7 +227,11 @@ void no_limit(Search& search) noexcept {
     c.t[0] = (a1 - a0) / J;
     c.t[2] = y;
     c.t[6] = (af - a5) / J;
-    search.consider(c);
+    return c;
+  };
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    const double y = roots.values[i];
+    if (y > 0.0) search.consider_polished(build, y, A / J);
   }
 }
 
@@ -214,8 +254,7 @@ void first_acceleration_limit(Search& search) noexcept {
   q[0] = -k / (12.0 * J2 * J2);
   const double y_max = 2.0 * A / J;
   const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
-  for (std::size_t i = 0; i < roots.count; ++i) {
-    const double y = roots.values[i];
+  auto build = [&](double y) {
     Candidate c;
     c.t[0] = (A - a0) / J;
     c.t[1] = (2.0 * J2 * y * y - 4.0 * A * J * y + 2.0 * J * (vf - v0) + a0_2 - af_2) /
@@ -223,8 +262,9 @@ void first_acceleration_limit(Search& search) noexcept {
     c.t[2] = y;
     c.t[6] = (af - (A - J * y)) / J;
     c.snap[1] = A;
-    search.consider(c);
-  }
+    return c;
+  };
+  for (std::size_t i = 0; i < roots.count; ++i) search.consider_polished(build, roots.values[i], A / J);
 }
 
 /** Acceleration plateau at -A on the way down only (eq. 14-15). */
@@ -246,8 +286,7 @@ void second_acceleration_limit(Search& search) noexcept {
   q[0] = k / (12.0 * J2 * J2);
   const double x_max = std::max((A - a0) / J, 0.0);
   const Roots roots = roots_in(q, 4, 0.0, x_max * (1.0 + 1e-9) + 1e-15);
-  for (std::size_t i = 0; i < roots.count; ++i) {
-    const double x = roots.values[i];
+  auto build = [&](double x) {
     Candidate c;
     c.t[0] = x;
     c.t[2] = (a0 + J * x + A) / J;
@@ -256,8 +295,9 @@ void second_acceleration_limit(Search& search) noexcept {
              (2.0 * A * J);  // eq. 14
     c.t[6] = (af + A) / J;
     c.snap[3] = c.snap[4] = c.snap[5] = -A;
-    search.consider(c);
-  }
+    return c;
+  };
+  for (std::size_t i = 0; i < roots.count; ++i) search.consider_polished(build, roots.values[i], A / J);
 }
 
 /** Plateaus at +A and at -A (eq. 16-17). */
@@ -280,7 +320,7 @@ void both_acceleration_limits(Search& search) noexcept {
   // Stable quadratic roots: q = -(beta + sign(beta) sqrt(disc)) / 2; w = q and gamma / q.
   const double q = -0.5 * (beta + std::copysign(std::sqrt(disc), beta));
   const double roots[2] = {q, q != 0.0 ? gamma / q : 0.0};
-  for (double w : roots) {
+  auto build = [&](double w) {
     Candidate c;
     c.t[0] = (A - a0) / J;
     c.t[1] = w;
@@ -289,8 +329,9 @@ void both_acceleration_limits(Search& search) noexcept {
     c.t[6] = (af + A) / J;
     c.snap[1] = A;
     c.snap[3] = c.snap[4] = c.snap[5] = -A;
-    search.consider(c);
-  }
+    return c;
+  };
+  for (double w : roots) search.consider_polished(build, w, A / J);
 }
 
 /** The shortest main profile over both directions (eq. 3, 18). */

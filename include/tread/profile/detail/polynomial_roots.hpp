@@ -90,7 +90,7 @@ inline Roots roots_in(Polynomial c, std::size_t degree, double lo, double hi) no
   std::size_t edge_count = 0;
   edges[edge_count++] = lo;
   if (degree == 2) {
-    const double x = -0.5 * derivative[0] / derivative[1];
+    const double x = -derivative[0] / derivative[1];
     if (x > lo && x < hi) edges[edge_count++] = x;
   } else {
     const Roots critical = roots_in(derivative, degree - 1, lo, hi);
