@@ -6,6 +6,7 @@
 #include <nanobind/stl/list.h>
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -97,9 +98,54 @@ nb::dict sample_many(const Profile& profile, nb::handle t) {
   return out;
 }
 
+/**
+ * Bench-only: seconds per construction for each row of problems, the C++ cost without the
+ * Python call. Rows are (p0, v0, a0, pf, vf, af, v_max, a_max, j_max) for the S-curve and
+ * (p0, v0, pf, vf, v_max, a_max) for the trapezoid; the best of three batches of `repeats`.
+ */
+template <typename Build>
+Array time_constructions(nb::ndarray<const double, nb::ndim<2>, nb::c_contig, nb::device::cpu> rows,
+                         std::size_t width, int repeats, const Build& build) {
+  if (rows.shape(1) != width) {
+    throw InvalidArgument("problems must have " + std::to_string(width) + " columns");
+  }
+  const std::size_t count = rows.shape(0);
+  OutputArray out(count, {count});
+  volatile double sink = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double* r = rows.data() + i * width;
+    double best = 1e300;
+    for (int batch = 0; batch < 3; ++batch) {
+      const auto begin = std::chrono::steady_clock::now();
+      for (int k = 0; k < repeats; ++k) sink = sink + build(r);
+      const auto end = std::chrono::steady_clock::now();
+      best = std::min(best, std::chrono::duration<double>(end - begin).count() / repeats);
+    }
+    out.data[i] = best;
+  }
+  return out.array;
+}
+
 }  // namespace
 
 void bind_profile(nb::module_& m) {
+  m.def("_bench_scurve", [](nb::ndarray<const double, nb::ndim<2>, nb::c_contig, nb::device::cpu> rows,
+                            int repeats) {
+    return time_constructions(rows, 9, repeats, [](const double* r) {
+      return SCurveProfile({.max_velocity = r[6], .max_acceleration = r[7], .max_jerk = r[8]},
+                           {r[0], r[1], r[2]}, {r[3], r[4], r[5]})
+          .duration();
+    });
+  }, "problems"_a, "repeats"_a, "Bench only: C++ seconds per SCurveProfile construction.");
+  m.def("_bench_trapezoid", [](nb::ndarray<const double, nb::ndim<2>, nb::c_contig, nb::device::cpu> rows,
+                               int repeats) {
+    return time_constructions(rows, 6, repeats, [](const double* r) {
+      return TrapezoidProfile({.max_velocity = r[4], .max_acceleration = r[5]}, {r[0], r[1]},
+                              {r[2], r[3]})
+          .duration();
+    });
+  }, "problems"_a, "repeats"_a, "Bench only: C++ seconds per TrapezoidProfile construction.");
+
   nb::class_<ProfileState>(m, "ProfileState",
                            "State of a 1-D profile: position (m), velocity (m/s), acceleration (m/s^2).")
       .def(nb::init<double, double, double>(), "position"_a = 0.0, "velocity"_a = 0.0,

@@ -200,6 +200,27 @@ RUCKIG_NOT_SHORTEST = [
 ]
 
 
+# A tiny problem (durations ~1e-4 s) where Ruckig returns a shorter profile that ends 1.3e-10 m
+# short of the goal position: inside Ruckig's absolute 1e-8 m tolerance, but 100 % of the
+# motion. tread solves the position equation exactly, so it takes longer here.
+RUCKIG_MISSES_POSITION = dict(
+    p0=3.2535554258446915, v0=0.0, a0=0.0006903415860974316, pf=3.2535554258446915, vf=0.0,
+    af=0.03167836689471235, max_velocity=0.3339080123064889,
+    max_acceleration=0.03167836689471235, max_jerk=409.7857533470311)
+
+
+def test_where_ruckig_is_shorter_it_misses_the_goal_position():
+    p = RUCKIG_MISSES_POSITION
+    peer = RuckigOneDof()
+    theirs = peer.duration(p)
+    ruckig_end = peer.trajectory.at_time(theirs)[0][0]
+    profile = build(p)
+    check_feasible(profile, p)
+    assert profile.duration > theirs + 1e-6
+    assert abs(profile.sample(profile.duration).position - p["pf"]) < 1e-12
+    assert abs(ruckig_end - p["pf"]) > 1e-11
+
+
 @pytest.mark.parametrize("problem", RUCKIG_NOT_SHORTEST)
 def test_known_divergences_tread_is_shorter_and_feasible(problem):
     profile = build(problem)
@@ -208,9 +229,10 @@ def test_known_divergences_tread_is_shorter_and_feasible(problem):
 
 
 @pytest.mark.xfail(strict=True, reason="Ruckig's profile is longer than the shortest feasible "
-                   "one here (first-found profile for rest goals; no zero-length profile when "
-                   "the start is the goal); tread keeps the shorter one")
-@pytest.mark.parametrize("problem", RUCKIG_NOT_SHORTEST)
+                   "one (first-found profile for rest goals; no zero-length profile when the "
+                   "start is the goal), or shorter because it stops 1.3e-10 m short of the goal "
+                   "inside its 1e-8 m tolerance; tread keeps the exact shortest profile")
+@pytest.mark.parametrize("problem", RUCKIG_NOT_SHORTEST + [RUCKIG_MISSES_POSITION])
 def test_known_divergences_equal_ruckig(problem):
     assert build(problem).duration == pytest.approx(RuckigOneDof().duration(problem), abs=1e-6)
 

@@ -123,10 +123,11 @@ struct Search {
    * (build(x) gives the candidate for free variable x; scale is its natural size).
    */
   template <typename Build>
-  void consider_polished(const Build& build, double x, double scale) noexcept {
+  bool consider_polished(const Build& build, double x, double scale) noexcept {
     Candidate c = build(x);
+    if (!plausible(c)) return false;
     const double target = boundary.pd;
-    const double enough = 1e-13 * (1.0 + std::abs(target));
+    const double enough = 1e-11 * (1.0 + std::abs(target));
     double residual = end_position(c, boundary, limits) - target;
     for (int step = 0; step < 4 && std::abs(residual) > enough && std::isfinite(residual); ++step) {
       const double h = 1e-7 * (std::abs(x) + scale);
@@ -140,17 +141,37 @@ struct Search {
       c = trial;
       residual = trial_residual;
     }
-    consider(c);
+    return consider(c);
   }
 
-  void consider(Candidate c) noexcept {
-    const double total = feasible_duration(c, boundary, limits, tolerance);
-    if (!std::isnan(total) && total < best_total) {
-      found = true;
-      best_total = total;
-      best_direction = direction;
-      best = c;
+  /** Durations above this cannot improve on the best candidate so far (eq. 19). */
+  double bound() const noexcept { return best_total * (1.0 + 1e-9) + 1e-12; }
+
+  void set_direction(double d, double pd, double v0, double a0, double vf, double af) noexcept {
+    direction = d;
+    boundary = {d * pd, d * v0, d * a0, d * vf, d * af};
+  }
+
+  /** Cheap necessary conditions: durations not (clearly) negative and not longer than the best. */
+  bool plausible(const Candidate& c) const noexcept {
+    double total = 0.0;
+    for (double t : c.t) {
+      if (!(t >= -1e3 * tolerance.time)) return false;  // NaN fails too
+      total += t;
     }
+    return total < bound();
+  }
+
+  /** Keeps c if it is feasible and shorter than the best so far; says whether it was kept. */
+  bool consider(Candidate c) noexcept {
+    if (!plausible(c)) return false;
+    const double total = feasible_duration(c, boundary, limits, tolerance);
+    if (std::isnan(total) || !(total < best_total)) return false;
+    found = true;
+    best_total = total;
+    best_direction = direction;
+    best = c;
+    return true;
   }
 };
 
@@ -217,8 +238,16 @@ void no_limit(Search& search) noexcept {
   q[1] = -4.0 * (3.0 * b.pd * J2 + 3.0 * J * (a0 * v0 - af * vf) - a0 * a0 * a0 + af * af * af) /
          (3.0 * J2 * J);
   q[0] = -h * h / (J2 * J2);
-  const double y_max = 2.0 * A / J;
-  const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
+  // Eq. 20: the peaks a1 <= A and a5 >= -A need |h| <= A^2 and confine y; a1 >= a0 and
+  // a5 <= af give y >= (a0 - af) / J; the duration 2 y + (af - a0) / J must beat the best.
+  const double A2 = A * A;
+  if (!(std::abs(h) <= A2 * (1.0 + 1e-9))) return;
+  const double spread = std::sqrt(std::max(A2 - std::abs(h), 0.0));
+  const double margin = 1e-9 * A / J;
+  const double y_min = std::max((A - spread) / J - margin, (a0 - af) / J - margin);
+  const double y_max = std::min((A + spread) / J + margin, 0.5 * (search.bound() - (af - a0) / J));
+  if (!(y_max > 0.0) || y_max < y_min) return;
+  const Roots roots = roots_in(q, 4, std::max(y_min, 0.0), y_max);
   auto build = [&](double y) {
     const double sum = h / (J * y);  // a1 + a5, eq. 10
     const double a1 = 0.5 * (J * y + sum);
@@ -229,9 +258,10 @@ void no_limit(Search& search) noexcept {
     c.t[6] = (af - a5) / J;
     return c;
   };
+  // Roots ascend and the duration grows with y: the first feasible one is the best.
   for (std::size_t i = 0; i < roots.count; ++i) {
     const double y = roots.values[i];
-    if (y > 0.0) search.consider_polished(build, y, A / J);
+    if (y > 0.0 && search.consider_polished(build, y, A / J)) return;
   }
 }
 
@@ -252,8 +282,16 @@ void first_acceleration_limit(Search& search) noexcept {
   q[2] = (A * A + 2.0 * J * vf - af_2) / J2;
   q[1] = 0.0;
   q[0] = -k / (12.0 * J2 * J2);
-  const double y_max = 2.0 * A / J;
-  const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
+  // The duration is (af - a0)/J + (2J(vf - v0) + a0^2 - af^2)/(2AJ) + J y^2 / A (eq. 19).
+  const double base = (af - a0) / J + (2.0 * J * (vf - v0) + a0_2 - af_2) / (2.0 * A * J);
+  const double room = search.bound() - base;
+  if (!(room >= 0.0)) return;
+  const double margin = 1e-9 * A / J;
+  const double y_max = std::min(2.0 * A / J + margin, std::sqrt(room * A / J));
+  // Eq. 20: the last +J piece, (af - a5) / J with a5 = A - J y, must not be negative.
+  const double y_min = std::max((A - af) / J - margin, 0.0);
+  if (y_max < y_min) return;
+  const Roots roots = roots_in(q, 4, y_min, y_max);
   auto build = [&](double y) {
     Candidate c;
     c.t[0] = (A - a0) / J;
@@ -264,7 +302,9 @@ void first_acceleration_limit(Search& search) noexcept {
     c.snap[1] = A;
     return c;
   };
-  for (std::size_t i = 0; i < roots.count; ++i) search.consider_polished(build, roots.values[i], A / J);
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    if (search.consider_polished(build, roots.values[i], A / J)) return;
+  }
 }
 
 /** Acceleration plateau at -A on the way down only (eq. 14-15). */
@@ -284,8 +324,15 @@ void second_acceleration_limit(Search& search) noexcept {
   q[2] = (A * A + 6.0 * A * a0 + 2.0 * J * v0 + 5.0 * a0_2) / J2;
   q[1] = 2.0 * (A + a0) * (A * a0 + 2.0 * J * v0 + a0_2) / (J2 * J);
   q[0] = k / (12.0 * J2 * J2);
-  const double x_max = std::max((A - a0) / J, 0.0);
-  const Roots roots = roots_in(q, 4, 0.0, x_max * (1.0 + 1e-9) + 1e-15);
+  // The duration is J x^2 / A + 2 (1 + a0 / A) x + base, growing in x (eq. 19).
+  const double base = (a0 + af + 2.0 * A) / J +
+                      (2.0 * J * (v0 - vf) + a0_2 + af_2 - 2.0 * A * A) / (2.0 * A * J);
+  const double room = search.bound() - base;
+  if (!(room >= 0.0)) return;
+  const double slope = 1.0 + a0 / A;
+  const double x_bound = A / J * (std::sqrt(slope * slope + room * J / A) - slope);
+  const double x_max = std::min(std::max((A - a0) / J, 0.0) * (1.0 + 1e-9) + 1e-15, x_bound);
+  const Roots roots = roots_in(q, 4, 0.0, x_max);
   auto build = [&](double x) {
     Candidate c;
     c.t[0] = x;
@@ -297,7 +344,9 @@ void second_acceleration_limit(Search& search) noexcept {
     c.snap[3] = c.snap[4] = c.snap[5] = -A;
     return c;
   };
-  for (std::size_t i = 0; i < roots.count; ++i) search.consider_polished(build, roots.values[i], A / J);
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    if (search.consider_polished(build, roots.values[i], A / J)) return;
+  }
 }
 
 /** Plateaus at +A and at -A (eq. 16-17). */
@@ -334,19 +383,24 @@ void both_acceleration_limits(Search& search) noexcept {
   for (double w : roots) search.consider_polished(build, w, A / J);
 }
 
-/** The shortest main profile over both directions (eq. 3, 18). */
+/**
+ * The shortest main profile over both directions (eq. 3, 18). The closed-form families go
+ * first so that the best duration they find bounds the root searches of the others (eq. 19).
+ */
 Search solve_main(const Limits& limits, const Tolerance& tolerance, double pd, double v0, double a0,
                   double vf, double af) noexcept {
   Search search{limits, tolerance};
-  for (double direction : {1.0, -1.0}) {
-    search.direction = direction;
-    search.boundary = {direction * pd, direction * v0, direction * a0, direction * vf,
-                       direction * af};
+  constexpr double kDirections[2] = {1.0, -1.0};
+  for (double d : kDirections) {
+    search.set_direction(d, pd, v0, a0, vf, af);
     velocity_limited(search);
+    both_acceleration_limits(search);
+  }
+  for (double d : kDirections) {
+    search.set_direction(d, pd, v0, a0, vf, af);
     no_limit(search);
     first_acceleration_limit(search);
     second_acceleration_limit(search);
-    both_acceleration_limits(search);
   }
   return search;
 }

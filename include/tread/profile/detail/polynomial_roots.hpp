@@ -4,11 +4,13 @@
  * Real roots of polynomials of degree <= 4 inside an interval, without allocation. Used by the
  * S-curve solver (docs/derivations/scurve.md, section "Roots"); not part of the user API.
  *
- * Method: the roots of the derivative split the interval into pieces on which the polynomial
- * is monotone; each piece whose ends differ in sign holds exactly one root, found by Newton's
- * method kept inside the bracket by bisection. A critical point where the polynomial (almost)
+ * Method: the roots of the derivative (in closed form: it is at most a cubic) split the
+ * interval into pieces on which the polynomial is monotone; each piece whose ends differ in sign
+ * holds exactly one root, found by Newton's method started at the secant point and kept inside
+ * the bracket by bisection. A critical point where the polynomial (almost)
  * touches zero is reported as a root too, so double roots are not lost to rounding.
  */
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -27,27 +29,38 @@ struct Roots {
   }
 };
 
-/** p(x) by Horner's rule for the first degree + 1 coefficients. */
-inline double evaluate(const Polynomial& c, std::size_t degree, double x) noexcept {
-  double value = c[degree];
-  for (std::size_t k = degree; k-- > 0;) value = value * x + c[k];
+/** p(x) by Horner's rule for the first N + 1 coefficients. */
+template <std::size_t N>
+inline double evaluate(const Polynomial& c, double x) noexcept {
+  double value = c[N];
+  for (std::size_t k = N; k-- > 0;) value = value * x + c[k];
   return value;
 }
 
 /** sum |c_k| |x|^k: the size of the terms, against which a value counts as zero. */
-inline double magnitude(const Polynomial& c, std::size_t degree, double x) noexcept {
+template <std::size_t N>
+inline double magnitude(const Polynomial& c, double x) noexcept {
   const double ax = std::abs(x);
-  double value = std::abs(c[degree]);
-  for (std::size_t k = degree; k-- > 0;) value = value * ax + std::abs(c[k]);
+  double value = std::abs(c[N]);
+  for (std::size_t k = N; k-- > 0;) value = value * ax + std::abs(c[k]);
   return value;
 }
 
 /** The root of monotone p in [lo, hi], given p(lo) and p(hi) of opposite signs. */
-inline double bracketed_root(const Polynomial& c, std::size_t degree, double lo, double hi,
-                             double f_lo) noexcept {
-  double x = 0.5 * (lo + hi);
+template <std::size_t N>
+inline double bracketed_root(const Polynomial& c, double lo, double hi, double f_lo,
+                             double f_hi) noexcept {
+  // Start from the secant through the bracket ends, then Newton, falling back to bisection
+  // whenever a step would leave the bracket.
+  double x = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
   for (int iteration = 0; iteration < 100; ++iteration) {
-    const double f = evaluate(c, degree, x);
+    double f = c[N];
+    double slope = 0.0;
+    for (std::size_t k = N; k-- > 0;) {
+      slope = slope * x + f;
+      f = f * x + c[k];
+    }
     if (f == 0.0) return x;
     if ((f < 0.0) == (f_lo < 0.0)) {
       lo = x;
@@ -55,8 +68,6 @@ inline double bracketed_root(const Polynomial& c, std::size_t degree, double lo,
     } else {
       hi = x;
     }
-    double slope = c[degree] * static_cast<double>(degree);
-    for (std::size_t k = degree - 1; k >= 1; --k) slope = slope * x + c[k] * static_cast<double>(k);
     double next = slope != 0.0 ? x - f / slope : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - x) <= 4.0 * 2.220446049250313e-16 * std::abs(x) || next == x) return next;
@@ -65,58 +76,130 @@ inline double bracketed_root(const Polynomial& c, std::size_t degree, double lo,
   return x;
 }
 
+/** Real roots of the monic cubic x^3 + b x^2 + c x + d in closed form, ascending. */
+inline Roots monic_cubic_roots(double b, double c, double d) noexcept {
+  Roots roots;
+  const double shift = b / 3.0;
+  const double p = c - b * shift;
+  const double q = (2.0 * shift * shift - c) * shift + d;
+  const double half_q = 0.5 * q;
+  const double third_p = p / 3.0;
+  const double discriminant = half_q * half_q + third_p * third_p * third_p;
+  if (discriminant > 0.0) {
+    const double root = std::sqrt(discriminant);
+    const double u = std::cbrt(half_q > 0.0 ? -half_q - root : -half_q + root);
+    roots.push((u != 0.0 ? u - third_p / u : 0.0) - shift);
+  } else if (third_p < 0.0) {
+    const double r = std::sqrt(-third_p);
+    const double cosine = std::clamp(-half_q / (r * r * r), -1.0, 1.0);
+    const double phi = std::acos(cosine) / 3.0;
+    constexpr double kTwoThirdsPi = 2.0943951023931953;
+    roots.push(2.0 * r * std::cos(phi + kTwoThirdsPi) - shift);
+    roots.push(2.0 * r * std::cos(phi - kTwoThirdsPi) - shift);
+    roots.push(2.0 * r * std::cos(phi) - shift);
+  } else {
+    roots.push(-shift);  // triple root
+  }
+  // One Newton step each on the original cubic sharpens roots that cancellation blurred.
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    const double x = roots.values[i];
+    const double f = ((x + b) * x + c) * x + d;
+    const double slope = (3.0 * x + 2.0 * b) * x + c;
+    if (slope != 0.0) roots.values[i] = x - f / slope;
+  }
+  if (roots.count == 3) {
+    std::sort(roots.values.begin(), roots.values.begin() + 3);
+  }
+  return roots;
+}
+
+/** Roots of the monic polynomial c of degree N (2..4) in [lo, hi]; see roots_in. */
+template <std::size_t N>
+inline Roots monic_roots_in(const Polynomial& c, double lo, double hi) noexcept {
+  Roots roots;
+  // Quick exclusion: expand p around the midpoint m (repeated synthetic division gives the
+  // Taylor coefficients); if |p(m)| exceeds what the other terms can reach over the half
+  // width r, p has no root in [lo, hi].
+  {
+    const double m = 0.5 * (lo + hi), r = 0.5 * (hi - lo);
+    Polynomial taylor = c;
+    for (std::size_t k = 0; k < N; ++k) {
+      for (std::size_t i = N - 1; i + 1 > k; --i) taylor[i] += m * taylor[i + 1];
+    }
+    double reach = 0.0, power = 1.0;
+    for (std::size_t k = 1; k <= N; ++k) {
+      power *= r;
+      reach += std::abs(taylor[k]) * power;
+    }
+    if (std::abs(taylor[0]) > reach * (1.0 + 1e-12)) return roots;
+  }
+
+  // Critical points (roots of p') inside (lo, hi) split it into monotone pieces.
+  std::array<double, 5> edges{};
+  std::size_t edge_count = 0;
+  edges[edge_count++] = lo;
+  auto add_edge = [&](double x) {
+    if (x > edges[edge_count - 1] && x < hi) edges[edge_count++] = x;
+  };
+  if constexpr (N == 2) {
+    add_edge(-0.5 * c[1]);
+  } else if constexpr (N == 3) {
+    // p' / 3 = x^2 + b x + k
+    const double b = 2.0 * c[2] / 3.0, k = c[1] / 3.0;
+    const double disc = 0.25 * b * b - k;
+    if (disc > 0.0) {
+      const double root = std::sqrt(disc);
+      add_edge(-0.5 * b - root);
+      add_edge(-0.5 * b + root);
+    }
+  } else {
+    // p' / 4 = x^3 + (3/4) c3 x^2 + (1/2) c2 x + (1/4) c1
+    const Roots critical = monic_cubic_roots(0.75 * c[3], 0.5 * c[2], 0.25 * c[1]);
+    for (std::size_t i = 0; i < critical.count; ++i) add_edge(critical.values[i]);
+  }
+  edges[edge_count++] = hi;
+
+  constexpr double kTouch = 1e-13;  // relative size of a value that counts as zero
+  double f_left = evaluate<N>(c, edges[0]);
+  bool left_is_root = std::abs(f_left) <= kTouch * magnitude<N>(c, edges[0]);
+  if (left_is_root) roots.push(edges[0]);
+  for (std::size_t i = 1; i < edge_count; ++i) {
+    const double right = edges[i];
+    const double f_right = evaluate<N>(c, right);
+    const bool right_is_root = std::abs(f_right) <= kTouch * magnitude<N>(c, right);
+    if (!right_is_root && !left_is_root && (f_left < 0.0) != (f_right < 0.0)) {
+      roots.push(bracketed_root<N>(c, edges[i - 1], right, f_left, f_right));
+    }
+    if (right_is_root) roots.push(right);
+    f_left = f_right;
+    left_is_root = right_is_root;
+  }
+  return roots;
+}
+
 /**
  * The real roots of p (degree <= 4, coefficients lowest first) in [lo, hi], ascending.
  * Leading zero coefficients lower the degree. An identically zero p reports no roots.
  */
 inline Roots roots_in(Polynomial c, std::size_t degree, double lo, double hi) noexcept {
-  Roots roots;
   while (degree > 0 && c[degree] == 0.0) --degree;
-  if (degree == 0 || !(lo <= hi)) return roots;
-  // Normalize to a monic polynomial so tolerances below are scale free.
+  if (degree == 0 || !(lo <= hi)) return {};
+  // Normalize to a monic polynomial so tolerances are scale free.
   const double lead = c[degree];
   for (std::size_t k = 0; k <= degree; ++k) c[k] /= lead;
-
-  if (degree == 1) {
-    const double x = -c[0];
-    if (x >= lo && x <= hi) roots.push(x);
-    return roots;
-  }
-
-  // Critical points (roots of p') inside (lo, hi) split it into monotone pieces.
-  Polynomial derivative{};
-  for (std::size_t k = 1; k <= degree; ++k) derivative[k - 1] = c[k] * static_cast<double>(k);
-  std::array<double, 5> edges{};
-  std::size_t edge_count = 0;
-  edges[edge_count++] = lo;
-  if (degree == 2) {
-    const double x = -derivative[0] / derivative[1];
-    if (x > lo && x < hi) edges[edge_count++] = x;
-  } else {
-    const Roots critical = roots_in(derivative, degree - 1, lo, hi);
-    for (std::size_t i = 0; i < critical.count; ++i) {
-      const double x = critical.values[i];
-      if (x > edges[edge_count - 1] && x < hi) edges[edge_count++] = x;
+  switch (degree) {
+    case 1: {
+      Roots roots;
+      if (-c[0] >= lo && -c[0] <= hi) roots.push(-c[0]);
+      return roots;
     }
+    case 2:
+      return monic_roots_in<2>(c, lo, hi);
+    case 3:
+      return monic_roots_in<3>(c, lo, hi);
+    default:
+      return monic_roots_in<4>(c, lo, hi);
   }
-  edges[edge_count++] = hi;
-
-  constexpr double kTouch = 1e-13;  // relative size of a value that counts as zero
-  double f_left = evaluate(c, degree, edges[0]);
-  if (std::abs(f_left) <= kTouch * magnitude(c, degree, edges[0])) roots.push(edges[0]);
-  for (std::size_t i = 1; i < edge_count; ++i) {
-    const double left = edges[i - 1];
-    const double right = edges[i];
-    const double f_right = evaluate(c, degree, right);
-    const bool right_is_zero = std::abs(f_right) <= kTouch * magnitude(c, degree, right);
-    const bool left_is_zero = roots.count > 0 && roots.values[roots.count - 1] == left;
-    if (!right_is_zero && !left_is_zero && (f_left < 0.0) != (f_right < 0.0)) {
-      roots.push(bracketed_root(c, degree, left, right, f_left));
-    }
-    if (right_is_zero) roots.push(right);
-    f_left = f_right;
-  }
-  return roots;
 }
 
 }  // namespace tread::detail
