@@ -60,15 +60,22 @@ struct Tolerance {
   double acceleration = 1e-10;   // m/s^2
 };
 
+/** Outcome of the feasibility test: the duration, and how far from the goal position. */
+struct Verdict {
+  double total = kNan;           // s; NaN when a duration or a limit fails
+  double position_error = kNan;  // m, reached - goal, when the limits hold
+  bool end_ok = false;           // velocity and acceleration at the goal, position within tol
+};
+
 /**
- * Eq. 24: durations non-negative, limits respected where the main profile controls them, and
- * the goal reached. Clamps tiny negative durations to zero; returns the total time or NaN.
+ * Eq. 22: durations non-negative, limits respected where the main profile controls them, and
+ * the goal reached. Clamps tiny negative durations to zero.
  */
-double feasible_duration(Candidate& c, const Boundary& b, const Limits& limits,
-                         const Tolerance& tol) noexcept {
+Verdict check(Candidate& c, const Boundary& b, const Limits& limits, const Tolerance& tol) noexcept {
+  Verdict verdict;
   double total = 0.0;
   for (double& t : c.t) {
-    if (!(t >= -tol.time) || !std::isfinite(t)) return kNan;
+    if (!(t >= -tol.time) || !std::isfinite(t)) return verdict;
     t = std::max(t, 0.0);
     total += t;
   }
@@ -79,21 +86,25 @@ double feasible_duration(Candidate& c, const Boundary& b, const Limits& limits,
     const double jerk = kPattern[k] * limits.j;
     const double t = c.t[k];
     // The first two pieces may still be coming back from a start that is beyond the velocity
-    // limit (after a brake), so velocity is policed from the third piece on (eq. 24).
+    // limit (after a brake), so velocity is policed from the third piece on (eq. 22).
     if (k >= 2 && jerk != 0.0 && t > 0.0) {
       const double t_zero = -s.a / jerk;  // where the acceleration crosses zero: a v extremum
-      if (t_zero > 0.0 && t_zero < t && std::abs(advance(s, jerk, t_zero).v) > v_bound) return kNan;
+      if (t_zero > 0.0 && t_zero < t && std::abs(advance(s, jerk, t_zero).v) > v_bound) {
+        return verdict;
+      }
     }
     s = advance(s, jerk, t);
     if (k + 1 < 7 && !std::isnan(c.snap[k + 1])) s.a = c.snap[k + 1];
-    if (std::abs(s.a) > a_bound) return kNan;
-    if (k >= 2 && k <= 5 && std::abs(s.v) > v_bound) return kNan;
+    if (std::abs(s.a) > a_bound) return verdict;
+    if (k >= 2 && k <= 5 && std::abs(s.v) > v_bound) return verdict;
   }
-  if (!(std::abs(s.p - b.pd) <= tol.position * (1.0 + std::abs(b.pd)) &&
-        std::abs(s.v - b.vf) <= tol.velocity && std::abs(s.a - b.af) <= tol.acceleration)) {
-    return kNan;
+  if (!(std::abs(s.v - b.vf) <= tol.velocity && std::abs(s.a - b.af) <= tol.acceleration)) {
+    return verdict;
   }
-  return total;
+  verdict.total = total;
+  verdict.position_error = s.p - b.pd;
+  verdict.end_ok = std::abs(verdict.position_error) <= tol.position * (1.0 + std::abs(b.pd));
+  return verdict;
 }
 
 /** Position reached by candidate c (durations clamped at 0), in the mirrored frame. */
@@ -118,18 +129,22 @@ struct Search {
   Candidate best{};
 
   /**
-   * Eq. 18: the polynomial coefficients lose digits to cancellation when the states are large,
-   * so a root is refined by Newton steps on the position the profile actually reaches
-   * (build(x) gives the candidate for free variable x; scale is its natural size).
+   * Eq. 20: the polynomial coefficients lose digits to cancellation when the states are large,
+   * so a root whose profile misses the goal position by more than a hair is refined by Newton
+   * steps on the position the profile actually reaches (build(x) gives the candidate for free
+   * variable x; scale is its natural size).
    */
   template <typename Build>
   bool consider_polished(const Build& build, double x, double scale) noexcept {
     Candidate c = build(x);
     if (!plausible(c)) return false;
+    const Verdict first = check(c, boundary, limits, tolerance);
+    if (std::isnan(first.position_error)) return false;
     const double target = boundary.pd;
     const double enough = 1e-11 * (1.0 + std::abs(target));
-    double residual = end_position(c, boundary, limits) - target;
-    for (int step = 0; step < 4 && std::abs(residual) > enough && std::isfinite(residual); ++step) {
+    double residual = first.position_error;
+    if (std::abs(residual) <= enough) return keep(c, first);
+    for (int step = 0; step < 4 && std::abs(residual) > enough; ++step) {
       const double h = 1e-7 * (std::abs(x) + scale);
       const double slope = (end_position(build(x + h), boundary, limits) - target - residual) / h;
       if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) break;
@@ -165,8 +180,12 @@ struct Search {
   /** Keeps c if it is feasible and shorter than the best so far; says whether it was kept. */
   bool consider(Candidate c) noexcept {
     if (!plausible(c)) return false;
-    const double total = feasible_duration(c, boundary, limits, tolerance);
-    if (std::isnan(total) || !(total < best_total)) return false;
+    return keep(c, check(c, boundary, limits, tolerance));
+  }
+
+  bool keep(const Candidate& c, const Verdict& verdict) noexcept {
+    const double total = verdict.total;
+    if (!verdict.end_ok || !(total < best_total)) return false;
     found = true;
     best_total = total;
     best_direction = direction;
