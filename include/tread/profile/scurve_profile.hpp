@@ -43,8 +43,9 @@ struct SCurveSegment {
  * first brought back with the largest jerk (a brake pre-profile, as Ruckig does). The goal must
  * lie within the limits and be reachable without leaving them.
  *
- * Durations agree with Ruckig's to 1e-6 s; where they differ, this profile is the shorter one
- * and its feasibility is checked independently (tests/python/test_profile_scurve.py).
+ * Durations agree with Ruckig's to 1e-6 s on the reference and random test problems; the rare
+ * exceptions (Ruckig not shortest, or ending off target within its tolerance) are listed in
+ * docs/derivations/scurve.md, section 6.
  * Construction allocates nothing (a fixed array of at most kMaxSegments pieces).
  * @code
  * tread::SCurveProfile profile({.max_velocity = 2.0, .max_acceleration = 4.0, .max_jerk = 20.0},

@@ -51,7 +51,7 @@ struct Candidate {
   std::array<double, 7> snap{kNan, kNan, kNan, kNan, kNan, kNan, kNan};
 };
 
-/** Tolerances of the feasibility test, eq. 24. */
+/** Tolerances of the feasibility test, eq. 22. */
 struct Tolerance {
   double time = 1e-12;           // s: a duration down to -time counts as 0
   double limit = 1e-12;          // relative excess of a limit that is still inside
@@ -159,7 +159,7 @@ struct Search {
     return consider(c);
   }
 
-  /** Durations above this cannot improve on the best candidate so far (eq. 19). */
+  /** Durations above this cannot improve on the best candidate so far (eq. 18). */
   double bound() const noexcept { return best_total * (1.0 + 1e-9) + 1e-12; }
 
   void set_direction(double d, double pd, double v0, double a0, double vf, double af) noexcept {
@@ -231,10 +231,8 @@ void velocity_limited(Search& search) noexcept {
     c.snap[5] = -A;
   }
   c.snap[3] = 0.0;
-  constexpr double kUp[3] = {1.0, 0.0, -1.0};
-  constexpr double kDown[3] = {-1.0, 0.0, 1.0};
-  const double jerks_up[3] = {kUp[0] * J, 0.0, kUp[2] * J};
-  const double jerks_down[3] = {kDown[0] * J, 0.0, kDown[2] * J};
+  const double jerks_up[3] = {J, 0.0, -J};
+  const double jerks_down[3] = {-J, 0.0, J};
   const double d_accelerate = displacement(jerks_up, &c.t[0], 3, b.v0, b.a0);
   const double d_decelerate = displacement(jerks_down, &c.t[4], 3, V, 0.0);
   c.t[3] = (b.pd - d_accelerate - d_decelerate) / V;  // eq. 8
@@ -257,7 +255,7 @@ void no_limit(Search& search) noexcept {
   q[1] = -4.0 * (3.0 * b.pd * J2 + 3.0 * J * (a0 * v0 - af * vf) - a0 * a0 * a0 + af * af * af) /
          (3.0 * J2 * J);
   q[0] = -h * h / (J2 * J2);
-  // Eq. 20: the peaks a1 <= A and a5 >= -A need |h| <= A^2 and confine y; a1 >= a0 and
+  // Eq. 19: the peaks a1 <= A and a5 >= -A need |h| <= A^2 and confine y; a1 >= a0 and
   // a5 <= af give y >= (a0 - af) / J; the duration 2 y + (af - a0) / J must beat the best.
   const double A2 = A * A;
   if (!(std::abs(h) <= A2 * (1.0 + 1e-9))) return;
@@ -301,13 +299,13 @@ void first_acceleration_limit(Search& search) noexcept {
   q[2] = (A * A + 2.0 * J * vf - af_2) / J2;
   q[1] = 0.0;
   q[0] = -k / (12.0 * J2 * J2);
-  // The duration is (af - a0)/J + (2J(vf - v0) + a0^2 - af^2)/(2AJ) + J y^2 / A (eq. 19).
+  // The duration is (af - a0)/J + (2J(vf - v0) + a0^2 - af^2)/(2AJ) + J y^2 / A (eq. 18).
   const double base = (af - a0) / J + (2.0 * J * (vf - v0) + a0_2 - af_2) / (2.0 * A * J);
   const double room = search.bound() - base;
   if (!(room >= 0.0)) return;
   const double margin = 1e-9 * A / J;
   const double y_max = std::min(2.0 * A / J + margin, std::sqrt(room * A / J));
-  // Eq. 20: the last +J piece, (af - a5) / J with a5 = A - J y, must not be negative.
+  // Eq. 19: the last +J piece, (af - a5) / J with a5 = A - J y, must not be negative.
   const double y_min = std::max((A - af) / J - margin, 0.0);
   if (y_max < y_min) return;
   const Roots roots = roots_in(q, 4, y_min, y_max);
@@ -343,7 +341,7 @@ void second_acceleration_limit(Search& search) noexcept {
   q[2] = (A * A + 6.0 * A * a0 + 2.0 * J * v0 + 5.0 * a0_2) / J2;
   q[1] = 2.0 * (A + a0) * (A * a0 + 2.0 * J * v0 + a0_2) / (J2 * J);
   q[0] = k / (12.0 * J2 * J2);
-  // The duration is J x^2 / A + 2 (1 + a0 / A) x + base, growing in x (eq. 19).
+  // The duration is J x^2 / A + 2 (1 + a0 / A) x + base, growing in x (eq. 18).
   const double base = (a0 + af + 2.0 * A) / J +
                       (2.0 * J * (v0 - vf) + a0_2 + af_2 - 2.0 * A * A) / (2.0 * A * J);
   const double room = search.bound() - base;
@@ -403,8 +401,8 @@ void both_acceleration_limits(Search& search) noexcept {
 }
 
 /**
- * The shortest main profile over both directions (eq. 3, 18). The closed-form families go
- * first so that the best duration they find bounds the root searches of the others (eq. 19).
+ * The shortest main profile over both directions (eq. 3, 21). The closed-form families go
+ * first so that the best duration they find bounds the root searches of the others (eq. 18).
  */
 Search solve_main(const Limits& limits, const Tolerance& tolerance, double pd, double v0, double a0,
                   double vf, double af) noexcept {
@@ -432,7 +430,7 @@ struct Brake {
 };
 
 /**
- * Brake a start whose velocity is, or will inevitably be, above +V (eq. 20-21); the mirror
+ * Brake a start whose velocity is, or will inevitably be, above +V (eq. 25); the mirror
  * image handles -V. Jerk -J until the velocity is back at +V or until a switch to +J would
  * land exactly at -V, whichever is first; if the acceleration reaches -A before, hold it.
  */
@@ -457,7 +455,7 @@ Brake velocity_brake(double v0, double a0, const Limits& l) noexcept {
   return brake;
 }
 
-/** Brake a start with acceleration above +A (eq. 22-23); the mirror image handles -A. */
+/** Brake a start with acceleration above +A (eq. 26); the mirror image handles -A. */
 Brake acceleration_brake(double v0, double a0, const Limits& l) noexcept {
   const double V = l.v, A = l.a, J = l.j;
   const double v_when_zero = v0 + a0 * a0 / (2.0 * J);
@@ -484,7 +482,7 @@ Brake mirrored(Brake brake) noexcept {
   return brake;
 }
 
-/** Eq. 19: which brake, if any, a start state needs. */
+/** Eq. 24: which brake, if any, a start state needs. */
 Brake plan_brake(double v0, double a0, const Limits& l) noexcept {
   const double V = l.v, A = l.a, J = l.j;
   const double drift = a0 * a0 / (2.0 * J);  // velocity gained while a is ramped to zero
@@ -516,7 +514,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
   require_finite("goal.position", goal.position);
   require_in_range("goal.velocity", goal.velocity, -limits.v, limits.v);
   require_in_range("goal.acceleration", goal.acceleration, -limits.a, limits.a);
-  // Eq. 25: the goal must have been inside the velocity limit when its acceleration was zero.
+  // Eq. 23: the goal must have been inside the velocity limit when its acceleration was zero.
   const double goal_settled =
       goal.velocity - goal.acceleration * std::abs(goal.acceleration) / (2.0 * limits.j);
   if (!(std::abs(goal_settled) <= limits.v)) {
@@ -526,7 +524,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
                   goal_settled);
   }
 
-  // Brake pre-profile (eq. 19-23).
+  // Brake pre-profile (eq. 24-26).
   const Brake brake = plan_brake(start.velocity, start.acceleration, limits);
   Kinematics state{start.position, start.velocity, start.acceleration};
   double t = 0.0;
@@ -539,7 +537,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
   }
   brake_duration_ = t;
 
-  // Main profile (eq. 18); the exact start == goal case needs no motion at all.
+  // Main profile (eq. 21); the exact start == goal case needs no motion at all.
   const double pd = goal.position - state.p;
   const bool already_there =
       pd == 0.0 && state.v == goal.velocity && state.a == goal.acceleration;
@@ -548,7 +546,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
                                goal.acceleration);
     if (!search.found) {
       // Rounding in extreme problems (very long brakes, tiny jerk) can push every candidate
-      // just past the strict tolerances; accept the best one within looser ones.
+      // just past the strict tolerances; accept the best one within looser ones (eq. 22).
       Tolerance loose;
       loose.time = 1e-9;
       loose.limit = 1e-10;
