@@ -41,6 +41,17 @@ std::array<double, N> read_state(nb::handle value, const char* name, const char*
 
 /** (position, velocity[, acceleration]) -> ProfileState; acceleration defaults to 0. */
 ProfileState read_scurve_state(nb::handle value, const char* name) {
+  // Fast path for the common case, a tuple of floats: no Python-level indexing.
+  if (PyTuple_Check(value.ptr()) && (PyTuple_GET_SIZE(value.ptr()) == 2 ||
+                                     PyTuple_GET_SIZE(value.ptr()) == 3)) {
+    const Py_ssize_t n = PyTuple_GET_SIZE(value.ptr());
+    double out[3] = {0.0, 0.0, 0.0};
+    for (Py_ssize_t i = 0; i < n; ++i) {
+      out[i] = PyFloat_AsDouble(PyTuple_GET_ITEM(value.ptr(), i));
+      if (out[i] == -1.0 && PyErr_Occurred()) throw nb::python_error();
+    }
+    return {out[0], out[1], out[2]};
+  }
   if (!nb::isinstance<nb::sequence>(value) || (nb::len(value) != 2 && nb::len(value) != 3)) {
     throw InvalidArgument(std::string(name) +
                           " must be a sequence of 2 or 3 numbers (position, velocity[, "
