@@ -4,10 +4,9 @@ import math
 
 import numpy as np
 import pytest
+import ruckig  # peer, in requirements-dev.txt
 
 import tread
-
-ruckig = pytest.importorskip("ruckig")
 
 
 class RuckigOneDof:

@@ -5,10 +5,9 @@ import math
 import numpy as np
 import pytest
 
-import tread
+from wpimath.trajectory import TrapezoidProfile as WpiTrapezoid  # peer, in requirements-dev.txt
 
-wpimath_trajectory = pytest.importorskip("wpimath.trajectory")
-WpiTrapezoid = wpimath_trajectory.TrapezoidProfile
+import tread
 
 
 def _wpilib(case, t):
