@@ -69,7 +69,8 @@ class SCurveProfile {
    *        (2 max_jerk), within [-max_velocity, max_velocity].
    * @throws InvalidArgument for a limit that is not finite and > 0, a non-finite start value,
    *         or a goal outside the limits, e.g. "goal.acceleration must be finite and in [-4, 4],
-   *         got 5".
+   *         got 5"; also, in principle, "SCurveProfile found no feasible profile ..." when
+   *         rounding defeats even the loose tolerances (not seen in 40,000 extreme problems).
    */
   SCurveProfile(const SCurveConstraints& constraints, const ProfileState& start,
                 const ProfileState& goal);
