@@ -43,8 +43,9 @@ struct SCurveSegment {
  * first brought back with the largest jerk (a brake pre-profile, as Ruckig does). The goal must
  * lie within the limits and be reachable without leaving them.
  *
- * Durations agree with Ruckig's to 1e-6 s; where they differ, this profile is the shorter one
- * and its feasibility is checked independently (tests/python/test_profile_scurve.py).
+ * Durations agree with Ruckig's to 1e-6 s on the reference and random test problems; the rare
+ * exceptions (Ruckig not shortest, or ending off target within its tolerance) are listed in
+ * docs/derivations/scurve.md, section 6.
  * Construction allocates nothing (a fixed array of at most kMaxSegments pieces).
  * @code
  * tread::SCurveProfile profile({.max_velocity = 2.0, .max_acceleration = 4.0, .max_jerk = 20.0},
@@ -68,7 +69,8 @@ class SCurveProfile {
    *        (2 max_jerk), within [-max_velocity, max_velocity].
    * @throws InvalidArgument for a limit that is not finite and > 0, a non-finite start value,
    *         or a goal outside the limits, e.g. "goal.acceleration must be finite and in [-4, 4],
-   *         got 5".
+   *         got 5"; also, in principle, "SCurveProfile found no feasible profile ..." when
+   *         rounding defeats even the loose tolerances (not seen in 40,000 extreme problems).
    */
   SCurveProfile(const SCurveConstraints& constraints, const ProfileState& start,
                 const ProfileState& goal);

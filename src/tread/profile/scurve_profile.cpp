@@ -51,7 +51,7 @@ struct Candidate {
   std::array<double, 7> snap{kNan, kNan, kNan, kNan, kNan, kNan, kNan};
 };
 
-/** Tolerances of the feasibility test, eq. 24. */
+/** Tolerances of the feasibility test, eq. 22. */
 struct Tolerance {
   double time = 1e-12;           // s: a duration down to -time counts as 0
   double limit = 1e-12;          // relative excess of a limit that is still inside
@@ -60,15 +60,22 @@ struct Tolerance {
   double acceleration = 1e-10;   // m/s^2
 };
 
+/** Outcome of the feasibility test: the duration, and how far from the goal position. */
+struct Verdict {
+  double total = kNan;           // s; NaN when a duration or a limit fails
+  double position_error = kNan;  // m, reached - goal, when the limits hold
+  bool end_ok = false;           // velocity and acceleration at the goal, position within tol
+};
+
 /**
- * Eq. 24: durations non-negative, limits respected where the main profile controls them, and
- * the goal reached. Clamps tiny negative durations to zero; returns the total time or NaN.
+ * Eq. 22: durations non-negative, limits respected where the main profile controls them, and
+ * the goal reached. Clamps tiny negative durations to zero.
  */
-double feasible_duration(Candidate& c, const Boundary& b, const Limits& limits,
-                         const Tolerance& tol) noexcept {
+Verdict check(Candidate& c, const Boundary& b, const Limits& limits, const Tolerance& tol) noexcept {
+  Verdict verdict;
   double total = 0.0;
   for (double& t : c.t) {
-    if (!(t >= -tol.time) || !std::isfinite(t)) return kNan;
+    if (!(t >= -tol.time) || !std::isfinite(t)) return verdict;
     t = std::max(t, 0.0);
     total += t;
   }
@@ -79,21 +86,35 @@ double feasible_duration(Candidate& c, const Boundary& b, const Limits& limits,
     const double jerk = kPattern[k] * limits.j;
     const double t = c.t[k];
     // The first two pieces may still be coming back from a start that is beyond the velocity
-    // limit (after a brake), so velocity is policed from the third piece on (eq. 24).
+    // limit (after a brake), so velocity is policed from the third piece on (eq. 22).
     if (k >= 2 && jerk != 0.0 && t > 0.0) {
       const double t_zero = -s.a / jerk;  // where the acceleration crosses zero: a v extremum
-      if (t_zero > 0.0 && t_zero < t && std::abs(advance(s, jerk, t_zero).v) > v_bound) return kNan;
+      if (t_zero > 0.0 && t_zero < t && std::abs(advance(s, jerk, t_zero).v) > v_bound) {
+        return verdict;
+      }
     }
     s = advance(s, jerk, t);
     if (k + 1 < 7 && !std::isnan(c.snap[k + 1])) s.a = c.snap[k + 1];
-    if (std::abs(s.a) > a_bound) return kNan;
-    if (k >= 2 && k <= 5 && std::abs(s.v) > v_bound) return kNan;
+    if (std::abs(s.a) > a_bound) return verdict;
+    if (k >= 2 && k <= 5 && std::abs(s.v) > v_bound) return verdict;
   }
-  if (!(std::abs(s.p - b.pd) <= tol.position * (1.0 + std::abs(b.pd)) &&
-        std::abs(s.v - b.vf) <= tol.velocity && std::abs(s.a - b.af) <= tol.acceleration)) {
-    return kNan;
+  if (!(std::abs(s.v - b.vf) <= tol.velocity && std::abs(s.a - b.af) <= tol.acceleration)) {
+    return verdict;
   }
-  return total;
+  verdict.total = total;
+  verdict.position_error = s.p - b.pd;
+  verdict.end_ok = std::abs(verdict.position_error) <= tol.position * (1.0 + std::abs(b.pd));
+  return verdict;
+}
+
+/** Position reached by candidate c (durations clamped at 0), in the mirrored frame. */
+double end_position(const Candidate& c, const Boundary& b, const Limits& limits) noexcept {
+  Kinematics s{0.0, b.v0, b.a0};
+  for (std::size_t k = 0; k < 7; ++k) {
+    s = advance(s, kPattern[k] * limits.j, std::max(c.t[k], 0.0));
+    if (k + 1 < 7 && !std::isnan(c.snap[k + 1])) s.a = c.snap[k + 1];
+  }
+  return s.p;
 }
 
 /** Keeps the shortest feasible candidate over both directions. */
@@ -107,14 +128,69 @@ struct Search {
   double best_direction = 1.0;
   Candidate best{};
 
-  void consider(Candidate c) noexcept {
-    const double total = feasible_duration(c, boundary, limits, tolerance);
-    if (!std::isnan(total) && total < best_total) {
-      found = true;
-      best_total = total;
-      best_direction = direction;
-      best = c;
+  /**
+   * Eq. 20: the polynomial coefficients lose digits to cancellation when the states are large,
+   * so a root whose profile misses the goal position by more than a hair is refined by Newton
+   * steps on the position the profile actually reaches (build(x) gives the candidate for free
+   * variable x; scale is its natural size).
+   */
+  template <typename Build>
+  bool consider_polished(const Build& build, double x, double scale) noexcept {
+    Candidate c = build(x);
+    if (!plausible(c)) return false;
+    const Verdict first = check(c, boundary, limits, tolerance);
+    if (std::isnan(first.position_error)) return false;
+    const double target = boundary.pd;
+    const double enough = 1e-11 * (1.0 + std::abs(target));
+    double residual = first.position_error;
+    if (std::abs(residual) <= enough) return keep(c, first);
+    for (int step = 0; step < 4 && std::abs(residual) > enough; ++step) {
+      const double h = 1e-7 * (std::abs(x) + scale);
+      const double slope = (end_position(build(x + h), boundary, limits) - target - residual) / h;
+      if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) break;
+      const double next = x - residual / slope;
+      const Candidate trial = build(next);
+      const double trial_residual = end_position(trial, boundary, limits) - target;
+      if (!(std::abs(trial_residual) < std::abs(residual))) break;
+      x = next;
+      c = trial;
+      residual = trial_residual;
     }
+    return consider(c);
+  }
+
+  /** Durations above this cannot improve on the best candidate so far (eq. 18). */
+  double bound() const noexcept { return best_total * (1.0 + 1e-9) + 1e-12; }
+
+  void set_direction(double d, double pd, double v0, double a0, double vf, double af) noexcept {
+    direction = d;
+    boundary = {d * pd, d * v0, d * a0, d * vf, d * af};
+  }
+
+  /** Cheap necessary conditions: durations not (clearly) negative and not longer than the best. */
+  bool plausible(const Candidate& c) const noexcept {
+    double total = 0.0;
+    for (double t : c.t) {
+      if (!(t >= -1e3 * tolerance.time)) return false;  // NaN fails too
+      total += t;
+    }
+    return total < bound();
+  }
+
+  /** Keeps c if it is feasible and shorter than the best so far; says whether it was kept. */
+  bool consider(Candidate c) noexcept {
+    if (!plausible(c)) return false;
+    return keep(c, check(c, boundary, limits, tolerance));
+  }
+
+  bool keep(const Candidate& c, const Verdict& verdict) noexcept {
+    const double total = verdict.total;
+    if (!verdict.end_ok || !(total < best_total)) return false;
+    found = true;
+    best_total = total;
+    best_direction = direction;
+    best = c;
+    return true;
   }
 };
 
@@ -155,13 +231,13 @@ void velocity_limited(Search& search) noexcept {
     c.snap[5] = -A;
   }
   c.snap[3] = 0.0;
-  constexpr double kUp[3] = {1.0, 0.0, -1.0};
-  constexpr double kDown[3] = {-1.0, 0.0, 1.0};
-  const double jerks_up[3] = {kUp[0] * J, 0.0, kUp[2] * J};
-  const double jerks_down[3] = {kDown[0] * J, 0.0, kDown[2] * J};
+  const double jerks_up[3] = {J, 0.0, -J};
+  const double jerks_down[3] = {-J, 0.0, J};
   const double d_accelerate = displacement(jerks_up, &c.t[0], 3, b.v0, b.a0);
   const double d_decelerate = displacement(jerks_down, &c.t[4], 3, V, 0.0);
   c.t[3] = (b.pd - d_accelerate - d_decelerate) / V;  // eq. 8
+  // Position is linear in the cruise time: one correction removes the rounding left.
+  c.t[3] += (b.pd - end_position(c, b, search.limits)) / V;
   search.consider(c);
 }
 
@@ -179,11 +255,17 @@ void no_limit(Search& search) noexcept {
   q[1] = -4.0 * (3.0 * b.pd * J2 + 3.0 * J * (a0 * v0 - af * vf) - a0 * a0 * a0 + af * af * af) /
          (3.0 * J2 * J);
   q[0] = -h * h / (J2 * J2);
-  const double y_max = 2.0 * A / J;
-  const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
-  for (std::size_t i = 0; i < roots.count; ++i) {
-    const double y = roots.values[i];
-    if (!(y > 0.0)) continue;
+  // Eq. 19: the peaks a1 <= A and a5 >= -A need |h| <= A^2 and confine y; a1 >= a0 and
+  // a5 <= af give y >= (a0 - af) / J; the duration 2 y + (af - a0) / J must beat the best.
+  const double A2 = A * A;
+  if (!(std::abs(h) <= A2 * (1.0 + 1e-9))) return;
+  const double spread = std::sqrt(std::max(A2 - std::abs(h), 0.0));
+  const double margin = 1e-9 * A / J;
+  const double y_min = std::max((A - spread) / J - margin, (a0 - af) / J - margin);
+  const double y_max = std::min((A + spread) / J + margin, 0.5 * (search.bound() - (af - a0) / J));
+  if (!(y_max > 0.0) || y_max < y_min) return;
+  const Roots roots = roots_in(q, 4, std::max(y_min, 0.0), y_max);
+  auto build = [&](double y) {
     const double sum = h / (J * y);  // a1 + a5, eq. 10
     const double a1 = 0.5 * (J * y + sum);
     const double a5 = 0.5 * (sum - J * y);
@@ -191,7 +273,12 @@ void no_limit(Search& search) noexcept {
     c.t[0] = (a1 - a0) / J;
     c.t[2] = y;
     c.t[6] = (af - a5) / J;
-    search.consider(c);
+    return c;
+  };
+  // Roots ascend and the duration grows with y: the first feasible one is the best.
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    const double y = roots.values[i];
+    if (y > 0.0 && search.consider_polished(build, y, A / J)) return;
   }
 }
 
@@ -212,10 +299,17 @@ void first_acceleration_limit(Search& search) noexcept {
   q[2] = (A * A + 2.0 * J * vf - af_2) / J2;
   q[1] = 0.0;
   q[0] = -k / (12.0 * J2 * J2);
-  const double y_max = 2.0 * A / J;
-  const Roots roots = roots_in(q, 4, 0.0, y_max * (1.0 + 1e-9));
-  for (std::size_t i = 0; i < roots.count; ++i) {
-    const double y = roots.values[i];
+  // The duration is (af - a0)/J + (2J(vf - v0) + a0^2 - af^2)/(2AJ) + J y^2 / A (eq. 18).
+  const double base = (af - a0) / J + (2.0 * J * (vf - v0) + a0_2 - af_2) / (2.0 * A * J);
+  const double room = search.bound() - base;
+  if (!(room >= 0.0)) return;
+  const double margin = 1e-9 * A / J;
+  const double y_max = std::min(2.0 * A / J + margin, std::sqrt(room * A / J));
+  // Eq. 19: the last +J piece, (af - a5) / J with a5 = A - J y, must not be negative.
+  const double y_min = std::max((A - af) / J - margin, 0.0);
+  if (y_max < y_min) return;
+  const Roots roots = roots_in(q, 4, y_min, y_max);
+  auto build = [&](double y) {
     Candidate c;
     c.t[0] = (A - a0) / J;
     c.t[1] = (2.0 * J2 * y * y - 4.0 * A * J * y + 2.0 * J * (vf - v0) + a0_2 - af_2) /
@@ -223,7 +317,10 @@ void first_acceleration_limit(Search& search) noexcept {
     c.t[2] = y;
     c.t[6] = (af - (A - J * y)) / J;
     c.snap[1] = A;
-    search.consider(c);
+    return c;
+  };
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    if (search.consider_polished(build, roots.values[i], A / J)) return;
   }
 }
 
@@ -244,10 +341,16 @@ void second_acceleration_limit(Search& search) noexcept {
   q[2] = (A * A + 6.0 * A * a0 + 2.0 * J * v0 + 5.0 * a0_2) / J2;
   q[1] = 2.0 * (A + a0) * (A * a0 + 2.0 * J * v0 + a0_2) / (J2 * J);
   q[0] = k / (12.0 * J2 * J2);
-  const double x_max = std::max((A - a0) / J, 0.0);
-  const Roots roots = roots_in(q, 4, 0.0, x_max * (1.0 + 1e-9) + 1e-15);
-  for (std::size_t i = 0; i < roots.count; ++i) {
-    const double x = roots.values[i];
+  // The duration is J x^2 / A + 2 (1 + a0 / A) x + base, growing in x (eq. 18).
+  const double base = (a0 + af + 2.0 * A) / J +
+                      (2.0 * J * (v0 - vf) + a0_2 + af_2 - 2.0 * A * A) / (2.0 * A * J);
+  const double room = search.bound() - base;
+  if (!(room >= 0.0)) return;
+  const double slope = 1.0 + a0 / A;
+  const double x_bound = A / J * (std::sqrt(slope * slope + room * J / A) - slope);
+  const double x_max = std::min(std::max((A - a0) / J, 0.0) * (1.0 + 1e-9) + 1e-15, x_bound);
+  const Roots roots = roots_in(q, 4, 0.0, x_max);
+  auto build = [&](double x) {
     Candidate c;
     c.t[0] = x;
     c.t[2] = (a0 + J * x + A) / J;
@@ -256,7 +359,10 @@ void second_acceleration_limit(Search& search) noexcept {
              (2.0 * A * J);  // eq. 14
     c.t[6] = (af + A) / J;
     c.snap[3] = c.snap[4] = c.snap[5] = -A;
-    search.consider(c);
+    return c;
+  };
+  for (std::size_t i = 0; i < roots.count; ++i) {
+    if (search.consider_polished(build, roots.values[i], A / J)) return;
   }
 }
 
@@ -280,7 +386,7 @@ void both_acceleration_limits(Search& search) noexcept {
   // Stable quadratic roots: q = -(beta + sign(beta) sqrt(disc)) / 2; w = q and gamma / q.
   const double q = -0.5 * (beta + std::copysign(std::sqrt(disc), beta));
   const double roots[2] = {q, q != 0.0 ? gamma / q : 0.0};
-  for (double w : roots) {
+  auto build = [&](double w) {
     Candidate c;
     c.t[0] = (A - a0) / J;
     c.t[1] = w;
@@ -289,23 +395,29 @@ void both_acceleration_limits(Search& search) noexcept {
     c.t[6] = (af + A) / J;
     c.snap[1] = A;
     c.snap[3] = c.snap[4] = c.snap[5] = -A;
-    search.consider(c);
-  }
+    return c;
+  };
+  for (double w : roots) search.consider_polished(build, w, A / J);
 }
 
-/** The shortest main profile over both directions (eq. 3, 18). */
+/**
+ * The shortest main profile over both directions (eq. 3, 21). The closed-form families go
+ * first so that the best duration they find bounds the root searches of the others (eq. 18).
+ */
 Search solve_main(const Limits& limits, const Tolerance& tolerance, double pd, double v0, double a0,
                   double vf, double af) noexcept {
   Search search{limits, tolerance};
-  for (double direction : {1.0, -1.0}) {
-    search.direction = direction;
-    search.boundary = {direction * pd, direction * v0, direction * a0, direction * vf,
-                       direction * af};
+  constexpr double kDirections[2] = {1.0, -1.0};
+  for (double d : kDirections) {
+    search.set_direction(d, pd, v0, a0, vf, af);
     velocity_limited(search);
+    both_acceleration_limits(search);
+  }
+  for (double d : kDirections) {
+    search.set_direction(d, pd, v0, a0, vf, af);
     no_limit(search);
     first_acceleration_limit(search);
     second_acceleration_limit(search);
-    both_acceleration_limits(search);
   }
   return search;
 }
@@ -318,7 +430,7 @@ struct Brake {
 };
 
 /**
- * Brake a start whose velocity is, or will inevitably be, above +V (eq. 20-21); the mirror
+ * Brake a start whose velocity is, or will inevitably be, above +V (eq. 25); the mirror
  * image handles -V. Jerk -J until the velocity is back at +V or until a switch to +J would
  * land exactly at -V, whichever is first; if the acceleration reaches -A before, hold it.
  */
@@ -343,7 +455,7 @@ Brake velocity_brake(double v0, double a0, const Limits& l) noexcept {
   return brake;
 }
 
-/** Brake a start with acceleration above +A (eq. 22-23); the mirror image handles -A. */
+/** Brake a start with acceleration above +A (eq. 26); the mirror image handles -A. */
 Brake acceleration_brake(double v0, double a0, const Limits& l) noexcept {
   const double V = l.v, A = l.a, J = l.j;
   const double v_when_zero = v0 + a0 * a0 / (2.0 * J);
@@ -370,7 +482,7 @@ Brake mirrored(Brake brake) noexcept {
   return brake;
 }
 
-/** Eq. 19: which brake, if any, a start state needs. */
+/** Eq. 24: which brake, if any, a start state needs. */
 Brake plan_brake(double v0, double a0, const Limits& l) noexcept {
   const double V = l.v, A = l.a, J = l.j;
   const double drift = a0 * a0 / (2.0 * J);  // velocity gained while a is ramped to zero
@@ -402,7 +514,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
   require_finite("goal.position", goal.position);
   require_in_range("goal.velocity", goal.velocity, -limits.v, limits.v);
   require_in_range("goal.acceleration", goal.acceleration, -limits.a, limits.a);
-  // Eq. 25: the goal must have been inside the velocity limit when its acceleration was zero.
+  // Eq. 23: the goal must have been inside the velocity limit when its acceleration was zero.
   const double goal_settled =
       goal.velocity - goal.acceleration * std::abs(goal.acceleration) / (2.0 * limits.j);
   if (!(std::abs(goal_settled) <= limits.v)) {
@@ -412,7 +524,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
                   goal_settled);
   }
 
-  // Brake pre-profile (eq. 19-23).
+  // Brake pre-profile (eq. 24-26).
   const Brake brake = plan_brake(start.velocity, start.acceleration, limits);
   Kinematics state{start.position, start.velocity, start.acceleration};
   double t = 0.0;
@@ -425,7 +537,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
   }
   brake_duration_ = t;
 
-  // Main profile (eq. 18); the exact start == goal case needs no motion at all.
+  // Main profile (eq. 21); the exact start == goal case needs no motion at all.
   const double pd = goal.position - state.p;
   const bool already_there =
       pd == 0.0 && state.v == goal.velocity && state.a == goal.acceleration;
@@ -434,7 +546,7 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
                                goal.acceleration);
     if (!search.found) {
       // Rounding in extreme problems (very long brakes, tiny jerk) can push every candidate
-      // just past the strict tolerances; accept the best one within looser ones.
+      // just past the strict tolerances; accept the best one within looser ones (eq. 22).
       Tolerance loose;
       loose.time = 1e-9;
       loose.limit = 1e-10;
