@@ -93,7 +93,10 @@ def main(argv=None):
             )
         )
 
-    print(f"Path building, median of {repeat} runs per cell (µs); ratio = tread / WPILib (< 1: tread faster)\n")
+    print("## Path building (quintic splines)\n")
+    print(f"Medians of {repeat} runs per cell (µs); ratio = tread / WPILib (< 1: tread faster). tread samples "
+          "every 5 mm at exact arc length; WPILib's SplineParameterizer is adaptive and sparser, so the "
+          "same-density column gives tread WPILib's point count.\n")
     print(
         "| path | poses | tread samples (5 mm) | tread µs | WPILib points | tread at WPILib density µs "
         "| WPILib µs | ratio (5 mm) | ratio (same density) | max κ jump at a knot, tread (1/m) "
