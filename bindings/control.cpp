@@ -311,8 +311,11 @@ void bind_control(nb::module_& m) {
            "Runs update() over logged float64 arrays (dt a float or an array) and returns a dict "
            "of arrays: p, i, d, f, output, error (float64) and saturated, fault (bool).")
       .def("reset", &Pid::reset, "Forget the integral, derivative history and last output.")
-      .def_prop_ro("terms", &Pid::terms, "PidTerms of the last update.")
-      .def_prop_ro("gains", &Pid::gains, "The gains the last update used.")
+      // Copies, so that a PidTerms kept by the caller does not change on the next update.
+      .def_prop_ro("terms", [](const Pid& pid) { return pid.terms(); },
+                   "PidTerms of the last update (a copy).")
+      .def_prop_ro("gains", [](const Pid& pid) { return pid.gains(); },
+                   "The gains the last update used (a copy).")
       .def_prop_ro("schedule", &Pid::schedule, "The GainSchedule, or None.")
       .def_prop_ro("output_limits", [](const Pid& pid) {
         return std::make_pair(pid.config().output_min, pid.config().output_max);
@@ -434,7 +437,11 @@ void bind_control(nb::module_& m) {
            "One tick; returns the ExitReason (ExitReason.none while running).")
       .def("reset", &ExitConditions::reset)
       .def_prop_ro("reason", &ExitConditions::reason)
-      .def_prop_ro("done", &ExitConditions::done);
+      .def_prop_ro("done", &ExitConditions::done)
+      .def_prop_ro("error_exit", [](const ExitConditions& e) { return e.error_exit(); },
+                   "A copy of the ErrorExit (or None), with its clock.")
+      .def_prop_ro("speed_exit", [](const ExitConditions& e) { return e.speed_exit(); })
+      .def_prop_ro("timeout_exit", [](const ExitConditions& e) { return e.timeout_exit(); });
 
   nb::class_<SlewRateLimiter>(m, "SlewRateLimiter", "Limits a value's rate of change.")
       .def(nb::init<double, double>(), "max_rate"_a, "initial_value"_a = 0.0)

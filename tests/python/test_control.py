@@ -37,6 +37,14 @@ def test_pid_update_returns_the_output_and_terms():
     assert not t.saturated and not t.fault
 
 
+def test_terms_are_a_snapshot_not_a_live_view():
+    pid = tread.Pid(kp=1.0)
+    pid.update(1.0, 0.0, 0.01)
+    first = pid.terms
+    pid.update(5.0, 0.0, 0.01)
+    assert first.p == 1.0 and pid.terms.p == 5.0
+
+
 def test_pid_defaults_to_clamping_and_accepts_enum_or_name():
     assert tread.Pid(kp=1.0).anti_windup == tread.AntiWindup.clamping
     for mode in tread.AntiWindup:
@@ -254,6 +262,7 @@ def test_exit_conditions_report_the_reason():
         late.update(1.0, 1.0, 0.01)
         ticks += 1
     assert ticks == 30 and late.reason == tread.ExitReason.timeout
+    assert late.timeout_exit.elapsed == pytest.approx(0.3) and late.error_exit is None
     late.reset()
     assert late.reason == tread.ExitReason.none
 

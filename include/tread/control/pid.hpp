@@ -17,7 +17,6 @@
  * I is kept as the integral *term* (already multiplied by ki), so a gain change from a schedule
  * never makes the output jump.
  */
-#include <cmath>
 #include <limits>
 #include <optional>
 
