@@ -4,6 +4,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/variant.h>
 #include <nanobind/stl/vector.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "bindings.hpp"
@@ -33,22 +35,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /** An enum given as its member or as its name ("clamping"). */
 template <class Enum>
-Enum enum_from(nb::handle value, const char* parameter,
+Enum enum_from(const std::variant<Enum, std::string>& value, const char* parameter,
                std::initializer_list<std::pair<const char*, Enum>> names) {
-  if (nb::isinstance<nb::str>(value)) {
-    const std::string text = nb::cast<std::string>(value);
-    std::string listed;
-    for (const auto& [name, member] : names) {
-      if (text == name) return member;
-      listed += listed.empty() ? name : std::string(", ") + name;
-    }
-    throw_invalid_message(std::string(parameter) + " must be one of " + listed + ", got '" + text +
-                          "'");
+  if (const Enum* member = std::get_if<Enum>(&value)) return *member;
+  const std::string& text = std::get<std::string>(value);
+  std::string listed;
+  for (const auto& [name, member] : names) {
+    if (text == name) return member;
+    listed += listed.empty() ? name : std::string(", ") + name;
   }
-  return nb::cast<Enum>(value);
+  throw_invalid_message(std::string(parameter) + " must be one of " + listed + ", got '" + text +
+                        "'");
 }
 
-AntiWindup anti_windup_from(nb::handle value) {
+AntiWindup anti_windup_from(const std::variant<AntiWindup, std::string>& value) {
   return enum_from<AntiWindup>(value, "anti_windup",
                                {{"none", AntiWindup::none},
                                 {"clamping", AntiWindup::clamping},
@@ -56,7 +56,7 @@ AntiWindup anti_windup_from(nb::handle value) {
                                 {"unwind", AntiWindup::unwind}});
 }
 
-DerivativeOn derivative_on_from(nb::handle value) {
+DerivativeOn derivative_on_from(const std::variant<DerivativeOn, std::string>& value) {
   return enum_from<DerivativeOn>(value, "derivative_on",
                                  {{"measurement", DerivativeOn::measurement},
                                   {"error", DerivativeOn::error}});
@@ -67,21 +67,24 @@ std::string repr_gains(const PidGains& g) {
          ", kd=" + format_number(g.kd) + ", kf=" + format_number(g.kf) + ")";
 }
 
+using AntiWindupArg = std::variant<AntiWindup, std::string>;
+using DerivativeOnArg = std::variant<DerivativeOn, std::string>;
+
 // The PidConfig keyword arguments, shared by Pid(), Pid.series() and Pid.scheduled().
-#define TREAD_PID_CONFIG_PARAMS                                                                 \
-  std::pair<double, double> output_limits, nb::handle anti_windup,                             \
-      std::optional<double> tracking_time, double unwind_tolerance, double integral_zone,      \
-      double max_integral, nb::handle derivative_on, double derivative_filter_time,            \
-      double derivative_filter_n, double setpoint_weight_p, double setpoint_weight_d,          \
+#define TREAD_PID_CONFIG_PARAMS                                                             \
+  std::pair<double, double> output_limits, AntiWindupArg anti_windup,                      \
+      std::optional<double> tracking_time, double unwind_tolerance, double integral_zone,  \
+      double max_integral, DerivativeOnArg derivative_on, double derivative_filter_time,   \
+      double derivative_filter_n, double setpoint_weight_p, double setpoint_weight_d,      \
       double continuous_period, double max_output_rate
 #define TREAD_PID_CONFIG_FORWARD                                                                \
   output_limits, anti_windup, tracking_time, unwind_tolerance, integral_zone, max_integral,     \
       derivative_on, derivative_filter_time, derivative_filter_n, setpoint_weight_p,           \
       setpoint_weight_d, continuous_period, max_output_rate
 #define TREAD_PID_CONFIG_ARGS                                                                   \
-  nb::kw_only(), "output_limits"_a = std::make_pair(-kInf, kInf), "anti_windup"_a = "clamping", \
+  nb::kw_only(), "output_limits"_a = std::make_pair(-kInf, kInf), "anti_windup"_a = AntiWindup::clamping, \
       "tracking_time"_a = nb::none(), "unwind_tolerance"_a = 0.0, "integral_zone"_a = kInf,    \
-      "max_integral"_a = kInf, "derivative_on"_a = "measurement",                               \
+      "max_integral"_a = kInf, "derivative_on"_a = DerivativeOn::measurement,                               \
       "derivative_filter_time"_a = 0.0, "derivative_filter_n"_a = 0.0,                          \
       "setpoint_weight_p"_a = 1.0, "setpoint_weight_d"_a = 1.0, "continuous_period"_a = 0.0,    \
       "max_output_rate"_a = kInf
