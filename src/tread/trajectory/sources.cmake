@@ -1,1 +1,6 @@
-# Sources of the trajectory layer: target_sources(tread PRIVATE src/tread/trajectory/<file>.cpp ...)
+# Sources of the trajectory layer.
+target_sources(tread PRIVATE
+  src/tread/trajectory/constraints.cpp
+  src/tread/trajectory/time_parameterization.cpp
+  src/tread/trajectory/jerk_limited.cpp
+  src/tread/trajectory/trajectory.cpp)

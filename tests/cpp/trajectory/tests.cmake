@@ -1,1 +1,3 @@
-# Tests of the trajectory layer: target_sources(tread_tests PRIVATE tests/cpp/trajectory/<file>_test.cpp ...)
+# Tests of the trajectory layer.
+target_sources(tread_tests PRIVATE
+  tests/cpp/trajectory/trajectory_test.cpp)

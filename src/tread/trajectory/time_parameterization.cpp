@@ -1,0 +1,525 @@
+// Time-optimal, exact time parameterization on an arc-length grid.
+// Equation numbers refer to docs/derivations/time_parameterization.md.
+#include "time_parameterization.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "tread/error.hpp"
+#include "tread/geometry/angle.hpp"
+
+namespace tread::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Relative slack on the feasibility checks of start and end velocity (rounding of v² only).
+constexpr double kFeasibilityTolerance = 1e-12;
+// Split points closer than this to an existing sample are snapped to it, meters.
+constexpr double kSnap = 1e-9;
+
+Trajectory::GridPoint interpolate(const Path& path, std::size_t i, double s) noexcept {
+  const auto ps = path.s();
+  const double f = (s - ps[i]) / (ps[i + 1] - ps[i]);
+  const auto lerp = [f](double a, double b) { return a + (b - a) * f; };
+  const double dheading = angle_difference(path.heading()[i + 1], path.heading()[i]);
+  return {s, lerp(path.x()[i], path.x()[i + 1]), lerp(path.y()[i], path.y()[i + 1]),
+          wrap_angle(path.heading()[i] + dheading * f),
+          lerp(path.curvature()[i], path.curvature()[i + 1])};
+}
+
+// ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
+
+// A limit u <= C / h(σ)^p with h linear and positive on the segment (eq. 9). The chord through
+// (0, start) and (1, end) is the tangent at the end where h is larger, so it lies below the curve
+// on the whole segment (eq. 10).
+struct Chord {
+  double start = kInf;
+  double end = kInf;
+};
+
+Chord chord(double c, double h0, double h1, int p) noexcept {
+  if (!(c < kInf)) return {};
+  const double hmax = std::max(h0, h1);
+  if (hmax <= 0.0) return {};
+  const double hp = p == 1 ? hmax : hmax * hmax;
+  const double at_max = c / hp;
+  const double other = c * (hmax + p * std::abs(h1 - h0)) / (hp * hmax);  // eq. 10
+  return h1 >= h0 ? Chord{other, at_max} : Chord{at_max, other};
+}
+
+// |κ| at both ends of a segment, inflated by the curvature margin (eq. 11); when κ changes sign
+// inside the segment |κ| is not linear, so both ends take the maximum.
+std::pair<double, double> abs_curvature(double k0, double k1, double margin) noexcept {
+  if (k0 * k1 < 0.0) {
+    const double m = std::max(std::abs(k0), std::abs(k1)) + margin;
+    return {m, m};
+  }
+  return {std::abs(k0) + margin, std::abs(k1) + margin};
+}
+
+struct SegmentLimits {
+  Chord max_velocity, zone, centripetal, angular, wheel_speed;
+  int zone_index = -1;
+  Chord min() const noexcept {
+    Chord out;
+    for (const Chord& ch : {max_velocity, zone, centripetal, angular, wheel_speed}) {
+      out.start = std::min(out.start, ch.start);
+      out.end = std::min(out.end, ch.end);
+    }
+    return out;
+  }
+};
+
+// Every velocity limit of segment j (diagnostics recompute this; the hot loop inlines the min).
+SegmentLimits limits_of_segment(const Grid& g, const Constraints& c, std::size_t j) {
+  SegmentLimits out;
+  const double ds = g.s(j + 1) - g.s(j);
+  const double margin = ds * std::abs(g.dcurvature[j + 1] - g.dcurvature[j]) / 8.0;
+  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), margin);
+  out.max_velocity = {c.max_velocity * c.max_velocity, c.max_velocity * c.max_velocity};
+  out.centripetal = chord(c.max_centripetal_acceleration, h0, h1, 1);
+  out.angular = chord(c.max_angular_velocity * c.max_angular_velocity, h0, h1, 2);
+  const double half = c.track_width / 2.0;
+  out.wheel_speed = chord(c.max_wheel_speed * c.max_wheel_speed, 1.0 + h0 * half, 1.0 + h1 * half, 2);
+  const double mid = 0.5 * (g.s(j) + g.s(j + 1));
+  for (std::size_t z = 0; z < c.velocity_zones.size(); ++z) {
+    const VelocityZone& zone = c.velocity_zones[z];
+    if (mid >= zone.start_distance && mid <= zone.end_distance) {
+      const double u = zone.max_velocity * zone.max_velocity;
+      if (u < out.zone.start) {
+        out.zone = {u, u};
+        out.zone_index = static_cast<int>(z);
+      }
+    }
+  }
+  return out;
+}
+
+// ---- Diagnostics -----------------------------------------------------------------------------
+
+std::string rounded(double x) { return format_number(std::round(x * 1e4) / 1e4); }
+std::string rounded_down(double x) { return format_number(std::floor(x * 1e4) / 1e4); }
+
+std::string where(const Path& path, double s) {
+  std::string out = "at distance " + rounded(s) + " m";
+  if (path.knot_s().size() >= 2) {
+    out += " (waypoint segment " + std::to_string(path.segment_at_distance(s)) + ")";
+  }
+  return out;
+}
+
+// The name of the limit that bounds node i, and its bound on u.
+std::pair<std::string, double> binding_limit(const SolveInput& in, std::size_t i) {
+  const Grid& g = *in.grid;
+  const Constraints& c = *in.constraints;
+  if (!in.hold.empty() && in.hold[i] == LimitKind::jerk_hold) {
+    return {"the speed held for the jerk ramp (max_jerk)", in.node_bound[i]};
+  }
+  std::string best_name = "max_velocity";
+  double best = kInf;
+  const auto consider = [&](const std::string& name, double u) {
+    if (u < best) {
+      best = u;
+      best_name = name;
+    }
+  };
+  const auto consider_segment = [&](std::size_t j, bool at_start) {
+    const SegmentLimits lim = limits_of_segment(g, c, j);
+    const auto pick = [at_start](const Chord& ch) { return at_start ? ch.start : ch.end; };
+    consider("max_velocity", pick(lim.max_velocity));
+    if (lim.zone_index >= 0) {
+      consider("velocity_zones[" + std::to_string(lim.zone_index) + "].max_velocity", pick(lim.zone));
+    }
+    consider("max_centripetal_acceleration", pick(lim.centripetal));
+    consider("max_angular_velocity", pick(lim.angular));
+    consider("max_wheel_speed", pick(lim.wheel_speed));
+  };
+  if (i > 0) consider_segment(i - 1, false);
+  if (i + 1 < g.size()) consider_segment(i, true);
+  if (in.node_bound[i] < best) return {"the jerk-limited speed limit (max_jerk)", in.node_bound[i]};
+  return {"the " + best_name + " limit", best};
+}
+
+// ---- The passes (eq. 5-8, 12-13) -------------------------------------------------------------
+
+struct Line {
+  double a, b, c;  // a u0 + b u1 <= c on one segment
+};
+
+// The rows of segment j: tangential acceleration (eq. 6) and, when enabled, the wheel
+// acceleration of both wheels at both ends (eq. 12). Returns the number of rows.
+std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, double decel,
+                         std::array<Line, 10>& rows) {
+  const Grid& g = *in.grid;
+  const double ds = g.s(j + 1) - g.s(j);
+  rows[0] = {-1.0, 1.0, 2.0 * accel * ds};
+  rows[1] = {1.0, -1.0, 2.0 * decel * ds};
+  std::size_t n = 2;
+  if (!in.wheel_acceleration_rows) return n;
+  const Constraints& c = *in.constraints;
+  const double half = c.track_width / 2.0;
+  const double dk = (g.curvature(j + 1) - g.curvature(j)) / ds;
+  const double limit = c.max_wheel_acceleration;
+  for (const double side : {-1.0, 1.0}) {
+    for (int e = 0; e < 2; ++e) {
+      const double k = g.curvature(j + static_cast<std::size_t>(e));
+      const double ce = 1.0 + side * k * half;
+      const double q = side * dk * half;
+      const double alpha = -ce / (2.0 * ds) + (e == 0 ? q : 0.0);
+      const double beta = ce / (2.0 * ds) + (e == 1 ? q : 0.0);
+      rows[n++] = {alpha, beta, limit};
+      rows[n++] = {-alpha, -beta, limit};
+    }
+  }
+  return n;
+}
+
+// Largest u0 >= 0 such that some u1 in [0, h1] satisfies every row (Fourier-Motzkin, eq. 13).
+double controllable_max(std::span<const Line> rows, double h1, double bound) noexcept {
+  std::array<std::pair<double, double>, 11> upper{};
+  std::array<std::pair<double, double>, 11> lower{};
+  std::size_t nu = 0;
+  std::size_t nl = 0;
+  upper[nu++] = {h1, 0.0};
+  lower[nl++] = {0.0, 0.0};
+  double best = bound;
+  for (const Line& r : rows) {
+    if (r.b > 0.0) {
+      upper[nu++] = {r.c / r.b, -r.a / r.b};
+    } else if (r.b < 0.0) {
+      lower[nl++] = {r.c / r.b, -r.a / r.b};
+    } else if (r.a > 0.0) {
+      best = std::min(best, r.c / r.a);
+    }
+  }
+  for (std::size_t p = 0; p < nl; ++p) {
+    for (std::size_t q = 0; q < nu; ++q) {
+      const double coef = lower[p].second - upper[q].second;
+      if (coef > 0.0) best = std::min(best, (upper[q].first - lower[p].first) / coef);
+    }
+  }
+  return std::max(best, 0.0);
+}
+
+// Largest u1 in [0, h1] reachable from u0 under every row.
+double reachable_max(std::span<const Line> rows, double u0, double h1) noexcept {
+  double hi = h1;
+  double lo = 0.0;
+  for (const Line& r : rows) {
+    if (r.b > 0.0) {
+      hi = std::min(hi, (r.c - r.a * u0) / r.b);
+    } else if (r.b < 0.0) {
+      lo = std::max(lo, (r.c - r.a * u0) / r.b);
+    }
+  }
+  return hi >= lo ? hi : lo;
+}
+
+}  // namespace
+
+Grid build_grid(const Path& path, std::span<const double> splits) {
+  const auto ps = path.s();
+  const std::size_t n = path.size();
+  Grid g;
+  g.points.reserve(n + splits.size() + 8);
+  g.dcurvature.reserve(n + splits.size() + 8);
+  const auto push_sample = [&](std::size_t i) {
+    g.points.push_back({ps[i], path.x()[i], path.y()[i], path.heading()[i], path.curvature()[i]});
+    g.dcurvature.push_back(path.dcurvature()[i]);
+  };
+  const auto push_at = [&](std::size_t i, double s) {
+    g.points.push_back(interpolate(path, i, s));
+    const double f = (s - ps[i]) / (ps[i + 1] - ps[i]);
+    g.dcurvature.push_back(path.dcurvature()[i] + (path.dcurvature()[i + 1] - path.dcurvature()[i]) * f);
+  };
+  // Points strictly inside (a, b) of path segment i, evenly spaced at most kMaxGridSpacing apart.
+  const auto subdivide = [&](std::size_t i, double a, double b) {
+    const double pieces = std::ceil((b - a) / kMaxGridSpacing);
+    if (pieces <= 1.0) return;
+    const auto m = static_cast<std::size_t>(pieces);
+    for (std::size_t q = 1; q < m; ++q) {
+      push_at(i, a + (b - a) * static_cast<double>(q) / static_cast<double>(m));
+    }
+  };
+  std::size_t k = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    push_sample(i);
+    const double s0 = ps[i];
+    const double s1 = ps[i + 1];
+    while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
+    double start = s0;
+    while (k < splits.size() && splits[k] < s1 - kSnap) {
+      const double p = splits[k++];
+      subdivide(i, start, p);
+      push_at(i, p);
+      start = p;
+    }
+    subdivide(i, start, s1);
+  }
+  push_sample(n - 1);
+  return g;
+}
+
+SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
+  const std::size_t segments = g.size() - 1;
+  SegmentBounds out;
+  out.start.resize(segments);
+  out.end.resize(segments);
+  const double u_max = c.max_velocity * c.max_velocity;
+  const double lateral = c.max_centripetal_acceleration;
+  const double omega2 = c.max_angular_velocity * c.max_angular_velocity;
+  const double wheel2 = c.max_wheel_speed * c.max_wheel_speed;
+  const double half = c.track_width / 2.0;
+  const bool has_lateral = lateral < kInf;
+  const bool has_angular = omega2 < kInf;
+  const bool has_wheel = wheel2 < kInf;
+  for (std::size_t j = 0; j < segments; ++j) {
+    const double ds = g.s(j + 1) - g.s(j);
+    const double margin = ds * std::abs(g.dcurvature[j + 1] - g.dcurvature[j]) / 8.0;  // eq. 11
+    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), margin);
+    double b0 = u_max;
+    double b1 = u_max;
+    const auto take = [&](const Chord& ch) {
+      b0 = std::min(b0, ch.start);
+      b1 = std::min(b1, ch.end);
+    };
+    if (has_lateral) take(chord(lateral, h0, h1, 1));
+    if (has_angular) take(chord(omega2, h0, h1, 2));
+    if (has_wheel) take(chord(wheel2, 1.0 + h0 * half, 1.0 + h1 * half, 2));
+    out.start[j] = b0;
+    out.end[j] = b1;
+  }
+  // Velocity zones: constant bounds on the segments whose midpoint lies in the zone.
+  for (const VelocityZone& zone : c.velocity_zones) {
+    const double u = zone.max_velocity * zone.max_velocity;
+    const auto first = std::lower_bound(
+        g.points.begin(), g.points.end(), zone.start_distance,
+        [](const Trajectory::GridPoint& p, double s) { return p.s < s; });
+    auto j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(first - g.points.begin() - 1, 0));
+    for (; j < segments; ++j) {
+      const double mid = 0.5 * (g.s(j) + g.s(j + 1));
+      if (mid > zone.end_distance) break;
+      if (mid >= zone.start_distance) {
+        out.start[j] = std::min(out.start[j], u);
+        out.end[j] = std::min(out.end[j], u);
+      }
+    }
+  }
+  return out;
+}
+
+Plan solve(const SolveInput& in) {
+  const Grid& g = *in.grid;
+  const Constraints& c = *in.constraints;
+  const Path& path = *in.path;
+  const std::size_t n = g.size();
+  const std::size_t last = n - 1;
+  const std::vector<double>& bound = in.node_bound;
+  const double accel0 = c.max_acceleration;
+  const double decel0 = c.deceleration();
+  const bool per_segment = !in.accel.empty();
+  const auto accel = [&](std::size_t j) { return per_segment ? in.accel[j] : accel0; };
+  const auto decel = [&](std::size_t j) { return per_segment ? in.decel[j] : decel0; };
+  const double v0 = c.start_velocity;
+  const double v1 = c.end_velocity;
+  const double u_start = v0 * v0;
+  const double u_end = v1 * v1;
+  const double tol = 1.0 + kFeasibilityTolerance;
+
+  if (u_start > bound[0] * tol) {
+    const auto [name, u] = binding_limit(in, 0);
+    throw_invalid("start_velocity",
+                  "<= " + rounded_down(std::sqrt(u)) + " m/s (" + name + " " + where(path, 0.0) + ")",
+                  v0);
+  }
+  if (u_end > bound[last] * tol) {
+    const auto [name, u] = binding_limit(in, last);
+    throw_invalid("end_velocity",
+                  "<= " + rounded_down(std::sqrt(u)) + " m/s (" + name + " " +
+                      where(path, g.s(last)) + ")",
+                  v1);
+  }
+
+  // Backward pass: h[i] is the largest u at node i from which the end is still reachable (eq. 7).
+  std::vector<double> h(n);
+  h[last] = std::min(bound[last], u_end);
+  std::array<Line, 10> rows{};
+  if (!in.wheel_acceleration_rows) {
+    for (std::size_t j = last; j-- > 0;) {
+      h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel(j) * (g.s(j + 1) - g.s(j)));
+    }
+  } else {
+    for (std::size_t j = last; j-- > 0;) {
+      const std::size_t m = segment_rows(in, j, accel(j), decel(j), rows);
+      h[j] = controllable_max(std::span<const Line>(rows.data(), m), h[j + 1], bound[j]);
+    }
+  }
+
+  // Diagnostics for a start that cannot slow down in time: follow the chain of binding nodes.
+  const auto explain_backward = [&](std::size_t from) {
+    std::size_t origin = from;
+    while (origin < last && h[origin] < bound[origin]) ++origin;
+    // h[origin] == bound[origin]: that node's limit propagates back to `from`.
+    const auto [name, u] = binding_limit(in, origin);
+    std::string rule = "<= " + rounded_down(std::sqrt(h[from])) + " m/s to slow down in time for ";
+    if (origin == last && h[last] < bound[last]) {
+      rule += "end_velocity " + rounded(v1) + " m/s at the end of the path (" + rounded(g.s(last)) + " m)";
+    } else {
+      rule += name + " " + where(path, g.s(origin));
+    }
+    rule += " with max_deceleration " + rounded(decel0) + " m/s²";
+    if (in.wheel_acceleration_rows) rule += " and max_wheel_acceleration " + rounded(c.max_wheel_acceleration) + " m/s²";
+    return rule;
+  };
+  if (u_start > h[0] * tol) throw_invalid("start_velocity", explain_backward(0), v0);
+  if (!in.hold.empty()) {
+    for (std::size_t i = 0; i < n && in.hold[i] == LimitKind::jerk_hold && g.s(i) < 0.5 * g.s(last); ++i) {
+      if (u_start > h[i] * tol) {
+        throw_invalid("start_velocity",
+                      explain_backward(i) + " (with max_jerk it is held for the first " +
+                          rounded(g.s(i)) + " m)",
+                      v0);
+      }
+    }
+  }
+
+  // Forward pass: the greedy largest reachable u at every node (eq. 8).
+  std::vector<double> u(n);
+  u[0] = u_start;
+  if (!in.wheel_acceleration_rows) {
+    for (std::size_t j = 0; j < last; ++j) {
+      u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * accel(j) * (g.s(j + 1) - g.s(j)));
+    }
+  } else {
+    for (std::size_t j = 0; j < last; ++j) {
+      const std::size_t m = segment_rows(in, j, accel(j), decel(j), rows);
+      u[j + 1] = reachable_max(std::span<const Line>(rows.data(), m), u[j], h[j + 1]);
+    }
+  }
+
+  const auto explain_forward = [&](std::size_t to) {
+    std::size_t origin = to;
+    while (origin > 0 && u[origin] < h[origin]) --origin;
+    std::string rule = "<= " + rounded_down(std::sqrt(u[to])) + " m/s, the fastest reachable " +
+                       (to == last ? std::string("at the end of the path (") + rounded(g.s(last)) + " m)"
+                                   : "at " + rounded(g.s(to)) + " m") +
+                       " accelerating at max_acceleration " + rounded(accel0) + " m/s²";
+    if (in.wheel_acceleration_rows) rule += " and max_wheel_acceleration " + rounded(c.max_wheel_acceleration) + " m/s²";
+    if (origin == 0) {
+      rule += " from start_velocity " + rounded(v0) + " m/s";
+    } else {
+      const auto [name, ub] = binding_limit(in, origin);
+      rule += " after " + name + " " + where(path, g.s(origin));
+    }
+    return rule;
+  };
+  if (u[last] * tol < u_end) throw_invalid("end_velocity", explain_forward(last), v1);
+  if (!in.hold.empty()) {
+    for (std::size_t i = last; i > 0 && in.hold[i] == LimitKind::jerk_hold && g.s(i) > 0.5 * g.s(last); --i) {
+      if (u[i] * tol < u_end) {
+        throw_invalid("end_velocity",
+                      explain_forward(i) + " (with max_jerk it is held for the last " +
+                          rounded(g.s(last) - g.s(i)) + " m)",
+                      v1);
+      }
+    }
+  }
+  u[last] = u_end;
+
+  // Speeds, times and accelerations: v² linear in s on each segment (eq. 4).
+  Plan plan;
+  plan.v.resize(n);
+  plan.t.resize(n);
+  plan.a.resize(last);
+  for (std::size_t i = 0; i < n; ++i) plan.v[i] = std::sqrt(u[i]);
+  plan.v[0] = v0;
+  plan.v[last] = v1;
+  double t = 0.0;
+  plan.t[0] = 0.0;
+  for (std::size_t j = 0; j < last; ++j) {
+    const double ds = g.s(j + 1) - g.s(j);
+    const double dt = 2.0 * ds / (plan.v[j] + plan.v[j + 1]);  // eq. 4
+    plan.a[j] = (plan.v[j + 1] - plan.v[j]) / dt;
+    t += dt;
+    plan.t[j + 1] = t;
+  }
+  return plan;
+}
+
+Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bool reversed,
+                           const SegmentBounds* bounds) {
+  const std::size_t n = grid.size();
+  std::vector<Trajectory::Segment> segments;
+  segments.reserve(n + 16);
+  const double accel = c.max_acceleration;
+  const double decel = c.deceleration();
+  double t = 0.0;
+  // Appends the constant-acceleration piece from (s0, u0) to (s1, u1) starting at time t (eq. 4).
+  const auto append = [&](double s0, double v0, double s1, double v1, std::size_t j) {
+    const double dt = 2.0 * (s1 - s0) / (v0 + v1);
+    segments.push_back({t, s0, v0, (v1 - v0) / dt, 0.0, j});
+    t += dt;
+  };
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const double s0 = grid.s(j);
+    const double s1 = grid.s(j + 1);
+    const double v0 = plan.v[j];
+    const double v1 = plan.v[j + 1];
+    if (bounds == nullptr) {
+      append(s0, v0, s1, v1, j);
+      continue;
+    }
+    // Inside the segment the exact optimum is the lowest of three lines in u = v² (eq. 13a):
+    // accelerating from the start, braking into the end, and the chord bound.
+    const double ds = s1 - s0;
+    const double u0 = v0 * v0;
+    const double u1 = v1 * v1;
+    const double f0 = u0, fs = 2.0 * accel;                 // F(σ) = f0 + fs σ
+    const double b0 = u1 + 2.0 * decel * ds, bs = -2.0 * decel;  // B(σ)
+    const double c0 = bounds->start[j], cs = (bounds->end[j] - bounds->start[j]) / ds;  // C(σ)
+    const auto lowest = [&](double x) { return std::min({f0 + fs * x, b0 + bs * x, c0 + cs * x}); };
+    std::array<double, 3> cross{};
+    std::size_t count = 0;
+    const auto consider = [&](double a0, double as, double z0, double zs) {
+      if (as == zs) return;
+      const double x = (z0 - a0) / (as - zs);
+      if (x > ds * 1e-9 && x < ds * (1.0 - 1e-9)) {
+        // A breakpoint of the lower envelope only if the third line is not lower there.
+        if (a0 + as * x <= lowest(x) * (1.0 + 1e-12)) cross[count++] = x;
+      }
+    };
+    if (std::isfinite(c0) && std::isfinite(cs)) {
+      consider(f0, fs, b0, bs);
+      consider(f0, fs, c0, cs);
+      consider(b0, bs, c0, cs);
+    } else {
+      consider(f0, fs, b0, bs);
+    }
+    for (std::size_t a = 1; a < count; ++a) {  // at most 3 entries: insertion sort
+      for (std::size_t b = a; b > 0 && cross[b] < cross[b - 1]; --b) std::swap(cross[b], cross[b - 1]);
+    }
+    double s_prev = s0;
+    double v_prev = v0;
+    for (std::size_t q = 0; q < count; ++q) {
+      const double x = cross[q];
+      const double u = lowest(x);
+      // Keep only breakpoints that lift the speed above the straight line between the nodes.
+      if (!(u > (u0 + (u1 - u0) * x / ds) * (1.0 + 1e-12)) || s0 + x <= s_prev) continue;
+      const double v = std::sqrt(u);
+      append(s_prev, v_prev, s0 + x, v, j);
+      s_prev = s0 + x;
+      v_prev = v;
+    }
+    append(s_prev, v_prev, s1, v1, j);
+  }
+  const double a_last = segments.back().a;
+  segments.push_back({t, grid.s(n - 1), plan.v[n - 1], a_last, 0.0, n - 1});
+  return TrajectoryBuilder::single(std::move(grid.points), std::move(segments), reversed,
+                                   c.track_width, t);
+}
+
+}  // namespace tread::detail

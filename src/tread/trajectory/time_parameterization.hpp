@@ -1,0 +1,92 @@
+#pragma once
+// Internal: the time parameterization of a Path (docs/derivations/time_parameterization.md).
+// Not installed; Trajectory::generate is the public entry point.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "tread/path/path.hpp"
+#include "tread/trajectory/constraints.hpp"
+#include "tread/trajectory/trajectory.hpp"
+
+namespace tread::detail {
+
+/** The arc-length grid the parameterization runs on: the path's samples plus split points. */
+struct Grid {
+  std::vector<Trajectory::GridPoint> points;  // s, x, y, heading, curvature per node
+  std::vector<double> dcurvature;             // the path's dcurvature/ds per node, 1/m²
+  std::size_t size() const noexcept { return points.size(); }
+  double s(std::size_t i) const noexcept { return points[i].s; }
+  double curvature(std::size_t i) const noexcept { return points[i].curvature; }
+};
+
+/** Longest grid segment, meters; longer path segments are split evenly (eq. 14). */
+inline constexpr double kMaxGridSpacing = 0.02;
+
+/**
+ * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted and
+ * segments longer than kMaxGridSpacing divided. Inserted points interpolate the path linearly, so
+ * the grid describes exactly the same curve as the path.
+ */
+Grid build_grid(const Path& path, std::span<const double> splits);
+
+/** Which limit bounds the speed at a node (for diagnostics). */
+enum class LimitKind { none, max_velocity, velocity_zone, centripetal, angular, wheel_speed, jerk_hold };
+
+/** Result of the jerk-free parameterization on a grid. */
+struct Plan {
+  std::vector<double> v;   // speed at each node, m/s
+  std::vector<double> t;   // time at each node, s
+  std::vector<double> a;   // tangential acceleration on each segment, m/s² (size n - 1)
+};
+
+/**
+ * Per-segment chord bounds on u = v² (eq. 9-11): T0[j] at the start of segment j, T1[j] at its
+ * end, such that u linear in s between T0 and T1 stays below every velocity limit on the segment.
+ */
+struct SegmentBounds {
+  std::vector<double> start, end;
+};
+SegmentBounds segment_bounds(const Grid& grid, const Constraints& c);
+
+/** Options of one solve (the jerk-limited mode tightens them). */
+struct SolveInput {
+  const Grid* grid = nullptr;
+  const Constraints* constraints = nullptr;
+  const Path* path = nullptr;        // for diagnostics (waypoint segments)
+  std::vector<double> node_bound;    // u <= node_bound[i]
+  std::vector<LimitKind> hold;       // optional: nodes whose bound is a jerk hold (else empty)
+  std::vector<double> accel;         // optional per-segment acceleration limit (else constant)
+  std::vector<double> decel;         // optional per-segment deceleration limit (else constant)
+  bool wheel_acceleration_rows = false;  // apply the exact wheel acceleration rows (eq. 12)
+};
+
+/**
+ * Forward-backward passes (eq. 5-8, 12-13) and the node times.
+ * @throws InvalidArgument when the start or end velocity is infeasible, naming the constraint.
+ */
+Plan solve(const SolveInput& input);
+
+/**
+ * Builds the public object from a jerk-free plan (one part). With bounds (and no wheel
+ * acceleration rows) each segment is refined to the exact optimum inside it (eq. 13a).
+ */
+Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bool reversed,
+                           const SegmentBounds* bounds);
+
+
+/** The jerk-limited trajectory (eq. 15-20). */
+Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool reversed,
+                             double jerk_free_duration);
+
+}  // namespace tread::detail
+
+namespace tread {
+/** The one place that assembles a Trajectory's private storage. */
+struct TrajectoryBuilder {
+  /** A one-part trajectory; segments end with a terminal entry at t = duration. */
+  static Trajectory single(std::vector<Trajectory::GridPoint> grid,
+                           std::vector<Trajectory::Segment> segments, bool reversed,
+                           double track_width, double jerk_free_duration);
+};
+}  // namespace tread

@@ -1,0 +1,260 @@
+#include "tread/trajectory/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "time_parameterization.hpp"
+#include "tread/error.hpp"
+#include "tread/geometry/angle.hpp"
+
+namespace tread {
+namespace {
+
+std::string rounded(double x) { return format_number(std::round(x * 1e6) / 1e6); }
+
+// Velocity zone boundaries inside (0, length): the grid gets a node at each (eq. 14).
+std::vector<double> zone_splits(const Constraints& c, double length) {
+  std::vector<double> splits;
+  for (const VelocityZone& zone : c.velocity_zones) {
+    for (const double s : {zone.start_distance, zone.end_distance}) {
+      if (s > 0.0 && s < length) splits.push_back(s);
+    }
+  }
+  std::sort(splits.begin(), splits.end());
+  return splits;
+}
+
+void validate_against_path(const Constraints& c, const Path& path) {
+  for (std::size_t i = 0; i < c.velocity_zones.size(); ++i) {
+    const double start = c.velocity_zones[i].start_distance;
+    if (!(start < path.length())) {
+      throw_invalid("velocity_zones[" + std::to_string(i) + "].start_distance",
+                    "< the path length " + format_number(path.length()) + " m", start);
+    }
+  }
+}
+
+Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool reversed) {
+  const std::vector<double> splits = zone_splits(c, path.length());
+  detail::Grid grid = detail::build_grid(path, splits);
+  const detail::SegmentBounds bounds = detail::segment_bounds(grid, c);
+  const std::size_t n = grid.size();
+  detail::SolveInput in;
+  in.grid = &grid;
+  in.constraints = &c;
+  in.path = &path;
+  in.node_bound.resize(n);
+  // A node is bounded by the chords of both segments that meet there (eq. 10).
+  in.node_bound[0] = bounds.start[0];
+  for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(bounds.end[i - 1], bounds.start[i]);
+  in.node_bound[n - 1] = bounds.end[n - 2];
+  in.wheel_acceleration_rows = std::isfinite(c.max_wheel_acceleration);
+  const detail::Plan plan = detail::solve(in);
+  return detail::make_trajectory(std::move(grid), plan, c, reversed,
+                                 in.wheel_acceleration_rows ? nullptr : &bounds);
+}
+
+}  // namespace
+
+Trajectory TrajectoryBuilder::single(std::vector<Trajectory::GridPoint> grid,
+                                     std::vector<Trajectory::Segment> segments, bool reversed,
+                                     double track_width, double jerk_free_duration) {
+  Trajectory out;
+  Trajectory::Part part;
+  part.duration = segments.back().t;
+  part.length = grid.back().s;
+  part.reversed = reversed;
+  part.half_track = track_width / 2.0;
+  part.grid = std::move(grid);
+  part.segments = std::move(segments);
+  out.duration_ = part.duration;
+  out.length_ = part.length;
+  out.jerk_free_duration_ = jerk_free_duration;
+  out.parts_.push_back(std::move(part));
+  return out;
+}
+
+Trajectory Trajectory::generate(const Path& path, const Constraints& constraints) {
+  constraints.validate();
+  validate_against_path(constraints, path);
+  const bool reversed = constraints.reversed || path.reversed();
+  if (std::isfinite(constraints.max_jerk)) {
+    Constraints jerk_free = constraints;
+    jerk_free.max_jerk = Constraints::kNoLimit;
+    const double optimum = generate_jerk_free(path, jerk_free, reversed).duration();
+    return detail::make_jerk_limited(path, constraints, reversed, optimum);
+  }
+  return generate_jerk_free(path, constraints, reversed);
+}
+
+Trajectory Trajectory::join(std::span<const Trajectory> parts) {
+  if (parts.empty()) throw_invalid("parts size", "at least 1", 0.0);
+  constexpr double kVelocityTolerance = 1e-9;
+  constexpr double kPositionTolerance = 1e-6;
+  constexpr double kHeadingTolerance = 1e-6;
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    const TrajectoryState end = parts[i - 1].end_state();
+    const TrajectoryState start = parts[i].start_state();
+    const std::string name = "parts[" + std::to_string(i) + "]";
+    const std::string previous = "parts[" + std::to_string(i - 1) + "]";
+    if (!(std::abs(start.velocity - end.velocity) <= kVelocityTolerance)) {
+      throw_invalid(name + " start velocity",
+                    "equal to the end velocity of " + previous + " (" + rounded(end.velocity) +
+                        " m/s) to chain the motion; generate it with start_velocity = the previous "
+                        "end_velocity",
+                    start.velocity);
+    }
+    const double gap = std::hypot(start.pose.x - end.pose.x, start.pose.y - end.pose.y);
+    if (!(gap <= kPositionTolerance)) {
+      throw_invalid(name + " start position offset", "<= 1e-6 m from the end of " + previous +
+                        " (" + rounded(end.pose.x) + ", " + rounded(end.pose.y) + ")",
+                    gap);
+    }
+    if (!(std::abs(angle_difference(start.pose.heading, end.pose.heading)) <= kHeadingTolerance)) {
+      throw_invalid(name + " start heading",
+                    "equal to the end heading of " + previous + " (" + rounded(end.pose.heading) + " rad)",
+                    start.pose.heading);
+    }
+    const double w0 = parts[i - 1].parts_.front().half_track * 2.0;
+    const double w1 = parts[i].parts_.front().half_track * 2.0;
+    if (w0 != w1) {
+      throw_invalid(name + " track_width", "equal to the track_width of " + previous + " (" +
+                        format_number(w0) + " m)", w1);
+    }
+  }
+  Trajectory out;
+  for (const Trajectory& trajectory : parts) {
+    for (const Part& part : trajectory.parts_) {
+      Part copy = part;
+      copy.t_offset += out.duration_;
+      copy.s_offset += out.length_;
+      out.parts_.push_back(std::move(copy));
+    }
+    out.duration_ += trajectory.duration_;
+    out.length_ += trajectory.length_;
+    out.jerk_free_duration_ += trajectory.jerk_free_duration_;
+  }
+  return out;
+}
+
+Trajectory Trajectory::then(const Trajectory& next) const {
+  const Trajectory both[] = {*this, next};
+  return join(both);
+}
+
+std::size_t Trajectory::size() const noexcept {
+  std::size_t n = 0;
+  for (const Part& part : parts_) n += part.segments.size() - 1;
+  return n;
+}
+
+TrajectoryState Trajectory::sample_part(const Part& part, double t) const noexcept {
+  const std::vector<Segment>& segs = part.segments;
+  const std::vector<GridPoint>& grid = part.grid;
+  t = std::clamp(t, 0.0, part.duration);
+  // The piece holding t: the last with start time <= t (the terminal entry at t = duration).
+  const auto it = std::upper_bound(segs.begin(), segs.end(), t,
+                                   [](double x, const Segment& seg) { return x < seg.t; });
+  const std::size_t k = static_cast<std::size_t>(it - segs.begin()) - 1;
+  const Segment& seg = segs[k];
+  const double tau = t - seg.t;
+  // Closed-form motion along s (eq. 4 and eq. 18): exact between stored states.
+  double s = seg.s + tau * (seg.v + tau * (seg.a / 2.0 + tau * seg.j / 6.0));
+  double v = seg.v + tau * (seg.a + tau * seg.j / 2.0);
+  const double a = seg.a + tau * seg.j;
+  if (k + 1 < segs.size()) s = std::min(s, segs[k + 1].s);
+  s = std::max(s, seg.s);
+  v = std::max(v, 0.0);
+
+  std::size_t g = std::min(seg.grid, grid.size() - 2);
+  while (g + 2 < grid.size() && grid[g + 1].s < s) ++g;
+  const GridPoint& p0 = grid[g];
+  const GridPoint& p1 = grid[g + 1];
+  const double ds = p1.s - p0.s;
+  const double f = std::clamp((s - p0.s) / ds, 0.0, 1.0);
+  const double kappa = p0.curvature + (p1.curvature - p0.curvature) * f;
+  const double dkappa = (p1.curvature - p0.curvature) / ds;
+  double heading = p0.heading + angle_difference(p1.heading, p0.heading) * f;
+  const double sign = part.reversed ? -1.0 : 1.0;
+  if (part.reversed) heading += kPi;
+
+  TrajectoryState out;
+  out.t = t + part.t_offset;
+  out.s = s + part.s_offset;
+  out.pose = Pose2::make(p0.x + (p1.x - p0.x) * f, p0.y + (p1.y - p0.y) * f, heading);
+  out.velocity = sign * v;
+  out.acceleration = sign * a;
+  out.jerk = sign * seg.j;
+  out.curvature = sign * kappa;
+  // ω = v κ in either direction; α = dω/dt = a κ + v² dκ/ds (eq. 3).
+  out.angular_velocity = v * kappa;
+  const double angular_acceleration = a * kappa + v * v * dkappa;
+  out.left_velocity = out.velocity - out.angular_velocity * part.half_track;
+  out.right_velocity = out.velocity + out.angular_velocity * part.half_track;
+  out.left_acceleration = out.acceleration - angular_acceleration * part.half_track;
+  out.right_acceleration = out.acceleration + angular_acceleration * part.half_track;
+  return out;
+}
+
+TrajectoryState Trajectory::sample(double t) const noexcept {
+  if (!(t > 0.0)) t = 0.0;
+  if (parts_.size() == 1) return sample_part(parts_.front(), t);
+  // The last part starting at or before t.
+  std::size_t p = parts_.size() - 1;
+  while (p > 0 && parts_[p].t_offset > t) --p;
+  return sample_part(parts_[p], t - parts_[p].t_offset);
+}
+
+void Trajectory::sample_many(std::span<const double> times, std::span<TrajectoryState> out) const noexcept {
+  const std::size_t n = std::min(times.size(), out.size());
+  for (std::size_t i = 0; i < n; ++i) out[i] = sample(times[i]);
+}
+
+double Trajectory::time_at_distance(double s) const noexcept {
+  if (!(s > 0.0)) return 0.0;
+  s = std::min(s, length_);
+  std::size_t p = 0;
+  while (p + 1 < parts_.size() && parts_[p + 1].s_offset < s) ++p;
+  const Part& part = parts_[p];
+  const double local = std::min(s - part.s_offset, part.length);
+  const std::vector<Segment>& segs = part.segments;
+  // The first piece whose end reaches local.
+  const auto it = std::lower_bound(segs.begin(), segs.end(), local,
+                                   [](const Segment& seg, double x) { return seg.s < x; });
+  if (it == segs.begin()) return part.t_offset;
+  const std::size_t k = static_cast<std::size_t>(it - segs.begin()) - 1;
+  const Segment& seg = segs[k];
+  const double span_t = segs[k + 1].t - seg.t;
+  const double target = local - seg.s;
+  double tau = 0.0;
+  if (seg.j == 0.0) {
+    // Inverse of eq. 4, in the form without cancellation.
+    const double disc = std::max(seg.v * seg.v + 2.0 * seg.a * target, 0.0);
+    const double denominator = seg.v + std::sqrt(disc);
+    tau = denominator > 0.0 ? 2.0 * target / denominator : span_t;
+  } else {
+    // s(τ) is monotone on the piece: safeguarded Newton on [0, span_t].
+    double lo = 0.0;
+    double hi = span_t;
+    tau = 0.5 * span_t;
+    for (int iteration = 0; iteration < 60; ++iteration) {
+      const double value = tau * (seg.v + tau * (seg.a / 2.0 + tau * seg.j / 6.0)) - target;
+      if (value > 0.0) hi = tau; else lo = tau;
+      const double slope = seg.v + tau * (seg.a + tau * seg.j / 2.0);
+      double next = slope > 0.0 ? tau - value / slope : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (std::abs(next - tau) <= 1e-15 * std::max(1.0, span_t)) {
+        tau = next;
+        break;
+      }
+      tau = next;
+    }
+  }
+  return part.t_offset + seg.t + std::clamp(tau, 0.0, span_t);
+}
+
+}  // namespace tread

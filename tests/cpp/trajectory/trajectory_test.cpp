@@ -1,0 +1,202 @@
+#include "tread/trajectory/trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "trajectory_test_support.hpp"
+
+using tread::Constraints;
+using tread::Path;
+using tread::Trajectory;
+using tread::TrajectoryState;
+using tread::VelocityZone;
+using namespace tread::testing;
+
+namespace {
+
+Constraints basic(double v = 3.0, double a = 2.5) {
+  Constraints c;
+  c.max_velocity = v;
+  c.max_acceleration = a;
+  return c;
+}
+
+}  // namespace
+
+TEST(Trajectory, StraightLineTakesTheTrapezoidTime) {
+  const Path path = make_path({line_piece(5.0)});
+  const Trajectory trajectory = Trajectory::generate(path, basic(3.0, 2.5));
+  // Accelerate 1.2 s over 1.8 m, cruise 1.4 m at 3 m/s, brake 1.2 s.
+  EXPECT_NEAR(trajectory.duration(), 2.4 + 1.4 / 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(trajectory.length(), 5.0);
+  EXPECT_DOUBLE_EQ(trajectory.jerk_free_duration(), trajectory.duration());
+  const TrajectoryState mid = trajectory.sample(trajectory.duration() / 2);
+  EXPECT_NEAR(mid.velocity, 3.0, 1e-9);
+  EXPECT_NEAR(mid.s, 2.5, 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.6).velocity, 1.5, 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.6).s, 0.5 * 2.5 * 0.36, 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.6).acceleration, 2.5, 1e-12);
+}
+
+TEST(Trajectory, ShortLineMakesATriangleWithSeparateDeceleration) {
+  const Path path = make_path({line_piece(2.0)});
+  Constraints c = basic(3.0, 2.0);
+  c.max_deceleration = 4.0;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  // Peak v with v²/(2·2) + v²/(2·4) = 2: v² = 16/3.
+  const double peak = std::sqrt(16.0 / 3.0);
+  EXPECT_NEAR(trajectory.duration(), peak / 2.0 + peak / 4.0, 1e-9);
+  EXPECT_NEAR(trajectory.sample(peak / 2.0).velocity, peak, 1e-9);
+  EXPECT_DOUBLE_EQ(trajectory.sample(trajectory.duration() - 0.01).acceleration, -4.0);
+}
+
+TEST(Trajectory, CircleAtTheCentripetalLimitHoldsConstantSpeed) {
+  const double radius = 2.0;
+  const Path path = make_path({arc_piece(radius, tread::kPi)});
+  Constraints c = basic(3.0, 2.5);
+  c.max_centripetal_acceleration = 2.0;
+  c.start_velocity = std::sqrt(2.0 * radius);
+  c.end_velocity = c.start_velocity;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  EXPECT_NEAR(trajectory.duration(), path.length() / std::sqrt(2.0 * radius), 1e-9);
+  for (double t = 0.0; t < trajectory.duration(); t += 0.05) {
+    const TrajectoryState st = trajectory.sample(t);
+    EXPECT_NEAR(st.velocity, 2.0, 1e-9);
+    EXPECT_NEAR(st.angular_velocity, 1.0, 1e-9);
+    EXPECT_NEAR(st.acceleration, 0.0, 1e-9);
+  }
+}
+
+TEST(Trajectory, CircleFromRestReachesTheLimitSpeedAndStops) {
+  const double radius = 1.5;
+  const Path path = make_path({arc_piece(radius, 2.0 * tread::kPi)});
+  Constraints c = basic(3.0, 2.5);
+  c.max_centripetal_acceleration = 2.0;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  const double cruise = std::sqrt(2.0 * radius);
+  const double ramp = cruise / 2.5;
+  EXPECT_NEAR(trajectory.duration(), 2.0 * ramp + (path.length() - cruise * ramp) / cruise, 1e-9);
+  EXPECT_NEAR(trajectory.sample(trajectory.duration() / 2).velocity, cruise, 1e-9);
+}
+
+TEST(Trajectory, WheelSpeedLimitOnACircleSlowsTheCenter) {
+  const double radius = 1.0;
+  const Path path = make_path({arc_piece(-radius, tread::kPi)});
+  Constraints c = basic(3.0, 2.5);
+  c.track_width = 0.6;
+  c.max_wheel_speed = 2.0;
+  c.start_velocity = 2.0 / (1.0 + 0.3 / radius);
+  c.end_velocity = c.start_velocity;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  const TrajectoryState st = trajectory.sample(0.3);
+  EXPECT_NEAR(st.velocity, 2.0 / 1.3, 1e-9);
+  // A right turn: the left wheel is the outer one and runs at the limit.
+  EXPECT_NEAR(st.left_velocity, 2.0, 1e-9);
+  EXPECT_NEAR(st.right_velocity, 2.0 / 1.3 * 0.7, 1e-9);
+  EXPECT_NEAR(st.curvature, -1.0, 1e-12);
+}
+
+TEST(Trajectory, AngularVelocityLimitOnACircle) {
+  const Path path = make_path({arc_piece(0.5, tread::kPi)});
+  Constraints c = basic(3.0, 2.5);
+  c.max_angular_velocity = 2.0;
+  c.start_velocity = 1.0;
+  c.end_velocity = 1.0;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  EXPECT_NEAR(trajectory.duration(), path.length(), 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.5).angular_velocity, 2.0, 1e-9);
+}
+
+TEST(Trajectory, VelocityZoneCapsTheSpeedInsideOnly) {
+  const Path path = make_path({line_piece(10.0)});
+  Constraints c = basic(3.0, 2.5);
+  c.velocity_zones = {{.start_distance = 4.0, .end_distance = 6.0, .max_velocity = 1.0}};
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  EXPECT_NEAR(trajectory.sample(trajectory.time_at_distance(4.0)).velocity, 1.0, 1e-9);
+  EXPECT_NEAR(trajectory.sample(trajectory.time_at_distance(5.0)).velocity, 1.0, 1e-9);
+  // 3 m/s is reached at 1.8 m; braking from 3 to 1 takes (9 - 1) / 5 = 1.6 m, from 2.4 m on.
+  EXPECT_NEAR(trajectory.sample(trajectory.time_at_distance(2.0)).velocity, 3.0, 1e-9);
+  EXPECT_NEAR(trajectory.sample(trajectory.time_at_distance(3.2)).velocity, std::sqrt(9.0 - 5.0 * 0.8), 1e-9);
+  // Leaving the zone at 6 m it speeds up again at once.
+  EXPECT_NEAR(trajectory.sample(trajectory.time_at_distance(6.3)).velocity, std::sqrt(1.0 + 5.0 * 0.3), 1e-9);
+  EXPECT_NEAR(check(trajectory, path, c).zone, 0.0, 1e-12);
+  EXPECT_NEAR(trajectory.duration(), reference_duration(path, c), 1e-3 * trajectory.duration());
+}
+
+TEST(Trajectory, ReversedFollowsWpilibSigns) {
+  const Path path = make_path({arc_piece(2.0, tread::kPi / 2)});
+  Constraints c = basic(3.0, 2.5);
+  c.max_centripetal_acceleration = 2.0;
+  c.track_width = 0.5;
+  c.reversed = true;
+  const Trajectory backwards = Trajectory::generate(path, c);
+  const Trajectory forwards = Trajectory::generate(path, basic(3.0, 2.5));
+  const TrajectoryState st = backwards.sample(1.0);
+  const tread::PathSample p = path.sample_at_distance(st.s);
+  EXPECT_LT(st.velocity, 0.0);
+  EXPECT_NEAR(st.pose.heading, tread::wrap_angle(p.heading + tread::kPi), 1e-12);
+  EXPECT_NEAR(st.curvature, -0.5, 1e-12);
+  // The path turns left in the direction of travel, so the robot's heading increases.
+  EXPECT_GT(st.angular_velocity, 0.0);
+  EXPECT_NEAR(st.angular_velocity, st.velocity * st.curvature, 1e-12);
+  // Driving backwards on a left turn of travel, the robot's left wheel is the outer one.
+  EXPECT_LT(st.left_velocity, st.right_velocity);
+  EXPECT_GT(std::abs(st.left_velocity), std::abs(st.right_velocity));
+  EXPECT_LT(backwards.sample(0.1).acceleration, 0.0);  // speeding up backwards
+  // Path::reversed() implies reversed driving too.
+  const Trajectory from_path = Trajectory::generate(path.with_reversed(true), basic(3.0, 2.5));
+  EXPECT_LT(from_path.sample(1.0).velocity, 0.0);
+  EXPECT_GT(forwards.sample(1.0).velocity, 0.0);
+}
+
+TEST(Trajectory, SampleClampsOutsideItsDuration) {
+  const Path path = make_path({line_piece(2.0)});
+  const Trajectory trajectory = Trajectory::generate(path, basic());
+  EXPECT_EQ(trajectory.sample(-1.0), trajectory.sample(0.0));
+  EXPECT_EQ(trajectory.sample(std::nan("")), trajectory.sample(0.0));
+  EXPECT_EQ(trajectory.sample(99.0), trajectory.sample(trajectory.duration()));
+  EXPECT_DOUBLE_EQ(trajectory.end_state().s, 2.0);
+  EXPECT_DOUBLE_EQ(trajectory.end_state().velocity, 0.0);
+  EXPECT_DOUBLE_EQ(trajectory.end_state().t, trajectory.duration());
+  EXPECT_DOUBLE_EQ(trajectory.start_state().velocity, 0.0);
+}
+
+TEST(Trajectory, TimeAtDistanceInvertsSampling) {
+  const Path path = make_path({line_piece(1.0), arc_piece(1.0, 1.0), clothoid_piece(1.0, 1.0, -1.0)});
+  Constraints c = basic();
+  c.max_centripetal_acceleration = 1.5;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  for (double t = 0.0; t <= trajectory.duration(); t += 0.01) {
+    const double s = trajectory.sample(t).s;
+    EXPECT_NEAR(trajectory.time_at_distance(s), t, 1e-9) << "t = " << t;
+  }
+  EXPECT_EQ(trajectory.time_at_distance(-1.0), 0.0);
+  EXPECT_DOUBLE_EQ(trajectory.time_at_distance(100.0), trajectory.duration());
+}
+
+TEST(Trajectory, SampleDoesNotAllocate) {
+  const Path path = make_path({line_piece(1.0), arc_piece(1.0, 1.0)});
+  const Trajectory trajectory = Trajectory::generate(path, basic());
+  AllocationCounter counter;
+  double sum = 0.0;
+  for (double t = 0.0; t < trajectory.duration(); t += 0.01) sum += trajectory.sample(t).velocity;
+  sum += trajectory.time_at_distance(0.7);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_GT(sum, 0.0);
+}
+
+TEST(Trajectory, StatesLieOnThePath) {
+  const Path path = make_path({line_piece(0.5), arc_piece(0.8, 2.0), wave_piece(3.0, 1.5, 1.5)});
+  Constraints c = basic();
+  c.max_centripetal_acceleration = 2.0;
+  c.track_width = 0.6;
+  c.max_wheel_speed = 3.0;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  const Violations v = check(trajectory, path, c);
+  EXPECT_LT(v.geometry, 1e-9);
+  EXPECT_TRUE(v.finite);
+  EXPECT_LT(v.worst(), 1e-6);
+}
