@@ -16,24 +16,52 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// For each segment k, the minimum of values[m] over the segments m that come within delta of it
-// (eq. 16). Both window ends only move forward, so a monotone deque does it in O(n).
-std::vector<double> widened_min(const Grid& g, const std::vector<double>& values, double delta) {
+// For each segment k, the minimum of values[m] over the segments m that can share a moving-average
+// window with it (eq. 16): within `delta` meters, and within `tau` seconds of travel at the
+// envelope speed (node times `envelope_time`). Both window ends only move forward, so a monotone
+// deque does it in O(n).
+std::vector<double> widened_min(const Grid& g, const std::vector<double>& values, double delta,
+                                const std::vector<double>& envelope_time, double tau) {
   const std::size_t segments = values.size();
   std::vector<double> out(segments);
   std::deque<std::size_t> window;  // indices with increasing values
   std::size_t next = 0;            // next segment to enter the window
+  const auto near = [&](std::size_t m, std::size_t k) {
+    // Segment m starts no later than segment k ends, plus the window.
+    return g.s(m) <= g.s(k + 1) + delta && envelope_time[m] <= envelope_time[k + 1] + tau;
+  };
+  const auto far_behind = [&](std::size_t m, std::size_t k) {
+    return g.s(m + 1) < g.s(k) - delta || envelope_time[m + 1] < envelope_time[k] - tau;
+  };
   for (std::size_t k = 0; k < segments; ++k) {
-    const double right = g.s(k + 1) + delta;
-    while (next < segments && g.s(next) <= right) {
+    while (next < segments && near(next, k)) {
       while (!window.empty() && values[window.back()] >= values[next]) window.pop_back();
       window.push_back(next++);
     }
-    const double left = g.s(k) - delta;
-    while (g.s(window.front() + 1) < left) window.pop_front();
+    while (far_behind(window.front(), k)) window.pop_front();
     out[k] = values[window.front()];
   }
   return out;
+}
+
+// Node times of the fastest profile under node bounds u_bound and constant limits: an upper
+// envelope of every slower plan, used as the time metric of the window (eq. 16).
+std::vector<double> envelope_times(const Grid& g, std::vector<double> u, double accel, double decel,
+                                   double v0, double v1) {
+  const std::size_t n = g.size();
+  u[0] = std::min(u[0], v0 * v0);
+  u[n - 1] = std::min(u[n - 1], v1 * v1);
+  for (std::size_t j = n - 1; j-- > 0;) u[j] = std::min(u[j], u[j + 1] + 2.0 * decel * (g.s(j + 1) - g.s(j)));
+  for (std::size_t j = 0; j + 1 < n; ++j) u[j + 1] = std::min(u[j + 1], u[j] + 2.0 * accel * (g.s(j + 1) - g.s(j)));
+  std::vector<double> times(n);
+  times[0] = 0.0;
+  double previous = std::sqrt(u[0]);
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const double v = std::sqrt(u[j + 1]);
+    times[j + 1] = times[j] + 2.0 * (g.s(j + 1) - g.s(j)) / (previous + v);
+    previous = v;
+  }
+  return times;
 }
 
 // The jerk-free plan as a function of time, extended at constant speed before 0 and after T.
@@ -164,7 +192,13 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
   const double reachable = v0 * v0 + 2.0 * c.max_acceleration * length;
   const double v_cap = std::sqrt(std::max({std::min(box_max, reachable), v0 * v0, v1 * v1}));
   const double delta = v_cap * tau / 2.0;  // eq. 16
-  const std::vector<double> widened = widened_min(g, box, delta);
+  std::vector<double> box_nodes(n);
+  box_nodes[0] = box[0];
+  for (std::size_t i = 1; i + 1 < n; ++i) box_nodes[i] = std::min(box[i - 1], box[i]);
+  box_nodes[n - 1] = box[segments - 1];
+  const std::vector<double> times =
+      envelope_times(g, std::move(box_nodes), c.max_acceleration, c.deceleration(), v0, v1);
+  const std::vector<double> widened = widened_min(g, box, delta, times, tau);
 
   SolveInput in;
   in.grid = &g;
@@ -196,8 +230,8 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
       accel[j] = std::min(c.max_acceleration, spare);
       decel[j] = std::min(c.deceleration(), spare);
     }
-    in.accel = widened_min(g, accel, delta);
-    in.decel = widened_min(g, decel, delta);
+    in.accel = widened_min(g, accel, delta, times, tau);
+    in.decel = widened_min(g, decel, delta, times, tau);
   }
   out.plan = solve(in);
   return out;

@@ -107,7 +107,7 @@ std::string rounded_down(double x) { return format_number(std::floor(x * 1e4) / 
 std::string where(const Path& path, double s) {
   std::string out = "at distance " + rounded(s) + " m";
   if (path.knot_s().size() >= 2) {
-    out += " (waypoint segment " + std::to_string(path.segment_at_distance(s)) + ")";
+    out += " in waypoint segment " + std::to_string(path.segment_at_distance(s));
   }
   return out;
 }
@@ -245,18 +245,39 @@ Grid build_grid(const Path& path, std::span<const double> splits) {
       push_at(i, a + (b - a) * static_cast<double>(q) / static_cast<double>(m));
     }
   };
+  const auto curvature = path.curvature();
   std::size_t k = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     push_sample(i);
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
+    // Where the curvature changes sign |κ| is not linear: a node at its zero keeps it so (eq. 14).
+    double zero = s1;
+    if (curvature[i] * curvature[i + 1] < 0.0) {
+      zero = s0 + (s1 - s0) * curvature[i] / (curvature[i] - curvature[i + 1]);
+      if (!(zero > s0 + kSnap && zero < s1 - kSnap)) zero = s1;
+    }
     while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     double start = s0;
-    while (k < splits.size() && splits[k] < s1 - kSnap) {
-      const double p = splits[k++];
+    const auto split_at = [&](double p) {
       subdivide(i, start, p);
       push_at(i, p);
       start = p;
+    };
+    while (k < splits.size() && splits[k] < s1 - kSnap) {
+      const double p = splits[k++];
+      if (zero < p - kSnap) {
+        split_at(zero);
+        g.points.back().curvature = 0.0;
+        zero = s1;
+      } else if (zero <= p + kSnap) {
+        zero = s1;  // the split point is the zero
+      }
+      split_at(p);
+    }
+    if (zero < s1) {
+      split_at(zero);
+      g.points.back().curvature = 0.0;  // exactly, so neither side sees a sign change
     }
     subdivide(i, start, s1);
   }
@@ -333,14 +354,13 @@ Plan solve(const SolveInput& in) {
   if (u_start > bound[0] * tol) {
     const auto [name, u] = binding_limit(in, 0);
     throw_invalid("start_velocity",
-                  "<= " + rounded_down(std::sqrt(u)) + " m/s (" + name + " " + where(path, 0.0) + ")",
+                  "<= " + rounded_down(std::sqrt(u)) + " m/s, " + name + " " + where(path, 0.0),
                   v0);
   }
   if (u_end > bound[last] * tol) {
     const auto [name, u] = binding_limit(in, last);
     throw_invalid("end_velocity",
-                  "<= " + rounded_down(std::sqrt(u)) + " m/s (" + name + " " +
-                      where(path, g.s(last)) + ")",
+                  "<= " + rounded_down(std::sqrt(u)) + " m/s, " + name + " " + where(path, g.s(last)),
                   v1);
   }
 
@@ -362,11 +382,28 @@ Plan solve(const SolveInput& in) {
   // Diagnostics for a start that cannot slow down in time: follow the chain of binding nodes.
   const auto explain_backward = [&](std::size_t from) {
     std::size_t origin = from;
-    while (origin < last && h[origin] < bound[origin]) ++origin;
-    // h[origin] == bound[origin]: that node's limit propagates back to `from`.
+    bool wheel = false;
+    while (origin < last && h[origin] < bound[origin]) {
+      // With the wheel rows a node can be bounded by the wheel acceleration of its own segment.
+      // (Braking at the wheel limit alone, |a| (1 + |κ| w/2) <= max_wheel_acceleration, is not it.)
+      double braking_rate = decel(origin);
+      if (in.wheel_acceleration_rows) {
+        const double k = std::max(std::abs(g.curvature(origin)), std::abs(g.curvature(origin + 1)));
+        braking_rate = std::min(braking_rate, c.max_wheel_acceleration / (1.0 + k * c.track_width / 2.0));
+      }
+      const double braking = h[origin + 1] + 2.0 * braking_rate * (g.s(origin + 1) - g.s(origin));
+      if (in.wheel_acceleration_rows && h[origin] < braking * (1.0 - 1e-9)) {
+        wheel = true;
+        break;
+      }
+      ++origin;
+    }
+    // Otherwise h[origin] == bound[origin]: that node's limit propagates back to `from`.
     const auto [name, u] = binding_limit(in, origin);
     std::string rule = "<= " + rounded_down(std::sqrt(h[from])) + " m/s to slow down in time for ";
-    if (origin == last && h[last] < bound[last]) {
+    if (wheel) {
+      rule += "the max_wheel_acceleration limit " + where(path, g.s(origin));
+    } else if (origin == last && h[last] < bound[last]) {
       rule += "end_velocity " + rounded(v1) + " m/s at the end of the path (" + rounded(g.s(last)) + " m)";
     } else {
       rule += name + " " + where(path, g.s(origin));

@@ -112,7 +112,7 @@ Trajectory Trajectory::join(std::span<const Trajectory> parts) {
     if (!(gap <= kPositionTolerance)) {
       throw_invalid(name + " start position offset", "<= 1e-6 m from the end of " + previous +
                         " (" + rounded(end.pose.x) + ", " + rounded(end.pose.y) + ")",
-                    gap);
+                    std::round(gap * 1e9) / 1e9);
     }
     if (!(std::abs(angle_difference(start.pose.heading, end.pose.heading)) <= kHeadingTolerance)) {
       throw_invalid(name + " start heading",

@@ -1,3 +1,5 @@
 # Tests of the trajectory layer.
 target_sources(tread_tests PRIVATE
-  tests/cpp/trajectory/trajectory_test.cpp)
+  tests/cpp/trajectory/trajectory_test.cpp
+  tests/cpp/trajectory/trajectory_sweep_test.cpp
+  tests/cpp/trajectory/trajectory_errors_test.cpp)

@@ -200,3 +200,93 @@ TEST(Trajectory, StatesLieOnThePath) {
   EXPECT_TRUE(v.finite);
   EXPECT_LT(v.worst(), 1e-6);
 }
+
+TEST(Trajectory, JoinChainsMotionWithoutStopping) {
+  const Path first = make_path({line_piece(2.0), arc_piece(1.0, 1.0)});
+  const tread::PathSample end = first.sample(first.size() - 1);
+  const Path second = make_path({arc_piece(1.0, 0.5), line_piece(2.0)}, 0.005, end.pose());
+  Constraints a = basic();
+  a.max_centripetal_acceleration = 2.0;
+  a.track_width = 0.5;
+  a.end_velocity = 1.2;
+  Constraints b = a;
+  b.start_velocity = 1.2;
+  b.end_velocity = 0.0;
+  const Trajectory t1 = Trajectory::generate(first, a);
+  const Trajectory t2 = Trajectory::generate(second, b);
+  const Trajectory both = t1.then(t2);
+  EXPECT_DOUBLE_EQ(both.duration(), t1.duration() + t2.duration());
+  EXPECT_DOUBLE_EQ(both.length(), t1.length() + t2.length());
+  EXPECT_EQ(both.size(), t1.size() + t2.size());
+  // At the joint the robot keeps moving at 1.2 m/s, and s and t continue.
+  const TrajectoryState before = both.sample(t1.duration() - 1e-9);
+  const TrajectoryState after = both.sample(t1.duration() + 1e-9);
+  EXPECT_NEAR(before.velocity, 1.2, 1e-6);
+  EXPECT_NEAR(after.velocity, 1.2, 1e-6);
+  EXPECT_NEAR(after.s, t1.length(), 1e-6);
+  EXPECT_NEAR(after.pose.x, before.pose.x, 1e-6);
+  EXPECT_EQ(both.sample(t1.duration() + 0.5).pose, t2.sample(0.5).pose);
+  EXPECT_DOUBLE_EQ(both.sample(t1.duration() + 0.5).t, t1.duration() + 0.5);
+  EXPECT_NEAR(both.time_at_distance(t1.length() + 1.0), t1.duration() + t2.time_at_distance(1.0), 1e-12);
+  EXPECT_NEAR(both.time_at_distance(1.0), t1.time_at_distance(1.0), 1e-12);
+  EXPECT_EQ(both.end_state().velocity, 0.0);
+  const Trajectory parts[] = {t1, t2};
+  EXPECT_EQ(Trajectory::join(parts).duration(), both.duration());
+}
+
+TEST(Trajectory, JoinAllowsAStopAndReverse) {
+  const Path forward = make_path({line_piece(1.0)});
+  const Path back = make_path({line_piece(1.0)}, 0.005, {1.0, 0.0, tread::kPi}, true);
+  const Trajectory out_and_back = Trajectory::generate(forward, basic()).then(Trajectory::generate(back, basic()));
+  const TrajectoryState st = out_and_back.sample(out_and_back.duration() * 0.75);
+  EXPECT_LT(st.velocity, 0.0);
+  EXPECT_NEAR(st.pose.heading, 0.0, 1e-12);  // still facing +x, driving backwards
+  EXPECT_NEAR(out_and_back.end_state().pose.x, 0.0, 1e-9);
+}
+
+TEST(Trajectory, JerkLimitedStraightLineIsTheOptimalSCurve) {
+  const Path path = make_path({line_piece(6.0)});
+  Constraints c = basic(2.0, 2.0);
+  c.max_jerk = 10.0;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  // Rest to rest with both limits reached: T = L / v + v / a + a / j.
+  EXPECT_NEAR(trajectory.duration(), 6.0 / 2.0 + 2.0 / 2.0 + 2.0 / 10.0, 1e-9);
+  EXPECT_NEAR(trajectory.jerk_free_duration(), 6.0 / 2.0 + 2.0 / 2.0, 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.1).jerk, 10.0, 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.1).acceleration, 1.0, 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.1).velocity, 0.05, 1e-9);
+  EXPECT_NEAR(trajectory.sample(0.1).s, 10.0 * 0.001 / 6.0, 1e-12);
+  EXPECT_NEAR(trajectory.sample(0.5).acceleration, 2.0, 1e-9);
+  EXPECT_NEAR(trajectory.sample(trajectory.duration() / 2).velocity, 2.0, 1e-9);
+  const Violations v = check(trajectory, path, c);
+  EXPECT_LT(v.worst(), 1e-9);
+  for (double t = 0.0; t <= trajectory.duration(); t += 0.01) {
+    const TrajectoryState st = trajectory.sample(t);
+    const double back = trajectory.time_at_distance(st.s);
+    EXPECT_NEAR(trajectory.sample(back).s, st.s, 1e-12);
+    // Where the robot barely moves s no longer resolves t; elsewhere the time comes back.
+    if (st.velocity > 0.05) EXPECT_NEAR(back, t, 1e-9);
+  }
+}
+
+TEST(Trajectory, JerkLimitedCurveHoldsEveryLimitAndReportsTheJerkFreeTime) {
+  const Path path = make_path({line_piece(1.0), arc_piece(0.8, 1.5), clothoid_piece(1.0, 1.25, -1.0),
+                               arc_piece(-1.0, 1.0), line_piece(1.5)});
+  Constraints c = basic(3.0, 2.5);
+  c.max_centripetal_acceleration = 2.0;
+  c.track_width = 0.6;
+  c.max_wheel_speed = 3.0;
+  c.max_jerk = 20.0;
+  c.start_velocity = 0.5;
+  c.end_velocity = 0.5;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  Constraints jerk_free = c;
+  jerk_free.max_jerk = Constraints::kNoLimit;
+  EXPECT_DOUBLE_EQ(trajectory.jerk_free_duration(), Trajectory::generate(path, jerk_free).duration());
+  EXPECT_GT(trajectory.duration(), trajectory.jerk_free_duration());
+  const Violations v = check(trajectory, path, c);
+  EXPECT_LT(v.worst(), 1e-6) << "jerk " << v.jerk;
+  EXPECT_NEAR(trajectory.start_state().velocity, 0.5, 1e-12);
+  EXPECT_NEAR(trajectory.end_state().velocity, 0.5, 1e-12);
+  EXPECT_NEAR(trajectory.start_state().acceleration, 0.0, 1e-12);
+}

@@ -121,12 +121,19 @@ inline double pointwise_u_limit(const Path& path, const Constraints& c, double s
  */
 inline double reference_duration(const Path& path, const Constraints& c, double spacing = 0.0005) {
   const double length = path.length();
-  const auto n = static_cast<std::size_t>(std::ceil(length / spacing)) + 1;
-  std::vector<double> s(n), u(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    s[i] = std::min(length, spacing * static_cast<double>(i));
-    u[i] = pointwise_u_limit(path, c, s[i]);
+  const auto steps = static_cast<std::size_t>(std::ceil(length / spacing));
+  // A uniform grid plus the zone boundaries, so zones start and end where they say.
+  std::vector<double> s;
+  for (std::size_t i = 0; i <= steps; ++i) s.push_back(std::min(length, spacing * static_cast<double>(i)));
+  for (const VelocityZone& z : c.velocity_zones) {
+    for (double b : {z.start_distance, z.end_distance}) {
+      if (b > 0.0 && b < length) s.push_back(b);
+    }
   }
+  std::sort(s.begin(), s.end());
+  const std::size_t n = s.size();
+  std::vector<double> u(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = pointwise_u_limit(path, c, s[i]);
   u[0] = std::min(u[0], c.start_velocity * c.start_velocity);
   u[n - 1] = std::min(u[n - 1], c.end_velocity * c.end_velocity);
   for (std::size_t i = n - 1; i-- > 0;) u[i] = std::min(u[i], u[i + 1] + 2.0 * c.deceleration() * (s[i + 1] - s[i]));

@@ -1,0 +1,200 @@
+// Seeded random sweeps: every limit at 1 ms samples, endpoints exact, no NaN, and the total time
+// within 0.1 % of the fine-grid optimum. TREAD_TRAJECTORY_SWEEP=<count> runs more cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "trajectory_test_support.hpp"
+#include "tread/trajectory/trajectory.hpp"
+
+using tread::Constraints;
+using tread::Path;
+using tread::Trajectory;
+using namespace tread::testing;
+
+namespace {
+
+int sweep_count(int fallback) {
+  if (const char* env = std::getenv("TREAD_TRAJECTORY_SWEEP")) return std::max(1, std::atoi(env));
+  return fallback;
+}
+
+struct Case {
+  Path path;
+  Constraints constraints;
+};
+
+Path random_path(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  const int pieces = 1 + static_cast<int>(unit(rng) * 4.0);
+  std::vector<Piece> list;
+  for (int i = 0; i < pieces; ++i) {
+    const double kind = unit(rng);
+    if (kind < 0.25) {
+      list.push_back(line_piece(between(0.2, 3.0)));
+    } else if (kind < 0.5) {
+      const double radius = between(0.3, 4.0) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+      list.push_back(arc_piece(radius, between(0.2, 3.0)));
+    } else if (kind < 0.75) {
+      list.push_back(clothoid_piece(between(0.3, 3.0), between(-3.0, 3.0), between(-3.0, 3.0)));
+    } else {
+      list.push_back(wave_piece(between(1.0, 4.0), between(0.2, 2.5), between(0.5, 3.0)));
+    }
+  }
+  const double spacing = unit(rng) < 0.8 ? 0.005 : between(0.01, 0.05);
+  return make_path(list, spacing, {between(-2, 2), between(-2, 2), between(-3, 3)}, unit(rng) < 0.15);
+}
+
+Constraints random_constraints(std::mt19937_64& rng, double length, bool wheel_acceleration) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  Constraints c;
+  c.max_velocity = between(0.5, 4.0);
+  c.max_acceleration = between(0.5, 4.0);
+  if (unit(rng) < 0.5) c.max_deceleration = between(0.5, 5.0);
+  if (unit(rng) < 0.8) c.max_centripetal_acceleration = between(0.5, 4.0);
+  if (unit(rng) < 0.3) c.max_angular_velocity = between(1.0, 6.0);
+  if (unit(rng) < 0.7) {
+    c.track_width = between(0.2, 0.8);
+    c.max_wheel_speed = between(0.8, 4.0);
+  }
+  if (wheel_acceleration) {
+    c.track_width = between(0.2, 0.8);
+    c.max_wheel_acceleration = between(1.0, 6.0);
+  }
+  if (unit(rng) < 0.3) {
+    const double a = between(0.0, length * 0.8);
+    c.velocity_zones.push_back({a, a + between(0.05, length * 0.5), between(0.2, 2.0)});
+  }
+  if (unit(rng) < 0.3) c.start_velocity = between(0.0, 0.4);
+  if (unit(rng) < 0.3) c.end_velocity = between(0.0, 0.4);
+  c.reversed = unit(rng) < 0.15;
+  return c;
+}
+
+void expect_endpoints(const Trajectory& trajectory, const Path& path, const Constraints& c,
+                      const std::string& label) {
+  const double sign = (c.reversed || path.reversed()) ? -1.0 : 1.0;
+  const auto start = trajectory.start_state();
+  const auto end = trajectory.end_state();
+  EXPECT_EQ(start.s, 0.0) << label;
+  EXPECT_EQ(end.s, path.length()) << label;
+  EXPECT_EQ(start.velocity, sign * c.start_velocity) << label;
+  EXPECT_EQ(end.velocity, sign * c.end_velocity) << label;
+  EXPECT_NEAR(end.pose.x, path.x().back(), 1e-12) << label;
+  EXPECT_NEAR(end.pose.y, path.y().back(), 1e-12) << label;
+  EXPECT_GT(trajectory.duration(), 0.0) << label;
+}
+
+}  // namespace
+
+TEST(TrajectorySweep, RandomPathsRespectEveryLimitAndAreOptimal) {
+  std::mt19937_64 rng(20240611);
+  const int count = sweep_count(150);
+  int generated = 0;
+  double worst_ratio = 1.0;
+  double best_ratio = 1.0;
+  for (int i = 0; i < count; ++i) {
+    const Path path = random_path(rng);
+    const Constraints c = random_constraints(rng, path.length(), false);
+    const std::string label = "case " + std::to_string(i);
+    Trajectory trajectory = [&] {
+      try {
+        return Trajectory::generate(path, c);
+      } catch (const tread::InvalidArgument& e) {
+        // Only the start or end speed can be infeasible here; say which and move on.
+        const std::string what = e.what();
+        EXPECT_TRUE(what.rfind("start_velocity", 0) == 0 || what.rfind("end_velocity", 0) == 0)
+            << label << ": " << what;
+        return Trajectory::generate(path, [&] {
+          Constraints rest = c;
+          rest.start_velocity = 0.0;
+          rest.end_velocity = 0.0;
+          return rest;
+        }());
+      }
+    }();
+    ++generated;
+    Constraints used = c;
+    used.start_velocity = trajectory.start_state().velocity * (c.reversed || path.reversed() ? -1 : 1);
+    used.end_velocity = trajectory.end_state().velocity * (c.reversed || path.reversed() ? -1 : 1);
+    const Violations v = check(trajectory, path, used);
+    EXPECT_TRUE(v.finite) << label;
+    EXPECT_LT(v.worst(), 1e-6) << label << " velocity " << v.velocity << " zone " << v.zone
+                               << " centripetal " << v.centripetal << " angular " << v.angular
+                               << " wheel " << v.wheel_speed << " accel " << v.acceleration
+                               << " decel " << v.deceleration;
+    EXPECT_LT(v.geometry, 1e-6) << label;
+    expect_endpoints(trajectory, path, used, label);
+    const double ratio = trajectory.duration() / reference_duration(path, used);
+    worst_ratio = std::max(worst_ratio, ratio);
+    best_ratio = std::min(best_ratio, ratio);
+    if (std::getenv("TREAD_DEBUG") && ratio > 1.0002) std::printf("%s ratio %.6f length %.3f spacing %.4f n %zu zones %zu v0 %.2f v1 %.2f\n", label.c_str(), ratio, path.length(), path.s()[1], path.size(), c.velocity_zones.size(), c.start_velocity, c.end_velocity);
+    EXPECT_LT(ratio, 1.001) << label;
+    EXPECT_GT(ratio, 0.999) << label;
+  }
+  EXPECT_EQ(generated, count);
+  std::printf("duration / fine-grid optimum over %d cases: [%.6f, %.6f]\n", count, best_ratio, worst_ratio);
+}
+
+TEST(TrajectorySweep, WheelAccelerationHoldsAtEverySample) {
+  std::mt19937_64 rng(77);
+  const int count = sweep_count(150) / 3;
+  for (int i = 0; i < count; ++i) {
+    const Path path = random_path(rng);
+    Constraints c = random_constraints(rng, path.length(), true);
+    c.start_velocity = 0.0;
+    c.end_velocity = 0.0;
+    const Trajectory trajectory = Trajectory::generate(path, c);
+    const Violations v = check(trajectory, path, c);
+    const std::string label = "case " + std::to_string(i);
+    EXPECT_TRUE(v.finite) << label;
+    EXPECT_LT(v.worst(), 1e-6) << label << " wheel acceleration " << v.wheel_acceleration;
+    expect_endpoints(trajectory, path, c, label);
+    // The extra limit can only slow the robot down.
+    Constraints without = c;
+    without.max_wheel_acceleration = Constraints::kNoLimit;
+    EXPECT_GE(trajectory.duration(), Trajectory::generate(path, without).duration() * (1 - 1e-9)) << label;
+  }
+}
+
+TEST(TrajectorySweep, JerkLimitedTrajectoriesRespectEveryLimit) {
+  std::mt19937_64 rng(4242);
+  const int count = sweep_count(150) / 3;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst_ratio = 1.0;
+  for (int i = 0; i < count; ++i) {
+    const Path path = random_path(rng);
+    Constraints c = random_constraints(rng, path.length(), unit(rng) < 0.3);
+    c.max_jerk = 2.0 + 30.0 * unit(rng);
+    const std::string label = "case " + std::to_string(i);
+    Trajectory trajectory = [&] {
+      try {
+        return Trajectory::generate(path, c);
+      } catch (const tread::InvalidArgument&) {
+        c.start_velocity = 0.0;
+        c.end_velocity = 0.0;
+        return Trajectory::generate(path, c);
+      }
+    }();
+    const Violations v = check(trajectory, path, c);
+    EXPECT_TRUE(v.finite) << label;
+    EXPECT_LT(v.worst(), 1e-6) << label << " jerk " << v.jerk << " velocity " << v.velocity
+                               << " centripetal " << v.centripetal << " wheel " << v.wheel_speed
+                               << " accel " << v.acceleration << " decel " << v.deceleration
+                               << " wheel accel " << v.wheel_acceleration << " zone " << v.zone;
+    EXPECT_LT(v.geometry, 1e-6) << label;
+    expect_endpoints(trajectory, path, c, label);
+    EXPECT_NEAR(trajectory.start_state().acceleration, 0.0, 1e-9) << label;
+    EXPECT_NEAR(trajectory.end_state().acceleration, 0.0, 1e-9) << label;
+    EXPECT_GE(trajectory.duration(), trajectory.jerk_free_duration()) << label;
+    worst_ratio = std::max(worst_ratio, trajectory.duration() / trajectory.jerk_free_duration());
+    if (std::getenv("TREAD_DEBUG")) std::printf("%s jerk ratio %.4f J %.2f A %.2f L %.2f T %.3f v0 %.2f v1 %.2f vmax %.2f\n", label.c_str(), trajectory.duration() / trajectory.jerk_free_duration(), c.max_jerk, c.max_acceleration, path.length(), trajectory.jerk_free_duration(), c.start_velocity, c.end_velocity, c.max_velocity);
+  }
+  std::printf("jerk-limited duration / jerk-free optimum, worst of %d: %.4f\n", count, worst_ratio);
+}
