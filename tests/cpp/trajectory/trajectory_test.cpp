@@ -265,7 +265,9 @@ TEST(Trajectory, JerkLimitedStraightLineIsTheOptimalSCurve) {
     const double back = trajectory.time_at_distance(st.s);
     EXPECT_NEAR(trajectory.sample(back).s, st.s, 1e-12);
     // Where the robot barely moves s no longer resolves t; elsewhere the time comes back.
-    if (st.velocity > 0.05) EXPECT_NEAR(back, t, 1e-9);
+    if (st.velocity > 0.05) {
+      EXPECT_NEAR(back, t, 1e-9);
+    }
   }
 }
 
