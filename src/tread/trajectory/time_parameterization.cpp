@@ -227,9 +227,14 @@ Grid build_grid(const Path& path, std::span<const double> splits) {
   Grid g;
   g.points.reserve(n + splits.size() + 8);
   g.dcurvature.reserve(n + splits.size() + 8);
+  const auto px = path.x();
+  const auto py = path.y();
+  const auto ph = path.heading();
+  const auto pk = path.curvature();
+  const auto pdk = path.dcurvature();
   const auto push_sample = [&](std::size_t i) {
-    g.points.push_back({ps[i], path.x()[i], path.y()[i], path.heading()[i], path.curvature()[i]});
-    g.dcurvature.push_back(path.dcurvature()[i]);
+    g.points.push_back({ps[i], px[i], py[i], ph[i], pk[i]});
+    g.dcurvature.push_back(pdk[i]);
   };
   const auto push_at = [&](std::size_t i, double s) {
     g.points.push_back(interpolate(path, i, s));
@@ -238,14 +243,14 @@ Grid build_grid(const Path& path, std::span<const double> splits) {
   };
   // Points strictly inside (a, b) of path segment i, evenly spaced at most kMaxGridSpacing apart.
   const auto subdivide = [&](std::size_t i, double a, double b) {
+    if (b - a <= kMaxGridSpacing) return;
     const double pieces = std::ceil((b - a) / kMaxGridSpacing);
-    if (pieces <= 1.0) return;
     const auto m = static_cast<std::size_t>(pieces);
     for (std::size_t q = 1; q < m; ++q) {
       push_at(i, a + (b - a) * static_cast<double>(q) / static_cast<double>(m));
     }
   };
-  const auto curvature = path.curvature();
+  const auto curvature = pk;
   std::size_t k = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     push_sample(i);
@@ -488,7 +493,7 @@ Plan solve(const SolveInput& in) {
 }
 
 Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bool reversed,
-                           const SegmentBounds* bounds) {
+                           const SegmentBounds* bounds, const std::vector<double>* node_bound) {
   const std::size_t n = grid.size();
   std::vector<Trajectory::Segment> segments;
   segments.reserve(n + 16);
@@ -515,6 +520,15 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
     const double ds = s1 - s0;
     const double u0 = v0 * v0;
     const double u1 = v1 * v1;
+    // Most segments accelerate or brake at the limit, or ride the chord: nothing to refine.
+    constexpr double kTight = 1.0 - 1e-12;
+    // (Riding the limit from node bound to node bound, the chord would lift the speed only by
+    // the second-order gap between the chords of neighbouring segments: not worth a piece.)
+    if (u1 >= (u0 + 2.0 * accel * ds) * kTight || u0 >= (u1 + 2.0 * decel * ds) * kTight ||
+        (u0 >= (*node_bound)[j] * kTight && u1 >= (*node_bound)[j + 1] * kTight)) {
+      append(s0, v0, s1, v1, j);
+      continue;
+    }
     const double f0 = u0, fs = 2.0 * accel;                 // F(σ) = f0 + fs σ
     const double b0 = u1 + 2.0 * decel * ds, bs = -2.0 * decel;  // B(σ)
     const double c0 = bounds->start[j], cs = (bounds->end[j] - bounds->start[j]) / ds;  // C(σ)
@@ -544,8 +558,9 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
     for (std::size_t q = 0; q < count; ++q) {
       const double x = cross[q];
       const double u = lowest(x);
-      // Keep only breakpoints that lift the speed above the straight line between the nodes.
-      if (!(u > (u0 + (u1 - u0) * x / ds) * (1.0 + 1e-12)) || s0 + x <= s_prev) continue;
+      // Keep only breakpoints that lift the speed noticeably above the straight line between the
+      // nodes (a lift of 1e-6 changes the segment's time by less than 1e-6 of it).
+      if (!(u > (u0 + (u1 - u0) * x / ds) * (1.0 + 1e-6)) || s0 + x <= s_prev) continue;
       const double v = std::sqrt(u);
       append(s_prev, v_prev, s0 + x, v, j);
       s_prev = s0 + x;
