@@ -52,6 +52,52 @@ def _write_route_paths(route_file: pathlib.Path, out: pathlib.Path, fmt: str, on
     return written
 
 
+def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: list[str], only: str | None,
+                       dt: float, plot: bool) -> tuple[list[pathlib.Path], dict]:
+    """Plan every path of a route file; write trajectory files and a plot per path."""
+    from .io import atomic_save_figure, atomic_write_text
+    from .route import load_route
+    from .trajectory_export import to_csv, to_json, to_wpilib_json
+
+    route = load_route(route_file)
+    specs = [route.path(only)] if only else route.paths
+    planned = {}
+    for spec in specs:  # plan everything before writing anything
+        path = spec.build()
+        planned[spec.name] = (path, spec.plan(path))
+    writers = {"csv": (".csv", lambda tr: to_csv(tr, dt)), "json": (".json", lambda tr: to_json(tr, dt)),
+               "wpilib": (".wpilib.json", lambda tr: to_wpilib_json(tr, dt))}
+    stem = _safe_name(route_file.stem)
+    written = []
+    for name, (path, trajectory) in planned.items():
+        base = f"{stem}.{_safe_name(name)}"
+        for fmt in formats:
+            suffix, write = writers[fmt]
+            written.append(atomic_write_text(out / f"{base}.trajectory{suffix}", write(trajectory)))
+        if plot:
+            import numpy as np
+
+            from . import plot as plots
+
+            samples = trajectory.sample_many(np.linspace(0.0, trajectory.duration, 800))
+            fig = plots.plot_trajectory(samples, title=f"{route_file.name}: {name} "
+                                        f"({trajectory.duration:.3f} s, {path.length:.3f} m)")
+            written.append(atomic_save_figure(fig, out / f"{base}.trajectory.png", dpi=100))
+            plots.close(fig)
+    return written, planned
+
+
+def _cmd_plan(args) -> int:
+    formats = args.format or ["csv", "json", "wpilib"]
+    written, planned = _write_route_plans(pathlib.Path(args.route), pathlib.Path(args.out), formats,
+                                          args.path, args.dt, not args.no_plot)
+    for name, (path, trajectory) in planned.items():
+        _note(f"{name}: {path.length:.3f} m in {trajectory.duration:.3f} s")
+    for file in written:
+        print(file)
+    return 0
+
+
 def _cmd_path(args) -> int:
     written = _write_route_paths(pathlib.Path(args.route), pathlib.Path(args.out), args.format,
                                  args.path, not args.no_plot)
@@ -94,6 +140,16 @@ def _parser() -> argparse.ArgumentParser:
     path.add_argument("--path", help="only the path with this name")
     path.add_argument("--no-plot", action="store_true", help="skip the PNG")
     path.set_defaults(run=_cmd_path)
+
+    plan = commands.add_parser("plan", help="plan a route file's time-optimal trajectories; write them and plots")
+    plan.add_argument("route", help="route file with a constraints section (docs/formats.md)")
+    plan.add_argument("--out", default="tread-out", help="output folder (default: tread-out)")
+    plan.add_argument("--format", action="append", choices=("csv", "json", "wpilib"),
+                      help="trajectory file format; repeat for several (default: all three)")
+    plan.add_argument("--dt", type=float, default=0.01, help="sample period of the files, s (default 0.01)")
+    plan.add_argument("--path", help="only the path with this name")
+    plan.add_argument("--no-plot", action="store_true", help="skip the PNGs")
+    plan.set_defaults(run=_cmd_plan)
 
     demo = commands.add_parser("demo", help="run the built-in routes and write their plots")
     demo.add_argument("--out", default="tread-demo", help="output folder (default: tread-demo)")

@@ -40,7 +40,30 @@ class PathSpec:
     def build(self) -> "_core.Path":
         """Build the tread.Path this spec describes. Raises RouteError naming the path."""
         try:
-            return _BUILDERS[self.builder](self.data).with_reversed(self.reversed)
+            return _BUILDERS[self.builder](self.data, self.reversed)
+        except ValueError as error:
+            raise RouteError(f"{self.where}: {error}") from None
+
+    def trajectory_constraints(self) -> "_core.Constraints":
+        """The path's tread.Constraints (SI). Raises RouteError naming the path and field."""
+        values = dict(self.constraints)
+        missing = [k for k in ("max_velocity", "max_acceleration") if k not in values]
+        if missing:
+            raise RouteError(f"{self.where}: constraints: {' and '.join(missing)} must be given "
+                             "(in the file's constraints or the path's)")
+        zones = values.pop("velocity_zones", [])
+        values["velocity_zones"] = [_core.VelocityZone(z["start"], z["end"], z["max_velocity"]) for z in zones]
+        try:
+            return _core.Constraints(**values)
+        except ValueError as error:
+            raise RouteError(f"{self.where}: constraints: {error}") from None
+
+    def plan(self, path: "_core.Path | None" = None) -> "_core.Trajectory":
+        """Build the path (unless given) and its time-optimal trajectory. Raises RouteError."""
+        path = path if path is not None else self.build()
+        constraints = self.trajectory_constraints()
+        try:
+            return _core.Trajectory.generate(path, constraints)
         except ValueError as error:
             raise RouteError(f"{self.where}: {error}") from None
 
@@ -237,19 +260,23 @@ def load_route(file: str | pathlib.Path) -> Route:
     return parse_route(document, str(file))
 
 
-def _build_quintic(data: dict[str, Any]) -> "_core.Path":
+def _build_quintic(data: dict[str, Any], reversed_: bool) -> "_core.Path":
     kwargs = {k: data[k] for k in ("spacing", "tangent_scales") if k in data}
-    return _core.Path.quintic(data["poses"], **kwargs)
+    poses = data["poses"]
+    if reversed_:
+        # Waypoint headings are the robot's (as in WPILib); a reversed robot travels the other way.
+        poses = [(x, y, h + math.pi) for x, y, h in poses]
+    return _core.Path.quintic(poses, reversed=reversed_, **kwargs)
 
 
-def _build_bezier(data: dict[str, Any]) -> "_core.Path":
+def _build_bezier(data: dict[str, Any], reversed_: bool) -> "_core.Path":
     kwargs = {k: data[k] for k in ("spacing",) if k in data}
-    return _core.Path.bezier(data["points"], **kwargs)
+    return _core.Path.bezier(data["points"], reversed=reversed_, **kwargs)
 
 
-def _build_smoothed(data: dict[str, Any]) -> "_core.Path":
+def _build_smoothed(data: dict[str, Any], reversed_: bool) -> "_core.Path":
     keys = ("spacing", "weight_data", "weight_smooth", "tolerance", "max_iterations")
-    return _core.Path.smoothed(data["points"], **{k: data[k] for k in keys if k in data})
+    return _core.Path.smoothed(data["points"], **{k: data[k] for k in keys if k in data}).with_reversed(reversed_)
 
 
 _BUILDERS = {"quintic": _build_quintic, "bezier": _build_bezier, "smoothed": _build_smoothed}
