@@ -1,0 +1,164 @@
+"""Bring PathPlanner, path.jerryio (LemLib), Choreo and WPILib PathWeaver files to tread.
+
+``load(file)`` reads a file, finds its format from its content, and returns an
+:class:`ImportedRoute`: a :class:`tread.route.Route` (schema-checked through
+``tread.route.parse_route``; ``.build()`` gives the tread.Path objects) plus ``warnings`` (what
+the file holds that a differential-drive route does not carry), ``reference`` (trajectories or
+point lists stored in the file, as numpy arrays) and ``metadata``.
+
+``to_route_json(result)`` gives the route file text; ``import_command(file, out)`` is what
+``tread import FILE --out route.json`` runs. A file that is not one of these formats, or a
+malformed one, raises :class:`ImportFileError` (a ``ValueError``) naming the file and the field.
+
+Example::
+
+    from tread import importers
+
+    result = importers.load("paths/Amp Collect.path")
+    for warning in result.warnings:
+        print("note:", warning)
+    paths = result.build()                      # {name: tread.Path}
+    text = importers.to_route_json(result)      # a tread-route file
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import sys
+from typing import Callable, Union
+
+from . import choreo, jerryio, pathplanner, pathweaver, wpilib_json
+from ._common import ImportedRoute, ImportFileError, Samples, bezier_arc_length_at, parse_json
+
+__all__ = ["ImportedRoute", "ImportFileError", "Samples", "bezier_arc_length_at", "detect_format", "load",
+           "read_trajectory", "to_route_json", "import_command", "FORMATS"]
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+FORMATS = {
+    "pathplanner": "PathPlanner .path (2025, 2024 version 1.0, 2023, 2022)",
+    "jerryio": "path.jerryio LemLib v0.5 and LemLib Tarball v0.5 (.txt)",
+    "choreo": "Choreo v2025 .traj (differential)",
+    "pathweaver": "WPILib PathWeaver path CSV",
+    "wpilib-trajectory": "WPILib trajectory JSON (.wpilib.json): read with read_trajectory()",
+}
+
+
+def _read(file: PathLike) -> tuple[pathlib.Path, str, str]:
+    path = pathlib.Path(file)
+    source = str(file)
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise ImportFileError(f"{source}: cannot read: {error.strerror or error}") from None
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise ImportFileError(f"{source}: not a text file (byte {error.start} is not UTF-8); expected one of: "
+                              + "; ".join(FORMATS.values())) from None
+    return path, source, text
+
+
+def _stem(path: pathlib.Path) -> str:
+    name = path.name
+    for suffix in (".wpilib.json", ".path", ".traj", ".txt", ".json", ".csv"):
+        if name.lower().endswith(suffix) and len(name) > len(suffix):
+            return name[: -len(suffix)]
+    return name
+
+
+def _detect(text: str, source: str):
+    """(format key, parsed JSON or None)."""
+    stripped = text.lstrip()
+    if stripped.startswith(("{", "[")):
+        document = parse_json(text, source)
+        if wpilib_json.looks_like(document):
+            return "wpilib-trajectory", document
+        if choreo.looks_like(document):
+            return "choreo", document
+        if pathplanner.looks_like(document):
+            return "pathplanner", document
+        keys = sorted(document)[:8] if isinstance(document, dict) else f"a list of {len(document)}"
+        raise ImportFileError(f"{source}: JSON, but not a PathPlanner path ('waypoints'), a Choreo trajectory "
+                              f"('trajectory') or a WPILib trajectory (a list of states); found {keys}")
+    if pathweaver.looks_like(text):
+        return "pathweaver", None
+    if jerryio.looks_like(text):
+        return "jerryio", None
+    first = stripped.split("\n", 1)[0][:60]
+    raise ImportFileError(f"{source}: not a recognized path file (first line {first!r}); expected one of: "
+                          + "; ".join(FORMATS.values()))
+
+
+def detect_format(file: PathLike) -> str:
+    """The format key of a file (a key of FORMATS), from its content. Raises ImportFileError."""
+    _, source, text = _read(file)
+    return _detect(text, source)[0]
+
+
+def load(file: PathLike, *, field_height: float | None = None, length_unit: str = "m") -> ImportedRoute:
+    """Read a PathPlanner, path.jerryio, Choreo or PathWeaver file as a tread route.
+
+    field_height, length_unit: PathWeaver only (see tread.importers.pathweaver.import_pathweaver).
+    Raises ImportFileError (a ValueError) naming the file and the field for a file of no supported
+    format, a malformed one, or a WPILib trajectory JSON (a timed trajectory, not a path: use
+    read_trajectory).
+    """
+    path, source, text = _read(file)
+    kind, document = _detect(text, source)
+    stem = _stem(path)
+    if kind == "pathplanner":
+        return pathplanner.import_pathplanner(document, source, stem)
+    if kind == "choreo":
+        return choreo.import_choreo(document, source, stem)
+    if kind == "jerryio":
+        return jerryio.import_jerryio(text, source, stem)
+    if kind == "pathweaver":
+        return pathweaver.import_pathweaver(text, source, stem, file=path, field_height=field_height,
+                                            length_unit=length_unit)
+    raise ImportFileError(f"{source}: a WPILib trajectory (timed states), not a path: read it with "
+                          "tread.importers.read_trajectory(), or import the PathWeaver path it was made from")
+
+
+def read_trajectory(file: PathLike) -> Samples:
+    """The timed samples of a Choreo .traj or a WPILib .wpilib.json as float64 columns.
+
+    Choreo: t, x, y, heading (wrapped to (-pi, pi]), heading_unwrapped, vl, vr, v = (vl + vr) / 2,
+    and omega, al, ar, fl, fr when present. WPILib: t, velocity, acceleration, x, y, heading,
+    curvature. Units are in ``samples.units``.
+    """
+    path, source, text = _read(file)
+    kind, document = _detect(text, source)
+    if kind == "wpilib-trajectory":
+        return wpilib_json.states_from_document(document, source, _stem(path))
+    if kind == "choreo":
+        name = document.get("name") if isinstance(document.get("name"), str) else _stem(path)
+        return choreo.read_samples(document, source, name or _stem(path))
+    raise ImportFileError(f"{source}: a {FORMATS[kind]} holds no timed trajectory; use load()")
+
+
+def to_route_json(result: ImportedRoute) -> str:
+    """The tread-route file text (JSON, 2-space indent, a final newline) of an imported route."""
+    return json.dumps(result.raw, indent=2) + "\n"
+
+
+def import_command(file: PathLike, out: PathLike | None = None, *, field_height: float | None = None,
+                   length_unit: str = "m", warn: Callable[[str], None] | None = None) -> str:
+    """What ``tread import FILE [--out route.json]`` does: convert FILE, return the route JSON text.
+
+    With out, the text is also written there atomically (an existing file is replaced only once
+    the new one is complete). Each warning goes to warn (default: ``warning: ...`` on stderr).
+    Raises ImportFileError (ValueError) on a bad file; nothing is written then.
+    """
+    from ..io import atomic_write_text
+
+    result = load(file, field_height=field_height, length_unit=length_unit)
+    report = warn or (lambda message: print(f"warning: {message}", file=sys.stderr))
+    for message in result.warnings:
+        report(message)
+    text = to_route_json(result)
+    if out is not None:
+        atomic_write_text(out, text)
+    return text
