@@ -171,9 +171,6 @@ def _single(lines: list[str], pdj, source: str, stem: str) -> list[dict[str, Any
 
 
 def _tarball(lines: list[str], pdj, source: str) -> list[dict[str, Any]]:
-    if pdj is None:
-        raise ImportFileError(f"{source}: a LemLib Tarball without its {MARKER} line: the segments of its paths "
-                              "are only stored there")
     blocks: list[tuple[int, str, list[tuple[int, str]]]] = []
     current = None
     for i, line in enumerate(lines):
@@ -195,6 +192,9 @@ def _tarball(lines: list[str], pdj, source: str) -> list[dict[str, Any]]:
         raise ImportFileError(f"{source}: line {current[0]}: block {current[1]!r} has no 'endData'")
     if not blocks:
         raise ImportFileError(f"{source}: no {BLOCK} blocks")
+    if pdj is None:
+        raise ImportFileError(f"{source}: a LemLib Tarball without its {MARKER} line: the segments of its paths "
+                              "are only stored there")
     fields = Fields(f"{source}: {MARKER}")
     gc = pdj.get("gc") or {}
     to_inch = _to_inch(fields, gc)

@@ -18,7 +18,7 @@ _LATEST = "2025.0"
 
 def looks_like(document: Any) -> bool:
     """True when a parsed JSON document has PathPlanner's shape (a waypoints list)."""
-    return isinstance(document, dict) and isinstance(document.get("waypoints"), list) and "trajectory" not in document
+    return isinstance(document, dict) and "waypoints" in document and "trajectory" not in document
 
 
 def layout(document: dict[str, Any]) -> str:
