@@ -172,6 +172,12 @@ def test_a_valid_choreo_document_imports(tmp_path):
     assert [p.name for p in result.paths] == ["t"] and result.build()["t"].length == pytest.approx(1.0, rel=1e-12)
 
 
+def test_choreo_knot_spacing_is_checked(tmp_path):
+    file = write(tmp_path, "x.traj", CHOREO)
+    fails(file, "knot_spacing: must be > 0 m, got 0", knot_spacing=0)
+    fails(file, "knot_spacing: must be finite, got nan", knot_spacing=float("nan"))
+
+
 def test_choreo_2024_layout_is_named(tmp_path):
     file = write(tmp_path, "x.traj", {"samples": [{"x": 0, "y": 0}]})
     fails(file, "(top level): a Choreo 2024 trajectory (samples at the top level); open and save it with Choreo "

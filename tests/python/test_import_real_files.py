@@ -436,3 +436,21 @@ def test_wpilib_trajectory_json_reads_into_arrays(name, states, duration):
     assert trajectory["t"][-1] == pytest.approx(duration, abs=0.005)
     raw = json.loads((REAL / "pathweaver" / f"{name}.wpilib.json").read_text())
     assert np.array_equal(trajectory["curvature"], [s["curvature"] for s in raw])
+
+
+def test_choreo_knot_spacing_follows_the_optimized_curve():
+    for name in CHOREO:
+        result = importers.load(REAL / "choreo" / name, knot_spacing=0.5)
+        reference = next(iter(result.reference.values()))
+        built = result.build()
+        distance = 0.0
+        for entry in result.raw["paths"]:
+            first, last = (int(v) for v in entry["description"].split()[1:4:2])
+            distance = max(distance, max_distance(built[entry["name"]], reference["x"][first: last + 1],
+                                                  reference["y"][first: last + 1]))
+        # kop: 4 cm is where a reversal 4 samples past a waypoint was moved onto the waypoint.
+        assert distance < 0.07, (name, distance)
+        assert any("knots added at trajectory samples about 0.5 m apart" in w for w in result.warnings)
+        start, _ = endpoints(next(iter(built.values())))
+        waypoint = json.loads((REAL / "choreo" / name).read_text())["snapshot"]["waypoints"][0]
+        assert np.hypot(start[0] - waypoint["x"], start[1] - waypoint["y"]) < 1e-9

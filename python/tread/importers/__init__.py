@@ -98,10 +98,12 @@ def detect_format(file: PathLike) -> str:
     return _detect(text, source)[0]
 
 
-def load(file: PathLike, *, field_height: float | None = None, length_unit: str = "m") -> ImportedRoute:
+def load(file: PathLike, *, field_height: float | None = None, length_unit: str = "m",
+         knot_spacing: float | None = None) -> ImportedRoute:
     """Read a PathPlanner, path.jerryio, Choreo or PathWeaver file as a tread route.
 
     field_height, length_unit: PathWeaver only (see tread.importers.pathweaver.import_pathweaver).
+    knot_spacing: Choreo only (see tread.importers.choreo.import_choreo).
     Raises ImportFileError (a ValueError) naming the file and the field for a file of no supported
     format, a malformed one, or a WPILib trajectory JSON (a timed trajectory, not a path: use
     read_trajectory).
@@ -112,7 +114,7 @@ def load(file: PathLike, *, field_height: float | None = None, length_unit: str 
     if kind == "pathplanner":
         return pathplanner.import_pathplanner(document, source, stem)
     if kind == "choreo":
-        return choreo.import_choreo(document, source, stem)
+        return choreo.import_choreo(document, source, stem, knot_spacing=knot_spacing)
     if kind == "jerryio":
         return jerryio.import_jerryio(text, source, stem)
     if kind == "pathweaver":
@@ -145,7 +147,8 @@ def to_route_json(result: ImportedRoute) -> str:
 
 
 def import_command(file: PathLike, out: PathLike | None = None, *, field_height: float | None = None,
-                   length_unit: str = "m", warn: Callable[[str], None] | None = None) -> str:
+                   length_unit: str = "m", knot_spacing: float | None = None,
+                   warn: Callable[[str], None] | None = None) -> str:
     """What ``tread import FILE [--out route.json]`` does: convert FILE, return the route JSON text.
 
     With out, the text is also written there atomically (an existing file is replaced only once
@@ -154,7 +157,7 @@ def import_command(file: PathLike, out: PathLike | None = None, *, field_height:
     """
     from ..io import atomic_write_text
 
-    result = load(file, field_height=field_height, length_unit=length_unit)
+    result = load(file, field_height=field_height, length_unit=length_unit, knot_spacing=knot_spacing)
     report = warn or (lambda message: print(f"warning: {message}", file=sys.stderr))
     for message in result.warnings:
         report(message)

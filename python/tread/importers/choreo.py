@@ -65,9 +65,18 @@ def _trajectory(fields: Fields, document: dict) -> dict:
     return trajectory
 
 
-def import_choreo(document: dict[str, Any], source: str, stem: str):
-    """Convert a parsed Choreo v2025 differential trajectory; returns an ImportedRoute."""
+def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spacing: float | None = None):
+    """Convert a parsed Choreo v2025 differential trajectory; returns an ImportedRoute.
+
+    knot_spacing: None (default) puts quintic knots at the waypoints only (and where the robot
+    reverses). A distance (m, > 0) also adds the trajectory's own sample poses as knots, about
+    that far apart along the samples, so the path follows Choreo's optimized curve closely.
+    """
     fields = Fields(source)
+    if knot_spacing is not None:
+        fields.number(knot_spacing, "knot_spacing")
+        if knot_spacing <= 0:
+            fields.fail("knot_spacing", f"must be > 0 m, got {knot_spacing}")
     warnings: list[str] = []
     version = document.get("version")
     if version not in _KNOWN_VERSIONS:
@@ -110,6 +119,8 @@ def import_choreo(document: dict[str, Any], source: str, stem: str):
     for (first, last), piece_name in zip(pieces, piece_names):
         backwards = float(np.sum(direction[first:last])) < 0
         knots = [first, *[w for w in waypoint_index if first < w < last], last]
+        if knot_spacing is not None:
+            knots = _with_sample_knots(knots, x, y, knot_spacing)
         poses = []
         for index in knots:
             if index in waypoint_index:
@@ -130,9 +141,13 @@ def import_choreo(document: dict[str, Any], source: str, stem: str):
     if len(pieces) > 1:
         warnings.append(f"split into {len(pieces)} paths where the robot reverses direction or stops "
                         f"({len(cusps)} reversal(s) in the samples); backward pieces are reversed")
-    if added:
-        warnings.append(f"{len(added)} path end(s) added at reversals between waypoints, at the sample where the "
-                        "wheel speeds change sign")
+    cusp_ends = {i for i in added if i in boundaries}
+    if cusp_ends:
+        warnings.append(f"{len(cusp_ends)} path end(s) added at reversals between waypoints, at the sample where "
+                        "the wheel speeds change sign")
+    if knot_spacing is not None:
+        warnings.append(f"{len(added - cusp_ends)} knots added at trajectory samples about {knot_spacing:g} m apart "
+                        "(knot_spacing), besides the waypoints")
     _constraint_warnings(document, warnings)
     events = document.get("events") or []
     if events:
@@ -149,6 +164,20 @@ def import_choreo(document: dict[str, Any], source: str, stem: str):
     }
     return finish(document_out, source, "Choreo v2025 differential", warnings, reference,
                   {"sample_count": len(t), "duration": float(t[-1] - t[0])})
+
+
+def _with_sample_knots(knots: list[int], x: np.ndarray, y: np.ndarray, spacing: float) -> list[int]:
+    """knots plus samples between them about spacing apart along the samples (none nearer a knot than spacing / 2)."""
+    result = [knots[0]]
+    for a, b in zip(knots[:-1], knots[1:]):
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x[a: b + 1]), np.diff(y[a: b + 1])))])
+        count = int(round(along[-1] / spacing))
+        for j in range(1, count):
+            index = a + int(np.argmin(np.abs(along - j * along[-1] / count)))
+            if along[index - a] >= spacing / 2 and along[-1] - along[index - a] >= spacing / 2 and index > result[-1]:
+                result.append(index)
+        result.append(b)
+    return result
 
 
 def _snap_to_waypoint(boundary: int, waypoint_index: list[int], x: np.ndarray, y: np.ndarray) -> int:
