@@ -142,8 +142,21 @@ def read_trajectory(file: PathLike) -> Samples:
 
 
 def to_route_json(result: ImportedRoute) -> str:
-    """The tread-route file text (JSON, 2-space indent, a final newline) of an imported route."""
-    return json.dumps(result.raw, indent=2) + "\n"
+    """The tread-route file text of an imported route: JSON, 2-space indent, each point or pose on
+    one line, a final newline. Numbers are written with all their digits (they read back exactly)."""
+    return _dump(result.raw, "") + "\n"
+
+
+def _dump(value, indent: str) -> str:
+    if isinstance(value, list) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        return json.dumps(value)
+    inner = indent + "  "
+    if isinstance(value, dict) and value:
+        items = [f"{inner}{json.dumps(str(k))}: {_dump(v, inner)}" for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + indent + "}"
+    if isinstance(value, list) and value:
+        return "[\n" + ",\n".join(inner + _dump(v, inner) for v in value) + "\n" + indent + "]"
+    return json.dumps(value)
 
 
 def import_command(file: PathLike, out: PathLike | None = None, *, field_height: float | None = None,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import pathlib
 from typing import Any
 
 import numpy as np
@@ -72,6 +73,11 @@ def finish(document: dict[str, Any], source: str, fmt: str, warnings: list[str],
     fields = {f.name: getattr(route, f.name) for f in dataclasses.fields(Route)}
     return ImportedRoute(**fields, format=fmt, warnings=tuple(warnings), reference=dict(reference or {}),
                          metadata=dict(metadata or {}))
+
+
+def file_name(source: str) -> str:
+    """The last component of a file's path (for descriptions written into route files)."""
+    return pathlib.PurePath(source).name or source
 
 
 def where(parts) -> str:

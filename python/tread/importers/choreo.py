@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ._common import Fields, ImportFileError, Samples, finish, wrap_angle
+from ._common import Fields, ImportFileError, Samples, file_name, finish, wrap_angle
 
 _REQUIRED = ("t", "x", "y", "heading", "vl", "vr")
 _OPTIONAL = ("omega", "al", "ar", "fl", "fr")
@@ -158,7 +158,7 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
                     f"carried; the samples reach |v| = {np.max(np.abs(v)):.3g} m/s (see the reference trajectory)")
     document_out = {
         "format": "tread-route", "version": 1,
-        "description": f"Imported from {source} (Choreo v2025 differential) by tread.importers.",
+        "description": f"Imported from {file_name(source)} (Choreo v2025 differential) by tread.importers.",
         "units": {"length": "m", "angle": "rad"},
         "paths": paths,
     }

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from ._common import Fields, ImportFileError, Samples, finish, parse_json, unique_names
+from ._common import Fields, ImportFileError, Samples, file_name, finish, parse_json, unique_names
 
 MARKER = "#PATH.JERRYIO-DATA"
 BLOCK = "#PATH-POINTS-START"
@@ -79,7 +79,7 @@ def import_jerryio(text: str, source: str, stem: str):
                         f"{len(exported)}, and only exported paths were imported")
     document = {
         "format": "tread-route", "version": 1,
-        "description": f"Imported from {source} ({label}) by tread.importers.",
+        "description": f"Imported from {file_name(source)} ({label}) by tread.importers.",
         "units": {"length": "in"},
         "paths": paths,
     }

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from ._common import Fields, ImportFileError, bezier_arc_length_at, finish
+from ._common import Fields, ImportFileError, bezier_arc_length_at, file_name, finish
 
 _LATEST = "2025.0"
 
@@ -131,7 +131,7 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str):
 
     document_out: dict[str, Any] = {
         "format": "tread-route", "version": 1,
-        "description": f"Imported from {source} ({label}) by tread.importers.",
+        "description": f"Imported from {file_name(source)} ({label}) by tread.importers.",
         "units": {"length": "m", "angle": "deg"},
         "paths": paths,
     }

@@ -21,7 +21,7 @@ import math
 import pathlib
 from typing import Any
 
-from ._common import Fields, ImportFileError, finish, wrap_angle
+from ._common import Fields, ImportFileError, file_name, finish, wrap_angle
 
 HEADER = ["X", "Y", "Tangent X", "Tangent Y", "Fixed Theta", "Reversed", "Name"]
 _LENGTH_UNITS = {"m": 1.0, "ft": 0.3048, "in": 0.0254}
@@ -145,7 +145,7 @@ def import_pathweaver(text: str, source: str, stem: str, *, file: pathlib.Path |
                         "slightly between waypoints")
     document = {
         "format": "tread-route", "version": 1,
-        "description": f"Imported from {source} (PathWeaver) by tread.importers.",
+        "description": f"Imported from {file_name(source)} (PathWeaver) by tread.importers.",
         "units": {"length": unit, "angle": "rad"},
         "paths": [entry],
     }
