@@ -127,7 +127,7 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str):
         reversals = sum(1 for _, r in breaks if r)
         warnings.append(f"split into {len(pieces)} paths at {len(breaks)} stop point(s) ({reversals} reversal(s)): "
                         "a Bezier chain cannot turn back, and a stop ends a path at zero speed")
-    _dropped(fields, document, kind, warnings)
+    _dropped(document, kind, warnings)
 
     document_out: dict[str, Any] = {
         "format": "tread-route", "version": 1,
@@ -215,7 +215,7 @@ def _constraints(fields: Fields, document: dict, kind: str, warnings: list[str])
     return constraints, zones
 
 
-def _dropped(fields: Fields, document: dict, kind: str, warnings: list[str]) -> None:
+def _dropped(document: dict, kind: str, warnings: list[str]) -> None:
     """Warnings for what a differential-drive route does not carry."""
     def count(key):
         value = document.get(key)
