@@ -356,9 +356,9 @@ def test_choreo_reversals_match_the_sign_of_the_wheel_speeds():
     file = REAL / "choreo" / "kop-kitbot-kop.traj"
     result = importers.load(file)
     reference = result.reference["kop"]
-    for spec, path in zip(result.paths, result.build().values()):
-        first, last = (int(v) for v in result.raw["paths"][[p["name"] for p in result.raw["paths"]]
-                                                           .index(spec.name)]["description"].split()[1:4:2])
+    pieces = {p["name"]: (p["first_sample"], p["last_sample"]) for p in result.metadata["pieces"]}
+    for spec in result.paths:
+        first, last = pieces[spec.name]
         mean_v = np.mean(reference["v"][first: last + 1])
         assert (mean_v < 0) == spec.reversed, spec.name
 
@@ -371,9 +371,9 @@ def test_choreo_paths_stay_near_the_optimized_samples():
         reference = next(iter(result.reference.values()))
         built = result.build()
         distance = 0.0
-        for entry in result.raw["paths"]:
-            first, last = (int(v) for v in entry["description"].split()[1:4:2])
-            distance = max(distance, max_distance(built[entry["name"]], reference["x"][first: last + 1],
+        for piece in result.metadata["pieces"]:
+            first, last = piece["first_sample"], piece["last_sample"]
+            distance = max(distance, max_distance(built[piece["name"]], reference["x"][first: last + 1],
                                                   reference["y"][first: last + 1]))
         worst[name] = distance
     assert worst["ddocc-collect1.traj"] < 0.7 and worst["kop-kitbot-kop.traj"] < 0.7, worst
@@ -444,9 +444,9 @@ def test_choreo_knot_spacing_follows_the_optimized_curve():
         reference = next(iter(result.reference.values()))
         built = result.build()
         distance = 0.0
-        for entry in result.raw["paths"]:
-            first, last = (int(v) for v in entry["description"].split()[1:4:2])
-            distance = max(distance, max_distance(built[entry["name"]], reference["x"][first: last + 1],
+        for piece in result.metadata["pieces"]:
+            first, last = piece["first_sample"], piece["last_sample"]
+            distance = max(distance, max_distance(built[piece["name"]], reference["x"][first: last + 1],
                                                   reference["y"][first: last + 1]))
         # kop: 4 cm is where a reversal 4 samples past a waypoint was moved onto the waypoint.
         assert distance < 0.07, (name, distance)

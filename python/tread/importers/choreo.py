@@ -163,7 +163,9 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
         "paths": paths,
     }
     return finish(document_out, source, "Choreo v2025 differential", warnings, reference,
-                  {"sample_count": len(t), "duration": float(t[-1] - t[0])})
+                  {"sample_count": len(t), "duration": float(t[-1] - t[0]),
+                   "pieces": [{"name": n, "first_sample": a, "last_sample": b}
+                              for (a, b), n in zip(pieces, piece_names)]})
 
 
 def _with_sample_knots(knots: list[int], x: np.ndarray, y: np.ndarray, spacing: float) -> list[int]:
