@@ -349,6 +349,8 @@ def test_choreo_heading_past_minus_pi_is_wrapped_in_the_route():
     robot_heading = json.loads(file.read_text())["snapshot"]["waypoints"][0]["heading"]  # 240 degrees
     travel = math.remainder(robot_heading + math.pi, 2 * math.pi)
     assert first.heading[0] == pytest.approx(travel, abs=1e-9)
+    # The route file holds the robot's heading, as route files do on reversed paths.
+    assert result.raw["paths"][0]["waypoints"][0][2] == pytest.approx(math.remainder(robot_heading, 2 * math.pi))
     assert second.heading[-1] == pytest.approx(math.remainder(2.4, 2 * math.pi), abs=1e-9)
 
 

@@ -129,8 +129,8 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
             else:
                 px, py, robot_heading = x[index], y[index], heading[index]
                 added.add(index)
-            travel = robot_heading + (math.pi if backwards else 0.0)
-            poses.append([float(px), float(py), wrap_angle(travel)])
+            # A route's quintic headings are the robot's, also on a reversed path (docs/formats.md).
+            poses.append([float(px), float(py), wrap_angle(robot_heading)])
         entry: dict[str, Any] = {"name": piece_name, "builder": "quintic", "waypoints": poses}
         if backwards:
             entry["reversed"] = True

@@ -128,12 +128,14 @@ def import_pathweaver(text: str, source: str, stem: str, *, file: pathlib.Path |
         tx, ty = r["tangent_x"] * scale, r["tangent_y"] * scale
         if math.hypot(tx, ty) == 0.0:
             raise ImportFileError(f"{source}: line {r['line']}: tangent (0, 0) has no direction")
-        tangents.append((-tx, -ty) if backwards else (tx, ty))
+        tangents.append((tx, ty))
     chords = [math.dist(a, b) for a, b in zip(points[:-1], points[1:])]
     for k, chord in enumerate(chords):
         if chord == 0.0:
             raise ImportFileError(f"{source}: lines {rows[k]['line']} and {rows[k + 1]['line']}: consecutive "
                                   "waypoints are the same point")
+    # The tangents give the robot's heading, which is what a route's quintic headings are, also
+    # on a reversed path (docs/formats.md): tread then travels the other way, as WPILib does.
     poses = [[p[0], p[1], wrap_angle(math.atan2(t[1], t[0]))] for p, t in zip(points, tangents)]
     scales = tangent_scales(tangents, chords)
     entry: dict[str, Any] = {"name": stem, "builder": "quintic", "waypoints": poses, "tangent_scales": scales}
