@@ -233,6 +233,7 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
     in.accel = widened_min(g, accel, delta, times, tau);
     in.decel = widened_min(g, decel, delta, times, tau);
   }
+  in.with_times = true;
   out.plan = solve(in);
   return out;
 }

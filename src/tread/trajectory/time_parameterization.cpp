@@ -221,72 +221,102 @@ double reachable_max(std::span<const Line> rows, double u0, double h1) noexcept 
 
 }  // namespace
 
+void add_times(const Grid& g, Plan& plan) {
+  const std::size_t n = g.size();
+  plan.t.resize(n);
+  plan.a.resize(n - 1);
+  double t = 0.0;
+  plan.t[0] = 0.0;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const double ds = g.s(j + 1) - g.s(j);
+    const double dt = 2.0 * ds / (plan.v[j] + plan.v[j + 1]);  // eq. 4
+    plan.a[j] = (plan.v[j + 1] - plan.v[j]) / dt;
+    t += dt;
+    plan.t[j + 1] = t;
+  }
+}
+
 Grid build_grid(const Path& path, std::span<const double> splits) {
   const auto ps = path.s();
-  const std::size_t n = path.size();
-  Grid g;
-  g.points.reserve(n + splits.size() + 8);
-  g.dcurvature.reserve(n + splits.size() + 8);
   const auto px = path.x();
   const auto py = path.y();
   const auto ph = path.heading();
   const auto pk = path.curvature();
   const auto pdk = path.dcurvature();
-  const auto push_sample = [&](std::size_t i) {
-    g.points.push_back({ps[i], px[i], py[i], ph[i], pk[i]});
-    g.dcurvature.push_back(pdk[i]);
+  const std::size_t n = path.size();
+  Grid g;
+  // Written by index into storage sized up front (grown if a long segment needs more).
+  std::size_t capacity = n + splits.size() + 16;
+  g.points.resize(capacity);
+  g.dcurvature.resize(capacity);
+  std::size_t m = 0;
+  const auto ensure = [&](std::size_t more) {
+    if (m + more <= capacity) return;
+    capacity = 2 * (m + more);
+    g.points.resize(capacity);
+    g.dcurvature.resize(capacity);
   };
-  const auto push_at = [&](std::size_t i, double s) {
-    g.points.push_back(interpolate(path, i, s));
+  // A point inside path segment i, interpolated as the path does.
+  const auto put_at = [&](std::size_t i, double s) {
+    g.points[m] = interpolate(path, i, s);
     const double f = (s - ps[i]) / (ps[i + 1] - ps[i]);
-    g.dcurvature.push_back(path.dcurvature()[i] + (path.dcurvature()[i + 1] - path.dcurvature()[i]) * f);
+    g.dcurvature[m] = pdk[i] + (pdk[i + 1] - pdk[i]) * f;
+    ++m;
   };
   // Points strictly inside (a, b) of path segment i, evenly spaced at most kMaxGridSpacing apart.
   const auto subdivide = [&](std::size_t i, double a, double b) {
     if (b - a <= kMaxGridSpacing) return;
-    const double pieces = std::ceil((b - a) / kMaxGridSpacing);
-    const auto m = static_cast<std::size_t>(pieces);
-    for (std::size_t q = 1; q < m; ++q) {
-      push_at(i, a + (b - a) * static_cast<double>(q) / static_cast<double>(m));
+    const auto pieces = static_cast<std::size_t>(std::ceil((b - a) / kMaxGridSpacing));
+    ensure(pieces);
+    for (std::size_t q = 1; q < pieces; ++q) {
+      put_at(i, a + (b - a) * static_cast<double>(q) / static_cast<double>(pieces));
     }
   };
-  const auto curvature = pk;
   std::size_t k = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    push_sample(i);
+    ensure(1);
+    g.points[m] = {ps[i], px[i], py[i], ph[i], pk[i]};
+    g.dcurvature[m] = pdk[i];
+    ++m;
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
+    while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
+    const bool split_inside = k < splits.size() && splits[k] < s1 - kSnap;
+    const bool sign_change = pk[i] * pk[i + 1] < 0.0;
+    if (!split_inside && !sign_change && s1 - s0 <= kMaxGridSpacing) continue;  // the usual case
     // Where the curvature changes sign |κ| is not linear: a node at its zero keeps it so (eq. 14).
     double zero = s1;
-    if (curvature[i] * curvature[i + 1] < 0.0) {
-      zero = s0 + (s1 - s0) * curvature[i] / (curvature[i] - curvature[i + 1]);
+    if (sign_change) {
+      zero = s0 + (s1 - s0) * pk[i] / (pk[i] - pk[i + 1]);
       if (!(zero > s0 + kSnap && zero < s1 - kSnap)) zero = s1;
     }
-    while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     double start = s0;
-    const auto split_at = [&](double p) {
+    const auto split_at = [&](double p, bool is_zero) {
       subdivide(i, start, p);
-      push_at(i, p);
+      ensure(1);
+      put_at(i, p);
+      if (is_zero) g.points[m - 1].curvature = 0.0;  // exactly, so neither side sees a sign change
       start = p;
     };
     while (k < splits.size() && splits[k] < s1 - kSnap) {
       const double p = splits[k++];
       if (zero < p - kSnap) {
-        split_at(zero);
-        g.points.back().curvature = 0.0;
+        split_at(zero, true);
         zero = s1;
       } else if (zero <= p + kSnap) {
         zero = s1;  // the split point is the zero
       }
-      split_at(p);
+      split_at(p, false);
     }
-    if (zero < s1) {
-      split_at(zero);
-      g.points.back().curvature = 0.0;  // exactly, so neither side sees a sign change
-    }
+    if (zero < s1) split_at(zero, true);
     subdivide(i, start, s1);
   }
-  push_sample(n - 1);
+  ensure(1);
+  g.points[m] = {ps[n - 1], px[n - 1], py[n - 1], ph[n - 1], pk[n - 1]};
+  g.dcurvature[m] = pdk[n - 1];
+  ++m;
+  g.points.resize(m);
+  g.dcurvature.resize(m);
   return g;
 }
 
@@ -303,21 +333,42 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   const bool has_lateral = lateral < kInf;
   const bool has_angular = omega2 < kInf;
   const bool has_wheel = wheel2 < kInf;
+  // The same chords as chord() (eq. 10), with one reciprocal per h instead of divisions per limit:
+  // at the end with the larger h the bound is C / h^p, at the other C / h^p (1 + p |Δh| / h).
   for (std::size_t j = 0; j < segments; ++j) {
     const double ds = g.s(j + 1) - g.s(j);
     const double margin = ds * std::abs(g.dcurvature[j + 1] - g.dcurvature[j]) / 8.0;  // eq. 11
     const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), margin);
-    double b0 = u_max;
-    double b1 = u_max;
-    const auto take = [&](const Chord& ch) {
-      b0 = std::min(b0, ch.start);
-      b1 = std::min(b1, ch.end);
-    };
-    if (has_lateral) take(chord(lateral, h0, h1, 1));
-    if (has_angular) take(chord(omega2, h0, h1, 2));
-    if (has_wheel) take(chord(wheel2, 1.0 + h0 * half, 1.0 + h1 * half, 2));
-    out.start[j] = b0;
-    out.end[j] = b1;
+    const bool rising = h1 >= h0;  // the limits fall along the segment
+    double b_low = u_max;   // bound at the end with the larger h
+    double b_high = u_max;  // bound at the other end
+    if (has_lateral || has_angular) {
+      const double hmax = rising ? h1 : h0;
+      if (hmax > 0.0) {
+        const double inv = 1.0 / hmax;
+        const double stretch = std::abs(h1 - h0) * inv;
+        if (has_lateral) {
+          const double at = lateral * inv;
+          b_low = std::min(b_low, at);
+          b_high = std::min(b_high, at * (1.0 + stretch));
+        }
+        if (has_angular) {
+          const double at = omega2 * inv * inv;
+          b_low = std::min(b_low, at);
+          b_high = std::min(b_high, at * (1.0 + 2.0 * stretch));
+        }
+      }
+    }
+    if (has_wheel) {
+      const double w0 = 1.0 + h0 * half;
+      const double w1 = 1.0 + h1 * half;
+      const double inv = 1.0 / (rising ? w1 : w0);
+      const double at = wheel2 * inv * inv;
+      b_low = std::min(b_low, at);
+      b_high = std::min(b_high, at * (1.0 + 2.0 * std::abs(w1 - w0) * inv));
+    }
+    out.start[j] = rising ? b_high : b_low;
+    out.end[j] = rising ? b_low : b_high;
   }
   // Velocity zones: constant bounds on the segments whose midpoint lies in the zone.
   for (const VelocityZone& zone : c.velocity_zones) {
@@ -472,23 +523,13 @@ Plan solve(const SolveInput& in) {
   }
   u[last] = u_end;
 
-  // Speeds, times and accelerations: v² linear in s on each segment (eq. 4).
+  // Speeds; times and accelerations follow from v² linear in s on each segment (eq. 4).
   Plan plan;
-  plan.v.resize(n);
-  plan.t.resize(n);
-  plan.a.resize(last);
-  for (std::size_t i = 0; i < n; ++i) plan.v[i] = std::sqrt(u[i]);
+  plan.v = std::move(u);
+  for (double& value : plan.v) value = std::sqrt(value);
   plan.v[0] = v0;
   plan.v[last] = v1;
-  double t = 0.0;
-  plan.t[0] = 0.0;
-  for (std::size_t j = 0; j < last; ++j) {
-    const double ds = g.s(j + 1) - g.s(j);
-    const double dt = 2.0 * ds / (plan.v[j] + plan.v[j + 1]);  // eq. 4
-    plan.a[j] = (plan.v[j + 1] - plan.v[j]) / dt;
-    t += dt;
-    plan.t[j + 1] = t;
-  }
+  if (in.with_times) add_times(g, plan);
   return plan;
 }
 

@@ -36,9 +36,12 @@ enum class LimitKind { none, max_velocity, velocity_zone, centripetal, angular, 
 /** Result of the jerk-free parameterization on a grid. */
 struct Plan {
   std::vector<double> v;   // speed at each node, m/s
-  std::vector<double> t;   // time at each node, s
-  std::vector<double> a;   // tangential acceleration on each segment, m/s² (size n - 1)
+  std::vector<double> t;   // time at each node, s (only with SolveInput::with_times)
+  std::vector<double> a;   // tangential acceleration on each segment, m/s² (size n - 1, idem)
 };
+
+/** Fills plan.t and plan.a from plan.v (eq. 4). */
+void add_times(const Grid& grid, Plan& plan);
 
 /**
  * Per-segment chord bounds on u = v² (eq. 9-11): T0[j] at the start of segment j, T1[j] at its
@@ -59,6 +62,7 @@ struct SolveInput {
   std::vector<double> accel;         // optional per-segment acceleration limit (else constant)
   std::vector<double> decel;         // optional per-segment deceleration limit (else constant)
   bool wheel_acceleration_rows = false;  // apply the exact wheel acceleration rows (eq. 12)
+  bool with_times = false;               // also fill Plan::t and Plan::a
 };
 
 /**
