@@ -292,3 +292,23 @@ TEST(Trajectory, JerkLimitedCurveHoldsEveryLimitAndReportsTheJerkFreeTime) {
   EXPECT_NEAR(trajectory.end_state().velocity, 0.5, 1e-12);
   EXPECT_NEAR(trajectory.start_state().acceleration, 0.0, 1e-12);
 }
+
+TEST(Trajectory, HeaderExamplesWorkAsWritten) {
+  // The @code examples of trajectory.hpp and constraints.hpp.
+  tread::Path path = tread::Path::quintic({{0, 0, 0}, {3, 2, 0}});
+  tread::Trajectory trajectory = tread::Trajectory::generate(
+      path, {.max_velocity = 3.0, .max_acceleration = 2.5, .max_centripetal_acceleration = 2.0,
+             .track_width = 0.6, .max_wheel_speed = 3.0});
+  tread::TrajectoryState state = trajectory.sample(0.5);
+  EXPECT_GT(state.velocity, 0.0);
+  tread::VelocityZone slow_at_intake{.start_distance = 2.0, .end_distance = 3.5, .max_velocity = 0.8};
+  tread::Constraints limits{.max_velocity = 3.0,
+                            .max_acceleration = 2.5,
+                            .max_centripetal_acceleration = 2.0,
+                            .track_width = 0.6,
+                            .max_wheel_speed = 3.0};
+  limits.velocity_zones = {slow_at_intake};
+  const tread::Trajectory slowed = tread::Trajectory::generate(path, limits);
+  EXPECT_GT(slowed.duration(), trajectory.duration());
+  EXPECT_LE(slowed.sample(slowed.time_at_distance(3.0)).velocity, 0.8 + 1e-12);
+}
