@@ -122,13 +122,10 @@ struct PlanCurve {
 // sup_t |a(t + width) - a(t)| over the plan (eq. 19).
 double largest_step(const PlanCurve& curve, double width) {
   const std::vector<double>& times = curve.plan->t;
-  const std::size_t nt = times.size();
-  std::vector<double> events(2 * nt);
-  for (std::size_t i = 0; i < nt; ++i) {
-    events[i] = times[i] - width;
-    events[nt + i] = times[i];
-  }
-  std::inplace_merge(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(nt), events.end());
+  std::vector<double> shifted(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) shifted[i] = times[i] - width;
+  std::vector<double> events(2 * times.size());
+  std::merge(shifted.begin(), shifted.end(), times.begin(), times.end(), events.begin());
   PlanCurve::Cursor early;
   PlanCurve::Cursor late;
   double worst = 0.0;
@@ -264,12 +261,14 @@ Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool revers
   const double v1 = c.end_velocity;
   const double t_start = v0 > 0.0 ? 0.0 : -tau / 2.0;
   const double t_end = v1 > 0.0 ? curve.duration : curve.duration + tau / 2.0;
-  std::vector<double> breaks;
-  breaks.reserve(2 * plan.t.size() + 2);
-  for (const double t : plan.t) breaks.push_back(t - tau / 2.0);
-  const std::size_t half_size = breaks.size();
-  for (const double t : plan.t) breaks.push_back(t + tau / 2.0);
-  std::inplace_merge(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(half_size), breaks.end());
+  std::vector<double> early(plan.t.size());
+  std::vector<double> late(plan.t.size());
+  for (std::size_t i = 0; i < plan.t.size(); ++i) {
+    early[i] = plan.t[i] - tau / 2.0;
+    late[i] = plan.t[i] + tau / 2.0;
+  }
+  std::vector<double> breaks(2 * plan.t.size());
+  std::merge(early.begin(), early.end(), late.begin(), late.end(), breaks.begin());
   std::vector<double> points;
   points.reserve(breaks.size() + 2);
   points.push_back(t_start);
