@@ -118,6 +118,18 @@ def _cmd_demo(args) -> int:
     return 0
 
 
+def _cmd_import(args) -> int:
+    from .importers import import_command
+
+    text = import_command(args.file, args.out, field_height=args.field_height,
+                          length_unit=args.length_unit, knot_spacing=args.knot_spacing)
+    if args.out:
+        print(args.out)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def _cmd_schema(args) -> int:
     import json
 
@@ -154,6 +166,15 @@ def _parser() -> argparse.ArgumentParser:
     demo = commands.add_parser("demo", help="run the built-in routes and write their plots")
     demo.add_argument("--out", default="tread-demo", help="output folder (default: tread-demo)")
     demo.set_defaults(run=_cmd_demo)
+
+    imp = commands.add_parser("import", help="convert a PathPlanner, path.jerryio, Choreo or PathWeaver file "
+                              "to a route file")
+    imp.add_argument("file", help="the other tool's path file (format detected from its content)")
+    imp.add_argument("--out", help="route file to write (atomically); default: stdout")
+    imp.add_argument("--field-height", type=float, help="PathWeaver: field height (m) to flip y by")
+    imp.add_argument("--length-unit", choices=("m", "ft", "in"), default="m", help="PathWeaver: its length unit")
+    imp.add_argument("--knot-spacing", type=float, help="Choreo: add trajectory samples as knots every this many m")
+    imp.set_defaults(run=_cmd_import)
 
     schema = commands.add_parser("schema", help="print the route file JSON Schema")
     schema.set_defaults(run=_cmd_schema)

@@ -97,3 +97,21 @@ def test_demo_runs_the_builtin_routes(tmp_path, capsys):
 def test_schema_prints_json(capsys):
     assert main(["schema"]) == 0
     assert json.loads(capsys.readouterr().out)["$id"] == "tread-route-1"
+
+
+def test_import_then_plan_a_pathplanner_file(tmp_path, capsys):
+    from conftest import SHARED
+
+    source = SHARED / "reference" / "real" / "pathplanner" / "huskie3061-2025-OvalTestFast1.path"
+    route = tmp_path / "oval.json"
+    assert main(["import", str(source), "--out", str(route)]) == 0
+    assert json.loads(route.read_text())["format"] == "tread-route"
+    assert main(["plan", str(route), "--out", str(tmp_path), "--format", "csv", "--no-plot"]) == 0
+    assert list(tmp_path.glob("oval.*.trajectory.csv"))
+
+
+def test_import_of_a_non_path_file_is_error_exit_1(tmp_path, capsys):
+    junk = tmp_path / "junk.txt"
+    junk.write_text("hello")
+    assert main(["import", str(junk)]) == 1
+    assert capsys.readouterr().err.startswith("error: ")
