@@ -1,1 +1,4 @@
-# Sources of the pursuit layer: target_sources(tread PRIVATE src/tread/pursuit/<file>.cpp ...)
+# Sources of the pursuit layer.
+target_sources(tread PRIVATE
+  src/tread/pursuit/lookahead.cpp
+  src/tread/pursuit/path_cursor.cpp)

@@ -1,1 +1,3 @@
-# Tests of the pursuit layer: target_sources(tread_tests PRIVATE tests/cpp/pursuit/<file>_test.cpp ...)
+# Tests of the pursuit layer.
+target_sources(tread_tests PRIVATE
+  tests/cpp/pursuit/path_cursor_test.cpp)

@@ -1,0 +1,143 @@
+#include "tread/pursuit/path_cursor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "tread/error.hpp"
+
+namespace tread {
+namespace {
+
+// Unit tangent of the path's last segment (the direction of its extension), or of its heading
+// when the last segment is degenerate.
+Vec2 end_tangent(const Path& path) noexcept {
+  const PathSample end = path.sample(path.size() - 1);
+  return {std::cos(end.heading), std::sin(end.heading)};
+}
+
+}  // namespace
+
+double arc_curvature(const Pose2& pose, Vec2 target) noexcept {
+  const Vec2 local = pose.inverse_transform_point(target);
+  const double d2 = local.squared_norm();
+  if (!(std::isfinite(d2) && d2 > 1e-18)) return 0.0;
+  return 2.0 * local.y / d2;
+}
+
+PathSample extended_sample(const Path& path, double s) noexcept {
+  const double length = path.length();
+  if (s > length) {
+    PathSample out = path.sample(path.size() - 1);
+    const Vec2 p = out.point() + end_tangent(path) * (s - length);
+    out.s = s;
+    out.x = p.x;
+    out.y = p.y;
+    out.curvature = 0.0;
+    out.dcurvature = 0.0;
+    return out;
+  }
+  if (s < 0.0) {
+    PathSample out = path.sample(0);
+    const Vec2 u{std::cos(out.heading), std::sin(out.heading)};
+    const Vec2 p = out.point() + u * s;
+    out.s = s;
+    out.x = p.x;
+    out.y = p.y;
+    out.curvature = 0.0;
+    out.dcurvature = 0.0;
+    return out;
+  }
+  return path.sample_at_distance(std::isnan(s) ? 0.0 : s);
+}
+
+PathCursor::PathCursor(double search_window, double recovery_distance)
+    : search_window_(search_window), recovery_distance_(recovery_distance) {
+  require_positive("search_window", search_window);
+  if (!(recovery_distance > 0.0)) {
+    throw_invalid("recovery_distance", "> 0 (inf: never search globally)", recovery_distance);
+  }
+}
+
+CursorClosest PathCursor::closest(const Path& path, Vec2 position) noexcept {
+  CursorClosest out;
+  if (!std::isfinite(position.x) || !std::isfinite(position.y)) {
+    out.closest.sample = path.sample(index_);
+    out.closest.index = index_;
+    out.closest.distance = std::numeric_limits<double>::quiet_NaN();
+    out.closest.cross_track_error = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  const std::size_t last = path.size() - 2;
+  const std::size_t first = std::min(index_, last);
+  out.closest = path.closest_forward(position, first, search_window_,
+                                     std::numeric_limits<double>::infinity());
+  // The segments closest_forward projects on: first, then each next one whose start lies within
+  // the window (Path::closest_forward's contract).
+  const auto arc = path.s();
+  const double limit = arc[first] + search_window_;
+  const auto begin = arc.begin() + static_cast<std::ptrdiff_t>(first) + 1;
+  const auto stop = arc.begin() + static_cast<std::ptrdiff_t>(last) + 1;
+  out.visited_segments = 1 + static_cast<std::size_t>(std::lower_bound(begin, stop, limit) - begin);
+  if (out.closest.distance > recovery_distance_) {
+    out.closest = path.closest(position);
+    out.visited_segments += path.size() - 1;
+    out.global_search = true;
+    lookahead_s_ = -1.0;  // restart the lookahead where the robot is now
+  }
+  index_ = out.closest.index;
+  return out;
+}
+
+LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double radius,
+                                     double closest_s) noexcept {
+  const double length = path.length();
+  if (!std::isfinite(closest_s)) closest_s = lookahead_s_ > 0.0 ? lookahead_s_ : 0.0;
+  const double min_s = std::max(closest_s, lookahead_s_);
+  const bool usable = std::isfinite(position.x) && std::isfinite(position.y) &&
+                      std::isfinite(radius) && radius > 0.0;
+  std::optional<LookaheadPoint> found;
+  if (usable && min_s < length) {
+    const double max_s = min_s + 3.0 * radius;
+    if (auto hit = path.circle_intersection(position, radius, min_s, max_s)) {
+      found = LookaheadPoint{hit->point(), hit->s, hit->heading, LookaheadSource::intersection};
+    }
+  }
+  if (usable && !found && min_s + 3.0 * radius >= length) {
+    // The extension E + t u (t >= 0) past the end: the exit crossing |E + t u - c| = r.
+    const PathSample end = path.sample(path.size() - 1);
+    const Vec2 u = end_tangent(path);
+    const Vec2 f = end.point() - position;
+    const double b = f.dot(u);
+    const double disc = b * b - (f.squared_norm() - radius * radius);
+    if (disc >= 0.0) {
+      const double t = -b + std::sqrt(disc);
+      if (t >= std::max(0.0, min_s - length)) {
+        found = LookaheadPoint{end.point() + u * t, length + t, end.heading,
+                               LookaheadSource::extension};
+      }
+    }
+  }
+  if (!found) {
+    // No crossing ahead: aim one lookahead along the path, never behind the last point.
+    const double step = usable ? radius : 0.0;
+    double s = closest_s + step;
+    LookaheadSource source = LookaheadSource::along_path;
+    if (s < lookahead_s_) {
+      s = lookahead_s_;
+      source = LookaheadSource::held;
+    }
+    const PathSample p = extended_sample(path, s);
+    found = LookaheadPoint{p.point(), s, p.heading, source};
+  }
+  lookahead_s_ = found->s;
+  return *found;
+}
+
+void PathCursor::reset() noexcept {
+  index_ = 0;
+  lookahead_s_ = -1.0;
+}
+
+}  // namespace tread

@@ -1,0 +1,55 @@
+#pragma once
+// Test paths for the pursuit layer: analytic polylines and arcs built from samples, so the
+// expected geometry is known exactly.
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "tread/error.hpp"
+#include "tread/path/path.hpp"
+
+namespace tread::pursuit_test {
+
+// A straight path along +x from (0, 0), n samples over length meters.
+inline Path straight(double length, std::size_t n, bool reversed = false) {
+  PathSamples p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = length * static_cast<double>(i) / static_cast<double>(n - 1);
+    p.s.push_back(s);
+    p.x.push_back(s);
+    p.y.push_back(0.0);
+    p.heading.push_back(0.0);
+    p.curvature.push_back(0.0);
+    p.dcurvature.push_back(0.0);
+  }
+  return Path::from_samples(p, {}, reversed);
+}
+
+// A circular arc of radius r starting at the origin heading +x, turning left over sweep radians.
+inline Path arc(double r, double sweep, std::size_t n) {
+  PathSamples p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double phi = sweep * static_cast<double>(i) / static_cast<double>(n - 1);
+    p.s.push_back(r * phi);
+    p.x.push_back(r * std::sin(phi));
+    p.y.push_back(r - r * std::cos(phi));
+    p.heading.push_back(phi);
+    p.curvature.push_back(1.0 / r);
+    p.dcurvature.push_back(0.0);
+  }
+  return Path::from_samples(p);
+}
+
+// The message of the InvalidArgument f throws, or "no exception".
+template <typename F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "no exception";
+}
+
+}  // namespace tread::pursuit_test
