@@ -1,1 +1,2 @@
-# Sources of the follow layer: target_sources(tread PRIVATE src/tread/follow/<file>.cpp ...)
+# Sources of the follow layer.
+# (follower.cpp and telemetry.cpp join this list when the trajectory layer is on main.)

@@ -1,0 +1,181 @@
+#include "tread/follow/follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "tread/error.hpp"
+
+namespace tread {
+namespace {
+
+// Runs f, putting prefix before the message of any InvalidArgument it throws (the sub-objects
+// name their own fields; the follower names where they sit in its config).
+template <typename F>
+auto prefixed(const char* prefix, F&& f) {
+  try {
+    return f();
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string(prefix) + e.what());
+  }
+}
+
+void inherit_track_width(const char* name, double& field, double track_width) {
+  if (field == 0.0) {
+    field = track_width;
+  } else if (field != track_width) {
+    throw_invalid(name, "0 (inherit) or track_width (" + format_number(track_width) + ")", field);
+  }
+}
+
+// The validated config with every track width filled in and the wheel loop limits set.
+FollowerConfig normalized(const FollowerConfig& config) {
+  config.validate();
+  FollowerConfig c = config;
+  c.pursuit.track_width = c.track_width;
+  c.odometry.track_width = c.track_width;
+  c.feedforward.track_width = c.track_width;
+  const double v = c.battery_voltage;
+  c.wheel_pid_config.output_min = std::max(c.wheel_pid_config.output_min, -v);
+  c.wheel_pid_config.output_max = std::min(c.wheel_pid_config.output_max, v);
+  if (!(c.wheel_pid_config.output_max > c.wheel_pid_config.output_min)) {
+    throw_invalid("wheel_pid_config.output_max",
+                  "> output_min within ±battery_voltage (" +
+                      format_number(c.wheel_pid_config.output_min) + ")",
+                  c.wheel_pid_config.output_max);
+  }
+  return c;
+}
+
+void validate_readings(const FollowerReadings& r) {
+  require_finite("initial_readings.left_distance", r.left_distance);
+  require_finite("initial_readings.right_distance", r.right_distance);
+  if (r.heading) require_finite("initial_readings.heading", *r.heading);
+}
+
+Pose2 validated_pose(const std::optional<Pose2>& pose, const Trajectory& trajectory) {
+  if (!pose) return trajectory.start_state().pose;
+  require_finite("initial_pose.x", pose->x);
+  require_finite("initial_pose.y", pose->y);
+  require_finite("initial_pose.heading", pose->heading);
+  return Pose2::make(pose->x, pose->y, pose->heading);
+}
+
+double finite_or(std::optional<double> value, double fallback) noexcept {
+  return value && std::isfinite(*value) ? *value : fallback;
+}
+
+}  // namespace
+
+void FollowerConfig::validate() const {
+  require_positive("track_width", track_width);
+  PurePursuitConfig p = pursuit;
+  inherit_track_width("pursuit.track_width", p.track_width, track_width);
+  p.validate("pursuit.");
+  EncoderOdometryConfig o = odometry;
+  inherit_track_width("odometry.track_width", o.track_width, track_width);
+  prefixed("odometry.", [&] { return EncoderOdometry(o); });
+  DifferentialFeedforwardConfig f = feedforward;
+  inherit_track_width("feedforward.track_width", f.track_width, track_width);
+  prefixed("feedforward.", [&] { return DifferentialFeedforward(f); });
+  validate_gains(wheel_pid, "wheel_pid.");
+  prefixed("wheel_pid_config.", [&] { return Pid(wheel_pid, wheel_pid_config); });
+  require_positive("battery_voltage", battery_voltage);
+  require_non_negative("wheel_velocity_time_constant", wheel_velocity_time_constant);
+  if (max_rejected_readings < 1) {
+    throw_invalid("max_rejected_readings", ">= 1", static_cast<double>(max_rejected_readings));
+  }
+}
+
+Follower::Follower(Path path, const Constraints& constraints, const FollowerConfig& config,
+                   std::optional<Pose2> initial_pose, const FollowerReadings& initial_readings)
+    : Follower(path, Trajectory::generate(path, constraints), config, initial_pose,
+               initial_readings) {}
+
+Follower::Follower(Path path, Trajectory trajectory, const FollowerConfig& config,
+                   std::optional<Pose2> initial_pose, const FollowerReadings& initial_readings)
+    : config_(normalized(config)),
+      pursuit_(std::move(path), std::move(trajectory), config_.pursuit),
+      odometry_((validate_readings(initial_readings), config_.odometry),
+                validated_pose(initial_pose, pursuit_.trajectory()), initial_readings.left_distance,
+                initial_readings.right_distance, initial_readings.heading),
+      feedforward_(config_.feedforward),
+      left_pid_(config_.wheel_pid, config_.wheel_pid_config),
+      right_pid_(config_.wheel_pid, config_.wheel_pid_config),
+      telemetry_(config_.telemetry_capacity),
+      last_left_(initial_readings.left_distance),
+      last_right_(initial_readings.right_distance) {
+  last_.odometry = odometry_.output();
+  last_.pursuit = pursuit_.output();
+  last_.left_distance = initial_readings.left_distance;
+  last_.right_distance = initial_readings.right_distance;
+  last_.imu_heading = finite_or(initial_readings.heading, std::numeric_limits<double>::quiet_NaN());
+}
+
+bool Follower::set_pose(const Pose2& pose) noexcept { return odometry_.set_pose(pose); }
+
+const TelemetryRecord& Follower::update(const FollowerReadings& readings, double dt) noexcept {
+  TelemetryRecord rec;
+  rec.dt = dt;
+  rec.left_distance = readings.left_distance;
+  rec.right_distance = readings.right_distance;
+  rec.imu_heading = readings.heading ? *readings.heading : std::numeric_limits<double>::quiet_NaN();
+
+  rec.odometry = odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
+  const bool good_dt = std::isfinite(dt) && dt > 0.0;
+  if (rec.odometry.accepted()) {
+    // Wheel speeds from the encoders (filtered), over the time since the last good reading.
+    const double span = pending_dt_ + dt;
+    const double alpha = span / (config_.wheel_velocity_time_constant + span);
+    left_speed_ += alpha * ((readings.left_distance - last_left_) / span - left_speed_);
+    right_speed_ += alpha * ((readings.right_distance - last_right_) / span - right_speed_);
+    last_left_ = readings.left_distance;
+    last_right_ = readings.right_distance;
+    pending_dt_ = 0.0;
+  } else if (good_dt) {
+    pending_dt_ += dt;
+  }
+  rec.left_measured_velocity = finite_or(readings.left_velocity, left_speed_);
+  rec.right_measured_velocity = finite_or(readings.right_velocity, right_speed_);
+  if (rec.odometry.consecutive_rejections > config_.max_rejected_readings) {
+    pursuit_.stop(PursuitFault::sensor_lost);
+  }
+
+  rec.pursuit = pursuit_.update(rec.odometry.pose, dt, rec.odometry.velocity_robot.x);
+  const PursuitOutput& p = rec.pursuit;
+  double left = 0.0;
+  double right = 0.0;
+  if (p.done) {
+    left_pid_.reset();
+    right_pid_.reset();
+  } else {
+    const WheelVoltages ff = feedforward_.calculate_wheels(p.left_velocity, p.right_velocity,
+                                                           p.left_acceleration, p.right_acceleration);
+    rec.left_feedforward = ff.left;
+    rec.right_feedforward = ff.right;
+    left = left_pid_.update(p.left_velocity, rec.left_measured_velocity, dt, {.feedforward = ff.left});
+    right = right_pid_.update(p.right_velocity, rec.right_measured_velocity, dt,
+                              {.feedforward = ff.right});
+    rec.left_pid = left_pid_.terms();
+    rec.right_pid = right_pid_.terms();
+  }
+  // Never a NaN, never more than the battery.
+  const double limit = config_.battery_voltage;
+  const auto safe = [&](double volts) noexcept {
+    if (!std::isfinite(volts)) {
+      rec.voltage_limited = true;
+      return 0.0;
+    }
+    if (std::abs(volts) > limit) rec.voltage_limited = true;
+    return std::clamp(volts, -limit, limit);
+  };
+  rec.left_voltage = safe(left);
+  rec.right_voltage = safe(right);
+  last_ = rec;
+  telemetry_.push(rec);
+  return last_;
+}
+
+}  // namespace tread

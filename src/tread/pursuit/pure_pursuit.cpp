@@ -1,0 +1,324 @@
+#include "tread/pursuit/pure_pursuit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "tread/error.hpp"
+#include "tread/geometry/angle.hpp"
+
+namespace tread {
+namespace {
+
+void require_limit(const std::string& name, double value) {
+  // A limit: > 0, infinity meaning "none".
+  if (!(value > 0.0)) throw_invalid(name, "> 0 (inf: no limit)", value);
+}
+
+const PurePursuitConfig& validated(const PurePursuitConfig& config) {
+  config.validate();
+  return config;
+}
+
+bool finite(const Pose2& pose) noexcept {
+  return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.heading);
+}
+
+// sign(x) * min(gain |x|, sqrt(2 accel |x|), max): a linear approach near zero that is never
+// steeper than a constant-deceleration stop, 0 inside the deadband.
+double approach(double x, double gain, double accel, double max, double deadband) noexcept {
+  const double m = std::abs(x);
+  if (m <= deadband) return 0.0;
+  const double mag = std::min({gain * m, std::sqrt(2.0 * accel * m), max});
+  return x < 0.0 ? -mag : mag;
+}
+
+}  // namespace
+
+void PurePursuitConfig::validate(std::string_view prefix) const {
+  const std::string p(prefix);
+  require_positive(p + "track_width", track_width);
+  lookahead.validate(p + "lookahead.");
+  require_non_negative(p + "time_lead", time_lead);
+  require_non_negative(p + "along_track_gain", along_track_gain);
+  require_positive(p + "search_window", search_window);
+  if (!(recovery_distance > 0.0)) {
+    throw_invalid(p + "recovery_distance", "> 0 (inf: never search globally)", recovery_distance);
+  }
+  if (!(max_deviation > 0.0)) throw_invalid(p + "max_deviation", "> 0 (inf: never)", max_deviation);
+  if (max_rejected_ticks < 1) {
+    throw_invalid(p + "max_rejected_ticks", ">= 1", static_cast<double>(max_rejected_ticks));
+  }
+  require_limit(p + "max_wheel_speed", max_wheel_speed);
+  require_limit(p + "max_angular_velocity", max_angular_velocity);
+  require_limit(p + "max_lateral_acceleration", max_lateral_acceleration);
+  require_limit(p + "max_velocity_rate", max_velocity_rate);
+  require_positive(p + "position_tolerance", position_tolerance);
+  require_positive(p + "lateral_tolerance", lateral_tolerance);
+  require_positive(p + "settle_gain", settle_gain);
+  require_positive(p + "settle_deceleration", settle_deceleration);
+  require_positive(p + "max_settle_speed", max_settle_speed);
+  require_positive(p + "heading_tolerance", heading_tolerance);
+  require_positive(p + "heading_gain", heading_gain);
+  require_positive(p + "max_settle_angular_velocity", max_settle_angular_velocity);
+  require_non_negative(p + "settle_time", settle_time);
+  require_non_negative(p + "stop_speed", stop_speed);
+  require_non_negative(p + "stop_time", stop_time);
+  require_positive(p + "settle_timeout", settle_timeout);
+}
+
+PurePursuit::PurePursuit(Path path, const Constraints& constraints, const PurePursuitConfig& config)
+    : PurePursuit(path, Trajectory::generate(path, constraints), config) {}
+
+PurePursuit::PurePursuit(Path path, Trajectory trajectory, const PurePursuitConfig& config)
+    : path_(std::move(path)),
+      trajectory_(std::move(trajectory)),
+      config_(validated(config)),
+      kinematics_(config_.track_width),
+      cursor_(config_.search_window, config_.recovery_distance),
+      speed_limiter_(config_.max_velocity_rate),
+      position_exit_(1.0, config_.settle_time),
+      heading_exit_(config_.heading_tolerance, config_.settle_time),
+      stop_exit_(config_.stop_speed, config_.stop_time) {
+  const double length = path_.length();
+  if (!(std::abs(trajectory_.length() - length) <= 1e-6 * std::max(1.0, length))) {
+    throw_invalid("trajectory.length()", "equal to path.length() (" + format_number(length) + ")",
+                  trajectory_.length());
+  }
+  const TrajectoryState start = trajectory_.start_state();
+  const PathSample first = path_.sample(0);
+  const double offset = distance(start.pose.translation(), first.point());
+  if (!(offset <= 1e-6 * std::max(1.0, length))) {
+    throw_invalid("trajectory start distance from the path's start", "<= 1e-6 m (generate the "
+                  "trajectory from this path)", offset);
+  }
+  const bool reversed = std::abs(angle_difference(start.pose.heading, first.heading)) > kPi / 2;
+  if (path_.reversed() && !reversed) {
+    throw_invalid_message("trajectory must drive the reversed path backwards (generate it from "
+                          "this path)");
+  }
+  sign_ = reversed ? -1.0 : 1.0;
+  const TrajectoryState end = trajectory_.end_state();
+  goal_ = end.pose;
+  const PathSample last = path_.sample(path_.size() - 1);
+  end_tangent_ = {std::cos(last.heading), std::sin(last.heading)};
+  start_speed_ = std::abs(start.velocity);
+  end_speed_ = std::abs(end.velocity);
+  reset();
+}
+
+void PurePursuit::reset() noexcept {
+  cursor_.reset();
+  speed_limiter_.reset(start_speed_);
+  position_exit_.reset();
+  heading_exit_.reset();
+  stop_exit_.reset();
+  time_ = 0.0;
+  started_ = false;
+  last_speed_ = start_speed_;
+  rejected_ = 0;
+  position_settled_ = false;
+  output_ = PursuitOutput{};
+  output_.closest = path_.sample(0);
+  output_.reference_velocity = sign_ * start_speed_;
+}
+
+void PurePursuit::finish(ExitReason reason) noexcept {
+  output_.state = PursuitState::done;
+  output_.done = true;
+  output_.exit_reason = reason;
+  output_.v = output_.omega = output_.acceleration = output_.angular_acceleration = 0.0;
+  output_.left_velocity = output_.right_velocity = 0.0;
+  output_.left_acceleration = output_.right_acceleration = 0.0;
+}
+
+void PurePursuit::stop(PursuitFault fault) noexcept {
+  if (output_.done) return;
+  finish(ExitReason::none);
+  output_.state = PursuitState::fault;
+  output_.fault = fault;
+}
+
+PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
+                                  std::optional<double> measured_speed) noexcept {
+  if (output_.done) {
+    output_.input_rejected = false;
+    return output_;
+  }
+  if (!finite(pose) || !(std::isfinite(dt) && dt > 0.0)) {
+    output_.input_rejected = true;
+    if (++rejected_ > config_.max_rejected_ticks) stop(PursuitFault::invalid_input);
+    return output_;
+  }
+  rejected_ = 0;
+  // The first tick is at time 0 (the motion starts now); each later one is dt after the last.
+  if (started_) time_ += dt;
+  started_ = true;
+
+  PursuitOutput out;
+  out.time = time_;
+  out.state = output_.state;
+  // The virtual robot faces the direction of travel (docs/pursuit.md, "Reverse driving").
+  const Pose2 robot = sign_ > 0.0 ? pose : Pose2::make(pose.x, pose.y, pose.heading + kPi);
+  const Vec2 position = pose.translation();
+
+  const CursorClosest found = cursor_.closest(path_, position);
+  const PathSample& closest = found.closest.sample;
+  out.closest = closest;
+  out.closest_index = found.closest.index;
+  out.visited_segments = found.visited_segments;
+  out.global_search = found.global_search;
+  out.cross_track_error = found.closest.cross_track_error;
+  out.heading_error = angle_difference(closest.heading, robot.heading);
+  out.distance_to_goal = distance(goal_.translation(), position);
+  out.along_track_error = trajectory_.sample(time_).s - closest.s;
+  const double along_to_goal = (goal_.translation() - position).dot(end_tangent_);
+  // Past the goal along the final tangent, with the closest point on the last stretch of path (a
+  // path whose end passes near its start must not end at the start).
+  const bool passed_goal =
+      along_to_goal <= 0.0 && closest.s >= path_.length() - config_.search_window;
+  const double duration = trajectory_.duration();
+
+  if (!(std::abs(out.cross_track_error) <= config_.max_deviation)) {
+    output_ = out;
+    stop(PursuitFault::off_path);
+    return output_;
+  }
+  if (time_ > duration + config_.settle_timeout) {
+    output_ = out;
+    finish(ExitReason::timeout);
+    return output_;
+  }
+
+  // The planned speed (eq. 5 spatial, eq. 6 temporal), in the direction of travel.
+  // The command holds until the next tick: its middle is dt/2 ahead (eq. 5).
+  const double lead = config_.time_lead + 0.5 * dt;
+  const double position_time = trajectory_.time_at_distance(closest.s);
+  const double reference_time =
+      config_.timing == PursuitTiming::spatial ? position_time + lead : time_ + lead;
+  const TrajectoryState reference = trajectory_.sample(reference_time);
+  double planned_speed = std::abs(reference.velocity);
+  const double planned_acceleration = sign_ * reference.acceleration;
+  if (config_.timing == PursuitTiming::temporal) {
+    planned_speed = std::max(0.0, planned_speed + config_.along_track_gain * out.along_track_error);
+  }
+  out.reference_time = std::min(reference_time, duration);
+  out.reference_velocity = reference.velocity;
+
+  if (out.state == PursuitState::following) {
+    const bool over = (config_.timing == PursuitTiming::spatial ? position_time >= duration - lead
+                                                                : time_ >= duration) ||
+                      passed_goal;
+    if (over && end_speed_ > 1e-9 && passed_goal) {
+      output_ = out;
+      finish(ExitReason::error_within_tolerance);
+      return output_;
+    }
+    if (over && end_speed_ <= 1e-9) out.state = PursuitState::settling;
+  }
+  const bool following = out.state == PursuitState::following;
+
+  // Lookahead (eq. 2) and steering (eq. 1, 3).
+  const double speed_for_lookahead = following ? planned_speed : 0.0;
+  out.lookahead_distance =
+      lookahead_distance(config_.lookahead, speed_for_lookahead, out.cross_track_error);
+  const LookaheadPoint target =
+      cursor_.lookahead(path_, position, out.lookahead_distance, closest.s);
+  out.lookahead_point = target.point;
+  out.lookahead_s = target.s;
+  out.lookahead_source = target.source;
+  const PathSample ahead = extended_sample(path_, closest.s + speed_for_lookahead * lead);
+  const double reference_curvature = following ? ahead.curvature : 0.0;
+  const double pursuit_curvature = arc_curvature(robot, target.point);
+  double kappa = pursuit_curvature;
+  if (config_.steering == SteeringLaw::feedforward) {
+    kappa = reference_curvature + pursuit_curvature - arc_curvature(closest.pose(), target.point);
+  }
+
+  double v = 0.0;       // virtual-frame speed command
+  double omega = 0.0;
+  double a = 0.0;
+  double alpha = 0.0;
+  bool turn_in_place = false;
+  if (following) {
+    v = planned_speed;
+  } else {
+    // Settling: close the distance along the final tangent, then (if asked) the heading.
+    const double speed_now = measured_speed && std::isfinite(*measured_speed)
+                                 ? std::abs(*measured_speed)
+                                 : std::abs(last_speed_);
+    // Normalized goal error: <= 1 when both the along and the lateral offset are within tolerance.
+    const double lateral = end_tangent_.cross(position - goal_.translation());
+    const double goal_error = std::max(std::abs(along_to_goal) / config_.position_tolerance,
+                                       std::abs(lateral) / config_.lateral_tolerance);
+    const bool position_ok = position_exit_.update(goal_error, dt);
+    if (position_ok) position_settled_ = true;
+    if (config_.settle_heading && position_settled_) {
+      turn_in_place = true;
+      const double heading_error = angle_difference(goal_.heading, pose.heading);
+      omega = approach(heading_error, config_.heading_gain, 4.0 * config_.max_settle_angular_velocity,
+                       config_.max_settle_angular_velocity, 0.25 * config_.heading_tolerance);
+      if (heading_exit_.update(heading_error, dt)) {
+        output_ = out;
+        finish(ExitReason::error_within_tolerance);
+        return output_;
+      }
+    } else {
+      v = approach(along_to_goal, config_.settle_gain, config_.settle_deceleration,
+                   config_.max_settle_speed, 0.25 * config_.position_tolerance);
+      if (!config_.settle_heading && position_ok) {
+        output_ = out;
+        finish(ExitReason::error_within_tolerance);
+        return output_;
+      }
+    }
+    const double wheel_speed = std::max(speed_now, std::abs(omega) * config_.track_width / 2.0);
+    if (stop_exit_.update(wheel_speed, dt)) {
+      output_ = out;
+      finish(ExitReason::speed_below_threshold);
+      return output_;
+    }
+    if (v < 0.0) kappa = 0.0;  // a short reverse to undo an overshoot goes straight back
+  }
+
+  // Corners are slowed, not cut: the speed is cut so that |v κ| and |v² κ| fit (eq. 7).
+  const double wanted = v;
+  if (!turn_in_place) {
+    const double k = std::abs(kappa);
+    if (k > 0.0) {
+      v = std::clamp(v, -config_.max_angular_velocity / k, config_.max_angular_velocity / k);
+      const double lateral = std::sqrt(config_.max_lateral_acceleration / k);
+      v = std::clamp(v, -lateral, lateral);
+    }
+  }
+  v = speed_limiter_.update(v, dt);
+  if (!turn_in_place) omega = v * kappa;
+  // Wheel-speed limit: both wheels scaled, the arc kept.
+  const WheelSpeeds wheels = DifferentialKinematics::desaturate(
+      kinematics_.to_wheel_speeds(sign_ * v, omega), config_.max_wheel_speed);
+  const ChassisSpeeds chassis = kinematics_.to_chassis_speeds(wheels);
+  const double v_applied = sign_ * chassis.v;
+  out.limited = std::abs(v_applied) < std::abs(wanted) - 1e-12;
+  if (following) {
+    a = out.limited ? (v_applied - last_speed_) / dt : planned_acceleration;
+    alpha = a * reference_curvature + v_applied * v_applied * (following ? ahead.dcurvature : 0.0);
+  }
+  last_speed_ = v_applied;
+
+  const double half = config_.track_width / 2.0;
+  out.v = chassis.v;
+  out.omega = chassis.omega;
+  out.acceleration = sign_ * a;
+  out.angular_acceleration = alpha;
+  out.left_velocity = wheels.left;
+  out.right_velocity = wheels.right;
+  out.left_acceleration = out.acceleration - alpha * half;
+  out.right_acceleration = out.acceleration + alpha * half;
+  out.curvature = sign_ * kappa;
+  out.reference_curvature = sign_ * reference_curvature;
+  output_ = out;
+  return output_;
+}
+
+}  // namespace tread
