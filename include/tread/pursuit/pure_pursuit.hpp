@@ -106,7 +106,10 @@ struct PurePursuitConfig {
    * loop's time constant otherwise (docs/pursuit.md, "Lag").
    */
   double time_lead = 0.0;
-  /** Temporal timing only: extra speed per meter behind schedule, 1/s, finite and >= 0. */
+  /**
+   * Temporal timing only: extra speed per meter behind schedule, 1/s, finite and >= 0, never more
+   * than sqrt(2 settle_deceleration × error) (so a robot far behind does not race).
+   */
   double along_track_gain = 2.0;
 
   /** Meters of path searched per tick ahead of the last closest point, finite and > 0. */
@@ -128,8 +131,9 @@ struct PurePursuitConfig {
   double max_velocity_rate = kNoLimit;
 
   /**
-   * Goal reached when the distance to it along the final tangent is within this (for
-   * settle_time, and with the lateral offset within lateral_tolerance), m, finite and > 0.
+   * Goal reached when the distance to it along the final tangent is within this, with the
+   * lateral offset within lateral_tolerance and the speed at most settle_gain ×
+   * position_tolerance, for settle_time; m, finite and > 0.
    */
   double position_tolerance = 0.005;
   /**
@@ -138,6 +142,12 @@ struct PurePursuitConfig {
    * that stops beside the goal finishes with ExitReason::speed_below_threshold instead.
    */
   double lateral_tolerance = 0.02;
+  /**
+   * Settling starts when the plan is over and the robot is within this much path of the goal, m,
+   * finite and > 0; a robot farther behind keeps following the path (temporal timing: at the
+   * catch-up speed) until it is.
+   */
+  double settle_distance = 0.1;
   /** Settling: speed per meter to the goal along the final tangent, 1/s, finite and > 0. */
   double settle_gain = 8.0;
   /** Settling: deceleration of the approach (speed <= sqrt(2 a d)), m/s², finite and > 0. */

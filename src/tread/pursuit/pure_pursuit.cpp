@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -20,6 +21,8 @@ const PurePursuitConfig& validated(const PurePursuitConfig& config) {
   config.validate();
   return config;
 }
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 bool finite(const Pose2& pose) noexcept {
   return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.heading);
@@ -56,6 +59,7 @@ void PurePursuitConfig::validate(std::string_view prefix) const {
   require_limit(p + "max_velocity_rate", max_velocity_rate);
   require_positive(p + "position_tolerance", position_tolerance);
   require_positive(p + "lateral_tolerance", lateral_tolerance);
+  require_positive(p + "settle_distance", settle_distance);
   require_positive(p + "settle_gain", settle_gain);
   require_positive(p + "settle_deceleration", settle_deceleration);
   require_positive(p + "max_settle_speed", max_settle_speed);
@@ -201,14 +205,19 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   double planned_speed = std::abs(reference.velocity);
   const double planned_acceleration = sign_ * reference.acceleration;
   if (config_.timing == PursuitTiming::temporal) {
-    planned_speed = std::max(0.0, planned_speed + config_.along_track_gain * out.along_track_error);
+    // Catch up (or wait) at a speed from which the robot can still stop on schedule (eq. 6).
+    const double catch_up = approach(out.along_track_error, config_.along_track_gain,
+                                     config_.settle_deceleration, kInfinity, 0.0);
+    planned_speed = std::max(0.0, planned_speed + catch_up);
   }
   out.reference_time = std::min(reference_time, duration);
   out.reference_velocity = reference.velocity;
 
   if (out.state == PursuitState::following) {
+    // The plan is over near the goal; a robot still far behind keeps following (catching up).
+    const bool near_goal = path_.length() - closest.s <= config_.settle_distance;
     const bool over = (config_.timing == PursuitTiming::spatial ? position_time >= duration - lead
-                                                                : time_ >= duration) ||
+                                                                : time_ >= duration && near_goal) ||
                       passed_goal;
     if (over && end_speed_ > 1e-9 && passed_goal) {
       output_ = out;
@@ -252,7 +261,10 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
     const double lateral = end_tangent_.cross(position - goal_.translation());
     const double goal_error = std::max(std::abs(along_to_goal) / config_.position_tolerance,
                                        std::abs(lateral) / config_.lateral_tolerance);
-    const bool position_ok = position_exit_.update(goal_error, dt);
+    // Arrived: within tolerance, and slow enough to stay there (at most the settle law's speed
+    // at the tolerance's edge).
+    const bool slow = speed_now <= config_.settle_gain * config_.position_tolerance + 1e-12;
+    const bool position_ok = position_exit_.update(slow ? goal_error : kInfinity, dt);
     if (position_ok) position_settled_ = true;
     if (config_.settle_heading && position_settled_) {
       turn_in_place = true;
@@ -299,6 +311,7 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
       kinematics_.to_wheel_speeds(sign_ * v, omega), config_.max_wheel_speed);
   const ChassisSpeeds chassis = kinematics_.to_chassis_speeds(wheels);
   const double v_applied = sign_ * chassis.v;
+  speed_limiter_.reset(v_applied);  // the rate limit continues from what was commanded
   out.limited = std::abs(v_applied) < std::abs(wanted) - 1e-12;
   if (following) {
     a = out.limited ? (v_applied - last_speed_) / dt : planned_acceleration;
