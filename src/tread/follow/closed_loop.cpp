@@ -1,0 +1,61 @@
+#include "tread/follow/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "tread/error.hpp"
+#include "tread/pursuit/path_cursor.hpp"
+
+namespace tread {
+namespace {
+
+FollowerReadings to_readings(const SensorReadings& s, const ClosedLoopOptions& options) {
+  FollowerReadings r;
+  r.left_distance = s.left_distance;
+  r.right_distance = s.right_distance;
+  if (options.use_imu) r.heading = s.heading;
+  if (options.use_wheel_velocity) {
+    r.left_velocity = s.left_velocity;
+    r.right_velocity = s.right_velocity;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
+                                              double max_time, const ClosedLoopOptions& options) {
+  require_positive("dt", dt);
+  require_positive("max_time", max_time);
+  require_non_negative("settle_after_done", options.settle_after_done);
+  require_non_negative("rest_speed", options.rest_speed);
+  const auto ticks = static_cast<std::size_t>(std::ceil(max_time / dt - 1e-9));
+  std::vector<ClosedLoopSample> out;
+  out.reserve(ticks);
+  PathCursor truth_cursor(0.5, 0.3);
+  const Path& path = follower.path();
+  const double radius = sim.params().wheel_radius;
+  SensorReadings sensors = sim.step(0.0, 0.0, 0.0).sensors;
+  double done_for = 0.0;
+  for (std::size_t k = 0; k < ticks; ++k) {
+    ClosedLoopSample sample;
+    sample.telemetry = follower.update(to_readings(sensors, options), dt);
+    const SimStepResult step =
+        sim.step(sample.telemetry.left_voltage, sample.telemetry.right_voltage, dt);
+    sensors = step.sensors;
+    sample.truth = step.state;
+    sample.true_cross_track_error =
+        truth_cursor.closest(path, step.state.pose.translation()).closest.cross_track_error;
+    out.push_back(sample);
+    if (follower.done()) {
+      done_for += dt;
+      const double wheel_speed = radius * std::max(std::abs(step.state.left_wheel_angular_velocity),
+                                                   std::abs(step.state.right_wheel_angular_velocity));
+      if (wheel_speed <= options.rest_speed || done_for >= options.settle_after_done) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace tread
