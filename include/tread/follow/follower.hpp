@@ -15,6 +15,7 @@
 #include "tread/odometry/encoder_odometry.hpp"
 #include "tread/path/path.hpp"
 #include "tread/pursuit/pure_pursuit.hpp"
+#include "tread/pursuit/trajectory_path.hpp"
 #include "tread/trajectory/constraints.hpp"
 #include "tread/trajectory/trajectory.hpp"
 
@@ -115,6 +116,13 @@ class Follower {
    *         does not belong to the path.
    */
   Follower(Path path, Trajectory trajectory, const FollowerConfig& config,
+           std::optional<Pose2> initial_pose = std::nullopt,
+           const FollowerReadings& initial_readings = {});
+  /**
+   * Follows a trajectory alone: its path is path_from_trajectory(trajectory).
+   * @throws InvalidArgument as above, or for a trajectory that changes direction.
+   */
+  Follower(Trajectory trajectory, const FollowerConfig& config,
            std::optional<Pose2> initial_pose = std::nullopt,
            const FollowerReadings& initial_readings = {});
   /** Generates the trajectory from constraints. @throws InvalidArgument as Trajectory::generate. */

@@ -19,6 +19,7 @@
 #include "tread/path/path.hpp"
 #include "tread/pursuit/lookahead.hpp"
 #include "tread/pursuit/path_cursor.hpp"
+#include "tread/pursuit/trajectory_path.hpp"
 #include "tread/trajectory/constraints.hpp"
 #include "tread/trajectory/trajectory.hpp"
 
@@ -254,6 +255,8 @@ class PurePursuit {
   PurePursuit(Path path, Trajectory trajectory, const PurePursuitConfig& config);
   /** Generates the trajectory from constraints. @throws InvalidArgument as Trajectory::generate. */
   PurePursuit(Path path, const Constraints& constraints, const PurePursuitConfig& config);
+  /** Follows a trajectory alone (its path: path_from_trajectory). */
+  PurePursuit(Trajectory trajectory, const PurePursuitConfig& config);
 
   /**
    * One tick.

@@ -94,6 +94,11 @@ Follower::Follower(Path path, const Constraints& constraints, const FollowerConf
     : Follower(path, Trajectory::generate(path, constraints), config, initial_pose,
                initial_readings) {}
 
+Follower::Follower(Trajectory trajectory, const FollowerConfig& config,
+                   std::optional<Pose2> initial_pose, const FollowerReadings& initial_readings)
+    : Follower(path_from_trajectory(trajectory), trajectory, config, initial_pose,
+               initial_readings) {}
+
 Follower::Follower(Path path, Trajectory trajectory, const FollowerConfig& config,
                    std::optional<Pose2> initial_pose, const FollowerReadings& initial_readings)
     : config_(normalized(config)),

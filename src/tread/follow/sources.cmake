@@ -1,2 +1,5 @@
 # Sources of the follow layer.
-# (follower.cpp and telemetry.cpp join this list when the trajectory layer is on main.)
+target_sources(tread PRIVATE
+  src/tread/follow/telemetry.cpp
+  src/tread/follow/follower.cpp
+  src/tread/follow/closed_loop.cpp)

@@ -75,6 +75,9 @@ void PurePursuitConfig::validate(std::string_view prefix) const {
 PurePursuit::PurePursuit(Path path, const Constraints& constraints, const PurePursuitConfig& config)
     : PurePursuit(path, Trajectory::generate(path, constraints), config) {}
 
+PurePursuit::PurePursuit(Trajectory trajectory, const PurePursuitConfig& config)
+    : PurePursuit(path_from_trajectory(trajectory), trajectory, config) {}
+
 PurePursuit::PurePursuit(Path path, Trajectory trajectory, const PurePursuitConfig& config)
     : path_(std::move(path)),
       trajectory_(std::move(trajectory)),

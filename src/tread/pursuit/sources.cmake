@@ -1,5 +1,6 @@
 # Sources of the pursuit layer.
-# (pure_pursuit.cpp joins this list when the trajectory layer is on main.)
 target_sources(tread PRIVATE
   src/tread/pursuit/lookahead.cpp
-  src/tread/pursuit/path_cursor.cpp)
+  src/tread/pursuit/path_cursor.cpp
+  src/tread/pursuit/pure_pursuit.cpp
+  src/tread/pursuit/trajectory_path.cpp)

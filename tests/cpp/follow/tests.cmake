@@ -1,1 +1,3 @@
-# Tests of the follow layer: target_sources(tread_tests PRIVATE tests/cpp/follow/<file>_test.cpp ...)
+# Tests of the follow layer.
+target_sources(tread_tests PRIVATE
+  tests/cpp/follow/follower_test.cpp)

@@ -564,3 +564,30 @@ TEST(PurePursuit, ResetStartsTheMotionOver) {
   ASSERT_EQ(first.ticks.size(), second.ticks.size());
   EXPECT_EQ(first.final_pose, second.final_pose);
 }
+
+TEST(PathFromTrajectory, ReproducesThePathItWasPlannedOn) {
+  for (const bool reversed : {false, true}) {
+    const Path path = Path::quintic({{0, 0, 0}, {1.5, 1, tread::kPi / 2}, {0, 2, tread::kPi}},
+                                    {.reversed = reversed});
+    const Trajectory plan = Trajectory::generate(path, kLimits);
+    const Path back = tread::path_from_trajectory(plan);
+    EXPECT_EQ(back.reversed(), reversed);
+    EXPECT_NEAR(back.length(), path.length(), 1e-9);
+    for (double s = 0.0; s < path.length(); s += 0.037) {
+      const tread::PathSample a = path.sample_at_distance(s);
+      const tread::PathSample b = back.sample_at_distance(s);
+      ASSERT_NEAR(a.x, b.x, 1e-4) << s;
+      ASSERT_NEAR(a.y, b.y, 1e-4) << s;
+      ASSERT_NEAR(tread::angle_difference(a.heading, b.heading), 0.0, 1e-3) << s;
+      ASSERT_NEAR(a.curvature, b.curvature, 2e-2) << s;
+    }
+    // And it can be followed with the trajectory alone.
+    PurePursuit pursuit(plan, config());
+    const RunResult r = run(pursuit, plan.start_state().pose);
+    EXPECT_EQ(pursuit.exit_reason(), ExitReason::error_within_tolerance) << reversed;
+  }
+  EXPECT_EQ(message_of([] {
+              tread::path_from_trajectory(Trajectory::generate(s_curve(), kLimits), 0.0);
+            }),
+            "spacing must be finite and > 0, got 0");
+}
