@@ -206,7 +206,17 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
       config_.timing == PursuitTiming::spatial ? position_time + lead : time_ + lead;
   const TrajectoryState reference = trajectory_.sample(reference_time);
   double planned_speed = std::abs(reference.velocity);
-  const double planned_acceleration = sign_ * reference.acceleration;
+  double planned_acceleration = sign_ * reference.acceleration;
+  if (config_.timing == PursuitTiming::spatial) {
+    // The command moves along the plan at the robot's pace, not the clock's: its rate of change
+    // is the plan's acceleration times (robot speed / planned speed here) (eq. 5). Without this a
+    // robot slower than the plan is told to brake while it is barely moving, and stalls.
+    const double planned_here = std::abs(trajectory_.sample(position_time).velocity);
+    const double robot_speed = measured_speed && std::isfinite(*measured_speed)
+                                   ? std::abs(*measured_speed)
+                                   : std::abs(last_speed_);
+    if (planned_here > 1e-3) planned_acceleration *= std::clamp(robot_speed / planned_here, 0.0, 2.0);
+  }
   if (config_.timing == PursuitTiming::temporal) {
     // Catch up (or wait) at a speed from which the robot can still stop on schedule (eq. 6).
     const double catch_up = approach(out.along_track_error, config_.along_track_gain,
@@ -218,9 +228,16 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
 
   if (out.state == PursuitState::following) {
     // The plan is over near the goal; a robot still far behind keeps following (catching up).
-    const bool near_goal = path_.length() - closest.s <= config_.settle_distance;
-    const bool over = (config_.timing == PursuitTiming::spatial ? position_time >= duration - lead
-                                                                : time_ >= duration && near_goal) ||
+    const double remaining = path_.length() - closest.s;
+    const bool near_goal = remaining <= config_.settle_distance;
+    // Spatial timing can stall short of the goal (the plan's speed there tends to 0 while its
+    // deceleration does not): it hands over once the settle law would drive at least as fast.
+    const bool settle_faster =
+        near_goal && approach(remaining, config_.settle_gain, config_.settle_deceleration,
+                              config_.max_settle_speed, 0.0) >= planned_speed;
+    const bool over = (config_.timing == PursuitTiming::spatial
+                           ? position_time >= duration - lead || settle_faster
+                           : time_ >= duration && near_goal) ||
                       passed_goal;
     if (over && end_speed_ > 1e-9 && passed_goal) {
       output_ = out;
