@@ -63,8 +63,11 @@ struct FollowerConfig {
   double wheel_velocity_time_constant = 0.01;
   /** Odometry readings rejected in a row before the motion stops with PursuitFault::sensor_lost, >= 1. */
   std::uint32_t max_rejected_readings = 10;
-  /** Telemetry records kept on the robot (a ring buffer), >= 0. */
-  std::size_t telemetry_capacity = 4096;
+  /**
+   * Telemetry records kept on the robot (a ring buffer, sized at construction), >= 0. The
+   * default keeps 20 s at 10 ms; each record is sizeof(TelemetryRecord), under 0.6 kB on a 64-bit host.
+   */
+  std::size_t telemetry_capacity = 2048;
 
   /** Checks every field. @throws InvalidArgument naming the first bad field. */
   void validate() const;
