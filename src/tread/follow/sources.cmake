@@ -1,1 +1,5 @@
-# Sources of the follow layer: target_sources(tread PRIVATE src/tread/follow/<file>.cpp ...)
+# Sources of the follow layer.
+target_sources(tread PRIVATE
+  src/tread/follow/telemetry.cpp
+  src/tread/follow/follower.cpp
+  src/tread/follow/closed_loop.cpp)
