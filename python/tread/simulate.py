@@ -1,114 +1,182 @@
-"""Closed-loop simulation: any path follower driving tread's drivetrain simulator.
+"""Closed-loop simulation: a path follower driving tread's drivetrain simulator.
 
-Every controller gets the same robot, the same sensors, the same odometry and the same
-wheel-level control (per-wheel velocity PID on top of the drivetrain's exact model feedforward),
-so a comparison measures the path follower alone.
+    import tread
+    path = tread.Path.quintic([(0, 0, 0), (3, 2, 0)])
+    limits = tread.Constraints(max_velocity=3.0, max_acceleration=2.5, track_width=0.56, max_wheel_speed=3.0)
+    result = tread.simulate(tread.Trajectory.generate(path, limits), path=path, robot=tread.Robot.frc_kitbot())
+    result.summary["rms_cross_track_error"]       # meters
+    result.telemetry["true_x"]                    # numpy arrays, one entry per controller tick
 
-    result = tread.simulate(trajectory, path=path, robot=tread.Robot.frc_kitbot())
-    print(result.summary)
+With controller=None, tread's Follower runs the whole tick in C++ (odometry, adaptive pure
+pursuit, per-wheel PID on the model feedforward). Any other controller is a callable
+``controller(t, pose_estimate, reference_state) -> (v, omega)`` or ``(v, omega, done)``: it gets
+the same robot, the same sensors, the same odometry and the same wheel-level control as tread's
+follower (per-wheel velocity PID with the same gains on the same feedforward), so a comparison
+measures the path follower alone.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Callable, Protocol
+from typing import Any, Callable
 
 import numpy as np
 
 from . import _core
 from .robot import Robot
 
-
-class ChassisController(Protocol):
-    """A path follower that commands chassis speeds: (v m/s, omega rad/s) from the pose estimate."""
-
-    def __call__(self, t: float, pose: "_core.Pose2", reference: Any) -> tuple[float, float]: ...
+# Columns every simulation's telemetry has (tread's follower records many more).
+COMMON_COLUMNS = ("time", "true_x", "true_y", "true_heading", "x", "y", "heading", "v", "omega",
+                  "left_target_velocity", "right_target_velocity", "left_measured_velocity",
+                  "right_measured_velocity", "left_voltage", "right_voltage", "true_cross_track_error")
 
 
 @dataclasses.dataclass
 class SimResult:
-    """Telemetry arrays (float64, one entry per controller tick) and summary figures."""
+    """telemetry: dict of float64 numpy arrays, one entry per controller tick (see COMMON_COLUMNS;
+    tread's follower adds every TelemetryRecord field). summary: the tracking figures."""
 
     telemetry: dict[str, np.ndarray]
     summary: dict[str, float]
+    path: Any = None
+    trajectory: Any = None
 
 
-def _path_errors(path, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    return np.array([path.closest(float(xi), float(yi)).cross_track_error for xi, yi in zip(x, y)])
-
-
-def summarize(path, telemetry: dict[str, np.ndarray], duration: float, goal) -> dict[str, float]:
-    """Tracking figures of a run: RMS and max cross-track error (m), final position (m) and
-    heading (rad) error against the goal pose, finish time and its excess over duration (s)."""
-    cte = _path_errors(path, telemetry["x"], telemetry["y"])
-    final_position = math.hypot(telemetry["x"][-1] - goal.x, telemetry["y"][-1] - goal.y)
-    final_heading = abs(_core.angle_difference(float(telemetry["heading"][-1]), goal.heading))
-    finish = float(telemetry["t"][-1])
+def summarize(telemetry: dict[str, np.ndarray], trajectory, finish_time: float | None = None) -> dict[str, float]:
+    """RMS and max cross-track error (m, true pose against the path), final position (m) and
+    heading (rad) error against the trajectory's end pose, finish time and its excess over the
+    trajectory's duration (s)."""
+    cte = telemetry["true_cross_track_error"]
+    goal = trajectory.end_state.pose
+    final_heading = abs(_core.angle_difference(float(telemetry["true_heading"][-1]), goal.heading))
+    finish = float(telemetry["time"][-1] if finish_time is None else finish_time)
     return {
         "rms_cross_track_error": float(np.sqrt(np.mean(cte**2))),
         "max_cross_track_error": float(np.max(np.abs(cte))),
-        "final_position_error": final_position,
+        "final_position_error": math.hypot(telemetry["true_x"][-1] - goal.x, telemetry["true_y"][-1] - goal.y),
         "final_heading_error": final_heading,
         "finish_time": finish,
-        "duration": duration,
-        "finish_excess": finish - duration,
+        "duration": trajectory.duration,
+        "finish_excess": finish - trajectory.duration,
     }
 
 
-def simulate_chassis_controller(trajectory, path, controller: Callable, robot: Robot, dt: float = 0.01,
-                                initial_pose=None, settle_time: float = 3.0, stop_speed: float = 0.01,
-                                reference: Callable | None = None) -> SimResult:
-    """Drive the simulator with a chassis-speed controller, tick by tick (a Python loop).
+def follower_config(robot: Robot, trajectory=None, **pursuit_overrides) -> "_core.FollowerConfig":
+    """tread's FollowerConfig for robot: its track width, feedforward and wheel PID gains, and the
+    robot's follower overrides (robot.follower, then pursuit_overrides)."""
+    pursuit = dict(robot.follower)
+    pursuit.update(pursuit_overrides)
+    pursuit.setdefault("max_wheel_speed", robot.max_wheel_speed())
+    return _core.FollowerConfig(
+        track_width=robot.track_width, feedforward=robot.feedforward_gains(),
+        wheel_pid=_core.PidGains(kp=robot.wheel_kp, ki=robot.wheel_ki, kd=robot.wheel_kd), pursuit=pursuit)
 
-    controller(t, pose_estimate, reference_state) -> (v, omega), where reference_state is
-    trajectory.sample(t) (or reference(t) when given). The motion ends once t >= duration and
-    both wheels are below stop_speed (m/s), or settle_time seconds after the duration.
+
+def _start(sim_robot: Robot, trajectory, initial_pose):
+    pose = initial_pose if initial_pose is not None else trajectory.start_state.pose
+    if isinstance(pose, (tuple, list)):
+        pose = _core.Pose2(*pose)
+    sim = _core.DrivetrainSim(sim_robot.drivetrain, sim_robot.sensors or _core.SensorParams(), pose)
+    return pose, sim, sim.step(0.0, 0.0, 0.0).sensors
+
+
+def simulate(plan, robot: Robot | None = None, controller: Callable | None = None, dt: float = 0.01, *,
+             path=None, constraints=None, initial_pose=None, max_time: float | None = None,
+             settle_time: float = 3.0, progress: Callable[[float], None] | None = None) -> SimResult:
+    """Simulate following plan (a tread.Trajectory, or a tread.Path with constraints) with robot.
+
+    controller: None for tread's Follower, else a chassis-speed controller (see the module doc).
+    path: the geometry the cross-track error is measured against (default: the plan's path).
+    initial_pose: where the robot really starts (default: the trajectory's start).
+    max_time: stop after this long (default: duration + settle_time). progress(fraction) is
+    called as the run advances. Raises ValueError for a bad plan, robot or dt.
     """
+    robot = robot or Robot.frc_kitbot()
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be finite and > 0, got {dt}")
+    if isinstance(plan, _core.Path):
+        if constraints is None:
+            raise ValueError("constraints must be given to simulate a Path (or pass a Trajectory)")
+        path, trajectory = plan, _core.Trajectory.generate(plan, constraints)
+    else:
+        trajectory = plan
+        path = path if path is not None else _core.path_from_trajectory(trajectory)
+    limit = max_time if max_time is not None else trajectory.duration + settle_time
+    if controller is None:
+        return _simulate_follower(path, trajectory, robot, dt, initial_pose, limit, progress)
+    return _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, limit, progress)
+
+
+def _simulate_follower(path, trajectory, robot, dt, initial_pose, max_time, progress) -> SimResult:
+    pose, sim, first = _start(robot, trajectory, initial_pose)
+    follower = _core.Follower(path, trajectory, follower_config(robot), initial_pose=pose,
+                              left_distance=first.left_distance, right_distance=first.right_distance,
+                              heading=first.heading if robot.use_imu else None)
+    chunk = max(0.5, 50 * dt)  # run in C++ a chunk at a time, so progress can be reported
+    parts = []
+    elapsed = 0.0
+    while elapsed < max_time - 1e-9:
+        span = min(chunk, max_time - elapsed)
+        part = _core.run_closed_loop(follower, sim, dt, span, use_imu=robot.use_imu)
+        if len(part["time"]) == 0:
+            break
+        parts.append(part)
+        elapsed += span
+        if progress:
+            progress(min(1.0, elapsed / max_time))
+        if part["done"][-1] and len(part["time"]) < round(span / dt) - 1:
+            break  # finished and at rest inside this chunk
+    telemetry = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+    telemetry["time"] = telemetry.get("sim_time", telemetry["time"])
+    done = np.flatnonzero(telemetry["done"])
+    finish = float(telemetry["time"][done[0]]) if len(done) else None
+    if progress:
+        progress(1.0)
+    return SimResult(telemetry, summarize(telemetry, trajectory, finish), path, trajectory)
+
+
+def _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, max_time, progress,
+                      stop_speed: float = 0.01) -> SimResult:
     kinematics = _core.DifferentialKinematics(robot.track_width)
     ff = _core.DifferentialFeedforward(**robot.feedforward_gains())
     pids = [_core.Pid(kp=robot.wheel_kp, ki=robot.wheel_ki, kd=robot.wheel_kd) for _ in range(2)]
-    start = trajectory.sample(0.0)
-    start_pose = _core.Pose2(start.x, start.y, start.heading)
-    pose0 = initial_pose if initial_pose is not None else start_pose
-    sim = _core.DrivetrainSim(robot.drivetrain, robot.sensors or _core.SensorParams(), pose0)
-    first = sim.step(0.0, 0.0, 0.0).sensors
-    odometry = _core.EncoderOdometry(robot.track_width, pose=pose0, left_distance=first.left_distance,
-                                     right_distance=first.right_distance,
-                                     heading=first.heading if robot.use_imu else None)
-    sample = reference or trajectory.sample
-    duration = trajectory.duration
-    columns = ("t", "x", "y", "heading", "x_est", "y_est", "heading_est", "v_cmd", "omega_cmd",
-               "left_target", "right_target", "left_velocity", "right_velocity", "left_voltage",
-               "right_voltage")
-    rows: list[tuple] = []
+    pose0, sim, readings = _start(robot, trajectory, initial_pose)
+    odometry = _core.EncoderOdometry(robot.track_width, pose=pose0, left_distance=readings.left_distance,
+                                     right_distance=readings.right_distance,
+                                     heading=readings.heading if robot.use_imu else None)
+    rows = []
     t = 0.0
     prev_v = prev_omega = 0.0
-    readings = first
-    voltages = (0.0, 0.0)
-    max_ticks = int(math.ceil((duration + settle_time) / dt)) + 1
-    for _ in range(max_ticks):
+    finish = None
+    ticks = int(math.ceil(max_time / dt))
+    for tick in range(ticks):
         pose = odometry.update(readings.left_distance, readings.right_distance,
                                readings.heading if robot.use_imu else None, dt=dt)
-        v, omega = controller(t, pose, sample(t))
+        command = controller(t, pose, trajectory.sample(t))
+        v, omega = float(command[0]), float(command[1])
+        done = bool(command[2]) if len(command) > 2 else t >= trajectory.duration
         a, alpha = (v - prev_v) / dt, (omega - prev_omega) / dt
         prev_v, prev_omega = v, omega
-        left_target, right_target = kinematics.to_wheel_speeds(v, omega)
+        wheels = kinematics.to_wheel_speeds(v, omega)
         volts = ff.calculate(v, omega, a, alpha)
-        voltages = (volts.left + pids[0].update(left_target, readings.left_velocity, dt),
-                    volts.right + pids[1].update(right_target, readings.right_velocity, dt))
-        step = sim.step(voltages[0], voltages[1], dt)
+        left = volts.left + pids[0].update(wheels.left, readings.left_velocity, dt)
+        right = volts.right + pids[1].update(wheels.right, readings.right_velocity, dt)
+        step = sim.step(left, right, dt)
         truth = step.state.pose
         readings = step.sensors
         t += dt
-        rows.append((t, truth.x, truth.y, truth.heading, pose.x, pose.y, pose.heading, v, omega,
-                     left_target, right_target, readings.left_velocity, readings.right_velocity,
-                     step.left_voltage, step.right_voltage))
-        stopped = max(abs(readings.left_velocity), abs(readings.right_velocity)) < stop_speed
-        if t >= duration and stopped:
+        cte = path.closest(truth.x, truth.y).cross_track_error
+        rows.append((t, truth.x, truth.y, truth.heading, pose.x, pose.y, pose.heading, v, omega, wheels.left,
+                     wheels.right, readings.left_velocity, readings.right_velocity, step.left_voltage,
+                     step.right_voltage, cte))
+        if progress and tick % 100 == 0:
+            progress(tick / ticks)
+        if done and max(abs(readings.left_velocity), abs(readings.right_velocity)) < stop_speed:
+            finish = t  # done and at rest
             break
     table = np.array(rows, dtype=np.float64)
-    telemetry = {name: np.ascontiguousarray(table[:, i]) for i, name in enumerate(columns)}
-    end = trajectory.sample(duration)
-    goal = _core.Pose2(end.x, end.y, end.heading)
-    return SimResult(telemetry, summarize(path, telemetry, duration, goal))
+    telemetry = {name: np.ascontiguousarray(table[:, i]) for i, name in enumerate(COMMON_COLUMNS)}
+    if progress:
+        progress(1.0)
+    return SimResult(telemetry, summarize(telemetry, trajectory, finish), path, trajectory)

@@ -1,0 +1,170 @@
+"""Path tracking side by side in tread's drivetrain simulator, and the follower's per-tick cost.
+
+    .venv/bin/python bench/bench_tracking.py [--quick]
+
+1. The 8 reference paths of shared/reference/scenarios.json, each started from the scenarios'
+   initial offset, on tread.DrivetrainSim (FRC kitbot preset at the scenarios' 0.6 m track
+   width, exact model feedforward, per-wheel velocity PID kp 2 V/(m/s), encoder odometry with
+   IMU heading, controller period 5 ms). One tread trajectory per path is the reference for
+   every controller. Every controller gets the same wheel-level control (tread.simulate); the
+   tread Follower row runs the same pipeline in C++. Figures: RMS and max true cross-track error,
+   final position and heading error, finish time (done and at rest) minus the trajectory's
+   duration.
+2. The follower's cost per tick against path length (100 to 100,000 samples) beside one
+   full-scan closest-point search (Path.closest) per tick, and closed-loop ticks per second.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import pathlib
+import statistics
+import sys
+import time
+
+import numpy as np
+
+import tread
+from tread.simulate import follower_config
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import tracking_peers as peers  # noqa: E402
+
+SHARED = pathlib.Path(os.environ.get("TREAD_SHARED_DIR", HERE.parent.parent / "shared"))
+
+
+def pursuit_controller(path, trajectory, robot, dt, **fields):
+    """tread's PurePursuit as a chassis-speed controller (for the shared wheel-level loop)."""
+    fields.setdefault("max_wheel_speed", robot.max_wheel_speed())
+    config = tread.PurePursuitConfig(track_width=robot.track_width, **fields)
+    pursuit = tread.PurePursuit(path, trajectory, config)
+
+    def command(t, pose, ref):
+        out = pursuit.update(pose, dt)
+        return out.v, out.omega, out.done
+
+    return command
+
+
+def controllers(path, trajectory, robot, dt):
+    fixed = tread.LookaheadConfig(distance=0.5, speed_gain=0.0, min_distance=0.5, max_distance=0.5)
+    return [
+        ("tread Follower (adaptive pure pursuit, C++ pipeline)", None),
+        ("tread adaptive pure pursuit", pursuit_controller(path, trajectory, robot, dt)),
+        ("tread classic fixed-lookahead pure pursuit (0.5 m)",
+         pursuit_controller(path, trajectory, robot, dt, steering="pure", lookahead=fixed)),
+        ("WPILib RamseteController (b 2, zeta 0.7)", peers.ramsete(2.0, 0.7)),
+        ("WPILib LTVUnicycleController", peers.ltv_unicycle(dt)),
+    ]
+
+
+def tracking_table(scenarios, quick: bool) -> str:
+    tracking = scenarios["tracking"]
+    dt = tracking["dt"]
+    robot = tread.Robot.frc_kitbot(track_width=tracking["track_width"])
+    results: dict[str, list[dict]] = {}
+    per_path = []
+    for case in scenarios["paths"][: 4 if quick else None]:
+        path = tread.Path.quintic([tuple(p) for p in case["poses"]])
+        trajectory = tread.Trajectory.generate(path, tread.Constraints(**case["constraints"]))
+        start = trajectory.start_state.pose
+        off = tracking["initial_offsets"][case["id"]]
+        initial = tread.Pose2(start.x + off[0], start.y + off[1], start.heading + off[2])
+        for name, controller in controllers(path, trajectory, robot, dt):
+            r = tread.simulate(trajectory, robot, controller, dt, path=path, initial_pose=initial,
+                               settle_time=tracking["settle_time_max"])
+            results.setdefault(name, []).append(r.summary)
+            per_path.append((case["id"], name, r.summary))
+    lines = ["## Path tracking in tread's simulator, same wheel-level control for every controller\n",
+             f"FRC kitbot preset, track width {tracking['track_width']} m, model feedforward, wheel kp "
+             f"{robot.wheel_kp} V/(m/s), dt {dt} s, scenarios' initial offsets; means over "
+             f"{len(per_path) // len(results)} paths (finish: worst). `python bench/bench_tracking.py`\n",
+             "| controller | RMS cross-track (cm) | max cross-track (cm) | final position (cm) | "
+             "final heading (deg) | finish - duration (s) |", "|---|---|---|---|---|---|"]
+    for name, rows in results.items():
+        mean = lambda key: statistics.fmean(r[key] for r in rows)  # noqa: E731
+        worst_finish = max(r["finish_excess"] for r in rows)
+        lines.append(f"| {name} | {100 * mean('rms_cross_track_error'):.2f} | "
+                     f"{100 * mean('max_cross_track_error'):.2f} | {100 * mean('final_position_error'):.2f} | "
+                     f"{math.degrees(mean('final_heading_error')):.2f} | {worst_finish:+.2f} |")
+    lines += ["", "<details><summary>per path</summary>\n",
+              "| path | controller | RMS (cm) | max (cm) | final (cm) | finish - duration (s) |",
+              "|---|---|---|---|---|---|"]
+    for case_id, name, s in per_path:
+        lines.append(f"| {case_id} | {name} | {100 * s['rms_cross_track_error']:.2f} | "
+                     f"{100 * s['max_cross_track_error']:.2f} | {100 * s['final_position_error']:.2f} | "
+                     f"{s['finish_excess']:+.2f} |")
+    lines.append("\n</details>\n")
+    return "\n".join(lines)
+
+
+def _median_time(call, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def cost_table(quick: bool) -> str:
+    robot = tread.Robot.frc_kitbot()
+    config = follower_config(robot)
+    ticks = 200 if quick else 1000
+    lines = ["## Follower cost per tick against path length\n",
+             f"Straight paths sampled every 5 mm; {ticks} ticks of Follower.update (odometry, pursuit, wheel "
+             "PIDF) driving 1 m/s along the path, called from Python, against one full-scan Path.closest "
+             "per tick. Medians of 5 runs, µs per tick (Python call overhead included in both).\n",
+             "| path samples | Follower.update (µs) | full-scan closest point (µs) | full scan / follower |",
+             "|---|---|---|---|"]
+    for n in (100, 1_000, 10_000, 100_000):
+        s = np.arange(n) * 0.005
+        zeros = np.zeros(n)
+        path = tread.Path.from_samples(s, s, zeros, zeros, zeros)
+        trajectory = tread.Trajectory.generate(path, tread.Constraints(max_velocity=2.0, max_acceleration=2.0))
+        distances = np.minimum(np.arange(ticks) * 0.01 * 1.0, path.length)
+
+        followers = [tread.Follower(path, trajectory, config) for _ in range(5)]  # built untimed
+
+        def run_follower():
+            follower = followers.pop()
+            for d in distances:
+                follower.update(float(d), float(d), 0.01, heading=0.0)
+
+        def run_scan():
+            for d in distances:
+                path.closest(float(d), 0.01)
+
+        f = _median_time(run_follower, 5) / ticks * 1e6
+        g = _median_time(run_scan, 5) / ticks * 1e6
+        lines.append(f"| {n:,} | {f:.2f} | {g:.2f} | {g / f:.1f} |")
+    # Closed-loop ticks per second: follower + simulator in C++.
+    path = tread.Path.quintic([(0, 0, 0), (4, 2, 0), (8, 0, 0)])
+    trajectory = tread.Trajectory.generate(path, tread.Constraints(max_velocity=3, max_acceleration=2.5,
+                                                                   track_width=robot.track_width,
+                                                                   max_wheel_speed=3))
+
+    def closed_loop():
+        tread.simulate(trajectory, robot, None, 0.01, path=path)
+
+    elapsed = _median_time(closed_loop, 5)
+    n_ticks = len(tread.simulate(trajectory, robot, None, 0.01, path=path).telemetry["time"])
+    lines += ["", f"Closed loop (Follower + DrivetrainSim with 1 ms RK4 steps, in C++ through tread.simulate): "
+                  f"{n_ticks / elapsed:,.0f} controller ticks per second ({n_ticks} ticks of 10 ms in "
+                  f"{1e3 * elapsed:.1f} ms, {n_ticks * 0.01 / elapsed:,.0f}x real time).\n"]
+    return "\n".join(lines)
+
+
+def main(argv: list[str]) -> int:
+    quick = "--quick" in argv
+    scenarios = json.loads((SHARED / "reference" / "scenarios.json").read_text())
+    print(tracking_table(scenarios, quick))
+    print(cost_table(quick))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
