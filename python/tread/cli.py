@@ -61,10 +61,11 @@ def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: lis
 
     route = load_route(route_file)
     specs = [route.path(only)] if only else route.paths
+    track_width = route.robot_track_width()
     planned = {}
     for spec in specs:  # plan everything before writing anything
         path = spec.build()
-        planned[spec.name] = (path, spec.plan(path))
+        planned[spec.name] = (path, spec.plan(path, track_width))
     writers = {"csv": (".csv", lambda tr: to_csv(tr, dt)), "json": (".json", lambda tr: to_json(tr, dt)),
                "wpilib": (".wpilib.json", lambda tr: to_wpilib_json(tr, dt))}
     stem = _safe_name(route_file.stem)
@@ -98,6 +99,73 @@ def _cmd_plan(args) -> int:
     return 0
 
 
+class _Progress:
+    """A progress bar on stderr (only when stderr is a terminal; otherwise one line per item)."""
+
+    def __init__(self, label: str):
+        self.label = label
+        self.tty = sys.stderr.isatty()
+
+    def __call__(self, fraction: float) -> None:
+        if self.tty:
+            filled = int(30 * fraction)
+            sys.stderr.write(f"\r{self.label:<28} [{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f}%")
+            sys.stderr.flush()
+
+    def finish(self, text: str) -> None:
+        if self.tty:
+            sys.stderr.write("\r\033[K")
+        _note(f"{self.label}: {text}")
+
+
+def _figures(summary: dict) -> str:
+    return (f"RMS cross-track {100 * summary['rms_cross_track_error']:.2f} cm, max "
+            f"{100 * summary['max_cross_track_error']:.2f} cm, final {100 * summary['final_position_error']:.2f} cm "
+            f"/ {summary['final_heading_error'] * 57.29578:.2f} deg, finish {summary['finish_time']:.2f} s "
+            f"({summary['finish_excess']:+.2f} s vs plan)")
+
+
+def _simulate_route(route_file: pathlib.Path, out: pathlib.Path, only: str | None, dt: float,
+                    plot: bool) -> tuple[list[pathlib.Path], dict]:
+    """Plan and simulate every path of a route with its robot; write telemetry CSVs and plots."""
+    from .io import atomic_save_figure, atomic_write_text
+    from .route import load_route
+    from .simulate import simulate, telemetry_to_csv
+
+    route = load_route(route_file)
+    robot = route.robot()
+    specs = [route.path(only)] if only else route.paths
+    planned = []
+    for spec in specs:  # plan everything before simulating or writing anything
+        path = spec.build()
+        planned.append((spec, path, spec.plan(path, robot.track_width)))
+    stem = _safe_name(route_file.stem)
+    written, summaries = [], {}
+    for spec, path, trajectory in planned:
+        progress = _Progress(f"{route_file.stem}: {spec.name}")
+        result = simulate(trajectory, robot, None, dt, path=path, progress=progress)
+        progress.finish(_figures(result.summary))
+        summaries[spec.name] = result.summary
+        base = out / f"{stem}.{_safe_name(spec.name)}"
+        written.append(atomic_write_text(f"{base}.telemetry.csv", telemetry_to_csv(result.telemetry)))
+        if plot:
+            from . import plot as plots
+
+            fig = plots.plot_simulation(path, result.telemetry, title=f"{route_file.name}: {spec.name}: "
+                                        f"RMS cross-track {100 * result.summary['rms_cross_track_error']:.2f} cm")
+            written.append(atomic_save_figure(fig, f"{base}.sim.png", dpi=100))
+            plots.close(fig)
+    return written, summaries
+
+
+def _cmd_sim(args) -> int:
+    written, _ = _simulate_route(pathlib.Path(args.route), pathlib.Path(args.out), args.path, args.dt,
+                                 not args.no_plot)
+    for file in written:
+        print(file)
+    return 0
+
+
 def _cmd_path(args) -> int:
     written = _write_route_paths(pathlib.Path(args.route), pathlib.Path(args.out), args.format,
                                  args.path, not args.no_plot)
@@ -107,14 +175,23 @@ def _cmd_path(args) -> int:
 
 
 def _cmd_demo(args) -> int:
+    """The whole chain on the built-in routes: paths, plans, simulations, plots, figures."""
     from .route import builtin_routes
 
     out = pathlib.Path(args.out)
-    routes = builtin_routes()
-    for name, file in routes.items():
-        written = _write_route_paths(file, out, "csv", None, True)
-        _note(f"{name}: {len(written)} files")
-    print(out.resolve())
+    rows = []
+    for name, file in builtin_routes().items():
+        _write_route_paths(file, out, "csv", None, True)
+        _write_route_plans(file, out, ["csv"], None, 0.01, True)
+        _, summaries = _simulate_route(file, out, None, 0.01, True)
+        rows += [(name, path, s) for path, s in summaries.items()]
+    print("| route | path | plan (s) | finish (s) | RMS cross-track (cm) | max (cm) | final (cm) |")
+    print("|---|---|---|---|---|---|---|")
+    for route, path, s in rows:
+        print(f"| {route} | {path} | {s['duration']:.2f} | {s['finish_time']:.2f} | "
+              f"{100 * s['rms_cross_track_error']:.2f} | {100 * s['max_cross_track_error']:.2f} | "
+              f"{100 * s['final_position_error']:.2f} |")
+    print(f"\nplots, trajectories and telemetry: {out.resolve()}")
     return 0
 
 
@@ -163,7 +240,15 @@ def _parser() -> argparse.ArgumentParser:
     plan.add_argument("--no-plot", action="store_true", help="skip the PNGs")
     plan.set_defaults(run=_cmd_plan)
 
-    demo = commands.add_parser("demo", help="run the built-in routes and write their plots")
+    sim = commands.add_parser("sim", help="plan and simulate a route file with its robot; write telemetry and plots")
+    sim.add_argument("route", help="route file with constraints (and optionally a robot section)")
+    sim.add_argument("--out", default="tread-out", help="output folder (default: tread-out)")
+    sim.add_argument("--dt", type=float, default=0.01, help="controller period, s (default 0.01)")
+    sim.add_argument("--path", help="only the path with this name")
+    sim.add_argument("--no-plot", action="store_true", help="skip the PNGs")
+    sim.set_defaults(run=_cmd_sim)
+
+    demo = commands.add_parser("demo", help="plan, simulate and plot the built-in routes; print tracking figures")
     demo.add_argument("--out", default="tread-demo", help="output folder (default: tread-demo)")
     demo.set_defaults(run=_cmd_demo)
 

@@ -90,38 +90,39 @@ def plot_trajectory(samples: dict, title: str = ""):
 
 
 def plot_simulation(path, telemetry: dict, title: str = "", lookahead_every: int = 10):
-    """A closed-loop run: the path and the driven trace (with lookahead points when recorded),
-    cross-track error, and commanded against measured wheel speeds over time.
+    """A closed-loop run: the path, the driven trace (true pose) and the lookahead points, the
+    cross-track error, and target against measured wheel speeds over time.
 
-    telemetry: dict of float64 arrays with keys t, x, y and, when present, cross_track_error,
-    lookahead_x, lookahead_y, left_target, right_target, left_velocity, right_velocity.
+    telemetry: a tread.simulate result's telemetry (keys time, true_x, true_y,
+    true_cross_track_error, left/right_target_velocity, left/right_measured_velocity and, from
+    tread's follower, lookahead_x, lookahead_y). Returns the Figure.
     """
     plt = _pyplot()
     fig = plt.figure(figsize=(9.0, 10.0))
     grid = fig.add_gridspec(3, 1, height_ratios=[2.2, 1, 1])
     ax_xy = fig.add_subplot(grid[0])
-    ax_xy.plot(path.x, path.y, color="0.6", lw=4, alpha=0.6, label="path")
-    ax_xy.plot(telemetry["x"], telemetry["y"], color="tab:red", lw=1.2, label="driven (truth)")
+    ax_xy.plot(path.x, path.y, color="0.6", lw=5, alpha=0.5, label="path")
+    ax_xy.plot(telemetry["true_x"], telemetry["true_y"], color="tab:red", lw=1.2, label="driven (truth)")
     if "lookahead_x" in telemetry:
-        lx, ly = telemetry["lookahead_x"][::lookahead_every], telemetry["lookahead_y"][::lookahead_every]
+        lx = telemetry["lookahead_x"][::lookahead_every]
+        ly = telemetry["lookahead_y"][::lookahead_every]
         ax_xy.plot(lx, ly, ".", color="tab:purple", ms=3, label="lookahead points")
+    ax_xy.plot(telemetry["true_x"][:1], telemetry["true_y"][:1], "o", color="tab:red", ms=5)
     ax_xy.set_aspect("equal", adjustable="datalim")
     ax_xy.set_xlabel("x (m)")
     ax_xy.set_ylabel("y (m)")
     ax_xy.grid(alpha=0.3)
     ax_xy.legend(fontsize=8)
-    t = telemetry["t"]
+    t = telemetry["time"]
     ax_e = fig.add_subplot(grid[1])
-    if "cross_track_error" in telemetry:
-        ax_e.plot(t, 100.0 * telemetry["cross_track_error"], color="tab:red")
+    ax_e.plot(t, 100.0 * telemetry["true_cross_track_error"], color="tab:red")
+    ax_e.axhline(0.0, color="0.5", lw=0.8)
     ax_e.set_ylabel("cross-track error (cm)")
     ax_e.grid(alpha=0.3)
     ax_w = fig.add_subplot(grid[2], sharex=ax_e)
     for side, color in (("left", "tab:blue"), ("right", "tab:green")):
-        if f"{side}_target" in telemetry:
-            ax_w.plot(t, telemetry[f"{side}_target"], "--", color=color, lw=1, label=f"{side} target")
-        if f"{side}_velocity" in telemetry:
-            ax_w.plot(t, telemetry[f"{side}_velocity"], color=color, lw=1, label=f"{side} measured")
+        ax_w.plot(t, telemetry[f"{side}_target_velocity"], "--", color=color, lw=1, label=f"{side} target")
+        ax_w.plot(t, telemetry[f"{side}_measured_velocity"], color=color, lw=1, label=f"{side} measured")
     ax_w.set_ylabel("wheel speed (m/s)")
     ax_w.set_xlabel("time (s)")
     ax_w.grid(alpha=0.3)

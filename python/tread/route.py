@@ -44,9 +44,12 @@ class PathSpec:
         except ValueError as error:
             raise RouteError(f"{self.where}: {error}") from None
 
-    def trajectory_constraints(self) -> "_core.Constraints":
-        """The path's tread.Constraints (SI). Raises RouteError naming the path and field."""
+    def trajectory_constraints(self, track_width: float | None = None) -> "_core.Constraints":
+        """The path's tread.Constraints (SI). track_width (m) fills in a missing track_width (the
+        route's robot's). Raises RouteError naming the path and field."""
         values = dict(self.constraints)
+        if track_width is not None:
+            values.setdefault("track_width", track_width)
         missing = [k for k in ("max_velocity", "max_acceleration") if k not in values]
         if missing:
             raise RouteError(f"{self.where}: constraints: {' and '.join(missing)} must be given "
@@ -58,10 +61,10 @@ class PathSpec:
         except ValueError as error:
             raise RouteError(f"{self.where}: constraints: {error}") from None
 
-    def plan(self, path: "_core.Path | None" = None) -> "_core.Trajectory":
+    def plan(self, path: "_core.Path | None" = None, track_width: float | None = None) -> "_core.Trajectory":
         """Build the path (unless given) and its time-optimal trajectory. Raises RouteError."""
         path = path if path is not None else self.build()
-        constraints = self.trajectory_constraints()
+        constraints = self.trajectory_constraints(track_width)
         try:
             return _core.Trajectory.generate(path, constraints)
         except ValueError as error:
@@ -80,6 +83,10 @@ class Route:
     """The robot section (inline, or read from the robot file it names), still in file units."""
     robot_units: tuple[float, float] = (1.0, 1.0)
     """Meters per length unit and radians per angle unit of the robot section's file."""
+
+    def robot_track_width(self) -> float | None:
+        """The robot section's track width (m), or None without a robot section."""
+        return self.robot().track_width if self.robot_config is not None else None
 
     def robot(self):
         """The route's tread.Robot (the FRC kitbot preset when the file has no robot section)."""

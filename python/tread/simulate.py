@@ -180,3 +180,15 @@ def _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, max
     if progress:
         progress(1.0)
     return SimResult(telemetry, summarize(telemetry, trajectory, finish), path, trajectory)
+
+
+def telemetry_to_csv(telemetry: dict[str, np.ndarray]) -> str:
+    """CSV text of a telemetry dict: a header of the column names, one row per tick (SI units)."""
+    import io
+
+    names = list(telemetry)
+    table = np.column_stack([np.asarray(telemetry[name], dtype=np.float64) for name in names])
+    buffer = io.StringIO()
+    buffer.write(",".join(names) + "\n")
+    np.savetxt(buffer, table, delimiter=",", fmt="%.9g")
+    return buffer.getvalue()

@@ -88,10 +88,15 @@ def test_plan_infeasible_end_velocity_is_reported(tmp_path, capsys):
     assert err.startswith("error: ") and "end_velocity" in err
 
 
-def test_demo_runs_the_builtin_routes(tmp_path, capsys):
+def test_demo_runs_the_whole_chain_on_the_builtin_routes(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
     for name in builtin_routes():
         assert (tmp_path / f"{name}.paths.png").exists()
+        assert f"| {name} |" in out
+    assert len(list(tmp_path.glob("*.sim.png"))) == len(list(tmp_path.glob("*.trajectory.png"))) >= 2
+    rms = [float(line.split("|")[5]) for line in out.splitlines() if line.startswith("| ") and "route" not in line]
+    assert rms and max(rms) < 3.0  # centimeters: every built-in path is tracked within a few cm
 
 
 def test_schema_prints_json(capsys):
@@ -115,3 +120,28 @@ def test_import_of_a_non_path_file_is_error_exit_1(tmp_path, capsys):
     junk.write_text("hello")
     assert main(["import", str(junk)]) == 1
     assert capsys.readouterr().err.startswith("error: ")
+
+
+def test_sim_writes_telemetry_and_plot_and_reports_figures(tmp_path, capsys):
+    robot = {"preset": "frc_kitbot", "drivetrain": {"track_width": 0.6}, "wheel_pid": {"kp": 2.0}}
+    route = write_route(tmp_path, [QUINTIC], constraints={"max_velocity": 2.0, "max_acceleration": 2.0,
+                                                          "max_wheel_speed": 2.5}, robot=robot)
+    assert main(["sim", str(route), "--out", str(tmp_path)]) == 0
+    csv = tmp_path / "r.a.telemetry.csv"
+    assert (tmp_path / "r.a.sim.png").exists()
+    header = csv.read_text().splitlines()[0].split(",")
+    table = np.loadtxt(csv, delimiter=",", skiprows=1)
+    assert {"time", "true_x", "true_y", "lookahead_x", "left_voltage"} <= set(header)
+    assert np.all(np.isfinite(table))
+    assert np.all(np.abs(table[:, header.index("left_voltage")]) <= 12.0 + 1e-9)
+    x, y = table[-1, header.index("true_x")], table[-1, header.index("true_y")]
+    assert abs(x - 2.0) < 0.02 and abs(y - 1.0) < 0.02
+    err = capsys.readouterr().err
+    assert "RMS cross-track" in err and "vs plan" in err
+
+
+def test_sim_with_a_bad_robot_names_the_field(tmp_path, capsys):
+    route = write_route(tmp_path, [QUINTIC], constraints=LIMITS, robot={"drivetrain": {"gear_ratio": -1}})
+    assert main(["sim", str(route), "--out", str(tmp_path)]) == 1
+    assert "gear_ratio must be" in capsys.readouterr().err
+    assert not list(tmp_path.glob("*.telemetry.csv"))
