@@ -7,9 +7,6 @@ import pytest
 
 import tread
 
-# tread.Path comes from the path layer's bindings; the tests that build paths wait for them.
-needs_path = pytest.mark.skipif(not hasattr(tread, "Path"), reason="needs tread.Path (path layer bindings)")
-
 
 def line(length, spacing=0.005):
     n = int(round(length / spacing)) + 1
@@ -63,7 +60,6 @@ def test_constraints_reject_bad_fields(kwargs, message):
     assert str(error.value) == message
 
 
-@needs_path
 def test_straight_line_takes_the_trapezoid_time():
     trajectory = tread.Trajectory.generate(line(5.0), tread.Constraints(**LIMITS))
     assert trajectory.duration == pytest.approx(2.4 + 1.4 / 3.0, abs=1e-9)
@@ -76,7 +72,6 @@ def test_straight_line_takes_the_trapezoid_time():
     assert trajectory.sample(99.0) == trajectory.end_state
 
 
-@needs_path
 def test_circle_at_the_centripetal_limit_runs_at_sqrt_a_r():
     radius = 2.0
     speed = math.sqrt(2.0 * radius)
@@ -88,7 +83,6 @@ def test_circle_at_the_centripetal_limit_runs_at_sqrt_a_r():
     assert trajectory.duration == pytest.approx(radius * math.pi / speed, abs=1e-9)
 
 
-@needs_path
 def test_sample_many_returns_float64_arrays_shaped_like_t():
     c = tread.Constraints(**LIMITS, max_centripetal_acceleration=1.5, track_width=0.5, max_wheel_speed=2.5)
     trajectory = tread.Trajectory.generate(arc(1.0, 2.0), c)
@@ -106,7 +100,6 @@ def test_sample_many_returns_float64_arrays_shaped_like_t():
     assert trajectory.sample_many(np.array([], dtype=float))["s"].shape == (0,)
 
 
-@needs_path
 def test_time_at_distance_inverts_sampling():
     c = tread.Constraints(**LIMITS, max_centripetal_acceleration=1.5)
     trajectory = tread.Trajectory.generate(arc(1.0, 2.0), c)
@@ -117,7 +110,6 @@ def test_time_at_distance_inverts_sampling():
     assert trajectory.time_at_distance(-1.0) == 0.0
 
 
-@needs_path
 def test_reversed_uses_wpilib_signs():
     c = tread.Constraints(**LIMITS, track_width=0.5, reversed=True)
     trajectory = tread.Trajectory.generate(arc(2.0, 1.0), c)
@@ -130,7 +122,6 @@ def test_reversed_uses_wpilib_signs():
     assert tread.Trajectory.generate(path, tread.Constraints(**LIMITS)).sample(1.0).velocity < 0
 
 
-@needs_path
 def test_velocity_zone_caps_the_speed():
     zone = tread.VelocityZone(start_distance=4.0, end_distance=6.0, max_velocity=1.0)
     trajectory = tread.Trajectory.generate(line(10.0), tread.Constraints(**LIMITS, velocity_zones=[zone]))
@@ -141,7 +132,6 @@ def test_velocity_zone_caps_the_speed():
     assert states["velocity"].max() == pytest.approx(3.0)
 
 
-@needs_path
 def test_join_chains_motion_and_checks_the_joint():
     first = tread.Trajectory.generate(line(2.0), tread.Constraints(**LIMITS, end_velocity=1.5))
     shifted = tread.Path.from_samples(np.linspace(0, 2, 401), np.linspace(2, 4, 401), np.zeros(401),
@@ -157,7 +147,6 @@ def test_join_chains_motion_and_checks_the_joint():
         first.then(tread.Trajectory.generate(shifted, tread.Constraints(**LIMITS)))
 
 
-@needs_path
 def test_infeasible_end_velocity_names_the_constraint_and_place():
     with pytest.raises(ValueError) as error:
         tread.Trajectory.generate(line(1.0), tread.Constraints(**LIMITS, end_velocity=2.5))
@@ -166,7 +155,6 @@ def test_infeasible_end_velocity_names_the_constraint_and_place():
                                 "0 m/s, got 2.5")
 
 
-@needs_path
 def test_jerk_limit_holds_and_reports_the_jerk_free_time():
     c = tread.Constraints(max_velocity=2.0, max_acceleration=2.0, max_jerk=10.0)
     trajectory = tread.Trajectory.generate(line(6.0), c)

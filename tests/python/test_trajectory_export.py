@@ -9,9 +9,6 @@ import numpy as np
 import pytest
 
 import tread
-
-if not hasattr(tread, "Path"):
-    pytest.skip("needs tread.Path (path layer bindings)", allow_module_level=True)
 from tread import trajectory_export as export
 
 POSES = [(0.0, 0.0, 0.0), (2.0, 1.0, 0.5), (4.0, 0.0, -0.3)]

@@ -10,9 +10,6 @@ import pytest
 
 import tread
 
-if not hasattr(tread, "Path"):
-    pytest.skip("needs tread.Path (path layer bindings)", allow_module_level=True)
-
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "bench"))
 import trajectory_reference as ref  # noqa: E402
 
