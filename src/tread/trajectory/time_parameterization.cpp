@@ -77,9 +77,7 @@ struct SegmentLimits {
 // Every velocity limit of segment j (diagnostics recompute this; the hot loop inlines the min).
 SegmentLimits limits_of_segment(const Grid& g, const Constraints& c, std::size_t j) {
   SegmentLimits out;
-  const double ds = g.s(j + 1) - g.s(j);
-  const double margin = ds * std::abs(g.dcurvature[j + 1] - g.dcurvature[j]) / 8.0;
-  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), margin);
+  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);
   out.max_velocity = {c.max_velocity * c.max_velocity, c.max_velocity * c.max_velocity};
   out.centripetal = chord(c.max_centripetal_acceleration, h0, h1, 1);
   out.angular = chord(c.max_angular_velocity * c.max_angular_velocity, h0, h1, 2);
@@ -249,23 +247,36 @@ Grid build_grid(const Path& path, std::span<const double> splits) {
   std::size_t capacity = n + splits.size() + 16;
   g.points.resize(capacity);
   g.dcurvature.resize(capacity);
+  g.margin.resize(capacity);
   std::size_t m = 0;
   const auto ensure = [&](std::size_t more) {
     if (m + more <= capacity) return;
     capacity = 2 * (m + more);
     g.points.resize(capacity);
     g.dcurvature.resize(capacity);
+    g.margin.resize(capacity);
+  };
+  // The true curve leaves the chord of path segment i by up to σ(1-σ) Δs² |κ''| / 2 at fraction σ,
+  // with κ'' ≈ Δκ' / Δs (eq. 11): the margin of the grid segment that starts at node m - 1.
+  const auto set_margin = [&](std::size_t i, double a, double b) {
+    const double ds = ps[i + 1] - ps[i];
+    const double fa = (a - ps[i]) / ds;
+    const double fb = (b - ps[i]) / ds;
+    const double f = std::clamp(0.5, fa, fb);  // the point of [fa, fb] nearest the middle
+    g.margin[m - 1] = f * (1.0 - f) * ds * std::abs(pdk[i + 1] - pdk[i]) / 2.0;
   };
   // A point inside path segment i, interpolated as the path does.
   const auto put_at = [&](std::size_t i, double s) {
+    set_margin(i, g.points[m - 1].s, s);
     g.points[m] = interpolate(path, i, s);
     const double f = (s - ps[i]) / (ps[i + 1] - ps[i]);
     g.dcurvature[m] = pdk[i] + (pdk[i + 1] - pdk[i]) * f;
     ++m;
   };
   // Points strictly inside (a, b) of path segment i, evenly spaced at most kMaxGridSpacing apart.
+  constexpr double kLongSegment = kMaxGridSpacing * (1.0 + 1e-9);  // a 5 mm step is not split
   const auto subdivide = [&](std::size_t i, double a, double b) {
-    if (b - a <= kMaxGridSpacing) return;
+    if (b - a <= kLongSegment) return;
     const auto pieces = static_cast<std::size_t>(std::ceil((b - a) / kMaxGridSpacing));
     ensure(pieces);
     for (std::size_t q = 1; q < pieces; ++q) {
@@ -275,6 +286,7 @@ Grid build_grid(const Path& path, std::span<const double> splits) {
   std::size_t k = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     ensure(1);
+    if (m > 0) set_margin(i - 1, g.points[m - 1].s, ps[i]);
     g.points[m] = {ps[i], px[i], py[i], ph[i], pk[i]};
     g.dcurvature[m] = pdk[i];
     ++m;
@@ -283,7 +295,7 @@ Grid build_grid(const Path& path, std::span<const double> splits) {
     while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     const bool split_inside = k < splits.size() && splits[k] < s1 - kSnap;
     const bool sign_change = pk[i] * pk[i + 1] < 0.0;
-    if (!split_inside && !sign_change && s1 - s0 <= kMaxGridSpacing) continue;  // the usual case
+    if (!split_inside && !sign_change && s1 - s0 <= kLongSegment) continue;  // the usual case
     // Where the curvature changes sign |κ| is not linear: a node at its zero keeps it so (eq. 14).
     double zero = s1;
     if (sign_change) {
@@ -312,11 +324,13 @@ Grid build_grid(const Path& path, std::span<const double> splits) {
     subdivide(i, start, s1);
   }
   ensure(1);
+  set_margin(n - 2, g.points[m - 1].s, ps[n - 1]);
   g.points[m] = {ps[n - 1], px[n - 1], py[n - 1], ph[n - 1], pk[n - 1]};
   g.dcurvature[m] = pdk[n - 1];
   ++m;
   g.points.resize(m);
   g.dcurvature.resize(m);
+  g.margin.resize(m - 1);
   return g;
 }
 
@@ -336,9 +350,7 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   // The same chords as chord() (eq. 10), with one reciprocal per h instead of divisions per limit:
   // at the end with the larger h the bound is C / h^p, at the other C / h^p (1 + p |Δh| / h).
   for (std::size_t j = 0; j < segments; ++j) {
-    const double ds = g.s(j + 1) - g.s(j);
-    const double margin = ds * std::abs(g.dcurvature[j + 1] - g.dcurvature[j]) / 8.0;  // eq. 11
-    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), margin);
+    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);  // eq. 11
     const bool rising = h1 >= h0;  // the limits fall along the segment
     double b_low = u_max;   // bound at the end with the larger h
     double b_high = u_max;  // bound at the other end

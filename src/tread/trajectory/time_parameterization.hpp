@@ -15,13 +15,14 @@ namespace tread::detail {
 struct Grid {
   std::vector<Trajectory::GridPoint> points;  // s, x, y, heading, curvature per node
   std::vector<double> dcurvature;             // the path's dcurvature/ds per node, 1/m²
+  std::vector<double> margin;                 // curvature margin per segment, 1/m (eq. 11)
   std::size_t size() const noexcept { return points.size(); }
   double s(std::size_t i) const noexcept { return points[i].s; }
   double curvature(std::size_t i) const noexcept { return points[i].curvature; }
 };
 
 /** Longest grid segment, meters; longer path segments are split evenly (eq. 14). */
-inline constexpr double kMaxGridSpacing = 0.02;
+inline constexpr double kMaxGridSpacing = 0.005;
 
 /**
  * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted and

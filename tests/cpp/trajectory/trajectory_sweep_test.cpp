@@ -98,6 +98,7 @@ TEST(TrajectorySweep, RandomPathsRespectEveryLimitAndAreOptimal) {
   const int count = sweep_count(150);
   int generated = 0;
   double worst_ratio = 1.0;
+  double worst_coarse = 1.0;
   double best_ratio = 1.0;
   for (int i = 0; i < count; ++i) {
     const Path path = random_path(rng);
@@ -132,14 +133,18 @@ TEST(TrajectorySweep, RandomPathsRespectEveryLimitAndAreOptimal) {
     EXPECT_LT(v.geometry, 1e-6) << label;
     expect_endpoints(trajectory, path, used, label);
     const double ratio = trajectory.duration() / reference_duration(path, used);
-    worst_ratio = std::max(worst_ratio, ratio);
+    // Paths sampled every 5 mm (the builders' default) are within 0.1 % of the optimum. Coarser
+    // samples pay for the curvature margin that keeps the limits on the true curve between them
+    // (docs/derivations/time_parameterization.md, eq. 11): within 0.5 %.
+    const bool dense = path.s()[1] <= 0.005 + 1e-12;
+    (dense ? worst_ratio : worst_coarse) = std::max(dense ? worst_ratio : worst_coarse, ratio);
     best_ratio = std::min(best_ratio, ratio);
-    if (std::getenv("TREAD_DEBUG") && ratio > 1.0002) std::printf("%s ratio %.6f length %.3f spacing %.4f n %zu zones %zu v0 %.2f v1 %.2f\n", label.c_str(), ratio, path.length(), path.s()[1], path.size(), c.velocity_zones.size(), c.start_velocity, c.end_velocity);
-    EXPECT_LT(ratio, 1.001) << label;
+    EXPECT_LT(ratio, dense ? 1.001 : 1.005) << label;
     EXPECT_GT(ratio, 0.999) << label;
   }
   EXPECT_EQ(generated, count);
-  std::printf("duration / fine-grid optimum over %d cases: [%.6f, %.6f]\n", count, best_ratio, worst_ratio);
+  std::printf("duration / fine-grid optimum over %d cases: [%.6f, %.6f] at 5 mm, up to %.6f coarser\n",
+              count, best_ratio, worst_ratio, worst_coarse);
 }
 
 TEST(TrajectorySweep, WheelAccelerationHoldsAtEverySample) {
@@ -194,7 +199,6 @@ TEST(TrajectorySweep, JerkLimitedTrajectoriesRespectEveryLimit) {
     EXPECT_NEAR(trajectory.end_state().acceleration, 0.0, 1e-9) << label;
     EXPECT_GE(trajectory.duration(), trajectory.jerk_free_duration()) << label;
     worst_ratio = std::max(worst_ratio, trajectory.duration() / trajectory.jerk_free_duration());
-    if (std::getenv("TREAD_DEBUG")) std::printf("%s jerk ratio %.4f J %.2f A %.2f L %.2f T %.3f v0 %.2f v1 %.2f vmax %.2f\n", label.c_str(), trajectory.duration() / trajectory.jerk_free_duration(), c.max_jerk, c.max_acceleration, path.length(), trajectory.jerk_free_duration(), c.start_velocity, c.end_velocity, c.max_velocity);
   }
   std::printf("jerk-limited duration / jerk-free optimum, worst of %d: %.4f\n", count, worst_ratio);
 }
