@@ -88,6 +88,23 @@ inline constexpr DoubleField<PurePursuitConfig> kPursuitFields[] = {
     {"settle_timeout", &PurePursuitConfig::settle_timeout, "s allowed after the trajectory's duration"},
 };
 
+/** A LookaheadConfig, or a dict of its fields applied over base. */
+inline LookaheadConfig lookahead_from(nanobind::handle value, LookaheadConfig base) {
+  namespace nb = nanobind;
+  if (!nb::isinstance<nb::dict>(value)) return nb::cast<LookaheadConfig>(value);
+  for (auto [key, v] : nb::cast<nb::dict>(value)) {
+    const std::string name = nb::cast<std::string>(key);
+    const double x = nb::cast<double>(v);
+    if (name == "distance") base.distance = x;
+    else if (name == "speed_gain") base.speed_gain = x;
+    else if (name == "error_gain") base.error_gain = x;
+    else if (name == "min_distance") base.min_distance = x;
+    else if (name == "max_distance") base.max_distance = x;
+    else throw_invalid_message("lookahead has no field '" + name + "'");
+  }
+  return base;
+}
+
 /** Sets one PurePursuitConfig field from a Python value; false if the name is not a field. */
 inline bool set_pursuit_field(PurePursuitConfig& c, std::string_view name, nanobind::handle value) {
   namespace nb = nanobind;
@@ -97,7 +114,7 @@ inline bool set_pursuit_field(PurePursuitConfig& c, std::string_view name, nanob
       return true;
     }
   }
-  if (name == "lookahead") c.lookahead = nb::cast<LookaheadConfig>(value);
+  if (name == "lookahead") c.lookahead = lookahead_from(value, c.lookahead);
   else if (name == "steering") c.steering = steering_from(value);
   else if (name == "timing") c.timing = timing_from(value);
   else if (name == "settle_heading") c.settle_heading = nb::cast<bool>(value);

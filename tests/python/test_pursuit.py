@@ -67,6 +67,10 @@ def test_config_takes_keywords_enum_names_and_validates():
     c.timing = tread.PursuitTiming.temporal
     c.lookahead.speed_gain = 0.2  # nested fields edit in place
     assert c.lookahead.speed_gain == 0.2
+    from_dict = tread.PurePursuitConfig(track_width=0.6, lookahead=dict(distance=0.3, speed_gain=0.1))
+    assert from_dict.lookahead.distance == 0.3 and from_dict.lookahead.max_distance == 1.0
+    with pytest.raises(ValueError, match=r"^lookahead has no field 'gain'$"):
+        tread.PurePursuitConfig(lookahead=dict(gain=1.0))
     with pytest.raises(ValueError, match=r"^timing must be one of 'spatial', 'temporal', got 'soon'$"):
         tread.PurePursuitConfig(timing="soon")
     with pytest.raises(TypeError, match="unexpected keyword argument 'lookahed'"):
