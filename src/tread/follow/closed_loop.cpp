@@ -5,7 +5,6 @@
 #include <optional>
 
 #include "tread/error.hpp"
-#include "tread/pursuit/path_cursor.hpp"
 
 namespace tread {
 namespace {
@@ -33,8 +32,10 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
   const auto ticks = static_cast<std::size_t>(std::ceil(max_time / dt - 1e-9));
   std::vector<ClosedLoopSample> out;
   out.reserve(ticks);
-  PathCursor truth_cursor(0.5, 0.3);
+  // The truth's closest point, searched forward from where the follower is (so a run continued
+  // in chunks, as tread.simulate does, does not start the search over).
   const Path& path = follower.path();
+  std::size_t truth_index = follower.last().pursuit.closest_index;
   const double radius = sim.params().wheel_radius;
   SensorReadings sensors = sim.step(0.0, 0.0, 0.0).sensors;
   double done_for = 0.0;
@@ -45,8 +46,9 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
         sim.step(sample.telemetry.left_voltage, sample.telemetry.right_voltage, dt);
     sensors = step.sensors;
     sample.truth = step.state;
-    sample.true_cross_track_error =
-        truth_cursor.closest(path, step.state.pose.translation()).closest.cross_track_error;
+    const ClosestPoint truth = path.closest_forward(step.state.pose.translation(), truth_index, 0.5, 0.3);
+    truth_index = truth.index;
+    sample.true_cross_track_error = truth.cross_track_error;
     out.push_back(sample);
     if (follower.done()) {
       done_for += dt;

@@ -420,3 +420,24 @@ TEST(RunClosedLoop, RunsUntilDoneAndAtRest) {
   EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, kDt, kInf); }),
             "max_time must be finite and > 0, got inf");
 }
+
+TEST(RunClosedLoop, ContinuesWhereTheLastRunStopped) {
+  // Run in chunks (as tread.simulate does for its progress bar): same result as one run.
+  const Path path = Path::quintic({{0, 0, 0}, {1.5, 1, tread::kPi / 2}, {0, 2, tread::kPi}});
+  const Trajectory plan = plan_for(path);
+  DrivetrainSim whole_sim(kRobot, {}, plan.start_state().pose);
+  Follower whole(path, plan, robot_config());
+  const auto one = tread::run_closed_loop(whole, whole_sim, kDt, plan.duration() + 3.0);
+  DrivetrainSim chunk_sim(kRobot, {}, plan.start_state().pose);
+  Follower chunked(path, plan, robot_config());
+  std::vector<tread::ClosedLoopSample> parts;
+  for (int k = 0; k < 20 && !chunked.done(); ++k) {
+    const auto part = tread::run_closed_loop(chunked, chunk_sim, kDt, 0.5);
+    parts.insert(parts.end(), part.begin(), part.end());
+  }
+  ASSERT_GE(parts.size(), one.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(parts[i].truth.pose, one[i].truth.pose) << i;
+    ASSERT_EQ(parts[i].true_cross_track_error, one[i].true_cross_track_error) << i;
+  }
+}
