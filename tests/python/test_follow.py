@@ -238,7 +238,8 @@ def test_faults_pushed_off_the_path_stops_with_a_clear_status():
             pose = sim.pose
             offsets[0], offsets[1] = left, right  # reset() zeroes the encoders
             sim.reset(tread.Pose2(pose.x, pose.y + 1.5, pose.heading))
-            follower.set_pose(tread.Pose2(pose.x, pose.y + 1.5, pose.heading))
+            estimate = follower.pose  # the fix moves the estimate by the same shove
+            follower.set_pose(tread.Pose2(estimate.x, estimate.y + 1.5, estimate.heading))
         return left + (offsets[0] if k > 80 else 0.0), right + (offsets[1] if k > 80 else 0.0), heading, lv, dt
 
     records, _ = tick_loop(follower, sim, first, trajectory.duration + 3.0, tamper)

@@ -111,7 +111,7 @@ struct PurePursuitConfig {
    * Temporal timing only: extra speed per meter behind schedule, 1/s, finite and >= 0, never more
    * than sqrt(2 settle_deceleration × error) (so a robot far behind does not race).
    */
-  double along_track_gain = 2.0;
+  double along_track_gain = 6.0;
 
   /** Meters of path searched per tick ahead of the last closest point, finite and > 0. */
   double search_window = 0.5;
@@ -133,8 +133,8 @@ struct PurePursuitConfig {
 
   /**
    * Goal reached when the distance to it along the final tangent is within this, with the
-   * lateral offset within lateral_tolerance and the speed at most settle_gain ×
-   * position_tolerance, for settle_time; m, finite and > 0.
+   * lateral offset within lateral_tolerance and the speed (measured and commanded) at most
+   * settle_gain × position_tolerance, for settle_time; m, finite and > 0.
    */
   double position_tolerance = 0.005;
   /**

@@ -283,7 +283,8 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
                                        std::abs(lateral) / config_.lateral_tolerance);
     // Arrived: within tolerance, and slow enough to stay there (at most the settle law's speed
     // at the tolerance's edge).
-    const bool slow = speed_now <= config_.settle_gain * config_.position_tolerance + 1e-12;
+    const bool slow = std::max(speed_now, std::abs(last_speed_)) <=
+                      config_.settle_gain * config_.position_tolerance + 1e-12;
     const bool position_ok = position_exit_.update(slow ? goal_error : kInfinity, dt);
     if (position_ok) position_settled_ = true;
     if (config_.settle_heading && position_settled_) {
@@ -335,7 +336,10 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   out.limited = std::abs(v_applied) < std::abs(wanted) - 1e-12;
   if (following) {
     a = out.limited ? (v_applied - last_speed_) / dt : planned_acceleration;
-    alpha = a * reference_curvature + v_applied * v_applied * (following ? ahead.dcurvature : 0.0);
+    alpha = a * reference_curvature + v_applied * v_applied * ahead.dcurvature;
+  } else if (!turn_in_place) {
+    // The settle law's own deceleration, so that wheel loops with a kA feedforward follow it.
+    a = (v_applied - last_speed_) / dt;
   }
   last_speed_ = v_applied;
 

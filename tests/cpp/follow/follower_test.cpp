@@ -362,14 +362,17 @@ TEST(FollowerFaults, RecoversWhenPushedAndStopsWhenPushedTooFar) {
       rig.right_offset += rig.sensors.right_distance;
       rig.sim.reset(pushed);
       rig.sensors = rig.sim.step(0.0, 0.0, 0.0).sensors;
-      ASSERT_TRUE(rig.follower.set_pose(pushed));
+      // The fix moves the estimate by the same shove (this tick's readings still carry the
+      // motion since the last tick, which the odometry adds on top).
+      const Pose2 estimate = rig.follower.odometry().pose();
+      ASSERT_TRUE(rig.follower.set_pose(Pose2::make(estimate.x, estimate.y + shove, estimate.heading)));
     });
     if (shove < 1.0) {
       bool searched = false;
       for (const TelemetryRecord& r : rig.records) searched = searched || r.pursuit.global_search;
       EXPECT_TRUE(searched);
       EXPECT_EQ(rig.follower.exit_reason(), ExitReason::error_within_tolerance);
-      EXPECT_LT(rig.final_error(), 0.02);
+      EXPECT_LT(rig.final_error(), 0.01);
     } else {
       EXPECT_EQ(rig.follower.state(), PursuitState::fault);
       EXPECT_EQ(rig.follower.fault(), PursuitFault::off_path);
