@@ -362,14 +362,17 @@ TEST(FollowerFaults, RecoversWhenPushedAndStopsWhenPushedTooFar) {
       rig.right_offset += rig.sensors.right_distance;
       rig.sim.reset(pushed);
       rig.sensors = rig.sim.step(0.0, 0.0, 0.0).sensors;
-      ASSERT_TRUE(rig.follower.set_pose(pushed));
+      // The fix moves the estimate by the same shove (this tick's readings still carry the
+      // motion since the last tick, which the odometry adds on top).
+      const Pose2 estimate = rig.follower.odometry().pose();
+      ASSERT_TRUE(rig.follower.set_pose(Pose2::make(estimate.x, estimate.y + shove, estimate.heading)));
     });
     if (shove < 1.0) {
       bool searched = false;
       for (const TelemetryRecord& r : rig.records) searched = searched || r.pursuit.global_search;
       EXPECT_TRUE(searched);
       EXPECT_EQ(rig.follower.exit_reason(), ExitReason::error_within_tolerance);
-      EXPECT_LT(rig.final_error(), 0.02);
+      EXPECT_LT(rig.final_error(), 0.01);
     } else {
       EXPECT_EQ(rig.follower.state(), PursuitState::fault);
       EXPECT_EQ(rig.follower.fault(), PursuitFault::off_path);
@@ -419,4 +422,25 @@ TEST(RunClosedLoop, RunsUntilDoneAndAtRest) {
   EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, 0.0, 1.0); }), "dt must be finite and > 0, got 0");
   EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, kDt, kInf); }),
             "max_time must be finite and > 0, got inf");
+}
+
+TEST(RunClosedLoop, ContinuesWhereTheLastRunStopped) {
+  // Run in chunks (as tread.simulate does for its progress bar): same result as one run.
+  const Path path = Path::quintic({{0, 0, 0}, {1.5, 1, tread::kPi / 2}, {0, 2, tread::kPi}});
+  const Trajectory plan = plan_for(path);
+  DrivetrainSim whole_sim(kRobot, {}, plan.start_state().pose);
+  Follower whole(path, plan, robot_config());
+  const auto one = tread::run_closed_loop(whole, whole_sim, kDt, plan.duration() + 3.0);
+  DrivetrainSim chunk_sim(kRobot, {}, plan.start_state().pose);
+  Follower chunked(path, plan, robot_config());
+  std::vector<tread::ClosedLoopSample> parts;
+  for (int k = 0; k < 20 && !chunked.done(); ++k) {
+    const auto part = tread::run_closed_loop(chunked, chunk_sim, kDt, 0.5);
+    parts.insert(parts.end(), part.begin(), part.end());
+  }
+  ASSERT_GE(parts.size(), one.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(parts[i].truth.pose, one[i].truth.pose) << i;
+    ASSERT_EQ(parts[i].true_cross_track_error, one[i].true_cross_track_error) << i;
+  }
 }
