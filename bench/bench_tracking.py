@@ -61,7 +61,7 @@ def controllers(path, trajectory, robot, dt):
     ]
 
 
-def tracking_table(scenarios, quick: bool) -> str:
+def tracking_table(scenarios, quick: bool, use_offsets: bool = True) -> str:
     tracking = scenarios["tracking"]
     dt = tracking["dt"]
     robot = tread.Robot.frc_kitbot(track_width=tracking["track_width"])
@@ -71,16 +71,17 @@ def tracking_table(scenarios, quick: bool) -> str:
         path = tread.Path.quintic([tuple(p) for p in case["poses"]])
         trajectory = tread.Trajectory.generate(path, tread.Constraints(**case["constraints"]))
         start = trajectory.start_state.pose
-        off = tracking["initial_offsets"][case["id"]]
+        off = tracking["initial_offsets"][case["id"]] if use_offsets else (0.0, 0.0, 0.0)
         initial = tread.Pose2(start.x + off[0], start.y + off[1], start.heading + off[2])
         for name, controller in controllers(path, trajectory, robot, dt):
             r = tread.simulate(trajectory, robot, controller, dt, path=path, initial_pose=initial,
                                settle_time=tracking["settle_time_max"])
             results.setdefault(name, []).append(r.summary)
             per_path.append((case["id"], name, r.summary))
-    lines = ["## Path tracking in tread's simulator, same wheel-level control for every controller\n",
+    start_text = "scenarios' initial offsets" if use_offsets else "robot on the path at the start"
+    lines = [f"## Path tracking in tread's simulator ({start_text}), same wheel-level control for everyone\n",
              f"FRC kitbot preset, track width {tracking['track_width']} m, model feedforward, wheel kp "
-             f"{robot.wheel_kp} V/(m/s), dt {dt} s, scenarios' initial offsets; means over "
+             f"{robot.wheel_kp} V/(m/s), dt {dt} s, {start_text}; means over "
              f"{len(per_path) // len(results)} paths (finish: worst). `python bench/bench_tracking.py`\n",
              "| controller | RMS cross-track (cm) | max cross-track (cm) | final position (cm) | "
              "final heading (deg) | finish - duration (s) |", "|---|---|---|---|---|---|"]
@@ -161,7 +162,8 @@ def cost_table(quick: bool) -> str:
 def main(argv: list[str]) -> int:
     quick = "--quick" in argv
     scenarios = json.loads((SHARED / "reference" / "scenarios.json").read_text())
-    print(tracking_table(scenarios, quick))
+    print(tracking_table(scenarios, quick, use_offsets=True))
+    print(tracking_table(scenarios, quick, use_offsets=False))
     print(cost_table(quick))
     return 0
 
