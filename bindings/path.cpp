@@ -226,9 +226,9 @@ void bind_path(nb::module_& m) {
                    "arc length of each waypoint, m")
       .def("segment_at_distance", &Path::segment_at_distance, "s"_a,
            "Index of the waypoint segment containing arc length s.")
-      .def("sample", &Path::sample_at_distance, "s"_a,
+      .def("sample", nb::overload_cast<double>(&Path::sample_at_distance, nb::const_), "s"_a,
            "The state at arc length s (m), interpolated; s is clamped to [0, length].")
-      .def("sample_at_distance", &Path::sample_at_distance, "s"_a, "Same as sample(s).")
+      .def("sample_at_distance", nb::overload_cast<double>(&Path::sample_at_distance, nb::const_), "s"_a, "Same as sample(s).")
       .def("closest", [](const Path& p, double x, double y) { return p.closest({x, y}); }, "x"_a, "y"_a,
            "Exact nearest point of the path to (x, y) (global search).")
       .def(

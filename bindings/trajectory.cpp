@@ -269,12 +269,12 @@ void bind_trajectory(nb::module_& m) {
       .def_prop_ro("size", &Trajectory::size, "number of stored polynomial pieces")
       .def_prop_ro("start_state", &Trajectory::start_state)
       .def_prop_ro("end_state", &Trajectory::end_state)
-      .def("sample", &Trajectory::sample, "t"_a, "The state at time t (s), clamped to [0, duration].")
+      .def("sample", nb::overload_cast<double>(&Trajectory::sample, nb::const_), "t"_a, "The state at time t (s), clamped to [0, duration].")
       .def("sample_many", &sample_many, "t"_a,
            "Sample at every time in t (array-like, s). Returns a dict of float64 arrays shaped like t: "
            "t, s, x, y, heading, velocity, angular_velocity, acceleration, jerk, curvature, "
            "left_velocity, right_velocity, left_acceleration, right_acceleration.")
-      .def("time_at_distance", &Trajectory::time_at_distance, "s"_a,
+      .def("time_at_distance", nb::overload_cast<double>(&Trajectory::time_at_distance, nb::const_), "s"_a,
            "The first time (s) the robot has travelled arc length s (m), clamped to [0, length].")
       .def(
           "times_at_distances",

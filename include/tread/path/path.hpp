@@ -123,6 +123,11 @@ class Path {
   PathSample sample(std::size_t i) const noexcept;
   /** The state at arc length s, interpolated; s is clamped to [0, length]. */
   PathSample sample_at_distance(double s) const noexcept;
+  /**
+   * As sample_at_distance(s), but the segment is searched outward from hint (a segment index,
+   * updated to the one found): O(1) when s moves a little between calls, as it does per tick.
+   */
+  PathSample sample_at_distance(double s, std::size_t& hint) const noexcept;
 
   /**
    * Nearest point of the whole path to point: every stored segment [i, i+1] is projected on
@@ -190,6 +195,12 @@ class Path {
    */
   std::optional<PathSample> circle_intersection(Vec2 center, double radius, double min_s,
                                                 double max_s) const noexcept;
+  /**
+   * As the bounded circle_intersection, but the segment holding min_s is searched outward from
+   * hint (a segment index, updated): the whole call then costs O(1 + window) per tick.
+   */
+  std::optional<PathSample> circle_intersection(Vec2 center, double radius, double min_s, double max_s,
+                                                std::size_t& hint) const noexcept;
 
   /** The state at parameter t in [0, 1] along the stored segment [i, i+1] (i < size() - 1). */
   PathSample interpolate(std::size_t i, double t) const noexcept;

@@ -31,6 +31,8 @@ double arc_curvature(const Pose2& pose, Vec2 target) noexcept;
  * @param s arc length, m (NaN gives the start).
  */
 PathSample extended_sample(const Path& path, double s) noexcept;
+/** As extended_sample(path, s), searching the path from hint (a segment index, updated): O(1) per tick. */
+PathSample extended_sample(const Path& path, double s, std::size_t& hint) noexcept;
 
 /** Where a lookahead point came from. */
 enum class LookaheadSource {
@@ -124,6 +126,7 @@ class PathCursor {
   double recovery_distance_;
   std::size_t index_ = 0;
   double lookahead_s_ = -1.0;
+  std::size_t lookahead_hint_ = 0;  // segment of the last lookahead search, to start the next from
 };
 
 }  // namespace tread

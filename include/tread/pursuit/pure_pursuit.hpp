@@ -306,6 +306,13 @@ class PurePursuit {
   double start_speed_ = 0.0;
   double end_speed_ = 0.0;
   double time_ = 0.0;
+  // Where the last lookups of each per-tick query landed, so the next starts there (O(1) per tick
+  // instead of a binary search over the whole plan).
+  std::size_t clock_hint_ = 0;
+  std::size_t reference_hint_ = 0;
+  std::size_t position_hint_ = 0;
+  std::size_t distance_hint_ = 0;
+  std::size_t ahead_hint_ = 0;
   double last_speed_ = 0.0;  // virtual-frame speed command of the last tick, m/s
   std::uint32_t rejected_ = 0;
   bool started_ = false;  // the first accepted tick happened (it is at time 0)

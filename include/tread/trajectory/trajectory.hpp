@@ -89,6 +89,11 @@ class Trajectory {
   /** The state at time t, seconds; t is clamped to [0, duration] (NaN gives the start). */
   TrajectoryState sample(double t) const noexcept;
   /**
+   * As sample(t), but the piece holding t is searched outward from hint (a piece index, updated
+   * to the one found): O(1) when t moves a little between calls, as it does per tick.
+   */
+  TrajectoryState sample(double t, std::size_t& hint) const noexcept;
+  /**
    * States at many times (any order).
    * @param times seconds. @param out one state per time (out.size() must equal times.size()).
    */
@@ -98,6 +103,8 @@ class Trajectory {
    * (NaN gives 0).
    */
   double time_at_distance(double s) const noexcept;
+  /** As time_at_distance(s), searching outward from hint (a piece index, updated): O(1) per tick. */
+  double time_at_distance(double s, std::size_t& hint) const noexcept;
 
   /** The start state (sample(0)). */
   TrajectoryState start_state() const noexcept { return sample(0.0); }
@@ -134,7 +141,7 @@ class Trajectory {
     std::vector<Segment> segments;  // segments.back() is a terminal entry at t = duration
   };
   Trajectory() = default;
-  TrajectoryState sample_part(const Part& part, double t) const noexcept;
+  TrajectoryState sample_part(const Part& part, double t, std::size_t& hint) const noexcept;
 
   std::vector<Part> parts_;
   double duration_ = 0.0;

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "tread/detail/sorted_search.hpp"
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
 
@@ -109,12 +110,18 @@ PathSample Path::interpolate(std::size_t i, double t) const noexcept {
 }
 
 PathSample Path::sample_at_distance(double s) const noexcept {
+  std::size_t hint = size() / 2;
+  return sample_at_distance(s, hint);
+}
+
+PathSample Path::sample_at_distance(double s, std::size_t& hint) const noexcept {
   const std::vector<double>& arc = samples_.s;
   if (!(s > 0.0)) return sample(0);  // also catches NaN: the start is the safe answer
   if (s >= arc.back()) return sample(size() - 1);
   // Segment [i, i+1] with arc[i] <= s < arc[i+1].
-  const auto it = std::upper_bound(arc.begin(), arc.end(), s);
-  const std::size_t i = static_cast<std::size_t>(it - arc.begin()) - 1;
+  const std::size_t i = detail::last_index_at_or_below(
+      size(), [&arc](std::size_t k) { return arc[k]; }, s, hint);
+  hint = i;
   const double t = (s - arc[i]) / (arc[i + 1] - arc[i]);
   PathSample out = interpolate(i, t);
   out.s = s;
@@ -221,6 +228,12 @@ std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius,
 
 std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius, double min_s,
                                                     double max_s) const noexcept {
+  std::size_t hint = size() / 2;
+  return circle_intersection(center, radius, min_s, max_s, hint);
+}
+
+std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius, double min_s,
+                                                    double max_s, std::size_t& hint) const noexcept {
   if (!(std::isfinite(radius) && radius > 0.0) || !std::isfinite(center.x) ||
       !std::isfinite(center.y) || std::isnan(min_s) || std::isnan(max_s)) {
     return std::nullopt;
@@ -230,8 +243,10 @@ std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius, 
   const double stop = std::min(max_s, length());
   if (stop < start) return std::nullopt;
   // First segment: the one holding start (the last segment if start is the end).
-  const auto it = std::upper_bound(arc.begin(), arc.end(), start);
-  std::size_t i = std::min(static_cast<std::size_t>(it - arc.begin()), size() - 1) - 1;
+  std::size_t i = std::min(detail::last_index_at_or_below(
+                               size(), [&arc](std::size_t k) { return arc[k]; }, start, hint),
+                           size() - 2);
+  hint = i;
   const double radius_squared = radius * radius;
   for (; i + 1 < size() && arc[i] <= stop; ++i) {
     // Segment E + t d, t in [0, 1]; solve |E + t d - C|^2 = r^2 (quadratic a t^2 + 2 b t + c = 0).

@@ -27,6 +27,11 @@ double arc_curvature(const Pose2& pose, Vec2 target) noexcept {
 }
 
 PathSample extended_sample(const Path& path, double s) noexcept {
+  std::size_t hint = path.size() / 2;
+  return extended_sample(path, s, hint);
+}
+
+PathSample extended_sample(const Path& path, double s, std::size_t& hint) noexcept {
   const double length = path.length();
   if (s > length) {
     PathSample out = path.sample(path.size() - 1);
@@ -49,7 +54,7 @@ PathSample extended_sample(const Path& path, double s) noexcept {
     out.dcurvature = 0.0;
     return out;
   }
-  return path.sample_at_distance(std::isnan(s) ? 0.0 : s);
+  return path.sample_at_distance(std::isnan(s) ? 0.0 : s, hint);
 }
 
 PathCursor::PathCursor(double search_window, double recovery_distance)
@@ -100,7 +105,7 @@ LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double rad
   std::optional<LookaheadPoint> found;
   if (usable && min_s < length) {
     const double max_s = min_s + 3.0 * radius;
-    if (auto hit = path.circle_intersection(position, radius, min_s, max_s)) {
+    if (auto hit = path.circle_intersection(position, radius, min_s, max_s, lookahead_hint_)) {
       found = LookaheadPoint{hit->point(), hit->s, hit->heading, LookaheadSource::intersection};
     }
   }
@@ -128,7 +133,7 @@ LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double rad
       s = lookahead_s_;
       source = LookaheadSource::held;
     }
-    const PathSample p = extended_sample(path, s);
+    const PathSample p = extended_sample(path, s, lookahead_hint_);
     found = LookaheadPoint{p.point(), s, p.heading, source};
   }
   lookahead_s_ = found->s;
@@ -138,6 +143,7 @@ LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double rad
 void PathCursor::reset() noexcept {
   index_ = 0;
   lookahead_s_ = -1.0;
+  lookahead_hint_ = 0;
 }
 
 }  // namespace tread

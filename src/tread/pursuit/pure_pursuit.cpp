@@ -122,6 +122,7 @@ void PurePursuit::reset() noexcept {
   heading_exit_.reset();
   stop_exit_.reset();
   time_ = 0.0;
+  clock_hint_ = reference_hint_ = position_hint_ = distance_hint_ = ahead_hint_ = 0;
   started_ = false;
   last_speed_ = start_speed_;
   rejected_ = 0;
@@ -179,7 +180,7 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   out.cross_track_error = found.closest.cross_track_error;
   out.heading_error = angle_difference(closest.heading, robot.heading);
   out.distance_to_goal = distance(goal_.translation(), position);
-  out.along_track_error = trajectory_.sample(time_).s - closest.s;
+  out.along_track_error = trajectory_.sample(time_, clock_hint_).s - closest.s;
   const double along_to_goal = (goal_.translation() - position).dot(end_tangent_);
   // Past the goal along the final tangent, with the closest point on the last stretch of path (a
   // path whose end passes near its start must not end at the start).
@@ -201,17 +202,17 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   // The planned speed (eq. 5 spatial, eq. 6 temporal), in the direction of travel.
   // The command holds until the next tick: its middle is dt/2 ahead (eq. 5).
   const double lead = config_.time_lead + 0.5 * dt;
-  const double position_time = trajectory_.time_at_distance(closest.s);
+  const double position_time = trajectory_.time_at_distance(closest.s, distance_hint_);
   const double reference_time =
       config_.timing == PursuitTiming::spatial ? position_time + lead : time_ + lead;
-  const TrajectoryState reference = trajectory_.sample(reference_time);
+  const TrajectoryState reference = trajectory_.sample(reference_time, reference_hint_);
   double planned_speed = std::abs(reference.velocity);
   double planned_acceleration = sign_ * reference.acceleration;
   if (config_.timing == PursuitTiming::spatial) {
     // The command moves along the plan at the robot's pace, not the clock's: its rate of change
     // is the plan's acceleration times (robot speed / planned speed here) (eq. 5). Without this a
     // robot slower than the plan is told to brake while it is barely moving, and stalls.
-    const double planned_here = std::abs(trajectory_.sample(position_time).velocity);
+    const double planned_here = std::abs(trajectory_.sample(position_time, position_hint_).velocity);
     const double robot_speed = measured_speed && std::isfinite(*measured_speed)
                                    ? std::abs(*measured_speed)
                                    : std::abs(last_speed_);
@@ -257,7 +258,7 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   out.lookahead_point = target.point;
   out.lookahead_s = target.s;
   out.lookahead_source = target.source;
-  const PathSample ahead = extended_sample(path_, closest.s + speed_for_lookahead * lead);
+  const PathSample ahead = extended_sample(path_, closest.s + speed_for_lookahead * lead, ahead_hint_);
   const double reference_curvature = following ? ahead.curvature : 0.0;
   const double pursuit_curvature = arc_curvature(robot, target.point);
   double kappa = pursuit_curvature;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "time_parameterization.hpp"
+#include "tread/detail/sorted_search.hpp"
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
 
@@ -152,14 +153,14 @@ std::size_t Trajectory::size() const noexcept {
   return n;
 }
 
-TrajectoryState Trajectory::sample_part(const Part& part, double t) const noexcept {
+TrajectoryState Trajectory::sample_part(const Part& part, double t, std::size_t& hint) const noexcept {
   const std::vector<Segment>& segs = part.segments;
   const std::vector<GridPoint>& grid = part.grid;
   t = std::clamp(t, 0.0, part.duration);
   // The piece holding t: the last with start time <= t (the terminal entry at t = duration).
-  const auto it = std::upper_bound(segs.begin(), segs.end(), t,
-                                   [](double x, const Segment& seg) { return x < seg.t; });
-  const std::size_t k = static_cast<std::size_t>(it - segs.begin()) - 1;
+  const std::size_t k = detail::last_index_at_or_below(
+      segs.size(), [&segs](std::size_t i) { return segs[i].t; }, t, hint);
+  hint = k;
   const Segment& seg = segs[k];
   const double tau = t - seg.t;
   // Closed-form motion along s (eq. 4 and eq. 18): exact between stored states.
@@ -201,20 +202,33 @@ TrajectoryState Trajectory::sample_part(const Part& part, double t) const noexce
 }
 
 TrajectoryState Trajectory::sample(double t) const noexcept {
+  std::size_t hint = 0;
+  if (!parts_.empty()) hint = parts_.front().segments.size() / 2;
+  return sample(t, hint);
+}
+
+TrajectoryState Trajectory::sample(double t, std::size_t& hint) const noexcept {
   if (!(t > 0.0)) t = 0.0;
-  if (parts_.size() == 1) return sample_part(parts_.front(), t);
+  if (parts_.size() == 1) return sample_part(parts_.front(), t, hint);
   // The last part starting at or before t.
   std::size_t p = parts_.size() - 1;
   while (p > 0 && parts_[p].t_offset > t) --p;
-  return sample_part(parts_[p], t - parts_[p].t_offset);
+  return sample_part(parts_[p], t - parts_[p].t_offset, hint);
 }
 
 void Trajectory::sample_many(std::span<const double> times, std::span<TrajectoryState> out) const noexcept {
   const std::size_t n = std::min(times.size(), out.size());
-  for (std::size_t i = 0; i < n; ++i) out[i] = sample(times[i]);
+  std::size_t hint = 0;  // bulk times are usually increasing: each search starts at the last piece
+  for (std::size_t i = 0; i < n; ++i) out[i] = sample(times[i], hint);
 }
 
 double Trajectory::time_at_distance(double s) const noexcept {
+  std::size_t hint = 0;
+  if (!parts_.empty()) hint = parts_.front().segments.size() / 2;
+  return time_at_distance(s, hint);
+}
+
+double Trajectory::time_at_distance(double s, std::size_t& hint) const noexcept {
   if (!(s > 0.0)) return 0.0;
   s = std::min(s, length_);
   std::size_t p = 0;
@@ -222,11 +236,11 @@ double Trajectory::time_at_distance(double s) const noexcept {
   const Part& part = parts_[p];
   const double local = std::min(s - part.s_offset, part.length);
   const std::vector<Segment>& segs = part.segments;
-  // The first piece whose end reaches local.
-  const auto it = std::lower_bound(segs.begin(), segs.end(), local,
-                                   [](const Segment& seg, double x) { return seg.s < x; });
-  if (it == segs.begin()) return part.t_offset;
-  const std::size_t k = static_cast<std::size_t>(it - segs.begin()) - 1;
+  // The piece whose end reaches local: the last starting strictly before it.
+  if (!(segs.front().s < local)) return part.t_offset;
+  const std::size_t k = detail::last_index_at_or_below(
+      segs.size(), [&segs](std::size_t i) { return segs[i].s; }, local, hint, /*strict=*/true);
+  hint = k;
   const Segment& seg = segs[k];
   const double span_t = segs[k + 1].t - seg.t;
   const double target = local - seg.s;
