@@ -6,18 +6,11 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "error_message.hpp"
 
 namespace tread::control_testing {
 
-/** What call() throws as tread::InvalidArgument, or "no exception". */
-inline std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 /**
  * dy/dt = (gain * u - y) / time_constant with the input clamped to |u| <= max_input,

@@ -18,6 +18,7 @@
 #include "tread/sim/drivetrain_sim.hpp"
 #include "tread/error.hpp"
 #include "tread/sim/model_feedforward.hpp"
+#include "error_message.hpp"
 
 using tread::DrivetrainParams;
 using tread::DrivetrainSim;
@@ -40,15 +41,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 const double kNan = std::nan("");
 constexpr double kDt = 0.01;
 
-template <typename F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 const DrivetrainParams kRobot = DrivetrainParams::frc_kitbot();
 

@@ -5,16 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include "error_message.hpp"
 
 namespace {
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
+
 }  // namespace
 
 TEST(InvalidArgument, IsAStdInvalidArgument) {

@@ -12,6 +12,7 @@
 #include "odometry_trajectories.hpp"
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
+#include "error_message.hpp"
 
 using tread::EncoderOdometry;
 using tread::EncoderOdometryConfig;
@@ -23,14 +24,7 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 EncoderOdometryConfig config(double track_width = 0.3) {
   return {.track_width = track_width, .max_wheel_step = 0.05, .max_heading_step = 0.5};

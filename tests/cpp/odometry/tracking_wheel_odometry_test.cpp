@@ -13,6 +13,7 @@
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/odometry/encoder_odometry.hpp"
+#include "error_message.hpp"
 
 using tread::OdometryFault;
 using tread::Pose2;
@@ -30,14 +31,7 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 // The three layouts under test, all with offsets that are not zero and not symmetric.
 TrackingWheelConfig two_parallel_and_perpendicular() {

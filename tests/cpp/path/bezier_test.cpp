@@ -10,6 +10,7 @@
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/path/arc_length.hpp"
+#include "error_message.hpp"
 
 using tread::BezierWaypoint;
 using tread::CubicBezierChain;
@@ -18,14 +19,7 @@ using tread::Vec2;
 
 namespace {
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 // Bernstein form, written independently of De Casteljau.
 Vec2 bernstein(const std::array<Vec2, 4>& p, double u) {

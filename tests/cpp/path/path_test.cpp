@@ -7,6 +7,7 @@
 
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
+#include "error_message.hpp"
 
 using tread::Path;
 using tread::PathSamples;
@@ -28,14 +29,7 @@ PathSamples quarter_circle(double r, std::size_t n) {
   return p;
 }
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 }  // namespace
 

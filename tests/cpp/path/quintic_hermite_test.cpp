@@ -9,6 +9,7 @@
 
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
+#include "error_message.hpp"
 
 using tread::Path;
 using tread::Pose2;
@@ -17,14 +18,7 @@ using tread::Vec2;
 
 namespace {
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 // The reference tight slalom (shared/reference/scenarios.json, "tight_slalom").
 const std::vector<Pose2> kTightSlalom = {{0.0, 0.0, 0.0}, {1.0, 0.5, 0.0},  {2.0, -0.5, 0.0},

@@ -9,6 +9,7 @@
 
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
+#include "error_message.hpp"
 
 using tread::Path;
 using tread::SmoothingParams;
@@ -16,14 +17,7 @@ using tread::Vec2;
 
 namespace {
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 // Vertices on a circle of radius r centred at (0, r), every step_degrees over sweep_degrees.
 std::vector<Vec2> arc_polyline(double r, double step_degrees, double sweep_degrees) {

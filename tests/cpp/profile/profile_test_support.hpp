@@ -3,17 +3,10 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "error_message.hpp"
 
 namespace tread::profile_testing {
 
-/** The message of the InvalidArgument that call throws, or "no exception". */
-inline std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 }  // namespace tread::profile_testing

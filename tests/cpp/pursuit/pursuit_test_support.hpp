@@ -8,6 +8,7 @@
 
 #include "tread/error.hpp"
 #include "tread/path/path.hpp"
+#include "error_message.hpp"
 
 namespace tread::pursuit_test {
 
@@ -41,15 +42,6 @@ inline Path arc(double r, double sweep, std::size_t n) {
   return Path::from_samples(p);
 }
 
-// The message of the InvalidArgument f throws, or "no exception".
-template <typename F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 }  // namespace tread::pursuit_test

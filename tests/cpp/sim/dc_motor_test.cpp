@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "error_message.hpp"
 
 using tread::DcMotor;
 using tread::MotorParams;
@@ -14,14 +15,7 @@ using tread::V5Cartridge;
 
 namespace {
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -11,6 +11,7 @@
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/sim/random.hpp"
+#include "error_message.hpp"
 
 using tread::DrivetrainParams;
 using tread::DrivetrainSim;
@@ -25,14 +26,7 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string message_of(auto&& call) {
-  try {
-    call();
-  } catch (const tread::InvalidArgument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using tread::testing::message_of;
 
 // The V5 preset without friction: a linear system while the current stays below its 2.5 A limit.
 DrivetrainParams frictionless_v5() {
