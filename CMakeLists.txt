@@ -54,6 +54,7 @@ if(TREAD_BUILD_TESTS)
     include(tests/cpp/${layer}/tests.cmake)
   endforeach()
   include(tests/cpp/support/tests.cmake)
+  include(examples/examples.cmake)
   gtest_discover_tests(tread_tests DISCOVERY_TIMEOUT 60)
 endif()
 

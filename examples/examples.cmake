@@ -1,0 +1,12 @@
+# The numbered C++ examples: one executable per file, linked to tread with the project's
+# warnings (errors), each registered as a test so the suite runs them and fails if one does not
+# exit 0. Their Python twins are run by tests/python/test_examples.py.
+set(TREAD_EXAMPLES 01_path 02_trajectory 03_pid 04_odometry 05_follow)
+foreach(example IN LISTS TREAD_EXAMPLES)
+  add_executable(example_${example} ${CMAKE_CURRENT_LIST_DIR}/${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE tread tread_warnings)
+  set_target_properties(example_${example} PROPERTIES
+    OUTPUT_NAME ${example} RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+  add_test(NAME example_${example} COMMAND example_${example})
+  set_tests_properties(example_${example} PROPERTIES TIMEOUT 10 LABELS example)
+endforeach()

@@ -1,0 +1,133 @@
+"""Runs every numbered Python example as a user would (a fresh interpreter, the installed package)
+and checks that it exits 0 and prints its figures, that the figures say what the example claims,
+and, where the C++ twins are built next to the package (the dev build), that each C++ line is
+printed by the Python twin too."""
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+
+import tread
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+NAMES = ["01_path", "02_trajectory", "03_pid", "04_odometry", "05_follow"]
+NUMBER = r"([-+]?\d+(?:\.\d+)?)"
+
+
+def cpp_examples_dir() -> pathlib.Path | None:
+    """Where the C++ examples were built: $TREAD_EXAMPLES_BIN, or beside a dev build's package
+    (build/<dir>/python/tread -> build/<dir>/examples)."""
+    if "TREAD_EXAMPLES_BIN" in os.environ:
+        return pathlib.Path(os.environ["TREAD_EXAMPLES_BIN"])
+    candidate = pathlib.Path(tread.__file__).resolve().parents[2] / "examples"
+    return candidate if candidate.is_dir() else None
+
+
+def run(command: list[str], cwd: pathlib.Path) -> str:
+    # The examples import the same tread this test imported, whatever the working directory.
+    package_parent = str(pathlib.Path(tread.__file__).resolve().parents[1])
+    paths = [str(pathlib.Path(p).resolve()) for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([package_parent, *paths])}
+    done = subprocess.run(command, cwd=cwd, env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, f"{command} exited {done.returncode}:\n{done.stdout}\n{done.stderr}"
+    assert done.stderr == ""
+    return done.stdout
+
+
+@pytest.fixture(scope="module")
+def outputs(tmp_path_factory) -> dict[str, str]:
+    cwd = tmp_path_factory.mktemp("examples")  # nothing may be written beside the examples
+    result = {name: run([sys.executable, str(EXAMPLES / f"{name}.py")], cwd) for name in NAMES}
+    assert sorted(cwd.iterdir()) == []
+    return result
+
+
+def figures(pattern: str, text: str) -> list[float]:
+    match = re.search(pattern, text)
+    assert match, f"no line matches {pattern!r} in:\n{text}"
+    return [float(group) for group in match.groups()]
+
+
+def test_every_example_has_a_python_and_a_cpp_twin():
+    for name in NAMES:
+        assert (EXAMPLES / f"{name}.py").is_file()
+        assert (EXAMPLES / f"{name}.cpp").is_file()
+    assert f"set(TREAD_EXAMPLES {' '.join(NAMES)})" in (EXAMPLES / "examples.cmake").read_text()
+
+
+def test_path_example_reports_length_curvature_closest_point_and_smoothing(outputs):
+    text = outputs["01_path"]
+    length, samples, curvature = figures(rf"quintic: length {NUMBER} m, {NUMBER} samples, "
+                                         rf"max \|curvature\| {NUMBER} 1/m", text)
+    assert 3.0 < length < 4.0 and samples > length / 0.005 and curvature > 0
+    x, y, s, distance, cross_track = figures(
+        rf"closest to \(1, 1\): \({NUMBER}, {NUMBER}\) at s = {NUMBER} m, distance {NUMBER} m, "
+        rf"cross-track {NUMBER} m", text)
+    assert distance == pytest.approx(((x - 1) ** 2 + (y - 1) ** 2) ** 0.5, abs=2e-4)
+    assert cross_track == pytest.approx(distance, abs=1e-4)  # (1, 1) lies left of the path
+    assert 0 < s < length
+    assert figures(rf"ends at \({NUMBER}, {NUMBER}\)", text) == [3.0, 1.0]
+    iterations, = figures(rf"smoothed: {NUMBER} iterations, converged yes", text)
+    assert iterations >= 1
+
+
+def test_trajectory_example_respects_its_limits(outputs):
+    text = outputs["02_trajectory"]
+    length, duration = figures(rf"trajectory: {NUMBER} m in {NUMBER} s", text)
+    assert duration > length / 1.5  # never faster than max_velocity
+    assert len(re.findall(r"^  t \d", text, re.MULTILINE)) == 5
+    peak_wheel, peak_lateral = figures(rf"peak wheel speed {NUMBER} m/s .* lateral acceleration {NUMBER}", text)
+    assert peak_wheel <= 1.6 + 1e-4 and peak_lateral <= 2.0 + 1e-4
+    total, accelerate, cruise, decelerate = figures(
+        rf"trapezoid: {NUMBER} s \(accelerate {NUMBER}, cruise {NUMBER}, decelerate {NUMBER}\)", text)
+    assert total == pytest.approx(accelerate + cruise + decelerate, abs=2e-4)
+    scurve, = figures(rf"s-curve: {NUMBER} s", text)
+    assert scurve > total  # the jerk limit costs time
+
+
+def test_pid_example_shows_anti_windup_cutting_the_overshoot(outputs):
+    text = outputs["03_pid"]
+    overshoot = {}
+    for label in ("no anti-windup", "clamping", "back-calculation"):
+        settled, overshoot[label], error = figures(
+            rf"{label}: +error_within_tolerance at {NUMBER} s, overshoot +{NUMBER} rad/s, "
+            rf"error after 3 s {NUMBER}", text)
+        assert settled < 3.0 and abs(error) < 3.0
+    assert overshoot["clamping"] < overshoot["back-calculation"] < overshoot["no anti-windup"]
+
+
+def test_odometry_example_ends_near_the_true_pose(outputs):
+    text = outputs["04_odometry"]
+    for label in ("encoders", "encoders \\+ IMU", "tracking wheels"):
+        position_mm, heading_mrad = figures(rf"{label}: .* error {NUMBER} mm, {NUMBER} mrad", text)
+        assert position_mm < 5.0 and heading_mrad < 5.0
+    assert figures(rf"rejected readings: {NUMBER};", text) == [1.0]  # the dropped reading
+
+
+def test_follow_example_tracks_the_path_and_finishes_near_the_plan(outputs):
+    text = outputs["05_follow"]
+    _, duration = figures(rf"trajectory: {NUMBER} m in {NUMBER} s", text)
+    finish, late = figures(rf"finished in {NUMBER} s \({NUMBER} s after the plan\), exit error_within_tolerance",
+                           text)
+    assert finish == pytest.approx(duration + late, abs=0.01) and 0 <= late < 0.5
+    rms_mm, max_mm = figures(rf"cross-track error: RMS {NUMBER} mm, max {NUMBER} mm", text)
+    assert 0 < rms_mm <= max_mm < 30
+    # The tick-by-tick loop and tread.simulate (the same loop in C++) agree.
+    simulate_finish, simulate_rms = figures(rf"tread.simulate: finished in {NUMBER} s, "
+                                            rf"RMS cross-track {NUMBER} mm", text)
+    assert simulate_finish == finish and simulate_rms == rms_mm
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_cpp_twin_prints_the_same_figures(name, outputs, tmp_path):
+    directory = cpp_examples_dir()
+    if directory is None or not (directory / name).is_file():
+        pytest.skip("C++ examples not built beside this tread package (set TREAD_EXAMPLES_BIN)")
+    cpp_lines = run([str(directory / name)], tmp_path).splitlines()
+    python_lines = outputs[name].splitlines()
+    assert cpp_lines and python_lines[:len(cpp_lines)] == cpp_lines
