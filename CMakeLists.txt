@@ -85,3 +85,7 @@ if(TREAD_BUILD_PYTHON)
       DEPENDS _core)
   endif()
 endif()
+
+if(CMAKE_CROSSCOMPILING)
+  include(examples/vex_v5/vex_v5.cmake)
+endif()

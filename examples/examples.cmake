@@ -10,3 +10,15 @@ foreach(example IN LISTS TREAD_EXAMPLES)
   add_test(NAME example_${example} COMMAND example_${example})
   set_tests_properties(example_${example} PROPERTIES TIMEOUT 10 LABELS example)
 endforeach()
+
+# The VEX V5 autonomous routine on the host, its robot_io implemented on tread's simulator: it
+# must drive the route, stop, and make no heap allocation after the first tick.
+add_executable(example_vex_v5_sim
+  ${CMAKE_CURRENT_LIST_DIR}/vex_v5/autonomous.cpp ${CMAKE_CURRENT_LIST_DIR}/vex_v5/robot_io_sim.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/support/allocation_counter.cpp)
+target_include_directories(example_vex_v5_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/support)
+target_link_libraries(example_vex_v5_sim PRIVATE tread tread_warnings)
+set_target_properties(example_vex_v5_sim PROPERTIES
+  OUTPUT_NAME vex_v5_sim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+add_test(NAME example_vex_v5_sim COMMAND example_vex_v5_sim)
+set_tests_properties(example_vex_v5_sim PROPERTIES TIMEOUT 10 LABELS example)
