@@ -19,8 +19,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 tread::DrivetrainSim& sim() {
-  static tread::DrivetrainSim robot(tread::DrivetrainParams::vex_v5(tread::V5Cartridge::blue),
-                                    {.encoder_ticks_per_revolution = 300, .imu_heading_noise = 0.002, .seed = 7});
+  static tread::DrivetrainSim robot(
+      tread::DrivetrainParams::vex_v5(tread::V5Cartridge::blue),
+      {.encoder_ticks_per_revolution = 300, .imu_heading_noise = 0.002, .seed = 7});
   return robot;
 }
 
