@@ -50,6 +50,10 @@ class ParametricCurve {
   virtual std::size_t segment_count() const noexcept = 0;
   /** r and its derivatives on segment k at parameter u in [0, 1]. */
   virtual CurveDerivatives evaluate(std::size_t segment, double u) const noexcept = 0;
+  /** |dr/du| on segment k at u (meters per unit u); override where it is cheaper than evaluate(). */
+  virtual double speed(std::size_t segment, double u) const noexcept {
+    return std::sqrt(evaluate(segment, u).d1.squared_norm());
+  }
 };
 
 /**

@@ -44,6 +44,8 @@ class QuinticHermiteSpline final : public ParametricCurve {
   std::size_t segment_count() const noexcept override;
   /** Position and derivatives with respect to u on segment k (u in [0, 1]). */
   CurveDerivatives evaluate(std::size_t segment, double u) const noexcept override;
+  /** |dr/du| on segment k at u, meters per unit u (Horner on the derivative's coefficients). */
+  double speed(std::size_t segment, double u) const noexcept override;
 
   /** The second derivative chosen at waypoint k, with respect to the chord-length parameter, 1/m. */
   Vec2 knot_second_derivative(std::size_t k) const noexcept;
@@ -58,6 +60,13 @@ class QuinticHermiteSpline final : public ParametricCurve {
   /** Monomial coefficients c_0..c_5 of r(u) = Σ c_j u^j on one segment. */
   using Coefficients = std::array<Vec2, 6>;
   std::vector<Coefficients> segments_;
+  /** Coefficients of r', r'', r''' (j c_j, j (j-1) c_j, ...), so evaluate() is plain Horner. */
+  struct DerivativeCoefficients {
+    std::array<Vec2, 5> d1;
+    std::array<Vec2, 4> d2;
+    std::array<Vec2, 3> d3;
+  };
+  std::vector<DerivativeCoefficients> derivatives_;
   std::vector<Vec2> knot_second_;  // d²r/dt² at each waypoint, t = chord-length parameter
 };
 

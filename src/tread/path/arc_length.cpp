@@ -1,5 +1,7 @@
 #include "tread/path/arc_length.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,7 +17,7 @@ struct Speed {
   const ParametricCurve* curve;
   std::size_t segment;
   // sqrt of the squared norm, not hypot: this is the inner loop, and |r'| never over- or underflows.
-  double operator()(double u) const noexcept { return std::sqrt(curve->evaluate(segment, u).d1.squared_norm()); }
+  double operator()(double u) const noexcept { return curve->speed(segment, u); }
 };
 
 /** The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9). */
@@ -38,6 +40,159 @@ double step_length(const Speed& speed, double a, double b) {
   if (b - a <= 1.0 / 64.0) return gauss_legendre_5(speed, a, b);
   if (b - a <= 1.0 / 8.0) return gauss_legendre_8(speed, a, b);
   return integrate_gauss_legendre(speed, a, b);
+}
+
+}  // namespace
+
+namespace {
+
+// The interpolant's start is accepted at most this many times the final tolerance off (eq. R3).
+constexpr double kStartTolerance = 1e6;
+
+/** u(s) and its first two arc-length derivatives at a node of a segment's table. */
+struct InverseNode {
+  double u = 0.0;      // segment parameter
+  double s = 0.0;      // arc length from the segment start, m
+  double du = 0.0;     // du/ds = 1 / v, 1/m (0 at a stalled node)
+  double ddu = 0.0;    // d²u/ds² = -v' / v³, 1/m²
+  double speed = 0.0;  // v = |r'(u)|, m
+};
+
+/**
+ * One piece of the inverse table: on [s0, s1] either the quintic Hermite interpolant of u(s)
+ * (eq. R2 of docs/paths.md, "Arc length and resampling"), or, where it could not be certified,
+ * Newton's method on the integral.
+ */
+struct InversePiece {
+  double u0 = 0.0, u1 = 1.0;  // parameter range
+  double s0 = 0.0, s1 = 0.0;  // arc-length range from the segment start, m
+  double inv_h = 0.0;         // 1 / (s1 - s0)
+  std::array<double, 6> c{};  // u(s0 + t (s1 - s0)) = Σ c_j t^j
+  bool newton = false;
+};
+
+InverseNode inverse_node(const ParametricCurve& curve, std::size_t k, double u, double s, double stall) {
+  const CurveDerivatives d = curve.evaluate(k, u);
+  InverseNode node;
+  node.u = u;
+  node.s = s;
+  const double v2 = d.d1.squared_norm();
+  node.speed = std::sqrt(v2);
+  if (!(node.speed > stall)) return node;  // du stays 0: the piece falls back to Newton
+  const double dv = d.d1.dot(d.d2) / node.speed;
+  node.du = 1.0 / node.speed;
+  node.ddu = -dv / (v2 * node.speed);
+  return node;
+}
+
+double hermite_at(const InversePiece& p, double s) noexcept {
+  const double t = (s - p.s0) * p.inv_h;
+  const auto& c = p.c;
+  return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+}
+
+void fit_hermite(InversePiece& p, const InverseNode& a, const InverseNode& b) {
+  // Quintic Hermite data on t in [0, 1]: values, first and second derivatives in t.
+  const double h = b.s - a.s;
+  p.s0 = a.s;
+  p.s1 = b.s;
+  p.u0 = a.u;
+  p.u1 = b.u;
+  p.inv_h = 1.0 / h;
+  const double p0 = a.u, p1 = b.u;
+  const double v0 = a.du * h, v1 = b.du * h;
+  const double a0 = a.ddu * h * h, a1 = b.ddu * h * h;
+  p.c = {p0,
+         v0,
+         a0 * 0.5,
+         p0 * -10.0 + v0 * -6.0 + a0 * -1.5 + a1 * 0.5 + v1 * -4.0 + p1 * 10.0,
+         p0 * 15.0 + v0 * 8.0 + a0 * 1.5 - a1 + v1 * 7.0 + p1 * -15.0,
+         p0 * -6.0 + v0 * -3.0 + a0 * -0.5 + a1 * 0.5 + v1 * -3.0 + p1 * 6.0};
+}
+
+/**
+ * Appends the pieces covering [a.u, b_u] of segment k. Each candidate is certified by comparing
+ * the interpolant with the true parameter at the quarter points of its u range (s there from the
+ * 8-point rule); a failing candidate is halved.
+ */
+void build_inverse(const ParametricCurve& curve, const Speed& speed, std::size_t k, const InverseNode& a,
+                   double b_u, double tolerance, double stall, int depth, std::vector<InversePiece>& out) {
+  const double width = b_u - a.u;
+  std::array<double, 5> us{}, ss{};
+  us[0] = a.u;
+  ss[0] = a.s;
+  for (int q = 1; q <= 4; ++q) {
+    us[static_cast<std::size_t>(q)] = q == 4 ? b_u : a.u + width * 0.25 * q;
+    ss[static_cast<std::size_t>(q)] =
+        ss[static_cast<std::size_t>(q - 1)] + gauss_legendre_8(speed, us[static_cast<std::size_t>(q - 1)], us[static_cast<std::size_t>(q)]);
+  }
+  const InverseNode b = inverse_node(curve, k, b_u, ss[4], stall);
+  InversePiece piece;
+  bool ok = a.du > 0.0 && b.du > 0.0;
+  if (ok) {
+    fit_hermite(piece, a, b);
+    // One Newton step from a start E0 (as arc length) off lands within (|v'| / 2v²) E0² (eq. R3):
+    // accept the interpolant as a start if that is below a quarter of the tolerance, taking twice
+    // the larger |v'| / v² of the two ends.
+    double ratio = std::max(std::abs(a.ddu) * a.speed, std::abs(b.ddu) * b.speed);
+    std::array<double, 4> vq{};
+    for (std::size_t q = 1; q <= 3; ++q) {
+      const CurveDerivatives d = curve.evaluate(k, us[q]);
+      vq[q] = std::sqrt(d.d1.squared_norm());
+      ratio = std::max(ratio, std::abs(d.d1.dot(d.d2)) / (vq[q] * vq[q] * vq[q]));
+    }
+    const double start_tolerance =
+        std::min(std::sqrt(0.25 * tolerance / std::max(ratio, 1e-300)), kStartTolerance * tolerance);
+    for (std::size_t q = 1; q <= 3 && ok; ++q) {
+      // The interpolant's parameter error, as arc length along the curve.
+      ok = std::abs(hermite_at(piece, ss[q]) - us[q]) * vq[q] <= start_tolerance;
+    }
+  }
+  if (!ok && depth < 12) {
+    const InverseNode mid = inverse_node(curve, k, us[2], ss[2], stall);
+    build_inverse(curve, speed, k, a, us[2], tolerance, stall, depth + 1, out);
+    build_inverse(curve, speed, k, mid, b_u, tolerance, stall, depth + 1, out);
+    return;
+  }
+  if (!ok) {
+    piece = InversePiece{};
+    piece.u0 = a.u;
+    piece.u1 = b_u;
+    piece.s0 = a.s;
+    piece.s1 = ss[4];
+    piece.newton = true;
+  }
+  out.push_back(piece);
+}
+
+
+/**
+ * Solves s0 + ∫_{u0}^{u} |r'| = sigma on a piece the interpolant could not certify (a stalled
+ * end): Newton's method (ds/du = |r'|) kept in the bracket [u0, u1] by bisection.
+ */
+double newton_inverse(const Speed& speed, const InversePiece& p, double sigma, double tolerance, double total) {
+  double lo = p.u0;
+  double hi = p.u1;
+  double u = p.s1 > p.s0 ? p.u0 + (p.u1 - p.u0) * (sigma - p.s0) / (p.s1 - p.s0) : 0.5 * (lo + hi);
+  if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
+  double f = p.s0 + step_length(speed, p.u0, u) - sigma;
+  for (int iteration = 0; iteration < 100 && std::abs(f) > tolerance; ++iteration) {
+    if (f > 0.0) {
+      hi = u;
+    } else {
+      lo = u;
+    }
+    double next = u - f / speed(u);
+    if (!(next > lo && next < hi)) {
+      next = 0.5 * (lo + hi);
+    } else if (std::abs(f) <= 1e-9 * std::max(1.0, total)) {
+      return next;  // quadratic convergence: the next residual is far below the tolerance
+    }
+    if (next == u) break;
+    u = next;
+    f = p.s0 + step_length(speed, p.u0, u) - sigma;
+  }
+  return u;
 }
 
 }  // namespace
@@ -79,78 +234,66 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
 
   PathSamples out;
   for (std::vector<double>* v : {&out.s, &out.x, &out.y, &out.heading, &out.curvature, &out.dcurvature}) {
-    v->reserve(steps + 1);
+    v->resize(steps + 1);
   }
-  auto push = [&](double s, std::size_t segment, double u) {
+  std::size_t count = 0;
+  auto put = [&](double s, std::size_t segment, double u) {
     const CurveDerivatives d = curve.evaluate(segment, u);
     // A zero-length control handle stops the parameterization (not the curve) at a segment end:
     // take heading and curvature a hair inside, where they converge to the end's limit values.
-    const bool stalled = !(d.d1.norm() > 1e-9 * std::max(segment_length[segment], 1e-300));
+    const double stall = 1e-9 * std::max(segment_length[segment], 1e-300);
+    const bool stalled = !(d.d1.squared_norm() > stall * stall);
     const CurveGeometry g = curve_geometry(stalled ? curve.evaluate(segment, u < 0.5 ? u + 1e-7 : u - 1e-7) : d);
-    out.s.push_back(s);
-    out.x.push_back(d.position.x);
-    out.y.push_back(d.position.y);
-    out.heading.push_back(g.heading);
-    out.curvature.push_back(g.curvature);
-    out.dcurvature.push_back(g.dcurvature);
-    return d;
+    out.s[count] = s;
+    out.x[count] = d.position.x;
+    out.y[count] = d.position.y;
+    out.heading[count] = g.heading;
+    out.curvature[count] = g.curvature;
+    out.dcurvature[count] = g.dcurvature;
+    ++count;
   };
 
-  const double tolerance = 1e-14 * std::max(1.0, total);  // arc-length residual accepted, m
+  const double tolerance = 1e-14 * std::max(1.0, total);  // arc-length error accepted, m
+  std::vector<InversePiece> pieces;
   std::size_t k = 0;
+  std::size_t piece = 0;
   double u_prev = 0.0;      // parameter of the previous sample on segment k
   double sigma_prev = 0.0;  // its arc length from the start of segment k
-  CurveDerivatives at_prev = push(0.0, 0, 0.0);
+  const auto build_segment = [&](std::size_t segment) {
+    u_prev = 0.0;
+    sigma_prev = 0.0;
+    pieces.clear();
+    piece = 0;
+    const double stall = 1e-9 * std::max(segment_length[segment], 1e-300);
+    const Speed speed{&curve, segment};
+    const InverseNode start = inverse_node(curve, segment, 0.0, 0.0, stall);
+    build_inverse(curve, speed, segment, start, 1.0, tolerance, stall, 0, pieces);
+  };
+  build_segment(0);
+  put(0.0, 0, 0.0);
   for (std::size_t j = 1; j <= steps; ++j) {
     const double s = j == steps ? total : step * static_cast<double>(j);
-    while (k + 1 < segments && s > knot_s[k + 1]) {
-      ++k;
-      u_prev = 0.0;
-      sigma_prev = 0.0;
-      at_prev = curve.evaluate(k, 0.0);
-    }
+    while (k + 1 < segments && s > knot_s[k + 1]) build_segment(++k);
     const double sigma = std::min(s - knot_s[k], segment_length[k]);
     double u = 1.0;
     if (j < steps && sigma < segment_length[k]) {
-      // Solve f(u) = sigma_prev + ∫_{u_prev}^{u} |r'| - sigma = 0 by Newton (f' = |r'|), kept in
-      // the bracket [lo, hi] by bisection. Start from the inverse series of s(u) at u_prev:
-      // u ≈ u_prev + Δσ / v - v' Δσ² / (2 v³), v = |r'|, v' = r'·r'' / v.
+      while (piece + 1 < pieces.size() && sigma > pieces[piece].s1) ++piece;
+      const InversePiece& p = pieces[piece];
       const Speed speed{&curve, k};
-      double lo = u_prev;
-      double hi = 1.0;
-      const double v = at_prev.d1.norm();
-      const double dv = at_prev.d1.dot(at_prev.d2) / v;
-      const double ds = sigma - sigma_prev;
-      u = u_prev + ds / v - dv * ds * ds / (2.0 * v * v * v);
-      if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
-      double f = sigma_prev + step_length(speed, u_prev, u) - sigma;  // residual at u
-      bool reached = std::abs(f) <= tolerance;
-      for (int iteration = 0; iteration < 60 && !reached; ++iteration) {
-        if (f > 0.0) {
-          hi = u;
-        } else {
-          lo = u;
-        }
-        double next = u - f / speed(u);
-        if (!(next > lo && next < hi)) {
-          next = 0.5 * (lo + hi);
-        } else if (std::abs(f) <= 1e-9 * std::max(1.0, total)) {
-          // Quadratic convergence: after this step the residual is ~ v' (f / v)² / 2, below
-          // 1e-17 m, so no need to integrate again.
-          u = next;
-          f = 0.0;
-          break;
-        }
-        if (next == u) break;
-        u = next;
-        f = sigma_prev + step_length(speed, u_prev, u) - sigma;
-        reached = std::abs(f) <= tolerance;
+      if (!p.newton) {
+        // The interpolant's start, then one Newton step on s(u) = sigma with the integral from
+        // the previous sample (eq. R3).
+        const double lo = std::max(p.u0, u_prev);
+        const double guess = std::clamp(hermite_at(p, sigma), lo, p.u1);
+        const double f = sigma_prev + step_length(speed, u_prev, guess) - sigma;
+        u = std::clamp(guess - f / speed(guess), lo, p.u1);
+      } else {
+        u = newton_inverse(speed, p, sigma, tolerance, total);
       }
-      // The arc length actually reached at u, so that residuals do not accumulate along the path.
-      sigma_prev = sigma + f;
       u_prev = u;
+      sigma_prev = sigma;
     }
-    at_prev = push(s, k, u);
+    put(s, k, u);
   }
   return Path::from_samples(std::move(out), std::move(knot_s), reversed);
 }

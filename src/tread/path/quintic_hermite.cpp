@@ -68,6 +68,7 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
   QuinticHermiteSpline spline;
   spline.knot_second_ = a;
   spline.segments_.resize(segments);
+  spline.derivatives_.resize(segments);
   for (std::size_t k = 0; k < segments; ++k) {
     // Hermite data with respect to u = t / h on this segment (eq. 4), then monomial coefficients
     // (eq. 5).
@@ -81,6 +82,10 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
     c[3] = p0 * -10.0 + v0 * -6.0 + a0 * -1.5 + a1 * 0.5 + v1 * -4.0 + p1 * 10.0;
     c[4] = p0 * 15.0 + v0 * 8.0 + a0 * 1.5 - a1 + v1 * 7.0 + p1 * -15.0;
     c[5] = p0 * -6.0 + v0 * -3.0 + a0 * -0.5 + a1 * 0.5 + v1 * -3.0 + p1 * 6.0;
+    DerivativeCoefficients& dc = spline.derivatives_[k];
+    dc.d1 = {c[1], c[2] * 2.0, c[3] * 3.0, c[4] * 4.0, c[5] * 5.0};
+    dc.d2 = {c[2] * 2.0, c[3] * 6.0, c[4] * 12.0, c[5] * 20.0};
+    dc.d3 = {c[3] * 6.0, c[4] * 24.0, c[5] * 60.0};
   }
   require_no_cusp(spline);
   return spline;
@@ -92,10 +97,18 @@ CurveDerivatives QuinticHermiteSpline::evaluate(std::size_t segment, double u) c
   const Coefficients& c = segments_[segment];
   CurveDerivatives d;
   d.position = c[0] + (c[1] + (c[2] + (c[3] + (c[4] + c[5] * u) * u) * u) * u) * u;
-  d.d1 = c[1] + (c[2] * 2.0 + (c[3] * 3.0 + (c[4] * 4.0 + c[5] * (5.0 * u)) * u) * u) * u;
-  d.d2 = c[2] * 2.0 + (c[3] * 6.0 + (c[4] * 12.0 + c[5] * (20.0 * u)) * u) * u;
-  d.d3 = c[3] * 6.0 + (c[4] * 24.0 + c[5] * (60.0 * u)) * u;
+  const DerivativeCoefficients& dc = derivatives_[segment];
+  d.d1 = dc.d1[0] + (dc.d1[1] + (dc.d1[2] + (dc.d1[3] + dc.d1[4] * u) * u) * u) * u;
+  d.d2 = dc.d2[0] + (dc.d2[1] + (dc.d2[2] + dc.d2[3] * u) * u) * u;
+  d.d3 = dc.d3[0] + (dc.d3[1] + dc.d3[2] * u) * u;
   return d;
+}
+
+double QuinticHermiteSpline::speed(std::size_t segment, double u) const noexcept {
+  const std::array<Vec2, 5>& c = derivatives_[segment].d1;
+  const double x = c[0].x + (c[1].x + (c[2].x + (c[3].x + c[4].x * u) * u) * u) * u;
+  const double y = c[0].y + (c[1].y + (c[2].y + (c[3].y + c[4].y * u) * u) * u) * u;
+  return std::sqrt(x * x + y * y);
 }
 
 Vec2 QuinticHermiteSpline::knot_second_derivative(std::size_t k) const noexcept {
