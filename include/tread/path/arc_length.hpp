@@ -5,8 +5,8 @@
  *
  * The builders (quintic Hermite, cubic Bezier) describe a curve as segments r_k(u), u in [0, 1].
  * The arc length s(u) = ∫|r'(u)| du is integrated by adaptive Gauss-Legendre quadrature, and
- * s(u) = target is inverted by safeguarded Newton iteration (ds/du = |r'(u)|), so every Path
- * sample sits on the curve at its exact arc length (docs/paths.md, "Arc length and resampling").
+ * s(u) = target is inverted from a certified quintic Hermite table of u(s) and one Newton step
+ * (ds/du = |r'(u)|), so every Path sample sits on the curve at its exact arc length (docs/paths.md, "Arc length and resampling").
  */
 #include <algorithm>
 #include <cmath>
@@ -118,7 +118,8 @@ double arc_length(const ParametricCurve& curve, std::size_t segment, double u0 =
  *
  * The total length L is split into n = ceil(L / spacing) equal steps (so the actual step is
  * L / n <= spacing and the last sample is the curve's end point); each sample's u is found by
- * Newton iteration on s(u) (safeguarded by bisection), and its heading, curvature and dκ/ds are
+ * a Newton step on s(u) from a certified quintic Hermite table of u(s) (docs/paths.md, R1-R3;
+ * safeguarded Newton where the speed stalls), and its heading, curvature and dκ/ds are
  * computed analytically from the derivatives there. knot_s records the arc length of every
  * segment joint (the waypoints), including 0 and L.
  * @param spacing largest arc-length step, meters, finite and > 0.
@@ -126,6 +127,10 @@ double arc_length(const ParametricCurve& curve, std::size_t segment, double u0 =
  * @throws InvalidArgument if spacing is not finite and > 0.
  */
 Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed = false);
+
+class QuinticHermiteSpline;
+/** curve_to_path() for a quintic spline, with its evaluations inlined (the same result). */
+Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool reversed = false);
 
 /**
  * Throws if a segment has a cusp: a local minimum of |r'(u)| inside (0, 1) below 1e-3 × (segment

@@ -12,6 +12,7 @@
  * quintic spline.
  */
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -69,5 +70,24 @@ class QuinticHermiteSpline final : public ParametricCurve {
   std::vector<DerivativeCoefficients> derivatives_;
   std::vector<Vec2> knot_second_;  // d²r/dt² at each waypoint, t = chord-length parameter
 };
+
+// Inline so that resampling, which calls them per quadrature node, compiles to plain Horner.
+inline CurveDerivatives QuinticHermiteSpline::evaluate(std::size_t segment, double u) const noexcept {
+  const Coefficients& c = segments_[segment];
+  CurveDerivatives d;
+  d.position = c[0] + (c[1] + (c[2] + (c[3] + (c[4] + c[5] * u) * u) * u) * u) * u;
+  const DerivativeCoefficients& dc = derivatives_[segment];
+  d.d1 = dc.d1[0] + (dc.d1[1] + (dc.d1[2] + (dc.d1[3] + dc.d1[4] * u) * u) * u) * u;
+  d.d2 = dc.d2[0] + (dc.d2[1] + (dc.d2[2] + dc.d2[3] * u) * u) * u;
+  d.d3 = dc.d3[0] + (dc.d3[1] + dc.d3[2] * u) * u;
+  return d;
+}
+
+inline double QuinticHermiteSpline::speed(std::size_t segment, double u) const noexcept {
+  const std::array<Vec2, 5>& c = derivatives_[segment].d1;
+  const double x = c[0].x + (c[1].x + (c[2].x + (c[3].x + c[4].x * u) * u) * u) * u;
+  const double y = c[0].y + (c[1].y + (c[2].y + (c[3].y + c[4].y * u) * u) * u) * u;
+  return std::sqrt(x * x + y * y);
+}
 
 }  // namespace tread

@@ -8,20 +8,23 @@
 #include <vector>
 
 #include "tread/error.hpp"
+#include "tread/path/quintic_hermite.hpp"
 
 namespace tread {
 namespace {
 
-/** Speed |dr/du| of one segment. */
+/** Speed |dr/du| of one segment (Curve: a final builder type, so the calls inline). */
+template <class Curve>
 struct Speed {
-  const ParametricCurve* curve;
+  const Curve* curve;
   std::size_t segment;
   // sqrt of the squared norm, not hypot: this is the inner loop, and |r'| never over- or underflows.
   double operator()(double u) const noexcept { return curve->speed(segment, u); }
 };
 
 /** The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9). */
-double gauss_legendre_5(const Speed& f, double a, double b) {
+template <class Curve>
+double gauss_legendre_5(const Speed<Curve>& f, double a, double b) {
   constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.9061798459386639927976269;
   constexpr double kWeight0 = 0.5688888888888888888888889, kWeight1 = 0.4786286704993664680412915,
                    kWeight2 = 0.2369268850561890875142640;
@@ -36,7 +39,8 @@ double gauss_legendre_5(const Speed& f, double a, double b) {
  * of a segment), where a fixed rule's error (∝ (b - a)^11 for 5 points) is far below 1e-15 m on
  * these smooth integrands; longer steps use the 8-point rule, then the adaptive one.
  */
-double step_length(const Speed& speed, double a, double b) {
+template <class Curve>
+double step_length(const Speed<Curve>& speed, double a, double b) {
   if (b - a <= 1.0 / 64.0) return gauss_legendre_5(speed, a, b);
   if (b - a <= 1.0 / 8.0) return gauss_legendre_8(speed, a, b);
   return integrate_gauss_legendre(speed, a, b);
@@ -71,7 +75,8 @@ struct InversePiece {
   bool newton = false;
 };
 
-InverseNode inverse_node(const ParametricCurve& curve, std::size_t k, double u, double s, double stall) {
+template <class Curve>
+InverseNode inverse_node(const Curve& curve, std::size_t k, double u, double s, double stall) {
   const CurveDerivatives d = curve.evaluate(k, u);
   InverseNode node;
   node.u = u;
@@ -115,7 +120,8 @@ void fit_hermite(InversePiece& p, const InverseNode& a, const InverseNode& b) {
  * the interpolant with the true parameter at the quarter points of its u range (s there from the
  * 8-point rule); a failing candidate is halved.
  */
-void build_inverse(const ParametricCurve& curve, const Speed& speed, std::size_t k, const InverseNode& a,
+template <class Curve>
+void build_inverse(const Curve& curve, const Speed<Curve>& speed, std::size_t k, const InverseNode& a,
                    double b_u, double tolerance, double stall, int depth, std::vector<InversePiece>& out) {
   const double width = b_u - a.u;
   std::array<double, 5> us{}, ss{};
@@ -170,7 +176,8 @@ void build_inverse(const ParametricCurve& curve, const Speed& speed, std::size_t
  * Solves s0 + ∫_{u0}^{u} |r'| = sigma on a piece the interpolant could not certify (a stalled
  * end): Newton's method (ds/du = |r'|) kept in the bracket [u0, u1] by bisection.
  */
-double newton_inverse(const Speed& speed, const InversePiece& p, double sigma, double tolerance, double total) {
+template <class Curve>
+double newton_inverse(const Speed<Curve>& speed, const InversePiece& p, double sigma, double tolerance, double total) {
   double lo = p.u0;
   double hi = p.u1;
   double u = p.s1 > p.s0 ? p.u0 + (p.u1 - p.u0) * (sigma - p.s0) / (p.s1 - p.s0) : 0.5 * (lo + hi);
@@ -212,10 +219,13 @@ CurveGeometry curve_geometry(const CurveDerivatives& d) noexcept {
 }
 
 double arc_length(const ParametricCurve& curve, std::size_t segment, double u0, double u1) {
-  return integrate_gauss_legendre(Speed{&curve, segment}, u0, u1);
+  return integrate_gauss_legendre(Speed<ParametricCurve>{&curve, segment}, u0, u1);
 }
 
-Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) {
+namespace {
+
+template <class Curve>
+Path resample(const Curve& curve, double spacing, bool reversed) {
   require_positive("spacing", spacing);
   const std::size_t segments = curve.segment_count();
   std::vector<double> segment_length(segments);
@@ -265,7 +275,7 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
     pieces.clear();
     piece = 0;
     const double stall = 1e-9 * std::max(segment_length[segment], 1e-300);
-    const Speed speed{&curve, segment};
+    const Speed<Curve> speed{&curve, segment};
     const InverseNode start = inverse_node(curve, segment, 0.0, 0.0, stall);
     build_inverse(curve, speed, segment, start, 1.0, tolerance, stall, 0, pieces);
   };
@@ -279,7 +289,7 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
     if (j < steps && sigma < segment_length[k]) {
       while (piece + 1 < pieces.size() && sigma > pieces[piece].s1) ++piece;
       const InversePiece& p = pieces[piece];
-      const Speed speed{&curve, k};
+      const Speed<Curve> speed{&curve, k};
       if (!p.newton) {
         // The interpolant's start, then one Newton step on s(u) = sigma with the integral from
         // the previous sample (eq. R3).
@@ -296,6 +306,16 @@ Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) 
     put(s, k, u);
   }
   return Path::from_samples(std::move(out), std::move(knot_s), reversed);
+}
+
+}  // namespace
+
+Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) {
+  return resample(curve, spacing, reversed);
+}
+
+Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool reversed) {
+  return resample(curve, spacing, reversed);
 }
 
 void require_no_cusp(const ParametricCurve& curve) {
