@@ -241,3 +241,24 @@ TEST(QuinticHermite, RejectsASegmentWithACusp) {
   });
   EXPECT_EQ(later.substr(later.size() - 12), "(waypoint 2)") << later;
 }
+
+TEST(QuinticHermite, EverySampleSitsAtItsArcLengthUpToTheFreeEnds) {
+  // Zero second derivatives at the free ends make the speed's derivative vanish there: the
+  // resampler's u(s) table must still hold every sample at its arc length (chord = arc up to
+  // the curvature term κ² Δs³ / 24).
+  for (const auto& poses : {std::vector<tread::Pose2>{{0, 0, 0}, {3, 2, 0}},
+                            std::vector<tread::Pose2>{{0, 0, 0}, {2, 2, tread::kPi / 2}},
+                            std::vector<tread::Pose2>{{0, 0, 0}, {1, 0.5, 0}, {2, -0.5, 0}, {3, 0, 0}}}) {
+    const tread::Path path = tread::Path::quintic(poses);
+    const auto s = path.s();
+    const auto x = path.x();
+    const auto y = path.y();
+    const auto k = path.curvature();
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      const double ds = s[i + 1] - s[i];
+      const double chord = std::hypot(x[i + 1] - x[i], y[i + 1] - y[i]);
+      const double kappa = std::max(std::abs(k[i]), std::abs(k[i + 1])) + 0.05;
+      ASSERT_NEAR(chord, ds, ds * kappa * kappa * ds * ds / 24.0 + 1e-12) << "sample " << i;
+    }
+  }
+}
