@@ -8,6 +8,7 @@
 #include "allocation_counter.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/path/path.hpp"
+#include "test_paths.hpp"
 
 using tread::ClosestPoint;
 using tread::Path;
@@ -43,20 +44,7 @@ Path straight(double length, std::size_t n) {
   return polyline(points);
 }
 
-// Circle of radius r centred at (0, r), from angle 0 (the origin, heading +x) over sweep radians.
-Path arc(double r, double sweep, std::size_t n) {
-  PathSamples p;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double phi = sweep * static_cast<double>(i) / static_cast<double>(n - 1);
-    p.s.push_back(r * phi);
-    p.x.push_back(r * std::sin(phi));
-    p.y.push_back(r - r * std::cos(phi));
-    p.heading.push_back(phi);
-    p.curvature.push_back(1.0 / r);
-    p.dcurvature.push_back(0.0);
-  }
-  return Path::from_samples(p);
-}
+using tread::testing::arc_path;
 
 // Out along y = 0 to x = 5, a tight turn, and back along y = 0.4 (a hairpin).
 Path hairpin() {
@@ -100,7 +88,7 @@ TEST(PathClosest, BeyondTheEndsReportsTheEndPointAndTheLateralOffset) {
 
 TEST(PathClosest, OnACircleTheNearestPointIsRadial) {
   const double r = 2.0;
-  const Path path = arc(r, tread::kPi, 2001);
+  const Path path = arc_path(r, tread::kPi, 2001);
   for (const double phi : {0.3, 1.0, 2.2}) {
     for (const double radius : {1.2, 2.9}) {
       const Vec2 query{radius * std::sin(phi), r - radius * std::cos(phi)};
@@ -224,7 +212,7 @@ TEST(PathCircleIntersection, BoundedSearchStopsAtMaxS) {
 
 TEST(PathCircleIntersection, OnACircleMatchesTheChordLength) {
   const double r = 2.0;
-  const Path path = arc(r, tread::kPi, 4001);
+  const Path path = arc_path(r, tread::kPi, 4001);
   for (const double lookahead : {0.3, 1.0, 3.0}) {
     const auto hit = path.circle_intersection({0.0, 0.0}, lookahead, 0.0);
     ASSERT_TRUE(hit.has_value());

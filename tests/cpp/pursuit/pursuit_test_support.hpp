@@ -9,6 +9,7 @@
 #include "tread/error.hpp"
 #include "tread/path/path.hpp"
 #include "error_message.hpp"
+#include "test_paths.hpp"
 
 namespace tread::pursuit_test {
 
@@ -28,19 +29,7 @@ inline Path straight(double length, std::size_t n, bool reversed = false) {
 }
 
 // A circular arc of radius r starting at the origin heading +x, turning left over sweep radians.
-inline Path arc(double r, double sweep, std::size_t n) {
-  PathSamples p;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double phi = sweep * static_cast<double>(i) / static_cast<double>(n - 1);
-    p.s.push_back(r * phi);
-    p.x.push_back(r * std::sin(phi));
-    p.y.push_back(r - r * std::cos(phi));
-    p.heading.push_back(phi);
-    p.curvature.push_back(1.0 / r);
-    p.dcurvature.push_back(0.0);
-  }
-  return Path::from_samples(p);
-}
+inline Path arc(double r, double sweep, std::size_t n) { return tread::testing::arc_path(r, sweep, n); }
 
 using tread::testing::message_of;
 
