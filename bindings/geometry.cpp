@@ -76,6 +76,10 @@ void bind_geometry(nb::module_& m) {
   m.def("wrap_angle", &wrap_angle, "angle"_a, "Wrap an angle (rad) to (-pi, pi].");
   m.def("angle_difference", &angle_difference, "target"_a, "current"_a,
         "target - current wrapped to (-pi, pi].");
+  m.def("deg_to_rad", &deg_to_rad, "degrees"_a, "Degrees to radians.");
+  m.def("rad_to_deg", &rad_to_deg, "radians"_a, "Radians to degrees.");
+  m.def("in_to_m", &in_to_m, "inches"_a, "Inches to meters (1 in = 0.0254 m exactly).");
+  m.def("m_to_in", &m_to_in, "meters"_a, "Meters to inches.");
 }
 
 }  // namespace tread::bindings

@@ -41,3 +41,10 @@ def test_version_is_the_cmake_version():
 
     cmake = (pathlib.Path(__file__).resolve().parents[2] / "CMakeLists.txt").read_text()
     assert tread.__version__ == re.search(r"project\(tread VERSION ([0-9.]+)", cmake).group(1)
+
+
+def test_unit_conversions():
+    assert tread.in_to_m(1.0) == 0.0254
+    assert tread.m_to_in(0.0254) == pytest.approx(1.0)
+    assert tread.deg_to_rad(180.0) == pytest.approx(math.pi)
+    assert tread.rad_to_deg(math.pi / 2) == pytest.approx(90.0)
