@@ -13,26 +13,16 @@ markdown table of medians.
 from __future__ import annotations
 
 import math
-import statistics
 import sys
-import time
 
 import numpy as np
 
 import tread
+from timing import median_seconds
 
 TRACK_WIDTH = 0.55
 DT = 0.02
 GYRO_AT_START = 1.3  # rad: the gyro's zero is not the field's
-
-
-def median_seconds(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def stream(ticks: int):

@@ -15,11 +15,10 @@ import argparse
 import json
 import math
 import pathlib
-import statistics
 import sys
-import time
 
 import tread
+from timing import median_seconds
 from wpimath.geometry import Pose2d, Rotation2d
 from wpimath.spline import SplineHelper, SplineParameterizer
 
@@ -33,15 +32,6 @@ def wpilib_build(poses):
     for spline in splines:
         points.extend(SplineParameterizer.parameterize(spline))
     return splines, points
-
-
-def median_time(function, repeat):
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def wpilib_knot_jump(splines):
@@ -74,9 +64,9 @@ def main(argv=None):
         splines, points = wpilib_build(wp_poses)
         path = tread.Path.quintic(poses)
         sparse_spacing = path.length / max(len(points) - 1, 1)
-        t_wpilib = median_time(lambda: wpilib_build(wp_poses), repeat)
-        t_tread = median_time(lambda: tread.Path.quintic(poses), repeat)
-        t_sparse = median_time(lambda: tread.Path.quintic(poses, spacing=sparse_spacing), repeat)
+        t_wpilib = median_seconds(lambda: wpilib_build(wp_poses), repeat)
+        t_tread = median_seconds(lambda: tread.Path.quintic(poses), repeat)
+        t_sparse = median_seconds(lambda: tread.Path.quintic(poses, spacing=sparse_spacing), repeat)
         rows.append(
             (
                 case["id"],

@@ -14,24 +14,14 @@ dynamics. Prints a markdown table of medians.
 
 from __future__ import annotations
 
-import statistics
 import sys
-import time
 
 import numpy as np
 
 import tread
+from timing import median_seconds
 
 DT = 0.01
-
-
-def median_seconds(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def voltage_profile(ticks: int) -> np.ndarray:

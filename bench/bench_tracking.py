@@ -22,11 +22,11 @@ import os
 import pathlib
 import statistics
 import sys
-import time
 
 import numpy as np
 
 import tread
+from timing import median_seconds
 from tread.simulate import follower_config
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -102,15 +102,6 @@ def tracking_table(scenarios, quick: bool, use_offsets: bool = True) -> str:
     return "\n".join(lines)
 
 
-def _median_time(call, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
 def cost_table(quick: bool) -> str:
     robot = tread.Robot.frc_kitbot()
     config = follower_config(robot)
@@ -139,8 +130,8 @@ def cost_table(quick: bool) -> str:
             for d in distances:
                 path.closest(float(d), 0.01)
 
-        f = _median_time(run_follower, 5) / ticks * 1e6
-        g = _median_time(run_scan, 5) / ticks * 1e6
+        f = median_seconds(run_follower, 5) / ticks * 1e6
+        g = median_seconds(run_scan, 5) / ticks * 1e6
         lines.append(f"| {n:,} | {f:.2f} | {g:.2f} | {g / f:.1f} |")
     # Closed-loop ticks per second: follower + simulator in C++.
     path = tread.Path.quintic([(0, 0, 0), (4, 2, 0), (8, 0, 0)])
@@ -151,7 +142,7 @@ def cost_table(quick: bool) -> str:
     def closed_loop():
         tread.simulate(trajectory, robot, None, 0.01, path=path)
 
-    elapsed = _median_time(closed_loop, 5)
+    elapsed = median_seconds(closed_loop, 5)
     n_ticks = len(tread.simulate(trajectory, robot, None, 0.01, path=path).telemetry["time"])
     lines += ["", f"Closed loop (Follower + DrivetrainSim with 1 ms RK4 steps, in C++ through tread.simulate): "
                   f"{n_ticks / elapsed:,.0f} controller ticks per second ({n_ticks} ticks of 10 ms in "

@@ -24,26 +24,17 @@ import json
 import pathlib
 import statistics
 import sys
-import time
 
 import numpy as np
 
 import tread
+from timing import median_seconds
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import trajectory_reference as ref  # noqa: E402
 
 SCENARIOS = HERE.parents[0].parent / "shared" / "reference" / "scenarios.json"
-
-
-def median_time(function, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def main(argv: list[str]) -> int:
@@ -82,9 +73,9 @@ def main(argv: list[str]) -> int:
         # Interleave the runs so load changes on the machine hit all of them alike.
         tread_times, wpilib_times, generate_times = [], [], []
         for _ in range(max(1, repeat // 10)):
-            tread_times.append(median_time(run_tread, 10))
-            wpilib_times.append(median_time(run_wpilib, 10))
-            generate_times.append(median_time(run_generate_only, 10))
+            tread_times.append(median_seconds(run_tread, 10))
+            wpilib_times.append(median_seconds(run_wpilib, 10))
+            generate_times.append(median_seconds(run_generate_only, 10))
         tread_s, wpilib_s = statistics.median(tread_times), statistics.median(wpilib_times)
         generate_s = statistics.median(generate_times)
 
