@@ -10,19 +10,15 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import time
 
 import numpy as np
 
 import tread
+from timing import time_calls
 
 
 def timed(fn, repeats):
-    samples = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        samples.append(time.perf_counter() - start)
+    samples = time_calls(fn, repeats)
     return statistics.median(samples), max(samples)
 
 
@@ -30,8 +26,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ticks", type=int, default=20000)
     parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--quick", action="store_true", help="2000 ticks, 3 repeats (bench/run.py --quick)")
     args = parser.parse_args(argv)
     rng = np.random.default_rng(0)
+    if args.quick:
+        args.ticks, args.repeats = 2000, 3
     setpoints = rng.uniform(-1, 1, args.ticks)
     measurements = rng.uniform(-1, 1, args.ticks)
     sp_list, meas_list = setpoints.tolist(), measurements.tolist()
