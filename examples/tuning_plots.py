@@ -49,6 +49,15 @@ class LaggedPlant:
         return self.y
 
 
+def save(fig, axes, path):
+    """Grid every axis, lay the figure out, write it atomically and free it."""
+    for ax in np.ravel(axes):
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    atomic_save_figure(fig, path, dpi=90)
+    plt.close(fig)
+
+
 def run(pid, plant, duration=3.0, setpoint=1.0, step_at=0.1):
     """Closes pid around plant for a setpoint step; returns t, setpoint, y, u, integral term."""
     n = int(round(duration / DT))
@@ -76,14 +85,10 @@ def step_figure(title, curves, path, *, show_input=True):
     top.set_ylabel("measurement")
     top.set_title(title, fontsize=11)
     top.legend(fontsize=8, loc="lower right")
-    top.grid(alpha=0.3)
     if show_input:
         axes[1, 0].set_ylabel("controller output")
-        axes[1, 0].grid(alpha=0.3)
     axes[-1, 0].set_xlabel("time (s)")
-    fig.tight_layout()
-    atomic_save_figure(fig, path, dpi=90)
-    plt.close(fig)
+    save(fig, axes, path)
 
 
 def figure_p(out):
@@ -138,11 +143,7 @@ def anti_windup_figure(title, make_pid, make_plant, duration, path):
     axes[1].set_ylabel("output")
     axes[2].set_ylabel("I term")
     axes[2].set_xlabel("time (s)")
-    for ax in axes:
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    atomic_save_figure(fig, path, dpi=90)
-    plt.close(fig)
+    save(fig, axes, path)
 
 
 def figure_anti_windup(out):
@@ -207,11 +208,7 @@ def figure_derivative_kick(out):
     axes[1].set_ylabel("output")
     axes[2].set_ylabel("D term")
     axes[2].set_xlabel("time (s)")
-    for ax in axes:
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    atomic_save_figure(fig, out / "tuning_derivative_kick.png", dpi=90)
-    plt.close(fig)
+    save(fig, axes, out / "tuning_derivative_kick.png")
 
 
 class DriveSide:
@@ -272,11 +269,7 @@ def figure_feedforward(out):
     axes[0].legend(fontsize=8, loc="upper right")
     axes[1].set_ylabel("error (m/s)")
     axes[1].set_xlabel("time (s)")
-    for ax in axes:
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    atomic_save_figure(fig, out / "tuning_feedforward.png", dpi=90)
-    plt.close(fig)
+    save(fig, axes, out / "tuning_feedforward.png")
 
 
 def anti_windup_table():
