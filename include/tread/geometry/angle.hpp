@@ -14,10 +14,25 @@ inline constexpr double kPi = std::numbers::pi;
  * tread::wrap_angle(3 * tread::kPi / 2);  // -π/2
  * @endcode
  */
-double wrap_angle(double angle) noexcept;
+inline double wrap_angle(double angle) noexcept;
 
 /** Signed smallest difference target - current, wrapped to (-π, π]. */
-double angle_difference(double target, double current) noexcept;
+inline double angle_difference(double target, double current) noexcept;
+
+namespace detail {
+/** wrap_angle() for an angle outside (-π, π] (exact, by remainder()). */
+double wrap_angle_slow(double angle) noexcept;
+}  // namespace detail
+
+// Inline: most angles are already in range, and remainder() costs ~20 ns (it is per sample in
+// the path and trajectory builders).
+inline double wrap_angle(double angle) noexcept {
+  return angle > -kPi && angle <= kPi ? angle : detail::wrap_angle_slow(angle);
+}
+
+inline double angle_difference(double target, double current) noexcept {
+  return wrap_angle(target - current);
+}
 
 /** Degrees to radians. */
 constexpr double deg_to_rad(double degrees) noexcept { return degrees * kPi / 180.0; }

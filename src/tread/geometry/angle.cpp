@@ -4,15 +4,11 @@
 
 namespace tread {
 
-double wrap_angle(double angle) noexcept {
+double detail::wrap_angle_slow(double angle) noexcept {
   // remainder() is exact and lands in [-π, π]; move the closed end to +π.
   double wrapped = std::remainder(angle, 2.0 * kPi);
   if (wrapped <= -kPi) wrapped += 2.0 * kPi;
   return wrapped;
-}
-
-double angle_difference(double target, double current) noexcept {
-  return wrap_angle(target - current);
 }
 
 }  // namespace tread
