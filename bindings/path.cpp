@@ -96,6 +96,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The path layer registers its Python names here.
 void bind_path(nb::module_& m) {
   m.attr("DEFAULT_PATH_SPACING") = kDefaultPathSpacing;
+  m.attr("DEFAULT_PATH_TOLERANCE") = kDefaultPathTolerance;
+  m.attr("PATH_CURVATURE_TOLERANCE") = kPathCurvatureTolerance;
   m.attr("DEFAULT_TANGENT_SCALE") = kDefaultTangentScale;
 
   nb::class_<PathSample>(m, "PathSample", "The state of a path at one arc length (SI units).")
@@ -157,31 +159,38 @@ void bind_path(nb::module_& m) {
           "from_samples",
           [](std::vector<double> s, std::vector<double> x, std::vector<double> y, std::vector<double> heading,
              std::vector<double> curvature, std::optional<std::vector<double>> dcurvature,
-             std::optional<std::vector<double>> knot_s, bool reversed) {
+             std::optional<std::vector<double>> knot_s, bool reversed, double curvature_tolerance) {
             PathSamples samples{std::move(s), std::move(x), std::move(y), std::move(heading), std::move(curvature), {}};
             samples.dcurvature = dcurvature ? std::move(*dcurvature) : std::vector<double>(samples.s.size(), 0.0);
             return Path::from_samples(std::move(samples), knot_s ? std::move(*knot_s) : std::vector<double>{},
-                                      reversed);
+                                      reversed, curvature_tolerance);
           },
           "s"_a, "x"_a, "y"_a, "heading"_a, "curvature"_a, "dcurvature"_a = nb::none(), "knot_s"_a = nb::none(),
-          "reversed"_a = false,
+          "reversed"_a = false, "curvature_tolerance"_a = 0.0,
           "A path from sample arrays (s from 0, strictly increasing; dcurvature defaults to zeros).")
       .def_static(
           "quintic",
-          [](nb::handle poses, std::optional<std::vector<double>> tangent_scales, double spacing, bool reversed) {
+          [](nb::handle poses, std::optional<std::vector<double>> tangent_scales, double spacing, bool reversed,
+             double tolerance) {
             QuinticParams params;
             params.spacing = spacing;
+            params.tolerance = tolerance;
             if (tangent_scales) params.tangent_scales = std::move(*tangent_scales);
             params.reversed = reversed;
             return Path::quintic(to_poses(poses), params);
           },
           "poses"_a, "tangent_scales"_a = nb::none(), "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
+          "tolerance"_a = kDefaultPathTolerance,
           "Curvature-continuous quintic Hermite spline through poses (Pose2 or (x, y, heading)), "
-          "sampled every <= spacing m. Two poses give WPILib's quintic spline.")
+          "sampled adaptively: steps of at most spacing m, the polyline within tolerance m of the curve. "
+          "Two poses give WPILib's quintic spline.")
       .def_static(
           "bezier",
-          [](nb::handle points, double spacing, bool reversed) {
-            const BezierParams params{spacing, reversed};
+          [](nb::handle points, double spacing, bool reversed, double tolerance) {
+            BezierParams params;
+            params.spacing = spacing;
+            params.tolerance = tolerance;
+            params.reversed = reversed;
             std::vector<BezierWaypoint> waypoints;
             bool all_waypoints = nb::len(points) > 0;
             for (nb::handle item : points) all_waypoints = all_waypoints && nb::isinstance<BezierWaypoint>(item);
@@ -191,9 +200,10 @@ void bind_path(nb::module_& m) {
             }
             return Path::bezier(to_points(points), params);
           },
-          "points"_a, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
+          "points"_a, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false, "tolerance"_a = kDefaultPathTolerance,
           "Cubic Bezier chain from 3n + 1 points [anchor, next control, prev control, anchor, ...] "
-          "or from a list of BezierWaypoint, sampled every <= spacing m.")
+          "or from a list of BezierWaypoint, sampled adaptively (steps <= spacing m, polyline within "
+          "tolerance m of the curve).")
       .def_static(
           "smoothed",
           [](nb::handle points, double spacing, double weight_data, double weight_smooth, double tolerance,
@@ -210,6 +220,8 @@ void bind_path(nb::module_& m) {
       .def_prop_ro("size", &Path::size, "number of stored samples")
       .def("__len__", &Path::size)
       .def_prop_ro("reversed", &Path::reversed, "True when the robot drives this path backwards")
+      .def_prop_ro("curvature_tolerance", &Path::curvature_tolerance,
+                   "How far the builder's curve may be from the path's curvature, x (1 + |curvature|), 1/m")
       .def("with_reversed", &Path::with_reversed, "value"_a, "The same geometry with the reversed flag set.")
       .def_prop_ro("s", [](nb::handle self) { return view(nb::cast<const Path&>(self).s(), self); },
                    "arc length of each sample, m (read-only float64 view)")
@@ -266,7 +278,8 @@ void bind_path(nb::module_& m) {
            "r and its u-derivatives on a segment at u in [0, 1].")
       .def("knot_second_derivative", &QuinticHermiteSpline::knot_second_derivative, "k"_a,
            "Second derivative at waypoint k in the chord-length parameter, 1/m.")
-      .def("to_path", &QuinticHermiteSpline::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false);
+      .def("to_path", &QuinticHermiteSpline::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
+           "tolerance"_a = kDefaultPathTolerance);
 
   nb::class_<CubicBezierChain>(m, "CubicBezierChain", "A chain of cubic Bezier segments (De Casteljau).")
       .def_static("from_points", [](nb::handle points) { return CubicBezierChain::from_points(to_points(points)); },
@@ -274,7 +287,8 @@ void bind_path(nb::module_& m) {
       .def_static("from_waypoints", &CubicBezierChain::from_waypoints, "waypoints"_a)
       .def_prop_ro("segment_count", &CubicBezierChain::segment_count)
       .def("evaluate", &CubicBezierChain::evaluate, "segment"_a, "u"_a)
-      .def("to_path", &CubicBezierChain::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false);
+      .def("to_path", &CubicBezierChain::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
+           "tolerance"_a = kDefaultPathTolerance);
 
   nb::class_<SmoothingResult>(m, "SmoothingResult", "A smoothed path and how the iteration went.")
       .def_ro("path", &SmoothingResult::path)

@@ -162,7 +162,7 @@ void bind_pursuit(nb::module_& m) {
       .def_prop_ro("trajectory", &PurePursuit::trajectory)
       .def_prop_ro("config", &PurePursuit::config);
 
-  m.def("path_from_trajectory", &path_from_trajectory, "trajectory"_a, "spacing"_a = kDefaultPathSpacing,
+  m.def("path_from_trajectory", &path_from_trajectory, "trajectory"_a, "spacing"_a = kTrajectoryPathSpacing,
         "The Path a Trajectory drives, resampled every <= spacing m (reversed when it drives backwards).");
 }
 

@@ -188,7 +188,8 @@ def test_constraint_zone_arc_lengths_lie_on_the_path_and_follow_the_positions():
                     point = ((1 - u) ** 3 * p[0] + 3 * (1 - u) ** 2 * u * p[1] + 3 * (1 - u) * u**2 * p[2]
                              + u**3 * p[3])
                     at = path.sample(s)
-                    assert np.hypot(at.x - point[0], at.y - point[1]) < 1e-5
+                    # On the stored polyline, which stays within the sampling tolerance of the curve.
+                    assert np.hypot(at.x - point[0], at.y - point[1]) < 1.05 * tread.DEFAULT_PATH_TOLERANCE
         # The conversion is monotone: later positions give larger arc lengths.
         points = np.array(spec.data["points"])
         positions = np.linspace(0, len(document["waypoints"]) - 1, 97)

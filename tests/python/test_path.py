@@ -83,9 +83,10 @@ def test_closest_matches_brute_force_on_random_points():
 
 def test_closest_forward_and_circle_intersection():
     path = tread.Path.quintic([(0, 0, 0), (10, 0, 0)], spacing=0.01)
-    near = path.closest_forward(2.0, 0.1, 500, 1.0)
-    assert near.s == pytest.approx(5.0, abs=1e-9)  # never looks behind s[500] = 5 m
-    assert path.closest_forward(2.0, 0.1, 500, 1.0, 0.5).s == pytest.approx(2.0, abs=1e-9)  # recovery
+    start = int(np.searchsorted(path.s, 5.0))
+    near = path.closest_forward(2.0, 0.1, start, 1.0)
+    assert near.s == pytest.approx(path.s[start], abs=1e-9)  # never looks behind s[start] >= 5 m
+    assert path.closest_forward(2.0, 0.1, start, 1.0, 0.5).s == pytest.approx(2.0, abs=1e-9)  # recovery
     hit = path.circle_intersection(5.0, 0.0, 1.0, min_s=4.5)
     assert hit.x == pytest.approx(6.0, abs=1e-9)
     assert path.circle_intersection(5.0, 0.0, 1.0, min_s=4.5, max_s=5.9) is None

@@ -1,18 +1,19 @@
 #pragma once
 /**
  * @file
- * Arc length of analytic curves and their resampling at uniform arc-length spacing.
+ * Arc length of analytic curves and their adaptive sampling into a Path.
  *
  * The builders (quintic Hermite, cubic Bezier) describe a curve as segments r_k(u), u in [0, 1].
- * The arc length s(u) = ∫|r'(u)| du is integrated by adaptive Gauss-Legendre quadrature, and
- * s(u) = target is inverted from a certified quintic Hermite table of u(s) and one Newton step
- * (ds/du = |r'(u)|), so every Path sample sits on the curve at its exact arc length (docs/paths.md, "Arc length and resampling").
+ * The arc length s(u) = ∫|r'(u)| du is integrated by Gauss-Legendre quadrature; samples are
+ * placed where the Path's interpolation between them stays within a tolerance of the curve, so
+ * every sample sits on the curve at its exact arc length (docs/paths.md, "Adaptive sampling").
  */
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 
 #include "tread/geometry/vec2.hpp"
+#include "tread/path/params.hpp"
 #include "tread/path/path.hpp"
 
 namespace tread {
@@ -114,28 +115,32 @@ double integrate_gauss_legendre(F&& f, double a, double b, double relative_toler
 double arc_length(const ParametricCurve& curve, std::size_t segment, double u0 = 0.0, double u1 = 1.0);
 
 /**
- * Samples a curve at uniform arc-length spacing into a Path.
+ * Samples a curve into a Path, adaptively.
  *
- * The total length L is split into n = ceil(L / spacing) equal steps (so the actual step is
- * L / n <= spacing and the last sample is the curve's end point); each sample's u is found by
- * a Newton step on s(u) from a certified quintic Hermite table of u(s) (docs/paths.md, R1-R3;
- * safeguarded Newton where the speed stalls), and its heading, curvature and dκ/ds are
- * computed analytically from the derivatives there. knot_s records the arc length of every
- * segment joint (the waypoints), including 0 and L.
+ * Each segment starts as ceil(length / spacing) steps even in u; a step is halved (in u) until,
+ * at the curve's point in its middle, the Path's interpolation is within the goals: position
+ * (linear) within `tolerance` meters, heading (linear) within 1e-3 rad, curvature (cubic Hermite
+ * on κ and dκ/ds) within 1e-7 (1 + |κ|) 1/m, and the step is at most `spacing` long. Every
+ * sample lies on the curve at its arc length, with heading, curvature and dκ/ds computed
+ * analytically there. knot_s records the arc length of every segment joint (the waypoints),
+ * including 0 and L.
  * @param spacing largest arc-length step, meters, finite and > 0.
  * @param reversed the Path's reversed flag.
- * @throws InvalidArgument if spacing is not finite and > 0.
+ * @param tolerance largest distance between polyline and curve, meters, finite and >= 1e-9.
+ * @throws InvalidArgument if spacing or tolerance breaks its rule.
  */
-Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed = false);
+Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed = false,
+                   double tolerance = kDefaultPathTolerance);
 
 class QuinticHermiteSpline;
 /** curve_to_path() for a quintic spline, with its evaluations inlined (the same result). */
-Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool reversed = false);
+Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool reversed = false,
+                   double tolerance = kDefaultPathTolerance);
 
 /**
  * Throws if a segment has a cusp: a local minimum of |r'(u)| inside (0, 1) below 1e-3 × (segment
- * length), found by scanning |r'|² at 256 points per segment and refining each local minimum by
- * golden-section search. A speed that falls to zero at a segment end (a Bezier control point on
+ * length), found by scanning |r'| at 129 points per segment and refining each local minimum
+ * below a quarter of the segment's length by golden-section search. A speed that falls to zero at a segment end (a Bezier control point on
  * its anchor, as real path.jerryio files contain) is not a cusp: the curve is regular there and
  * curve_to_path() takes its heading and curvature as the limit from inside.
  * @throws InvalidArgument "spline speed |dr/du| must be >= 1e-3 x segment length; the segment
@@ -143,5 +148,8 @@ Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool rever
  *         waypoint that starts the segment.
  */
 void require_no_cusp(const ParametricCurve& curve);
+
+/** require_no_cusp() for a quintic spline, with its evaluations inlined (the same result). */
+void require_no_cusp(const QuinticHermiteSpline& curve);
 
 }  // namespace tread

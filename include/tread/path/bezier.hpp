@@ -55,10 +55,12 @@ class CubicBezierChain final : public ParametricCurve {
   const std::array<Vec2, 4>& segment(std::size_t k) const noexcept;
 
   /**
-   * Samples the chain every <= spacing meters of arc length.
-   * @throws InvalidArgument if spacing is not finite and > 0.
+   * Samples the chain adaptively (curve_to_path()): steps of at most spacing meters of arc
+   * length, the polyline within tolerance meters of the curve.
+   * @throws InvalidArgument if spacing is not finite and > 0, or tolerance not finite and >= 1e-9.
    */
-  Path to_path(double spacing = kDefaultPathSpacing, bool reversed = false) const;
+  Path to_path(double spacing = kDefaultPathSpacing, bool reversed = false,
+               double tolerance = kDefaultPathTolerance) const;
 
  private:
   static CubicBezierChain from_segments(std::vector<std::array<Vec2, 4>> segments);

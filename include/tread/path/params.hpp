@@ -12,8 +12,23 @@
 
 namespace tread {
 
-/** Default arc-length spacing of the samples of an analytic path, meters (5 mm). */
-inline constexpr double kDefaultPathSpacing = 0.005;
+/** Default largest arc-length step between the samples of an analytic path, meters. */
+inline constexpr double kDefaultPathSpacing = 0.1;
+
+/**
+ * Default sampling tolerance of an analytic path, meters: the stored polyline stays within
+ * 0.5 mm of the curve (docs/paths.md, "Adaptive sampling").
+ */
+inline constexpr double kDefaultPathTolerance = 5e-4;
+
+/**
+ * Curvature goal of the adaptive sampling, × (1 + |κ|), 1/m: between samples the Path's cubic
+ * Hermite curvature stays this close to the curve's (checked at each step's middle).
+ */
+inline constexpr double kPathCurvatureTolerance = 2e-5;
+
+/** Smallest sampling tolerance accepted, meters. */
+inline constexpr double kMinPathTolerance = 1e-9;
 
 /** WPILib's tangent magnitude: |dr/du| at both ends of a segment = 1.2 × its chord length. */
 inline constexpr double kDefaultTangentScale = 1.2;
@@ -22,6 +37,11 @@ inline constexpr double kDefaultTangentScale = 1.2;
 struct QuinticParams {
   /** Largest arc-length step between samples, meters, finite and > 0. */
   double spacing = kDefaultPathSpacing;
+  /**
+   * Largest distance between the stored polyline and the curve, meters, finite and >= 1e-9:
+   * samples are placed adaptively (denser where the path bends), see docs/paths.md.
+   */
+  double tolerance = kDefaultPathTolerance;
   /**
    * Tangent scale λ per waypoint (empty: kDefaultTangentScale everywhere): the first derivative
    * at waypoint k is λ_k × (unit heading) in the chord-length parameter, so each adjacent segment
@@ -57,6 +77,11 @@ struct BezierWaypoint {
 struct BezierParams {
   /** Largest arc-length step between samples, meters, finite and > 0. */
   double spacing = kDefaultPathSpacing;
+  /**
+   * Largest distance between the stored polyline and the curve, meters, finite and >= 1e-9:
+   * samples are placed adaptively (denser where the path bends), see docs/paths.md.
+   */
+  double tolerance = kDefaultPathTolerance;
   /** True when the robot drives this path backwards. */
   bool reversed = false;
 };

@@ -40,6 +40,29 @@ struct ClosestPoint {
   double cross_track_error = 0.0;
 };
 
+/** A value and its arc-length derivative at one point between two samples. */
+struct CubicAt {
+  double value = 0.0;
+  double slope = 0.0;  ///< d(value)/ds
+};
+
+/**
+ * The cubic Hermite through values y0, y1 with arc-length derivatives dy0, dy1 at the ends of a
+ * step of length ds, at fraction t in [0, 1]. A Path interpolates its curvature this way (with
+ * dκ/ds) and its heading (with κ), so a path sampled every few centimetres still carries them to
+ * ~1e-6 (docs/paths.md, "Interpolation"). Where a builder does not know dκ/ds (0 at both ends)
+ * the curvature is a smooth step between the two values.
+ */
+constexpr CubicAt cubic_hermite(double y0, double dy0, double y1, double dy1, double ds, double t) noexcept {
+  const double t2 = t * t;
+  const double t3 = t2 * t;
+  const double value = (2.0 * t3 - 3.0 * t2 + 1.0) * y0 + (t3 - 2.0 * t2 + t) * ds * dy0 +
+                       (3.0 * t2 - 2.0 * t3) * y1 + (t3 - t2) * ds * dy1;
+  const double slope = 6.0 * (t2 - t) * (y0 - y1) / ds + (3.0 * t2 - 4.0 * t + 1.0) * dy0 +
+                       (3.0 * t2 - 2.0 * t) * dy1;
+  return {value, slope};
+}
+
 /** The raw arrays a Path is built from (one entry per sample). */
 struct PathSamples {
   std::vector<double> s, x, y, heading, curvature, dcurvature;
@@ -48,7 +71,9 @@ struct PathSamples {
 /**
  * An immutable arc-length-parameterized curve.
  *
- * Samples are dense (by default every 5 mm); queries interpolate linearly between them.
+ * The builders place samples adaptively (at most 10 cm apart, the polyline within 0.1 mm of the
+ * curve by default). Queries interpolate position linearly between samples, heading and
+ * curvature by cubic_hermite().
  * `reversed()` marks a path the robot drives backwards: the geometry and `heading` still describe
  * the direction of travel; consumers (trajectories, pursuit) face the robot the other way.
  * @code
@@ -66,9 +91,14 @@ class Path {
    * @param knot_s arc length at each waypoint the path was built from (for diagnostics that name
    *        a waypoint segment); may be empty, otherwise non-decreasing within [0, length].
    * @param reversed true when the robot drives this path backwards.
+   * @param curvature_tolerance how far the curve the samples come from may be from the path's
+   *        curvature interpolation, as a fraction of (1 + |κ|), 1/m: 0 when the samples are the
+   *        geometry itself; builders pass their sampling goal (kPathCurvatureTolerance).
+   *        Trajectories keep twice this in reserve. Finite and >= 0.
    * @throws InvalidArgument naming the array and index that breaks a rule.
    */
-  static Path from_samples(PathSamples samples, std::vector<double> knot_s = {}, bool reversed = false);
+  static Path from_samples(PathSamples samples, std::vector<double> knot_s = {}, bool reversed = false,
+                           double curvature_tolerance = 0.0);
 
   /**
    * Curvature-continuous quintic Hermite spline through poses (heading = direction of travel),
@@ -105,6 +135,8 @@ class Path {
   std::size_t size() const noexcept;
   /** True when the robot drives this path backwards. */
   bool reversed() const noexcept;
+  /** How far the builder's curve may be from the path's curvature, × (1 + |κ|), 1/m (from_samples()). */
+  double curvature_tolerance() const noexcept;
   /** The same geometry with the reversed flag set to value. */
   Path with_reversed(bool value) const;
 
@@ -212,6 +244,7 @@ class Path {
   PathSamples samples_;
   std::vector<double> knot_s_;
   bool reversed_ = false;
+  double curvature_tolerance_ = 0.0;
 };
 
 }  // namespace tread

@@ -27,7 +27,7 @@ namespace tread {
  * A chain of quintic Hermite segments through poses.
  * @code
  * auto spline = tread::QuinticHermiteSpline::through({{0, 0, 0}, {2, 1, 0.5}, {4, 0, 0}});
- * tread::Path path = spline.to_path(0.005);
+ * tread::Path path = spline.to_path();
  * @endcode
  */
 class QuinticHermiteSpline final : public ParametricCurve {
@@ -52,10 +52,12 @@ class QuinticHermiteSpline final : public ParametricCurve {
   Vec2 knot_second_derivative(std::size_t k) const noexcept;
 
   /**
-   * Samples the spline every <= spacing meters of arc length.
-   * @throws InvalidArgument if spacing is not finite and > 0.
+   * Samples the spline adaptively (curve_to_path()): steps of at most spacing meters of arc
+   * length, the polyline within tolerance meters of the curve.
+   * @throws InvalidArgument if spacing is not finite and > 0, or tolerance not finite and >= 1e-9.
    */
-  Path to_path(double spacing = kDefaultPathSpacing, bool reversed = false) const;
+  Path to_path(double spacing = kDefaultPathSpacing, bool reversed = false,
+               double tolerance = kDefaultPathTolerance) const;
 
  private:
   /** Monomial coefficients c_0..c_5 of r(u) = Σ c_j u^j on one segment. */

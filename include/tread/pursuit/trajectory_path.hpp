@@ -22,6 +22,9 @@ namespace tread {
  * @throws InvalidArgument "spacing must be finite and > 0, got 0"; "trajectory must keep one
  *         direction of travel (it changes at s = 2.5 m); follow each part separately".
  */
-Path path_from_trajectory(const Trajectory& trajectory, double spacing = kDefaultPathSpacing);
+/** Default spacing of path_from_trajectory(), meters (uniform steps, so 5 mm). */
+inline constexpr double kTrajectoryPathSpacing = 0.005;
+
+Path path_from_trajectory(const Trajectory& trajectory, double spacing = kTrajectoryPathSpacing);
 
 }  // namespace tread

@@ -125,8 +125,10 @@ class Trajectory {
     double s = 0.0;          ///< m
     double x = 0.0;          ///< m
     double y = 0.0;          ///< m
-    double heading = 0.0;    ///< path tangent, rad
-    double curvature = 0.0;  ///< path curvature, 1/m
+    double heading = 0.0;     ///< path tangent, rad
+    double curvature = 0.0;   ///< path curvature, 1/m
+    double dheading = 0.0;    ///< dheading/ds of the path's interpolation here, 1/m
+    double dcurvature = 0.0;  ///< dκ/ds of the path's interpolation here, 1/m²
   };
 
  private:

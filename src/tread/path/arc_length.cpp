@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tread/error.hpp"
+#include "tread/geometry/angle.hpp"
 #include "tread/path/quintic_hermite.hpp"
 
 namespace tread {
@@ -35,171 +36,15 @@ double gauss_legendre_5(const Speed<Curve>& f, double a, double b) {
 }
 
 /**
- * ∫_a^b |r'| du over one resampling step. Steps are short in u (a 5 mm step is ~1/200 to 1/1000
- * of a segment), where a fixed rule's error (∝ (b - a)^11 for 5 points) is far below 1e-15 m on
- * these smooth integrands; longer steps use the 8-point rule, then the adaptive one.
+ * ∫_a^b |r'| du over one sampling step. On steps up to 1/32 of a segment the 5-point rule is at
+ * rounding (measured 2e-15 relative on spline segments; 1e-12 at 1/16), up to 1/8 the 8-point
+ * rule (9e-15), longer ones the adaptive rule.
  */
 template <class Curve>
 double step_length(const Speed<Curve>& speed, double a, double b) {
-  if (b - a <= 1.0 / 64.0) return gauss_legendre_5(speed, a, b);
+  if (b - a <= 1.0 / 32.0) return gauss_legendre_5(speed, a, b);
   if (b - a <= 1.0 / 8.0) return gauss_legendre_8(speed, a, b);
   return integrate_gauss_legendre(speed, a, b);
-}
-
-}  // namespace
-
-namespace {
-
-// The interpolant's start is accepted at most this many times the final tolerance off (eq. R3).
-constexpr double kStartTolerance = 1e6;
-
-/** u(s) and its first two arc-length derivatives at a node of a segment's table. */
-struct InverseNode {
-  double u = 0.0;      // segment parameter
-  double s = 0.0;      // arc length from the segment start, m
-  double du = 0.0;     // du/ds = 1 / v, 1/m (0 at a stalled node)
-  double ddu = 0.0;    // d²u/ds² = -v' / v³, 1/m²
-  double speed = 0.0;  // v = |r'(u)|, m
-};
-
-/**
- * One piece of the inverse table: on [s0, s1] either the quintic Hermite interpolant of u(s)
- * (eq. R2 of docs/paths.md, "Arc length and resampling"), or, where it could not be certified,
- * Newton's method on the integral.
- */
-struct InversePiece {
-  double u0 = 0.0, u1 = 1.0;  // parameter range
-  double s0 = 0.0, s1 = 0.0;  // arc-length range from the segment start, m
-  double inv_h = 0.0;         // 1 / (s1 - s0)
-  std::array<double, 6> c{};  // u(s0 + t (s1 - s0)) = Σ c_j t^j
-  bool newton = false;
-};
-
-template <class Curve>
-InverseNode inverse_node(const Curve& curve, std::size_t k, double u, double s, double stall) {
-  const CurveDerivatives d = curve.evaluate(k, u);
-  InverseNode node;
-  node.u = u;
-  node.s = s;
-  const double v2 = d.d1.squared_norm();
-  node.speed = std::sqrt(v2);
-  if (!(node.speed > stall)) return node;  // du stays 0: the piece falls back to Newton
-  const double dv = d.d1.dot(d.d2) / node.speed;
-  node.du = 1.0 / node.speed;
-  node.ddu = -dv / (v2 * node.speed);
-  return node;
-}
-
-double hermite_at(const InversePiece& p, double s) noexcept {
-  const double t = (s - p.s0) * p.inv_h;
-  const auto& c = p.c;
-  return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
-}
-
-void fit_hermite(InversePiece& p, const InverseNode& a, const InverseNode& b) {
-  // Quintic Hermite data on t in [0, 1]: values, first and second derivatives in t.
-  const double h = b.s - a.s;
-  p.s0 = a.s;
-  p.s1 = b.s;
-  p.u0 = a.u;
-  p.u1 = b.u;
-  p.inv_h = 1.0 / h;
-  const double p0 = a.u, p1 = b.u;
-  const double v0 = a.du * h, v1 = b.du * h;
-  const double a0 = a.ddu * h * h, a1 = b.ddu * h * h;
-  p.c = {p0,
-         v0,
-         a0 * 0.5,
-         p0 * -10.0 + v0 * -6.0 + a0 * -1.5 + a1 * 0.5 + v1 * -4.0 + p1 * 10.0,
-         p0 * 15.0 + v0 * 8.0 + a0 * 1.5 - a1 + v1 * 7.0 + p1 * -15.0,
-         p0 * -6.0 + v0 * -3.0 + a0 * -0.5 + a1 * 0.5 + v1 * -3.0 + p1 * 6.0};
-}
-
-/**
- * Appends the pieces covering [a.u, b_u] of segment k. Each candidate is certified by comparing
- * the interpolant with the true parameter at the quarter points of its u range (s there from the
- * 8-point rule); a failing candidate is halved.
- */
-template <class Curve>
-void build_inverse(const Curve& curve, const Speed<Curve>& speed, std::size_t k, const InverseNode& a,
-                   double b_u, double tolerance, double stall, int depth, std::vector<InversePiece>& out) {
-  const double width = b_u - a.u;
-  std::array<double, 5> us{}, ss{};
-  us[0] = a.u;
-  ss[0] = a.s;
-  for (int q = 1; q <= 4; ++q) {
-    us[static_cast<std::size_t>(q)] = q == 4 ? b_u : a.u + width * 0.25 * q;
-    ss[static_cast<std::size_t>(q)] =
-        ss[static_cast<std::size_t>(q - 1)] + gauss_legendre_8(speed, us[static_cast<std::size_t>(q - 1)], us[static_cast<std::size_t>(q)]);
-  }
-  const InverseNode b = inverse_node(curve, k, b_u, ss[4], stall);
-  InversePiece piece;
-  bool ok = a.du > 0.0 && b.du > 0.0;
-  if (ok) {
-    fit_hermite(piece, a, b);
-    // One Newton step from a start E0 (as arc length) off lands within (|v'| / 2v²) E0² (eq. R3):
-    // accept the interpolant as a start if that is below a quarter of the tolerance, taking twice
-    // the larger |v'| / v² of the two ends.
-    double ratio = std::max(std::abs(a.ddu) * a.speed, std::abs(b.ddu) * b.speed);
-    std::array<double, 4> vq{};
-    for (std::size_t q = 1; q <= 3; ++q) {
-      const CurveDerivatives d = curve.evaluate(k, us[q]);
-      vq[q] = std::sqrt(d.d1.squared_norm());
-      ratio = std::max(ratio, std::abs(d.d1.dot(d.d2)) / (vq[q] * vq[q] * vq[q]));
-    }
-    const double start_tolerance =
-        std::min(std::sqrt(0.25 * tolerance / std::max(ratio, 1e-300)), kStartTolerance * tolerance);
-    for (std::size_t q = 1; q <= 3 && ok; ++q) {
-      // The interpolant's parameter error, as arc length along the curve.
-      ok = std::abs(hermite_at(piece, ss[q]) - us[q]) * vq[q] <= start_tolerance;
-    }
-  }
-  if (!ok && depth < 12) {
-    const InverseNode mid = inverse_node(curve, k, us[2], ss[2], stall);
-    build_inverse(curve, speed, k, a, us[2], tolerance, stall, depth + 1, out);
-    build_inverse(curve, speed, k, mid, b_u, tolerance, stall, depth + 1, out);
-    return;
-  }
-  if (!ok) {
-    piece = InversePiece{};
-    piece.u0 = a.u;
-    piece.u1 = b_u;
-    piece.s0 = a.s;
-    piece.s1 = ss[4];
-    piece.newton = true;
-  }
-  out.push_back(piece);
-}
-
-
-/**
- * Solves s0 + ∫_{u0}^{u} |r'| = sigma on a piece the interpolant could not certify (a stalled
- * end): Newton's method (ds/du = |r'|) kept in the bracket [u0, u1] by bisection.
- */
-template <class Curve>
-double newton_inverse(const Speed<Curve>& speed, const InversePiece& p, double sigma, double tolerance, double total) {
-  double lo = p.u0;
-  double hi = p.u1;
-  double u = p.s1 > p.s0 ? p.u0 + (p.u1 - p.u0) * (sigma - p.s0) / (p.s1 - p.s0) : 0.5 * (lo + hi);
-  if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
-  double f = p.s0 + step_length(speed, p.u0, u) - sigma;
-  for (int iteration = 0; iteration < 100 && std::abs(f) > tolerance; ++iteration) {
-    if (f > 0.0) {
-      hi = u;
-    } else {
-      lo = u;
-    }
-    double next = u - f / speed(u);
-    if (!(next > lo && next < hi)) {
-      next = 0.5 * (lo + hi);
-    } else if (std::abs(f) <= 1e-9 * std::max(1.0, total)) {
-      return next;  // quadratic convergence: the next residual is far below the tolerance
-    }
-    if (next == u) break;
-    u = next;
-    f = p.s0 + step_length(speed, p.u0, u) - sigma;
-  }
-  return u;
 }
 
 }  // namespace
@@ -224,136 +69,194 @@ double arc_length(const ParametricCurve& curve, std::size_t segment, double u0, 
 
 namespace {
 
+// Accuracy goals of the sampling besides the caller's position tolerance (docs/paths.md,
+// "Adaptive sampling"): the Path's heading (linear) and curvature (cubic Hermite on κ, dκ/ds)
+// between samples, checked against the curve at each step's middle.
+constexpr double kHeadingTolerance = 1e-5;  // rad
+constexpr int kMaxDepth = 40;                 // halvings of one initial step
+
+/** One sample candidate: parameter, arc length and the curve's state there. */
+struct Node {
+  double u = 0.0;
+  double s = 0.0;
+  Vec2 position;
+  CurveGeometry g;
+};
+
 template <class Curve>
-Path resample(const Curve& curve, double spacing, bool reversed) {
+Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall) noexcept {
+  const CurveDerivatives d = curve.evaluate(k, u);
+  // A zero-length control handle stops the parameterization (not the curve) at a segment end:
+  // take heading and curvature a hair inside, where they converge to the end's limit values.
+  const bool stalled = !(d.d1.squared_norm() > stall * stall);
+  Node n;
+  n.u = u;
+  n.s = s;
+  n.position = d.position;
+  n.g = curve_geometry(stalled ? curve.evaluate(k, u < 0.5 ? u + 1e-7 : u - 1e-7) : d);
+  return n;
+}
+
+/** What the sampler needs besides the curve: limits and the output arrays. */
+struct Sampler {
+  double spacing = 0.0;
+  double tolerance = 0.0;
+  double stall = 0.0;
+  PathSamples* out = nullptr;
+
+  void put(const Node& n) const {
+    out->s.push_back(n.s);
+    out->x.push_back(n.position.x);
+    out->y.push_back(n.position.y);
+    out->heading.push_back(n.g.heading);
+    out->curvature.push_back(n.g.curvature);
+    out->dcurvature.push_back(n.g.dcurvature);
+  }
+
+  /**
+   * True when the Path's interpolation between a and b (linear position and heading, cubic
+   * Hermite curvature) is within the goals at the curve's point m between them (eq. A1-A3).
+   */
+  static bool close_enough(const Node& a, const Node& m, const Node& b, double spacing, double tolerance) noexcept {
+    const double ds = b.s - a.s;
+    if (!(ds <= spacing * (1.0 + 1e-12))) return false;
+    const double f = (m.s - a.s) / ds;
+    const Vec2 chord = a.position + (b.position - a.position) * f;
+    if (!((chord - m.position).squared_norm() <= tolerance * tolerance)) return false;
+    const double turn = angle_difference(b.g.heading, a.g.heading);
+    const double heading = a.g.heading + cubic_hermite(0.0, a.g.curvature, turn, b.g.curvature, ds, f).value;
+    if (!(std::abs(angle_difference(m.g.heading, heading)) <= kHeadingTolerance)) return false;
+    const double k = cubic_hermite(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature, ds, f).value;
+    return std::abs(k - m.g.curvature) <= kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature));
+  }
+
+  /** Emits the samples after a up to and including b, halving the step in u until it is close enough. */
+  template <class Curve>
+  void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth) const {
+    const Speed<Curve> speed{&curve, k};
+    const double um = 0.5 * (a.u + b.u);
+    double sm = a.s + step_length(speed, a.u, um);
+    if (!(sm > a.s && sm < b.s)) {
+      // The quadrature of the half disagrees with the whole's (only near a stalled end or a
+      // near-cusp): split b's arc length in the ratio of both halves, so s stays increasing.
+      const double left = step_length(speed, a.u, um);
+      const double right = step_length(speed, um, b.u);
+      sm = left > 0.0 && right > 0.0 ? a.s + (b.s - a.s) * left / (left + right) : 0.5 * (a.s + b.s);
+    }
+    const Node m = node_at(curve, k, um, sm, stall);
+    if (depth >= kMaxDepth || close_enough(a, m, b, spacing, tolerance)) {
+      put(b);
+      return;
+    }
+    // The halves' arc lengths: the midpoint's from a, and b's end kept as it was.
+    emit(curve, k, a, m, depth + 1);
+    emit(curve, k, m, b, depth + 1);
+  }
+};
+
+template <class Curve>
+Path resample(const Curve& curve, double spacing, bool reversed, double tolerance) {
   require_positive("spacing", spacing);
+  if (!(tolerance >= kMinPathTolerance && tolerance < std::numeric_limits<double>::infinity())) {
+    throw_invalid("tolerance", "finite and >= 1e-9 m", tolerance);
+  }
   const std::size_t segments = curve.segment_count();
+  // Segment lengths to a few digits (two 8-point rules) for the step counts; the samples' arc
+  // lengths come from the quadrature of each step.
   std::vector<double> segment_length(segments);
   std::vector<double> knot_s(segments + 1, 0.0);
+  double total = 0.0;
   for (std::size_t k = 0; k < segments; ++k) {
-    segment_length[k] = arc_length(curve, k);
-    knot_s[k + 1] = knot_s[k] + segment_length[k];
+    const Speed<Curve> speed{&curve, k};
+    segment_length[k] = gauss_legendre_8(speed, 0.0, 0.5) + gauss_legendre_8(speed, 0.5, 1.0);
+    total += segment_length[k];
   }
-  const double total = knot_s.back();
-  const double steps_real = std::ceil(total / spacing);
-  if (!(steps_real < 1e8)) {
+  if (!(total / spacing < 1e8)) {
     throw_invalid("spacing", "at least length / 1e8 = " + format_number(total / 1e8) + " m", spacing);
   }
-  const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(steps_real));
-  const double step = total / static_cast<double>(steps);
 
   PathSamples out;
+  const std::size_t expected = static_cast<std::size_t>(total / spacing) + 4 * segments + 2;
   for (std::vector<double>* v : {&out.s, &out.x, &out.y, &out.heading, &out.curvature, &out.dcurvature}) {
-    v->resize(steps + 1);
+    v->reserve(expected);
   }
-  std::size_t count = 0;
-  auto put = [&](double s, std::size_t segment, double u) {
-    const CurveDerivatives d = curve.evaluate(segment, u);
-    // A zero-length control handle stops the parameterization (not the curve) at a segment end:
-    // take heading and curvature a hair inside, where they converge to the end's limit values.
-    const double stall = 1e-9 * std::max(segment_length[segment], 1e-300);
-    const bool stalled = !(d.d1.squared_norm() > stall * stall);
-    const CurveGeometry g = curve_geometry(stalled ? curve.evaluate(segment, u < 0.5 ? u + 1e-7 : u - 1e-7) : d);
-    out.s[count] = s;
-    out.x[count] = d.position.x;
-    out.y[count] = d.position.y;
-    out.heading[count] = g.heading;
-    out.curvature[count] = g.curvature;
-    out.dcurvature[count] = g.dcurvature;
-    ++count;
-  };
-
-  const double tolerance = 1e-14 * std::max(1.0, total);  // arc-length error accepted, m
-  std::vector<InversePiece> pieces;
-  std::size_t k = 0;
-  std::size_t piece = 0;
-  double u_prev = 0.0;      // parameter of the previous sample on segment k
-  double sigma_prev = 0.0;  // its arc length from the start of segment k
-  const auto build_segment = [&](std::size_t segment) {
-    u_prev = 0.0;
-    sigma_prev = 0.0;
-    pieces.clear();
-    piece = 0;
-    const double stall = 1e-9 * std::max(segment_length[segment], 1e-300);
-    const Speed<Curve> speed{&curve, segment};
-    const InverseNode start = inverse_node(curve, segment, 0.0, 0.0, stall);
-    build_inverse(curve, speed, segment, start, 1.0, tolerance, stall, 0, pieces);
-  };
-  build_segment(0);
-  put(0.0, 0, 0.0);
-  for (std::size_t j = 1; j <= steps; ++j) {
-    const double s = j == steps ? total : step * static_cast<double>(j);
-    while (k + 1 < segments && s > knot_s[k + 1]) build_segment(++k);
-    const double sigma = std::min(s - knot_s[k], segment_length[k]);
-    double u = 1.0;
-    if (j < steps && sigma < segment_length[k]) {
-      while (piece + 1 < pieces.size() && sigma > pieces[piece].s1) ++piece;
-      const InversePiece& p = pieces[piece];
-      const Speed<Curve> speed{&curve, k};
-      if (!p.newton) {
-        // The interpolant's start, then one Newton step on s(u) = sigma with the integral from
-        // the previous sample (eq. R3).
-        const double lo = std::max(p.u0, u_prev);
-        const double guess = std::clamp(hermite_at(p, sigma), lo, p.u1);
-        const double f = sigma_prev + step_length(speed, u_prev, guess) - sigma;
-        u = std::clamp(guess - f / speed(guess), lo, p.u1);
-      } else {
-        u = newton_inverse(speed, p, sigma, tolerance, total);
-      }
-      u_prev = u;
-      sigma_prev = sigma;
+  Sampler sampler{spacing, tolerance, 0.0, &out};
+  for (std::size_t k = 0; k < segments; ++k) {
+    sampler.stall = 1e-9 * std::max(segment_length[k], 1e-300);
+    const Speed<Curve> speed{&curve, k};
+    // Initial steps even in u, enough that the fastest part of the segment (|r'| at 9 points,
+    // +10 %) takes steps of at most spacing, then halved as needed.
+    double fastest = 0.0;
+    for (int q = 0; q <= 8; ++q) fastest = std::max(fastest, speed(q / 8.0));
+    const auto steps = static_cast<std::size_t>(
+        std::clamp(std::ceil(1.1 * fastest / spacing), 1.0, std::ceil(4.0 * segment_length[k] / spacing) + 1.0));
+    Node a = node_at(curve, k, 0.0, knot_s[k], sampler.stall);
+    if (k == 0) sampler.put(a);
+    for (std::size_t j = 1; j <= steps; ++j) {
+      const double u = j == steps ? 1.0 : static_cast<double>(j) / static_cast<double>(steps);
+      const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u), sampler.stall);
+      sampler.emit(curve, k, a, b, 0);
+      a = b;
     }
-    put(s, k, u);
+    knot_s[k + 1] = a.s;
   }
-  return Path::from_samples(std::move(out), std::move(knot_s), reversed);
+  return Path::from_samples(std::move(out), std::move(knot_s), reversed, kPathCurvatureTolerance);
 }
 
 }  // namespace
 
-Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed) {
-  return resample(curve, spacing, reversed);
+Path curve_to_path(const ParametricCurve& curve, double spacing, bool reversed, double tolerance) {
+  return resample(curve, spacing, reversed, tolerance);
 }
 
-Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool reversed) {
-  return resample(curve, spacing, reversed);
+Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool reversed, double tolerance) {
+  return resample(curve, spacing, reversed, tolerance);
 }
 
-void require_no_cusp(const ParametricCurve& curve) {
-  constexpr int kScan = 256;
-  constexpr double kRelative = 1e-3;
+namespace {
+
+// The cusp scan (eq. C1 of docs/paths.md): |r'| at kScan + 1 points per segment; a local minimum
+// below kSuspect × the segment's length is refined by golden-section search. A minimum the scan
+// could miss between points would need |r'| to change by kSuspect L within 1/(2 kScan) of u.
+constexpr int kScan = 128;
+constexpr double kSuspect = 0.25;
+constexpr double kCusp = 1e-3;
+
+template <class Curve>
+void scan_cusps(const Curve& curve) {
   for (std::size_t k = 0; k < curve.segment_count(); ++k) {
-    auto speed_squared = [&](double u) { return curve.evaluate(k, u).d1.squared_norm(); };
-    const double length = arc_length(curve, k);
-    const double threshold = kRelative * length;
+    const Speed<Curve> speed{&curve, k};
+    const double length = gauss_legendre_8(speed, 0.0, 0.5) + gauss_legendre_8(speed, 0.5, 1.0);
+    const double threshold = kCusp * length;
     double worst = std::numeric_limits<double>::infinity();
     double worst_u = 0.0;
-    double previous = speed_squared(0.0);
-    double current = speed_squared(1.0 / kScan);
-    for (int i = 1; i <= kScan; ++i) {
+    double previous = speed(0.0);
+    double current = speed(1.0 / kScan);
+    for (int i = 1; i < kScan; ++i) {
       const double u = static_cast<double>(i) / kScan;
-      const double next = i < kScan ? speed_squared(static_cast<double>(i + 1) / kScan) : current;
-      if (current <= previous && current <= next) {
+      const double next = speed(static_cast<double>(i + 1) / kScan);
+      if (current <= previous && current <= next && current < kSuspect * length) {
         // Golden-section refinement of the local minimum in [u - 1/kScan, u + 1/kScan].
-        double a = std::max(0.0, u - 1.0 / kScan);
-        double b = std::min(1.0, u + 1.0 / kScan);
+        double a = u - 1.0 / kScan;
+        double b = u + 1.0 / kScan;
         constexpr double kGolden = 0.6180339887498949;
         double c = b - kGolden * (b - a);
         double d = a + kGolden * (b - a);
-        double fc = speed_squared(c);
-        double fd = speed_squared(d);
+        double fc = speed(c);
+        double fd = speed(d);
         for (int it = 0; it < 40; ++it) {
           if (fc < fd) {
             b = d;
             d = c;
             fd = fc;
             c = b - kGolden * (b - a);
-            fc = speed_squared(c);
+            fc = speed(c);
           } else {
             a = c;
             c = d;
             fc = fd;
             d = a + kGolden * (b - a);
-            fd = speed_squared(d);
+            fd = speed(d);
           }
         }
         double refined = fc < fd ? fc : fd;
@@ -373,14 +276,19 @@ void require_no_cusp(const ParametricCurve& curve) {
       previous = current;
       current = next;
     }
-    const double min_speed = std::sqrt(worst);
-    if (!(min_speed >= threshold)) {
+    if (!(worst >= threshold)) {
       throw_invalid("spline speed |dr/du|",
                     ">= 1e-3 x segment length; the segment from this waypoint has a cusp near u = " +
                         format_number(std::round(worst_u * 1000.0) / 1000.0),
-                    min_speed, k);
+                    worst, k);
     }
   }
 }
+
+}  // namespace
+
+void require_no_cusp(const ParametricCurve& curve) { scan_cusps(curve); }
+
+void require_no_cusp(const QuinticHermiteSpline& curve) { scan_cusps(curve); }
 
 }  // namespace tread

@@ -104,18 +104,18 @@ CurveDerivatives CubicBezierChain::evaluate(std::size_t segment, double u) const
   return d;
 }
 
-Path CubicBezierChain::to_path(double spacing, bool reversed) const {
-  return curve_to_path(*this, spacing, reversed);
+Path CubicBezierChain::to_path(double spacing, bool reversed, double tolerance) const {
+  return curve_to_path(*this, spacing, reversed, tolerance);
 }
 
 Path Path::bezier(const std::vector<Vec2>& points, const BezierParams& params) {
   require_positive("spacing", params.spacing);
-  return CubicBezierChain::from_points(points).to_path(params.spacing, params.reversed);
+  return CubicBezierChain::from_points(points).to_path(params.spacing, params.reversed, params.tolerance);
 }
 
 Path Path::bezier(const std::vector<BezierWaypoint>& waypoints, const BezierParams& params) {
   require_positive("spacing", params.spacing);
-  return CubicBezierChain::from_waypoints(waypoints).to_path(params.spacing, params.reversed);
+  return CubicBezierChain::from_waypoints(waypoints).to_path(params.spacing, params.reversed, params.tolerance);
 }
 
 }  // namespace tread

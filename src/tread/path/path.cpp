@@ -25,7 +25,11 @@ double lerp_scalar(double a, double b, double t) noexcept { return a + (b - a) *
 
 }  // namespace
 
-Path Path::from_samples(PathSamples samples, std::vector<double> knot_s, bool reversed) {
+Path Path::from_samples(PathSamples samples, std::vector<double> knot_s, bool reversed,
+                        double curvature_tolerance) {
+  if (!(curvature_tolerance >= 0.0 && std::isfinite(curvature_tolerance))) {
+    throw_invalid("curvature_tolerance", "finite and >= 0", curvature_tolerance);
+  }
   const std::size_t n = samples.s.size();
   if (n < 2) throw_invalid("samples.s size", "at least 2", static_cast<double>(n));
   const std::pair<const char*, const std::vector<double>*> arrays[] = {
@@ -62,12 +66,14 @@ Path Path::from_samples(PathSamples samples, std::vector<double> knot_s, bool re
   path.samples_ = std::move(samples);
   path.knot_s_ = std::move(knot_s);
   path.reversed_ = reversed;
+  path.curvature_tolerance_ = curvature_tolerance;
   return path;
 }
 
 double Path::length() const noexcept { return samples_.s.back(); }
 std::size_t Path::size() const noexcept { return samples_.s.size(); }
 bool Path::reversed() const noexcept { return reversed_; }
+double Path::curvature_tolerance() const noexcept { return curvature_tolerance_; }
 
 Path Path::with_reversed(bool value) const {
   Path copy = *this;
@@ -101,12 +107,16 @@ PathSample Path::sample(std::size_t i) const noexcept {
 PathSample Path::interpolate(std::size_t i, double t) const noexcept {
   const std::vector<double>& arc = samples_.s;
   const double dheading = angle_difference(samples_.heading[i + 1], samples_.heading[i]);
+  const double ds = arc[i + 1] - arc[i];
+  const double k0 = samples_.curvature[i];
+  const double k1 = samples_.curvature[i + 1];
+  const CubicAt k = cubic_hermite(k0, samples_.dcurvature[i], k1, samples_.dcurvature[i + 1], ds, t);
+  const CubicAt turn = cubic_hermite(0.0, k0, dheading, k1, ds, t);  // dheading/ds = κ
   return PathSample{lerp_scalar(arc[i], arc[i + 1], t),
                     lerp_scalar(samples_.x[i], samples_.x[i + 1], t),
                     lerp_scalar(samples_.y[i], samples_.y[i + 1], t),
-                    wrap_angle(samples_.heading[i] + dheading * t),
-                    lerp_scalar(samples_.curvature[i], samples_.curvature[i + 1], t),
-                    lerp_scalar(samples_.dcurvature[i], samples_.dcurvature[i + 1], t)};
+                    wrap_angle(samples_.heading[i] + turn.value),
+                    k.value, k.slope};
 }
 
 PathSample Path::sample_at_distance(double s) const noexcept {

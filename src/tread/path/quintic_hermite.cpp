@@ -97,13 +97,13 @@ Vec2 QuinticHermiteSpline::knot_second_derivative(std::size_t k) const noexcept 
   return knot_second_[k];
 }
 
-Path QuinticHermiteSpline::to_path(double spacing, bool reversed) const {
-  return curve_to_path(*this, spacing, reversed);
+Path QuinticHermiteSpline::to_path(double spacing, bool reversed, double tolerance) const {
+  return curve_to_path(*this, spacing, reversed, tolerance);
 }
 
 Path Path::quintic(const std::vector<Pose2>& poses, const QuinticParams& params) {
   require_positive("spacing", params.spacing);
-  return QuinticHermiteSpline::through(poses, params.tangent_scales).to_path(params.spacing, params.reversed);
+  return QuinticHermiteSpline::through(poses, params.tangent_scales).to_path(params.spacing, params.reversed, params.tolerance);
 }
 
 }  // namespace tread

@@ -166,7 +166,7 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
   if (hold_end > 0.0) splits.push_back(length - hold_end);
   std::sort(splits.begin(), splits.end());
 
-  Attempt out{build_grid(path, splits), {}};
+  Attempt out{build_grid(path, splits, c, kFineGridSpacing), {}};
   const Grid& g = out.grid;
   const std::size_t n = g.size();
   const std::size_t segments = n - 1;
@@ -179,7 +179,8 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
   std::vector<double> rate(wheel_acceleration ? segments : 0);  // |dκ/ds| w/2 per segment
   if (wheel_acceleration) {
     for (std::size_t j = 0; j < segments; ++j) {
-      rate[j] = std::abs(g.curvature(j + 1) - g.curvature(j)) / (g.s(j + 1) - g.s(j)) * half;
+      // The chord slope of the curvature, plus how far the path's cubic may leave it (eq. 11).
+      rate[j] = (std::abs(g.curvature(j + 1) - g.curvature(j)) / (g.s(j + 1) - g.s(j)) + g.dmargin[j]) * half;
       // Keep half of the wheel acceleration for the change of curvature (eq. 17).
       if (rate[j] > 0.0) box[j] = std::min(box[j], c.max_wheel_acceleration / (2.0 * rate[j]));
     }
@@ -222,7 +223,7 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
     std::vector<double> accel(segments);
     std::vector<double> decel(segments);
     for (std::size_t j = 0; j < segments; ++j) {
-      const double kmax = std::max(std::abs(g.curvature(j)), std::abs(g.curvature(j + 1)));
+      const double kmax = std::max(std::abs(g.curvature(j)), std::abs(g.curvature(j + 1))) + g.margin[j];
       const double spare = (c.max_wheel_acceleration - widened[j] * rate[j]) / (1.0 + kmax * half);
       accel[j] = std::min(c.max_acceleration, spare);
       decel[j] = std::min(c.deceleration(), spare);

@@ -21,17 +21,11 @@ constexpr double kFeasibilityTolerance = 1e-12;
 // Split points closer than this to an existing sample are snapped to it, meters.
 constexpr double kSnap = 1e-9;
 
-Trajectory::GridPoint interpolate(const Path& path, std::size_t i, double s) noexcept {
-  const auto ps = path.s();
-  const double f = (s - ps[i]) / (ps[i + 1] - ps[i]);
-  const auto lerp = [f](double a, double b) { return a + (b - a) * f; };
-  const double dheading = angle_difference(path.heading()[i + 1], path.heading()[i]);
-  return {s, lerp(path.x()[i], path.x()[i + 1]), lerp(path.y()[i], path.y()[i + 1]),
-          wrap_angle(path.heading()[i] + dheading * f),
-          lerp(path.curvature()[i], path.curvature()[i + 1])};
-}
-
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
+
+// The tangent at a segment's middle is used while p |Δh| / 2h stays below this (eq. 10a); beyond,
+// the tangent at the larger-h end, which keeps the lowest bound exact.
+constexpr double kMidTangent = 0.2;
 
 // A limit u <= C / h(σ)^p with h linear and positive on the segment (eq. 9). The chord through
 // (0, start) and (1, end) is the tangent at the end where h is larger, so it lies below the curve
@@ -45,6 +39,15 @@ Chord chord(double c, double h0, double h1, int p) noexcept {
   if (!(c < kInf)) return {};
   const double hmax = std::max(h0, h1);
   if (hmax <= 0.0) return {};
+  const double mid = 0.5 * (h0 + h1);
+  const double r = std::abs(h1 - h0) / (2.0 * mid);
+  const double mp = p == 1 ? mid : mid * mid;
+  if (p * r <= kMidTangent) {
+    // The tangent at the middle (eq. 10a): within p(p+1)/2 r² of the curve at both ends.
+    const double at_mid = c / mp;
+    return h1 >= h0 ? Chord{at_mid * (1.0 + p * r), at_mid * (1.0 - p * r)}
+                    : Chord{at_mid * (1.0 - p * r), at_mid * (1.0 + p * r)};
+  }
   const double hp = p == 1 ? hmax : hmax * hmax;
   const double at_max = c / hp;
   const double other = c * (hmax + p * std::abs(h1 - h0)) / (hp * hmax);  // eq. 10
@@ -161,7 +164,11 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
   const Constraints& c = *in.constraints;
   const double half = c.track_width / 2.0;
   const double dk = (g.curvature(j + 1) - g.curvature(j)) / ds;
-  const double limit = c.max_wheel_acceleration;
+  // The path's cubic curvature leaves the chord by g.margin[j] and its slope by g.dmargin[j]
+  // (eq. 11): |a| margin w/2 <= max(accel, decel) margin w/2 and u dmargin w/2 <= (u0 + u1)
+  // dmargin w/2 cover both (eq. 12a).
+  const double spread = g.dmargin[j] * half;
+  const double limit = c.max_wheel_acceleration - std::max(accel, decel) * g.margin[j] * half;
   for (const double side : {-1.0, 1.0}) {
     for (int e = 0; e < 2; ++e) {
       const double k = g.curvature(j + static_cast<std::size_t>(e));
@@ -169,8 +176,8 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
       const double q = side * dk * half;
       const double alpha = -ce / (2.0 * ds) + (e == 0 ? q : 0.0);
       const double beta = ce / (2.0 * ds) + (e == 1 ? q : 0.0);
-      rows[n++] = {alpha, beta, limit};
-      rows[n++] = {-alpha, -beta, limit};
+      rows[n++] = {alpha + spread, beta + spread, limit};
+      rows[n++] = {-alpha + spread, -beta + spread, limit};
     }
   }
   return n;
@@ -234,103 +241,156 @@ void add_times(const Grid& g, Plan& plan) {
   }
 }
 
-Grid build_grid(const Path& path, std::span<const double> splits) {
-  const auto ps = path.s();
-  const auto px = path.x();
-  const auto py = path.y();
-  const auto ph = path.heading();
-  const auto pk = path.curvature();
-  const auto pdk = path.dcurvature();
+namespace {
+
+// The path's interpolation on one of its segments [s0, s0 + ds] (Path::sample_at_distance):
+// position linear, heading and curvature cubic Hermite (eq. 11a).
+struct PathPiece {
+  double s0 = 0.0, ds = 0.0;
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  double heading0 = 0.0, turn = 0.0;  // heading at the start and its change over the piece
+  double k0 = 0.0, k1 = 0.0, dk0 = 0.0, dk1 = 0.0;
+  double second0 = 0.0, second1 = 0.0;  // d²κ/ds² of the cubic at both ends (eq. 11b)
+
+  PathPiece(double s_0, double s_1, double x_0, double y_0, double x_1, double y_1, double h0, double h1,
+            double c0, double c1, double d0, double d1) noexcept
+      : s0(s_0), ds(s_1 - s_0), x0(x_0), y0(y_0), x1(x_1), y1(y_1), heading0(h0),
+        turn(angle_difference(h1, h0)), k0(c0), k1(c1), dk0(d0), dk1(d1) {
+    const double inv = 1.0 / (ds * ds);
+    second0 = (-6.0 * (k0 - k1) - ds * (4.0 * dk0 + 2.0 * dk1)) * inv;
+    second1 = (6.0 * (k0 - k1) + ds * (2.0 * dk0 + 4.0 * dk1)) * inv;
+  }
+  Trajectory::GridPoint at(double f) const noexcept {
+    const CubicAt k = cubic_hermite(k0, dk0, k1, dk1, ds, f);
+    const CubicAt h = cubic_hermite(0.0, k0, turn, k1, ds, f);
+    return {s0 + ds * f, x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, wrap_angle(heading0 + h.value),
+            k.value, h.slope, k.slope};
+  }
+  double curvature(double f) const noexcept { return cubic_hermite(k0, dk0, k1, dk1, ds, f).value; }
+  // d²κ/ds² of the cubic, linear in f.
+  double second(double f) const noexcept { return second0 + (second1 - second0) * f; }
+};
+
+// The path's arrays, read once.
+struct PathArrays {
+  std::span<const double> s, x, y, heading, curvature, dcurvature;
+  explicit PathArrays(const Path& p) noexcept
+      : s(p.s()), x(p.x()), y(p.y()), heading(p.heading()), curvature(p.curvature()), dcurvature(p.dcurvature()) {}
+  PathPiece piece(std::size_t i) const noexcept {
+    return {s[i], s[i + 1], x[i], y[i], x[i + 1], y[i + 1], heading[i], heading[i + 1],
+            curvature[i], curvature[i + 1], dcurvature[i], dcurvature[i + 1]};
+  }
+};
+
+// The step on a path segment that keeps the chord and margin losses of every limit that can bind
+// there below kGridLoss (eq. 14a).
+double grid_step(const PathPiece& p, const Constraints& c, double max_spacing) noexcept {
+  const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
+  const double sag = p.ds * p.ds * k2 / 8.0;
+  const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;                // |κ| bound
+  const double u_max = c.max_velocity * c.max_velocity;
+  double step = max_spacing;
+  // A limit C / h^p with h = base + scale |κ|, binding where |κ| exceeds `binds`. The square
+  // roots are taken only when the segment must be divided.
+  const auto limit = [&](double binds, double base, double scale, int power) {
+    if (!(k_hi > binds)) return;
+    const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
+    const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;  // |dκ/ds| bound
+    const double h = base + scale * std::max(k_lo, binds);
+    // Mid-point tangent (eq. 10a): loss p(p+1)/2 r² at the ends, r = |Δh| / 2h, so the step is
+    // 2 sqrt(loss / (p(p+1)/2)) h / (scale |dκ/ds|).
+    const double chord_sq = 8.0 * kGridLoss / (power * (power + 1)) * h * h;
+    const double along = scale * slope;
+    if (along * along * step * step > chord_sq) step = std::sqrt(chord_sq) / along;
+    // Margin: p d² |κ''| scale / 8 <= loss h.
+    const double margin_sq = 8.0 * kGridLoss * h / (power * scale * k2);
+    if (k2 > 0.0 && step * step > margin_sq) step = std::sqrt(margin_sq);
+  };
+  if (std::isfinite(c.max_centripetal_acceleration)) limit(c.max_centripetal_acceleration / u_max, 0.0, 1.0, 1);
+  if (std::isfinite(c.max_angular_velocity)) limit(c.max_angular_velocity / c.max_velocity, 0.0, 1.0, 2);
+  if (std::isfinite(c.max_wheel_speed) && c.track_width > 0.0) {
+    const double half = c.track_width / 2.0;
+    limit((c.max_wheel_speed / c.max_velocity - 1.0) / half, 1.0, half, 2);
+  }
+  return step;
+}
+
+}  // namespace
+
+Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing) {
+  const PathArrays arrays(path);
+  const auto ps = arrays.s;
+  const double model = 2.0 * path.curvature_tolerance();  // eq. 11: the builder's curve
   const std::size_t n = path.size();
   Grid g;
-  // Written by index into storage sized up front (grown if a long segment needs more).
-  std::size_t capacity = n + splits.size() + 16;
-  g.points.resize(capacity);
-  g.dcurvature.resize(capacity);
-  g.margin.resize(capacity);
-  std::size_t m = 0;
-  const auto ensure = [&](std::size_t more) {
-    if (m + more <= capacity) return;
-    capacity = 2 * (m + more);
-    g.points.resize(capacity);
-    g.dcurvature.resize(capacity);
-    g.margin.resize(capacity);
-  };
-  // The true curve leaves the chord of path segment i by up to σ(1-σ) Δs² |κ''| / 2 at fraction σ,
-  // with κ'' ≈ Δκ' / Δs (eq. 11): the margin of the grid segment that starts at node m - 1.
-  const auto set_margin = [&](std::size_t i, double a, double b) {
-    const double ds = ps[i + 1] - ps[i];
-    const double fa = (a - ps[i]) / ds;
-    const double fb = (b - ps[i]) / ds;
-    const double f = std::clamp(0.5, fa, fb);  // the point of [fa, fb] nearest the middle
-    g.margin[m - 1] = f * (1.0 - f) * ds * std::abs(pdk[i + 1] - pdk[i]) / 2.0;
-  };
-  // A point inside path segment i, interpolated as the path does.
-  const auto put_at = [&](std::size_t i, double s) {
-    set_margin(i, g.points[m - 1].s, s);
-    g.points[m] = interpolate(path, i, s);
-    const double f = (s - ps[i]) / (ps[i + 1] - ps[i]);
-    g.dcurvature[m] = pdk[i] + (pdk[i + 1] - pdk[i]) * f;
-    ++m;
-  };
-  // Points strictly inside (a, b) of path segment i, evenly spaced at most kMaxGridSpacing apart.
-  constexpr double kLongSegment = kMaxGridSpacing * (1.0 + 1e-9);  // a 5 mm step is not split
-  const auto subdivide = [&](std::size_t i, double a, double b) {
-    if (b - a <= kLongSegment) return;
-    const auto pieces = static_cast<std::size_t>(std::ceil((b - a) / kMaxGridSpacing));
-    ensure(pieces);
-    for (std::size_t q = 1; q < pieces; ++q) {
-      put_at(i, a + (b - a) * static_cast<double>(q) / static_cast<double>(pieces));
-    }
-  };
+  g.points.reserve(n + splits.size() + 16);
+  g.margin.reserve(n + splits.size() + 16);
+  g.dmargin.reserve(n + splits.size() + 16);
   std::size_t k = 0;
+  {
+    const PathPiece first = arrays.piece(0);
+    g.points.push_back({first.s0, first.x0, first.y0, first.heading0, first.k0, first.k0, first.dk0});
+  }
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    ensure(1);
-    if (m > 0) set_margin(i - 1, g.points[m - 1].s, ps[i]);
-    g.points[m] = {ps[i], px[i], py[i], ph[i], pk[i]};
-    g.dcurvature[m] = pdk[i];
-    ++m;
+    const PathPiece piece = arrays.piece(i);
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
+    const double step = grid_step(piece, c, max_spacing);
+    const auto pieces = step >= s1 - s0 ? std::size_t{1}
+                                        : static_cast<std::size_t>(std::clamp(std::ceil((s1 - s0) / step * (1.0 - 1e-12)), 1.0, 1e6));
     while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
-    const bool split_inside = k < splits.size() && splits[k] < s1 - kSnap;
-    const bool sign_change = pk[i] * pk[i + 1] < 0.0;
-    if (!split_inside && !sign_change && s1 - s0 <= kLongSegment) continue;  // the usual case
-    // Where the curvature changes sign |κ| is not linear: a node at its zero keeps it so (eq. 14).
-    double zero = s1;
-    if (sign_change) {
-      zero = s0 + (s1 - s0) * pk[i] / (pk[i] - pk[i + 1]);
-      if (!(zero > s0 + kSnap && zero < s1 - kSnap)) zero = s1;
-    }
-    double start = s0;
-    const auto split_at = [&](double p, bool is_zero) {
-      subdivide(i, start, p);
-      ensure(1);
-      put_at(i, p);
-      if (is_zero) g.points[m - 1].curvature = 0.0;  // exactly, so neither side sees a sign change
-      start = p;
+    double f_prev = 0.0;
+    double k2_prev = std::abs(piece.second0);
+    // Appends the node at fraction f and the margins of the grid segment that it ends (eq. 11):
+    // the cubic leaves the chord of its node values by at most d² max|κ''| / 8, its slope the
+    // chord slope by d max|κ''|; kModelMargin covers the analytic curve.
+    const auto put = [&](double f, bool zero) {
+      Trajectory::GridPoint p = f == 1.0 ? Trajectory::GridPoint{s1, piece.x1, piece.y1, arrays.heading[i + 1],
+                                                                   piece.k1, piece.k1, piece.dk1}
+                                         : piece.at(f);
+      if (zero) p.curvature = 0.0;
+      const double k2 = std::abs(f == 1.0 ? piece.second1 : piece.second(f));
+      const double k2max = std::max(k2_prev, k2);
+      const double d = p.s - g.points.back().s;
+      const double k_max = std::max(std::abs(g.points.back().curvature), std::abs(p.curvature));
+      g.margin.push_back(d * d * k2max / 8.0 + model * (1.0 + k_max));
+      g.dmargin.push_back(d * k2max);
+      g.points.push_back(p);
+      f_prev = f;
+      k2_prev = k2;
     };
-    while (k < splits.size() && splits[k] < s1 - kSnap) {
-      const double p = splits[k++];
-      if (zero < p - kSnap) {
-        split_at(zero, true);
-        zero = s1;
-      } else if (zero <= p + kSnap) {
-        zero = s1;  // the split point is the zero
+    // Where the curvature changes sign |κ| is not linear: a node at its zero keeps each side
+    // one-signed (eq. 14). Bisection on the cubic, then κ = 0 exactly.
+    const auto node = [&](double f) {
+      const double k_prev = g.points.back().curvature;
+      const double k_next = f == 1.0 ? piece.k1 : piece.curvature(f);
+      if (k_prev * k_next < 0.0) {
+        double lo = f_prev;
+        double hi = f;
+        for (int it = 0; it < 60 && (hi - lo) * piece.ds > 1e-10; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (piece.curvature(mid) * k_prev > 0.0 ? lo : hi) = mid;
+        }
+        const double zero = 0.5 * (lo + hi);
+        if ((zero - f_prev) * piece.ds > kSnap && (f - zero) * piece.ds > kSnap) put(zero, true);
       }
-      split_at(p, false);
+      put(f, false);
+    };
+    // Evenly spaced nodes merged with the split points inside (s0, s1).
+    std::size_t q = 1;
+    while (q <= pieces || (k < splits.size() && splits[k] < s1 - kSnap)) {
+      const double even = static_cast<double>(q) / static_cast<double>(pieces);
+      const bool split_next = k < splits.size() && splits[k] < s1 - kSnap &&
+                              (q > pieces || splits[k] < s0 + (s1 - s0) * even - kSnap);
+      if (split_next) {
+        node((splits[k++] - s0) / (s1 - s0));
+      } else {
+        if (k < splits.size() && std::abs(splits[k] - (s0 + (s1 - s0) * even)) <= kSnap) ++k;
+        node(q == pieces ? 1.0 : even);
+        ++q;
+      }
     }
-    if (zero < s1) split_at(zero, true);
-    subdivide(i, start, s1);
   }
-  ensure(1);
-  set_margin(n - 2, g.points[m - 1].s, ps[n - 1]);
-  g.points[m] = {ps[n - 1], px[n - 1], py[n - 1], ph[n - 1], pk[n - 1]};
-  g.dcurvature[m] = pdk[n - 1];
-  ++m;
-  g.points.resize(m);
-  g.dcurvature.resize(m);
-  g.margin.resize(m - 1);
   return g;
 }
 
@@ -347,38 +407,35 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   const bool has_lateral = lateral < kInf;
   const bool has_angular = omega2 < kInf;
   const bool has_wheel = wheel2 < kInf;
-  // The same chords as chord() (eq. 10), with one reciprocal per h instead of divisions per limit:
-  // at the end with the larger h the bound is C / h^p, at the other C / h^p (1 + p |Δh| / h).
+  // The same chords as chord() (eq. 10, 10a), inlined for the hot loop.
   for (std::size_t j = 0; j < segments; ++j) {
     const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);  // eq. 11
     const bool rising = h1 >= h0;  // the limits fall along the segment
     double b_low = u_max;   // bound at the end with the larger h
     double b_high = u_max;  // bound at the other end
-    if (has_lateral || has_angular) {
-      const double hmax = rising ? h1 : h0;
-      if (hmax > 0.0) {
-        const double inv = 1.0 / hmax;
-        const double stretch = std::abs(h1 - h0) * inv;
-        if (has_lateral) {
-          const double at = lateral * inv;
-          b_low = std::min(b_low, at);
-          b_high = std::min(b_high, at * (1.0 + stretch));
-        }
-        if (has_angular) {
-          const double at = omega2 * inv * inv;
-          b_low = std::min(b_low, at);
-          b_high = std::min(b_high, at * (1.0 + 2.0 * stretch));
-        }
+    // The tangent at the middle where h changes little (eq. 10a), else at the larger-h end (eq. 10).
+    const auto add = [&](double limit, double hmin, double hmax, int p) {
+      const double mid = 0.5 * (hmin + hmax);
+      const double inv = 1.0 / mid;
+      const double r = (hmax - hmin) * 0.5 * inv;
+      const double at = p == 1 ? limit * inv : limit * inv * inv;
+      if (p * r <= kMidTangent) {
+        b_low = std::min(b_low, at * (1.0 - p * r));
+        b_high = std::min(b_high, at * (1.0 + p * r));
+      } else {
+        const double inv_max = 1.0 / hmax;
+        const double at_max = p == 1 ? limit * inv_max : limit * inv_max * inv_max;
+        b_low = std::min(b_low, at_max);
+        b_high = std::min(b_high, at_max * (1.0 + p * (hmax - hmin) * inv_max));
       }
+    };
+    const double hmin = rising ? h0 : h1;
+    const double hmax = rising ? h1 : h0;
+    if (hmax > 0.0) {
+      if (has_lateral) add(lateral, hmin, hmax, 1);
+      if (has_angular) add(omega2, hmin, hmax, 2);
     }
-    if (has_wheel) {
-      const double w0 = 1.0 + h0 * half;
-      const double w1 = 1.0 + h1 * half;
-      const double inv = 1.0 / (rising ? w1 : w0);
-      const double at = wheel2 * inv * inv;
-      b_low = std::min(b_low, at);
-      b_high = std::min(b_high, at * (1.0 + 2.0 * std::abs(w1 - w0) * inv));
-    }
+    if (has_wheel) add(wheel2, 1.0 + hmin * half, 1.0 + hmax * half, 2);
     out.start[j] = rising ? b_high : b_low;
     out.end[j] = rising ? b_low : b_high;
   }

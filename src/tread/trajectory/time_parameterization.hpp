@@ -11,25 +11,34 @@
 
 namespace tread::detail {
 
-/** The arc-length grid the parameterization runs on: the path's samples plus split points. */
+/** The arc-length grid the parameterization runs on: the path's samples plus inserted nodes. */
 struct Grid {
-  std::vector<Trajectory::GridPoint> points;  // s, x, y, heading, curvature per node
-  std::vector<double> dcurvature;             // the path's dcurvature/ds per node, 1/m²
-  std::vector<double> margin;                 // curvature margin per segment, 1/m (eq. 11)
+  std::vector<Trajectory::GridPoint> points;  // the path's interpolation at each node
+  std::vector<double> margin;   // per segment: |κ - chord of the node values| bound, 1/m (eq. 11)
+  std::vector<double> dmargin;  // per segment: |dκ/ds - chord slope| bound, 1/m² (eq. 11)
   std::size_t size() const noexcept { return points.size(); }
   double s(std::size_t i) const noexcept { return points[i].s; }
   double curvature(std::size_t i) const noexcept { return points[i].curvature; }
 };
 
-/** Longest grid segment, meters; longer path segments are split evenly (eq. 14). */
-inline constexpr double kMaxGridSpacing = 0.005;
+/**
+ * Largest loss of u = v² the grid accepts where a velocity limit binds, relative, from the chord
+ * (eq. 10) and from the curvature margin (eq. 11) each (eq. 14a).
+ */
+inline constexpr double kGridLoss = 1e-3;
+
+/** Longest grid segment in the modes that keep a fine grid (jerk limit, wheel acceleration), m. */
+inline constexpr double kFineGridSpacing = 0.005;
 
 /**
- * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted and
- * segments longer than kMaxGridSpacing divided. Inserted points interpolate the path linearly, so
- * the grid describes exactly the same curve as the path.
+ * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted, each
+ * path segment divided evenly where a limit of c can bind so that the chord and margin losses
+ * stay below kGridLoss (and into steps of at most max_spacing), and a node at every zero of the
+ * curvature. Inserted points take the path's own interpolation, so the grid describes exactly
+ * the path's curve.
  */
-Grid build_grid(const Path& path, std::span<const double> splits);
+Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c,
+                double max_spacing);
 
 /** Which limit bounds the speed at a node (for diagnostics). */
 enum class LimitKind { none, max_velocity, velocity_zone, centripetal, angular, wheel_speed, jerk_hold };

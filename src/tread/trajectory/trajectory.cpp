@@ -41,7 +41,11 @@ void validate_against_path(const Constraints& c, const Path& path) {
 
 Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool reversed) {
   const std::vector<double> splits = zone_splits(c, path.length());
-  detail::Grid grid = detail::build_grid(path, splits);
+  // With wheel acceleration rows a segment's constant acceleration must serve both of its ends,
+  // so that mode keeps a fine grid; otherwise the grid is as coarse as the limits allow (eq. 14a).
+  const double spacing = std::isfinite(c.max_wheel_acceleration) ? detail::kFineGridSpacing
+                                                                  : std::numeric_limits<double>::infinity();
+  detail::Grid grid = detail::build_grid(path, splits, c, spacing);
   const detail::SegmentBounds bounds = detail::segment_bounds(grid, c);
   const std::size_t n = grid.size();
   detail::SolveInput in;
@@ -177,9 +181,13 @@ TrajectoryState Trajectory::sample_part(const Part& part, double t, std::size_t&
   const GridPoint& p1 = grid[g + 1];
   const double ds = p1.s - p0.s;
   const double f = std::clamp((s - p0.s) / ds, 0.0, 1.0);
-  const double kappa = p0.curvature + (p1.curvature - p0.curvature) * f;
-  const double dkappa = (p1.curvature - p0.curvature) / ds;
-  double heading = p0.heading + angle_difference(p1.heading, p0.heading) * f;
+  // The path's own interpolation (Path::sample_at_distance): the cubic Hermite of a node pair
+  // inside one path segment is that segment's cubic.
+  const CubicAt curve = cubic_hermite(p0.curvature, p0.dcurvature, p1.curvature, p1.dcurvature, ds, f);
+  const double kappa = curve.value;
+  const double dkappa = curve.slope;
+  const double turn = angle_difference(p1.heading, p0.heading);
+  double heading = wrap_angle(p0.heading + cubic_hermite(0.0, p0.dheading, turn, p1.dheading, ds, f).value);
   const double sign = part.reversed ? -1.0 : 1.0;
   if (part.reversed) heading += kPi;
 
@@ -210,6 +218,8 @@ TrajectoryState Trajectory::sample(double t) const noexcept {
 TrajectoryState Trajectory::sample(double t, std::size_t& hint) const noexcept {
   if (!(t > 0.0)) t = 0.0;
   if (parts_.size() == 1) return sample_part(parts_.front(), t, hint);
+  // The end exactly (t - t_offset could fall short of the last part's duration by rounding).
+  if (t >= duration_) return sample_part(parts_.back(), parts_.back().duration, hint);
   // The last part starting at or before t.
   std::size_t p = parts_.size() - 1;
   while (p > 0 && parts_[p].t_offset > t) --p;

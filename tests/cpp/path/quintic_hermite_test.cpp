@@ -73,8 +73,14 @@ TEST(QuinticHermite, StraightLineHasZeroCurvatureAndExactLength) {
     EXPECT_EQ(path.curvature()[i], 0.0);
     EXPECT_EQ(path.dcurvature()[i], 0.0);
     EXPECT_EQ(path.heading()[i], 0.0);
+    if (i > 0) {
+      EXPECT_LE(path.s()[i] - path.s()[i - 1], tread::kDefaultPathSpacing + 1e-12);
+    }
   }
-  EXPECT_EQ(path.size(), 1001u);  // 5 m every 5 mm
+  // Nothing bends, so only the largest step sets the count: 5 m / 0.1 m, a few more where the
+  // parameterization runs fast.
+  EXPECT_GE(path.size(), 51u);
+  EXPECT_LE(path.size(), 80u);
 }
 
 TEST(QuinticHermite, PassesThroughEveryPoseWithItsHeading) {
@@ -177,19 +183,53 @@ TEST(QuinticHermite, InteriorSecondDerivativesMinimizeJerkEnergy) {
   }
 }
 
-TEST(QuinticHermite, SamplesSitAtUniformExactArcLength) {
-  const Path path = Path::quintic(kMixed, {.spacing = 0.01});
-  const auto s = path.s();
-  const double step = s[1] - s[0];
-  EXPECT_LE(step, 0.01);
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    EXPECT_NEAR(s[i] - s[i - 1], step, 1e-12);
-    const double chord = std::hypot(path.x()[i] - path.x()[i - 1], path.y()[i] - path.y()[i - 1]);
-    // chord <= arc, and arc - chord ~ κ² ds³ / 24.
-    const double kappa = std::max(std::abs(path.curvature()[i]), std::abs(path.curvature()[i - 1]));
-    EXPECT_LE(chord, step + 1e-12);
-    EXPECT_GE(chord, step - kappa * kappa * step * step * step / 12 - 1e-12);
+TEST(QuinticHermite, AdaptiveSamplesKeepEveryGoalBetweenThem) {
+  // Dense points of the spline itself, at their arc length (adaptive quadrature from the knot),
+  // against the Path's interpolation there: position within the tolerance (plus the chord's
+  // along-track offset, second order), heading and curvature within the sampling goals.
+  for (const double tolerance : {5e-4, 1e-5}) {
+    const auto spline = QuinticHermiteSpline::through(kTightSlalom);
+    const Path path = spline.to_path(0.1, false, tolerance);
+    const auto s = path.s();
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const double step = s[i] - s[i - 1];
+      EXPECT_GT(step, 0.0);
+      EXPECT_LE(step, 0.1 + 1e-12);
+      const double chord = std::hypot(path.x()[i] - path.x()[i - 1], path.y()[i] - path.y()[i - 1]);
+      const double kappa = std::max(std::abs(path.curvature()[i]), std::abs(path.curvature()[i - 1])) + 0.5;
+      EXPECT_LE(chord, step + 1e-12);  // chord <= arc, and arc - chord ~ κ² ds³ / 24
+      EXPECT_GE(chord, step - kappa * kappa * step * step * step / 12 - 1e-12);
+    }
+    double worst_position = 0.0, worst_heading = 0.0, worst_curvature = 0.0;
+    for (std::size_t k = 0; k < spline.segment_count(); ++k) {
+      for (int j = 1; j < 2000; ++j) {
+        const double u = j / 2000.0;
+        const double at = path.knot_s()[k] + tread::arc_length(spline, k, 0.0, u);
+        const auto d = spline.evaluate(k, u);
+        const auto g = tread::curve_geometry(d);
+        const tread::PathSample p = path.sample_at_distance(at);
+        const auto nearest = path.closest(d.position);
+        worst_position = std::max(worst_position, nearest.distance);
+        worst_heading = std::max(worst_heading, std::abs(tread::angle_difference(p.heading, g.heading)));
+        worst_curvature = std::max(worst_curvature, std::abs(p.curvature - g.curvature) / (1.0 + std::abs(g.curvature)));
+      }
+    }
+    // The goals are checked at each step's middle, so allow a little over them elsewhere.
+    EXPECT_LE(worst_position, 1.05 * tolerance) << tolerance;
+    EXPECT_LE(worst_heading, 1.5e-5) << tolerance;
+    EXPECT_LE(worst_curvature, 1.5 * tread::kPathCurvatureTolerance) << tolerance;
+    EXPECT_DOUBLE_EQ(path.curvature_tolerance(), tread::kPathCurvatureTolerance);
   }
+  // A tighter tolerance means more samples; the arc length is the spline's.
+  const auto spline = QuinticHermiteSpline::through(kMixed);
+  const Path coarse = spline.to_path();
+  const Path fine = spline.to_path(0.1, false, 1e-6);
+  EXPECT_GT(fine.size(), 3 * coarse.size());
+  double length = 0.0;
+  for (std::size_t k = 0; k < spline.segment_count(); ++k) length += tread::arc_length(spline, k);
+  EXPECT_NEAR(coarse.length(), length, 1e-12);
+  EXPECT_NEAR(fine.length(), length, 1e-12);
+  EXPECT_EQ(message_of([&] { spline.to_path(0.1, false, 0.0); }), "tolerance must be finite and >= 1e-9 m, got 0");
 }
 
 TEST(QuinticHermite, AnalyticDcurvatureMatchesFiniteDifferences) {

@@ -104,9 +104,10 @@ TEST(TrajectoryErrors, StartVelocityThatCannotSlowDownInTimeNamesTheCorner) {
   c.track_width = 0.6;
   c.max_wheel_acceleration = 1.0;
   c.start_velocity = 1.5;
-  // The curvature jumps where the arc starts: the wheels change speed there in no time.
+  // The curvature jumps where the arc starts (within one 5 mm step of the path): the wheels
+  // change speed there in almost no time.
   EXPECT_EQ(generate_message(c),
-            "start_velocity must be <= 1.4171 m/s to slow down in time for the max_wheel_acceleration "
+            "start_velocity must be <= 1.4167 m/s to slow down in time for the max_wheel_acceleration "
             "limit at distance 1 m in waypoint segment 1 with max_deceleration 2.5 m/s² and "
             "max_wheel_acceleration 1 m/s², got 1.5");
 }
