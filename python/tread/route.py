@@ -192,6 +192,8 @@ def parse_route(document: Any, source: str = "<route>") -> Route:
         data: dict[str, Any] = {}
         if "spacing" in raw:
             data["spacing"] = raw["spacing"] * to_m
+        if "tolerance" in raw and raw["builder"] in ("quintic", "bezier"):
+            data["tolerance"] = raw["tolerance"] * to_m  # sampling tolerance (smoothed: convergence)
         if raw["builder"] == "quintic":
             _check_finite(raw["waypoints"], f"{where}.waypoints")
             data["poses"] = [(x * to_m, y * to_m, h * to_rad) for x, y, h in raw["waypoints"]]
@@ -268,7 +270,7 @@ def load_route(file: str | pathlib.Path) -> Route:
 
 
 def _build_quintic(data: dict[str, Any], reversed_: bool) -> "_core.Path":
-    kwargs = {k: data[k] for k in ("spacing", "tangent_scales") if k in data}
+    kwargs = {k: data[k] for k in ("spacing", "tolerance", "tangent_scales") if k in data}
     poses = data["poses"]
     if reversed_:
         # Waypoint headings are the robot's (as in WPILib); a reversed robot travels the other way.
@@ -277,7 +279,7 @@ def _build_quintic(data: dict[str, Any], reversed_: bool) -> "_core.Path":
 
 
 def _build_bezier(data: dict[str, Any], reversed_: bool) -> "_core.Path":
-    kwargs = {k: data[k] for k in ("spacing",) if k in data}
+    kwargs = {k: data[k] for k in ("spacing", "tolerance") if k in data}
     return _core.Path.bezier(data["points"], reversed=reversed_, **kwargs)
 
 

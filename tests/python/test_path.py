@@ -81,6 +81,29 @@ def test_closest_matches_brute_force_on_random_points():
         assert c.distance == pytest.approx(brute, abs=1e-12)
 
 
+def test_adaptive_sampling_follows_the_bends_and_the_tolerance():
+    poses = [(0, 0, 0), (1, 0.5, 0), (2, -0.5, 0), (3, 0, 0)]
+    path = tread.Path.quintic(poses)
+    steps = np.diff(path.s)
+    assert steps.max() <= tread.DEFAULT_PATH_SPACING + 1e-12
+    # Denser where it bends: the tightest steps sit where |curvature| is largest.
+    assert steps.min() < 0.5 * steps.max()
+    assert path.curvature_tolerance == tread.PATH_CURVATURE_TOLERANCE
+    # The curve's own points (a denser path) lie within the tolerance of the polyline.
+    dense = tread.Path.quintic(poses, tolerance=1e-6)
+    assert dense.size > 5 * path.size
+    worst = max(path.closest(x, y).distance for x, y in zip(dense.x, dense.y))
+    assert tread.DEFAULT_PATH_TOLERANCE * 0.2 < worst <= tread.DEFAULT_PATH_TOLERANCE * 1.05
+    # Between samples the curvature is the cubic Hermite of (curvature, dcurvature): close to
+    # the curve's at the dense path's samples.
+    for s, k in zip(dense.s[::7], dense.curvature[::7]):
+        assert path.sample(s).curvature == pytest.approx(k, abs=2 * tread.PATH_CURVATURE_TOLERANCE * (1 + abs(k)))
+    with pytest.raises(ValueError, match=r"tolerance must be finite and >= 1e-9 m, got 0"):
+        tread.Path.quintic(poses, tolerance=0)
+    with pytest.raises(ValueError, match=r"curvature_tolerance must be finite and >= 0, got -1"):
+        tread.Path.from_samples([0, 1], [0, 1], [0, 0], [0, 0], [0, 0], curvature_tolerance=-1)
+
+
 def test_closest_forward_and_circle_intersection():
     path = tread.Path.quintic([(0, 0, 0), (10, 0, 0)], spacing=0.01)
     start = int(np.searchsorted(path.s, 5.0))

@@ -29,6 +29,17 @@ def test_spacing_and_tolerance_take_the_length_unit():
     assert data["weight_smooth"] == 0.3
 
 
+def test_quintic_sampling_tolerance_takes_the_length_unit_and_reaches_the_builder():
+    doc = route(waypoints=[[0, 0, 0], [80, 40, 0]], tolerance=0.001, spacing=2)
+    doc["units"] = {"length": "in"}
+    spec = parse_route(doc).paths[0]
+    assert spec.data["tolerance"] == pytest.approx(0.0000254)
+    assert spec.data["spacing"] == pytest.approx(0.0508)
+    fine, coarse = spec.build(), parse_route(route(waypoints=[[0, 0, 0], [2.032, 1.016, 0]])).paths[0].build()
+    assert fine.size > 3 * coarse.size  # 25 µm instead of the default 0.5 mm
+    assert max(abs(d) for d in (fine.s[1:] - fine.s[:-1])) <= 0.0508 + 1e-12
+
+
 def test_unknown_field_names_the_path_and_field():
     with pytest.raises(RouteError, match=r"r.json: paths\[0\]: unknown field\(s\) \['wayponts'\]"):
         parse_route(route(wayponts=[]), "r.json")

@@ -251,20 +251,31 @@ struct PathPiece {
   double heading0 = 0.0, turn = 0.0;  // heading at the start and its change over the piece
   double k0 = 0.0, k1 = 0.0, dk0 = 0.0, dk1 = 0.0;
   double second0 = 0.0, second1 = 0.0;  // d²κ/ds² of the cubic at both ends (eq. 11b)
+  double inv_ds = 0.0;
 
   PathPiece(double s_0, double s_1, double x_0, double y_0, double x_1, double y_1, double h0, double h1,
             double c0, double c1, double d0, double d1) noexcept
       : s0(s_0), ds(s_1 - s_0), x0(x_0), y0(y_0), x1(x_1), y1(y_1), heading0(h0),
         turn(angle_difference(h1, h0)), k0(c0), k1(c1), dk0(d0), dk1(d1) {
-    const double inv = 1.0 / (ds * ds);
+    inv_ds = 1.0 / ds;
+    const double inv = inv_ds * inv_ds;
     second0 = (-6.0 * (k0 - k1) - ds * (4.0 * dk0 + 2.0 * dk1)) * inv;
     second1 = (6.0 * (k0 - k1) + ds * (2.0 * dk0 + 4.0 * dk1)) * inv;
   }
+  // cubic_hermite() of the curvature (with dκ/ds) and of the heading (with κ), sharing the basis.
   Trajectory::GridPoint at(double f) const noexcept {
-    const CubicAt k = cubic_hermite(k0, dk0, k1, dk1, ds, f);
-    const CubicAt h = cubic_hermite(0.0, k0, turn, k1, ds, f);
-    return {s0 + ds * f, x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, wrap_angle(heading0 + h.value),
-            k.value, h.slope, k.slope};
+    const double f2 = f * f;
+    const double f3 = f2 * f;
+    const double h00 = 2.0 * f3 - 3.0 * f2 + 1.0, h10 = (f3 - 2.0 * f2 + f) * ds;
+    const double h01 = 3.0 * f2 - 2.0 * f3, h11 = (f3 - f2) * ds;
+    const double g00 = 6.0 * (f2 - f) * inv_ds, g10 = 3.0 * f2 - 4.0 * f + 1.0, g11 = 3.0 * f2 - 2.0 * f;
+    return {s0 + ds * f,
+            x0 + (x1 - x0) * f,
+            y0 + (y1 - y0) * f,
+            wrap_angle(heading0 + h10 * k0 + h01 * turn + h11 * k1),
+            h00 * k0 + h10 * dk0 + h01 * k1 + h11 * dk1,
+            -g00 * turn + g10 * k0 + g11 * k1,
+            g00 * (k0 - k1) + g10 * dk0 + g11 * dk1};
   }
   double curvature(double f) const noexcept { return cubic_hermite(k0, dk0, k1, dk1, ds, f).value; }
   // d²κ/ds² of the cubic, linear in f.
@@ -281,6 +292,19 @@ struct PathArrays {
             curvature[i], curvature[i + 1], dcurvature[i], dcurvature[i + 1]};
   }
 };
+
+// How far |κ| of the path's cubic may rise above the chord of its node values ka, kb over a grid
+// segment of length d, where d²κ/ds² runs linearly from k2a to k2b (eq. 11): the cubic minus the
+// chord is -∫ G κ'' with a Green's function G >= 0 of integral <= d²/8, so only the part of κ''
+// that bends |κ| down (concave) lifts |κ| above the chord, unless the curve can cross zero.
+double curvature_margin(double ka, double kb, double k2a, double k2b, double d) noexcept {
+  const double bound = d * d / 8.0;
+  const double concave = std::max({0.0, -k2a, -k2b}) * bound;  // lifts κ above the chord
+  const double convex = std::max({0.0, k2a, k2b}) * bound;     // drops κ below it
+  if (ka >= 0.0 && kb >= 0.0) return std::min(ka, kb) >= convex ? concave : std::max(concave, convex);
+  if (ka <= 0.0 && kb <= 0.0) return -std::max(ka, kb) >= concave ? convex : std::max(concave, convex);
+  return std::max(concave, convex);
+}
 
 // The step on a path segment that keeps the chord and margin losses of every limit that can bind
 // there below kGridLoss (eq. 14a).
@@ -302,9 +326,12 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing) n
     const double chord_sq = 8.0 * kGridLoss / (power * (power + 1)) * h * h;
     const double along = scale * slope;
     if (along * along * step * step > chord_sq) step = std::sqrt(chord_sq) / along;
-    // Margin: p d² |κ''| scale / 8 <= loss h.
-    const double margin_sq = 8.0 * kGridLoss * h / (power * scale * k2);
-    if (k2 > 0.0 && step * step > margin_sq) step = std::sqrt(margin_sq);
+    // Margin: p d² |κ''| scale / 8 <= loss h, with only the bend that lifts |κ| (eq. 11).
+    const double bend = p.k0 >= 0.0 && p.k1 >= 0.0   ? std::max({0.0, -p.second0, -p.second1})
+                        : p.k0 <= 0.0 && p.k1 <= 0.0 ? std::max({0.0, p.second0, p.second1})
+                                                     : k2;
+    const double margin_sq = 8.0 * kGridLoss * h / (power * scale * bend);
+    if (bend > 0.0 && step * step > margin_sq) step = std::sqrt(margin_sq);
   };
   if (std::isfinite(c.max_centripetal_acceleration)) limit(c.max_centripetal_acceleration / u_max, 0.0, 1.0, 1);
   if (std::isfinite(c.max_angular_velocity)) limit(c.max_angular_velocity / c.max_velocity, 0.0, 1.0, 2);
@@ -322,10 +349,20 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   const auto ps = arrays.s;
   const double model = 2.0 * path.curvature_tolerance();  // eq. 11: the builder's curve
   const std::size_t n = path.size();
+  // Pieces per path segment first, so the grid's storage is reserved once (it can be large).
+  std::vector<std::size_t> counts(n - 1);
+  std::size_t total = splits.size() + 16;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double step = grid_step(arrays.piece(i), c, max_spacing);
+    const double ds = ps[i + 1] - ps[i];
+    counts[i] = step >= ds ? std::size_t{1}
+                           : static_cast<std::size_t>(std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0, 1e6));
+    total += counts[i] + 1;  // and room for a zero of the curvature
+  }
   Grid g;
-  g.points.reserve(n + splits.size() + 16);
-  g.margin.reserve(n + splits.size() + 16);
-  g.dmargin.reserve(n + splits.size() + 16);
+  g.points.reserve(total);
+  g.margin.reserve(total);
+  g.dmargin.reserve(total);
   std::size_t k = 0;
   {
     const PathPiece first = arrays.piece(0);
@@ -335,26 +372,18 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     const PathPiece piece = arrays.piece(i);
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
-    const double step = grid_step(piece, c, max_spacing);
-    const auto pieces = step >= s1 - s0 ? std::size_t{1}
-                                        : static_cast<std::size_t>(std::clamp(std::ceil((s1 - s0) / step * (1.0 - 1e-12)), 1.0, 1e6));
+    const std::size_t pieces = counts[i];
     while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     double f_prev = 0.0;
-    double k2_prev = std::abs(piece.second0);
-    // Appends the node at fraction f and the margins of the grid segment that it ends (eq. 11):
-    // the cubic leaves the chord of its node values by at most d² max|κ''| / 8, its slope the
-    // chord slope by d max|κ''|; kModelMargin covers the analytic curve.
-    const auto put = [&](double f, bool zero) {
-      Trajectory::GridPoint p = f == 1.0 ? Trajectory::GridPoint{s1, piece.x1, piece.y1, arrays.heading[i + 1],
-                                                                   piece.k1, piece.k1, piece.dk1}
-                                         : piece.at(f);
-      if (zero) p.curvature = 0.0;
-      const double k2 = std::abs(f == 1.0 ? piece.second1 : piece.second(f));
-      const double k2max = std::max(k2_prev, k2);
+    double k2_prev = piece.second0;
+    // Appends the node at fraction f and the margins of the grid segment that it ends (eq. 11).
+    const auto put = [&](double f, Trajectory::GridPoint p) {
+      const double k2 = f == 1.0 ? piece.second1 : piece.second(f);
       const double d = p.s - g.points.back().s;
-      const double k_max = std::max(std::abs(g.points.back().curvature), std::abs(p.curvature));
-      g.margin.push_back(d * d * k2max / 8.0 + model * (1.0 + k_max));
-      g.dmargin.push_back(d * k2max);
+      const double ka = g.points.back().curvature;
+      const double kb = p.curvature;
+      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + model * (1.0 + std::max(std::abs(ka), std::abs(kb))));
+      g.dmargin.push_back(d * std::max(std::abs(k2_prev), std::abs(k2)));
       g.points.push_back(p);
       f_prev = f;
       k2_prev = k2;
@@ -362,9 +391,11 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     // Where the curvature changes sign |κ| is not linear: a node at its zero keeps each side
     // one-signed (eq. 14). Bisection on the cubic, then κ = 0 exactly.
     const auto node = [&](double f) {
+      const Trajectory::GridPoint next = f == 1.0 ? Trajectory::GridPoint{s1, piece.x1, piece.y1, arrays.heading[i + 1],
+                                                                          piece.k1, piece.k1, piece.dk1}
+                                                  : piece.at(f);
       const double k_prev = g.points.back().curvature;
-      const double k_next = f == 1.0 ? piece.k1 : piece.curvature(f);
-      if (k_prev * k_next < 0.0) {
+      if (k_prev * next.curvature < 0.0) {
         double lo = f_prev;
         double hi = f;
         for (int it = 0; it < 60 && (hi - lo) * piece.ds > 1e-10; ++it) {
@@ -372,9 +403,13 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
           (piece.curvature(mid) * k_prev > 0.0 ? lo : hi) = mid;
         }
         const double zero = 0.5 * (lo + hi);
-        if ((zero - f_prev) * piece.ds > kSnap && (f - zero) * piece.ds > kSnap) put(zero, true);
+        if ((zero - f_prev) * piece.ds > kSnap && (f - zero) * piece.ds > kSnap) {
+          Trajectory::GridPoint p = piece.at(zero);
+          p.curvature = 0.0;
+          put(zero, p);
+        }
       }
-      put(f, false);
+      put(f, next);
     };
     // Evenly spaced nodes merged with the split points inside (s0, s1).
     std::size_t q = 1;
@@ -606,7 +641,7 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
                            const SegmentBounds* bounds, const std::vector<double>* node_bound) {
   const std::size_t n = grid.size();
   std::vector<Trajectory::Segment> segments;
-  segments.reserve(n + 16);
+  segments.reserve(n + n / 2 + 16);
   const double accel = c.max_acceleration;
   const double decel = c.deceleration();
   double t = 0.0;

@@ -25,7 +25,7 @@ struct Grid {
  * Largest loss of u = v² the grid accepts where a velocity limit binds, relative, from the chord
  * (eq. 10) and from the curvature margin (eq. 11) each (eq. 14a).
  */
-inline constexpr double kGridLoss = 1e-3;
+inline constexpr double kGridLoss = 2e-3;
 
 /** Longest grid segment in the modes that keep a fine grid (jerk limit, wheel acceleration), m. */
 inline constexpr double kFineGridSpacing = 0.005;

@@ -41,6 +41,28 @@ TEST(Trajectory, StraightLineTakesTheTrapezoidTime) {
   EXPECT_NEAR(trajectory.sample(0.6).acceleration, 2.5, 1e-12);
 }
 
+TEST(Trajectory, GridIsOnlyAsFineAsTheBindingLimitsNeed) {
+  // A straight line sampled every 10 cm: nothing bends, so the pieces are the path's segments
+  // (plus the two kinks of the trapezoid), and the time is still the exact trapezoid's.
+  const Path line = Path::quintic({{0.0, 0.0, 0.0}, {5.0, 0.0, 0.0}});
+  const Trajectory straight = Trajectory::generate(line, basic(3.0, 2.5));
+  EXPECT_LE(straight.size(), line.size() + 2);
+  EXPECT_NEAR(straight.duration(), 2.4 + 1.4 / 3.0, 1e-9);
+  // A slalom: with no limit that depends on the curvature the grid is the path's samples (plus
+  // a node at each of its 3 zeros of curvature, and the trapezoid's kinks); a binding
+  // centripetal limit divides the bends (eq. 14a), and the exact limit still holds.
+  const Path slalom = Path::quintic({{0.0, 0.0, 0.0}, {1.0, 0.5, 0.0}, {2.0, -0.5, 0.0}, {3.0, 0.0, 0.0}});
+  const Trajectory free = Trajectory::generate(slalom, basic(3.0, 2.5));
+  EXPECT_LE(free.size(), slalom.size() + 5);
+  Constraints c = basic(3.0, 2.5);
+  c.max_centripetal_acceleration = 2.0;
+  const Trajectory bound = Trajectory::generate(slalom, c);
+  EXPECT_GT(bound.size(), slalom.size() + 10);
+  const Violations v = check(bound, slalom, c, 1e-3);
+  EXPECT_LT(v.centripetal, 1e-9);
+  EXPECT_LT(v.geometry, 1e-9);
+}
+
 TEST(Trajectory, ShortLineMakesATriangleWithSeparateDeceleration) {
   const Path path = make_path({line_piece(2.0)});
   Constraints c = basic(3.0, 2.0);
