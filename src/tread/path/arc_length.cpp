@@ -215,7 +215,7 @@ Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool rever
 
 namespace {
 
-// The cusp scan (eq. C1 of docs/paths.md): |r'| at kScan + 1 points per segment; a local minimum
+// The cusp scan (docs/paths.md, "Cusps"): |r'| at kScan + 1 points per segment; a local minimum
 // below kSuspect × the segment's length is refined by golden-section search. A minimum the scan
 // could miss between points would need |r'| to change by kSuspect L within 1/(2 kScan) of u.
 constexpr int kScan = 128;

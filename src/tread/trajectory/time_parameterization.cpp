@@ -244,13 +244,13 @@ void add_times(const Grid& g, Plan& plan) {
 namespace {
 
 // The path's interpolation on one of its segments [s0, s0 + ds] (Path::sample_at_distance):
-// position linear, heading and curvature cubic Hermite (eq. 11a).
+// position linear, heading and curvature cubic Hermite (eq. 1).
 struct PathPiece {
   double s0 = 0.0, ds = 0.0;
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
   double heading0 = 0.0, turn = 0.0;  // heading at the start and its change over the piece
   double k0 = 0.0, k1 = 0.0, dk0 = 0.0, dk1 = 0.0;
-  double second0 = 0.0, second1 = 0.0;  // d²κ/ds² of the cubic at both ends (eq. 11b)
+  double second0 = 0.0, second1 = 0.0;  // d²κ/ds² of the cubic at both ends (eq. 11)
   double inv_ds = 0.0;
 
   PathPiece(double s_0, double s_1, double x_0, double y_0, double x_1, double y_1, double h0, double h1,
