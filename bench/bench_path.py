@@ -1,12 +1,14 @@
 """Path building: tread's quintic builder vs WPILib's spline generation, same poses, same run.
 
 For each reference path of shared/reference/scenarios.json (`paths[*].poses`):
-  - tread: Path.quintic(poses) (curvature-continuous quintic Hermite, exact arc-length samples every
-    5 mm), and the same at WPILib's sample density (spacing = length / WPILib's point count);
+  - tread: Path.quintic(poses) (curvature-continuous quintic Hermite, adaptive samples at exact arc
+    length, default spacing and tolerance);
   - WPILib (robotpy-wpimath): SplineHelper.quinticSplinesFromWaypoints + optimizeCurvature (what
     TrajectoryGenerator does) + SplineParameterizer.parameterize on every spline.
 Each is timed `repeat` times; the table shows medians and the ratio of medians (tread / WPILib;
-below 1 means tread is faster), plus the largest curvature jump at an interior waypoint for each.
+below 1 means tread is faster), how far each library's polyline (its points joined by chords, as
+both interpolate poses) strays from its own spline (2,000 points per spline segment, each
+projected on the polyline), and the largest curvature jump at an interior waypoint for each.
 
     python bench/bench_path.py [--quick] [--repeat N]
 """
@@ -39,6 +41,39 @@ def wpilib_knot_jump(splines):
     return max(jumps, default=0.0)
 
 
+def polyline_of(xs, ys):
+    """A tread.Path through points (chord-length s), only for its exact polyline distance."""
+    s, kept_x, kept_y = [0.0], [xs[0]], [ys[0]]
+    for x, y in zip(xs[1:], ys[1:]):
+        step = math.hypot(x - kept_x[-1], y - kept_y[-1])
+        if step > 1e-9:  # WPILib repeats each joint: the end of one spline and the start of the next
+            s.append(s[-1] + step)
+            kept_x.append(x)
+            kept_y.append(y)
+    zeros = [0.0] * len(s)
+    return tread.Path.from_samples(s, kept_x, kept_y, zeros, zeros)
+
+
+def wpilib_deviation(splines, points, per_segment=2000):
+    line = polyline_of([p.X() for p, _ in points], [p.Y() for p, _ in points])
+    worst = 0.0
+    for spline in splines:
+        for j in range(per_segment + 1):
+            pose, _ = spline.getPoint(j / per_segment)
+            worst = max(worst, line.closest(pose.X(), pose.Y()).distance)
+    return worst
+
+
+def tread_deviation(poses, path, per_segment=2000):
+    spline = tread.QuinticHermiteSpline.through(poses)
+    worst = 0.0
+    for k in range(spline.segment_count):
+        for j in range(per_segment + 1):
+            d = spline.evaluate(k, j / per_segment)
+            worst = max(worst, path.closest(d.position.x, d.position.y).distance)
+    return worst
+
+
 def tread_knot_jump(spline):
     def curvature(segment, u):
         d = spline.evaluate(segment, u)
@@ -63,10 +98,8 @@ def main(argv=None):
         wp_poses = [Pose2d(x, y, Rotation2d(h)) for x, y, h in poses]
         splines, points = wpilib_build(wp_poses)
         path = tread.Path.quintic(poses)
-        sparse_spacing = path.length / max(len(points) - 1, 1)
         t_wpilib = median_seconds(lambda: wpilib_build(wp_poses), repeat)
         t_tread = median_seconds(lambda: tread.Path.quintic(poses), repeat)
-        t_sparse = median_seconds(lambda: tread.Path.quintic(poses, spacing=sparse_spacing), repeat)
         rows.append(
             (
                 case["id"],
@@ -74,30 +107,37 @@ def main(argv=None):
                 len(path),
                 t_tread * 1e6,
                 len(points),
-                t_sparse * 1e6,
                 t_wpilib * 1e6,
                 t_tread / t_wpilib,
-                t_sparse / t_wpilib,
+                tread_deviation(poses, path) * 1e3,
+                wpilib_deviation(splines, points) * 1e3,
                 tread_knot_jump(tread.QuinticHermiteSpline.through(poses)),
                 wpilib_knot_jump(splines),
             )
         )
 
     print("## Path building (quintic splines)\n")
-    print(f"Medians of {repeat} runs per cell (µs); ratio = tread / WPILib (< 1: tread faster). tread samples "
-          "every 5 mm at exact arc length; WPILib's SplineParameterizer is adaptive and sparser, so the "
-          "same-density column gives tread WPILib's point count.\n")
+    print(f"Medians of {repeat} runs per cell (µs); ratio = tread / WPILib (< 1: tread faster). Both sample "
+          "adaptively: tread keeps its polyline within 0.5 mm of its spline (and heading and curvature, "
+          "interpolated by cubic Hermite, within 1e-5 rad and 2e-5 (1 + |k|) 1/m); WPILib's "
+          "SplineParameterizer bounds its steps to 12.7 cm, 1.27 mm across and 0.087 rad. The deviation "
+          "columns are measured: the farthest of 2,000 points per spline segment from the library's "
+          "polyline.\n")
     print(
-        "| path | poses | tread samples (5 mm) | tread µs | WPILib points | tread at WPILib density µs "
-        "| WPILib µs | ratio (5 mm) | ratio (same density) | max κ jump at a knot, tread (1/m) "
-        "| max κ jump at a knot, WPILib (1/m) |"
+        "| path | poses | tread samples | tread µs | WPILib points | WPILib µs | ratio "
+        "| tread polyline deviation (mm) | WPILib polyline deviation (mm) "
+        "| max κ jump at a knot, tread (1/m) | max κ jump at a knot, WPILib (1/m) |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
         print(
-            f"| {r[0]} | {r[1]} | {r[2]} | {r[3]:.1f} | {r[4]} | {r[5]:.1f} | {r[6]:.1f} | {r[7]:.2f} | {r[8]:.2f} "
+            f"| {r[0]} | {r[1]} | {r[2]} | {r[3]:.1f} | {r[4]} | {r[5]:.1f} | {r[6]:.2f} | {r[7]:.3f} | {r[8]:.3f} "
             f"| {r[9]:.1e} | {r[10]:.3f} |"
         )
+    ratios = sorted(r[6] for r in rows)
+    print(f"\nMedian ratio {(ratios[3] + ratios[4]) / 2 if len(ratios) == 8 else ratios[len(ratios) // 2]:.2f} "
+          f"(tread {1 / ratios[-1]:.1f}x to {1 / ratios[0]:.1f}x faster); polyline deviation tread "
+          f"<= {max(r[7] for r in rows):.3f} mm, WPILib <= {max(r[8] for r in rows):.3f} mm.")
     return 0
 
 

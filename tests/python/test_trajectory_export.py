@@ -79,11 +79,19 @@ def test_wpimath_reads_back_what_we_write(trajectory):
         assert states[i].pose.X() == pytest.approx(ours.x, abs=1e-12)
         assert states[i].pose.rotation().radians() == pytest.approx(ours.heading, abs=1e-12)
         assert states[i].curvature == pytest.approx(ours.curvature, abs=1e-12)
-    # Between states WPILib's own interpolation stays on tread's motion.
+    # Between states WPILib's own interpolation stays on tread's motion: it carries the state's
+    # acceleration (the step's mean, so it lands on the next state) over the step, so its speed
+    # is off by at most how far tread's acceleration strays from that mean, times the time since
+    # the state.
     for t in np.linspace(0.0, trajectory.duration, 37):
         theirs = loaded.sample(float(t))
         ours = trajectory.sample(float(t))
-        assert theirs.velocity == pytest.approx(ours.velocity, abs=1e-3)
+        i = min(int(np.searchsorted(times, t, side="right")) - 1, len(times) - 2)
+        start, end = float(times[i]), float(times[i + 1])
+        inside = trajectory.sample_many(np.linspace(start, end, 101))
+        mean = (inside["velocity"][-1] - inside["velocity"][0]) / (end - start)
+        bound = float(np.max(np.abs(inside["acceleration"] - mean))) * (t - start)
+        assert abs(theirs.velocity - ours.velocity) <= bound + 1e-9
         assert math.hypot(theirs.pose.X() - ours.x, theirs.pose.Y() - ours.y) < 2e-3
 
 

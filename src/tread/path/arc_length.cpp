@@ -69,11 +69,11 @@ double arc_length(const ParametricCurve& curve, std::size_t segment, double u0, 
 
 namespace {
 
-// Accuracy goals of the sampling besides the caller's position tolerance (docs/paths.md,
-// "Adaptive sampling"): the Path's heading (linear) and curvature (cubic Hermite on κ, dκ/ds)
-// between samples, checked against the curve at each step's middle.
+// Accuracy goals of the sampling besides the caller's position tolerance and
+// kPathCurvatureTolerance (docs/paths.md, "Adaptive sampling"): the Path's heading between
+// samples (cubic Hermite on heading and κ), checked against the curve at each step's middle.
 constexpr double kHeadingTolerance = 1e-5;  // rad
-constexpr int kMaxDepth = 40;                 // halvings of one initial step
+constexpr int kMaxDepth = 40;               // halvings of one initial step
 
 /** One sample candidate: parameter, arc length and the curve's state there. */
 struct Node {
@@ -114,8 +114,8 @@ struct Sampler {
   }
 
   /**
-   * True when the Path's interpolation between a and b (linear position and heading, cubic
-   * Hermite curvature) is within the goals at the curve's point m between them (eq. A1-A3).
+   * True when the Path's interpolation between a and b (linear position, cubic Hermite heading
+   * and curvature) is within the goals at the curve's point m between them (eq. A1-A3).
    */
   static bool close_enough(const Node& a, const Node& m, const Node& b, double spacing, double tolerance) noexcept {
     const double ds = b.s - a.s;
