@@ -74,6 +74,9 @@ namespace {
 // samples (cubic Hermite on heading and κ), checked against the curve at each step's middle.
 constexpr double kHeadingTolerance = 1e-5;  // rad
 constexpr int kMaxDepth = 40;               // halvings of one initial step
+// Steps this short are not halved again, m: next to a control point on its anchor the curvature
+// grows like s^(-1/2) toward the stalled end, so its goal cannot be met there by any step.
+constexpr double kMinStep = 1e-6;
 
 /** One sample candidate: parameter, arc length and the curve's state there. */
 struct Node {
@@ -81,19 +84,35 @@ struct Node {
   double s = 0.0;
   Vec2 position;
   CurveGeometry g;
+  bool stalled = false;  // |r'| vanishes here (a control point on its anchor)
 };
 
+// Arc length, as a fraction of the segment's, over which a stalled end is taken as one step.
+constexpr double kStallZone = 1e-4;
+
 template <class Curve>
-Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall) noexcept {
+Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone) noexcept {
   const CurveDerivatives d = curve.evaluate(k, u);
-  // A zero-length control handle stops the parameterization (not the curve) at a segment end:
-  // take heading and curvature a hair inside, where they converge to the end's limit values.
-  const bool stalled = !(d.d1.squared_norm() > stall * stall);
   Node n;
   n.u = u;
   n.s = s;
   n.position = d.position;
-  n.g = curve_geometry(stalled ? curve.evaluate(k, u < 0.5 ? u + 1e-7 : u - 1e-7) : d);
+  n.stalled = !(d.d1.squared_norm() > stall * stall);
+  if (!n.stalled) {
+    n.g = curve_geometry(d);
+    return n;
+  }
+  // A zero-length control handle stops the parameterization at a segment end. The heading
+  // converges there (taken a hair inside); the curvature in general grows like s^(-1/2)
+  // (|r'| ~ t, r' x r'' ~ t², t the parameter distance): the curve's last stall_zone meters are
+  // one step, and the curvature is taken at its far side, t = sqrt(2 stall_zone / |r''|), with a
+  // zero slope.
+  const double inside = u < 0.5 ? 1.0 : -1.0;
+  n.g = curve_geometry(curve.evaluate(k, u + inside * 1e-7));
+  const double bend = std::sqrt(d.d2.squared_norm());
+  const double t = bend > 0.0 ? std::clamp(std::sqrt(2.0 * stall_zone / bend), 1e-7, 0.01) : 1e-7;
+  n.g.curvature = curve_geometry(curve.evaluate(k, u + inside * t)).curvature;
+  n.g.dcurvature = 0.0;
   return n;
 }
 
@@ -101,7 +120,8 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
 struct Sampler {
   double spacing = 0.0;
   double tolerance = 0.0;
-  double stall = 0.0;
+  double stall = 0.0;       // |r'| below this is a stalled end, m per unit u
+  double stall_zone = 0.0;  // the step at a stalled end, m
   PathSamples* out = nullptr;
 
   void put(const Node& n) const {
@@ -143,8 +163,9 @@ struct Sampler {
       const double right = step_length(speed, um, b.u);
       sm = left > 0.0 && right > 0.0 ? a.s + (b.s - a.s) * left / (left + right) : 0.5 * (a.s + b.s);
     }
-    const Node m = node_at(curve, k, um, sm, stall);
-    if (depth >= kMaxDepth || close_enough(a, m, b, spacing, tolerance)) {
+    const Node m = node_at(curve, k, um, sm, stall, stall_zone);
+    const bool at_stall = (a.stalled || b.stalled) && b.s - a.s <= 2.0 * stall_zone;
+    if (depth >= kMaxDepth || b.s - a.s <= kMinStep || at_stall || close_enough(a, m, b, spacing, tolerance)) {
       put(b);
       return;
     }
@@ -180,9 +201,10 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
   for (std::vector<double>* v : {&out.s, &out.x, &out.y, &out.heading, &out.curvature, &out.dcurvature}) {
     v->reserve(expected);
   }
-  Sampler sampler{spacing, tolerance, 0.0, &out};
+  Sampler sampler{spacing, tolerance, 0.0, 0.0, &out};
   for (std::size_t k = 0; k < segments; ++k) {
     sampler.stall = 1e-9 * std::max(segment_length[k], 1e-300);
+    sampler.stall_zone = kStallZone * segment_length[k];
     const Speed<Curve> speed{&curve, k};
     // Initial steps even in u, enough that the fastest part of the segment (|r'| at 9 points,
     // +10 %) takes steps of at most spacing, then halved as needed.
@@ -190,11 +212,11 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
     for (int q = 0; q <= 8; ++q) fastest = std::max(fastest, speed(q / 8.0));
     const auto steps = static_cast<std::size_t>(
         std::clamp(std::ceil(1.1 * fastest / spacing), 1.0, std::ceil(4.0 * segment_length[k] / spacing) + 1.0));
-    Node a = node_at(curve, k, 0.0, knot_s[k], sampler.stall);
+    Node a = node_at(curve, k, 0.0, knot_s[k], sampler.stall, sampler.stall_zone);
     if (k == 0) sampler.put(a);
     for (std::size_t j = 1; j <= steps; ++j) {
       const double u = j == steps ? 1.0 : static_cast<double>(j) / static_cast<double>(steps);
-      const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u), sampler.stall);
+      const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u), sampler.stall, sampler.stall_zone);
       sampler.emit(curve, k, a, b, 0);
       a = b;
     }

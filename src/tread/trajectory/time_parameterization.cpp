@@ -151,10 +151,13 @@ struct Line {
   double a, b, c;  // a u0 + b u1 <= c on one segment
 };
 
+// Rows per segment: 2 tangential (eq. 6) and 16 for the wheels (eq. 12a).
+constexpr std::size_t kMaxRows = 18;
+using Rows = std::array<Line, kMaxRows>;
+
 // The rows of segment j: tangential acceleration (eq. 6) and, when enabled, the wheel
-// acceleration of both wheels at both ends (eq. 12). Returns the number of rows.
-std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, double decel,
-                         std::array<Line, 10>& rows) {
+// acceleration of both wheels at both ends (eq. 12, 12a). Returns the number of rows.
+std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, double decel, Rows& rows) {
   const Grid& g = *in.grid;
   const double ds = g.s(j + 1) - g.s(j);
   rows[0] = {-1.0, 1.0, 2.0 * accel * ds};
@@ -165,10 +168,11 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
   const double half = c.track_width / 2.0;
   const double dk = (g.curvature(j + 1) - g.curvature(j)) / ds;
   // The path's cubic curvature leaves the chord by g.margin[j] and its slope by g.dmargin[j]
-  // (eq. 11): |a| margin w/2 <= max(accel, decel) margin w/2 and u dmargin w/2 <= (u0 + u1)
-  // dmargin w/2 cover both (eq. 12a).
+  // (eq. 11): |a| margin w/2 = |u1 - u0| margin w / (4 ds), taken with both signs of u1 - u0, and
+  // u dmargin w/2 <= (u0 + u1) dmargin w/2 cover both (eq. 12a). At u0 = u1 = 0 every row holds.
   const double spread = g.dmargin[j] * half;
-  const double limit = c.max_wheel_acceleration - std::max(accel, decel) * g.margin[j] * half;
+  const double lift = g.margin[j] * half / (2.0 * ds);
+  const double limit = c.max_wheel_acceleration;
   for (const double side : {-1.0, 1.0}) {
     for (int e = 0; e < 2; ++e) {
       const double k = g.curvature(j + static_cast<std::size_t>(e));
@@ -176,8 +180,10 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
       const double q = side * dk * half;
       const double alpha = -ce / (2.0 * ds) + (e == 0 ? q : 0.0);
       const double beta = ce / (2.0 * ds) + (e == 1 ? q : 0.0);
-      rows[n++] = {alpha + spread, beta + spread, limit};
-      rows[n++] = {-alpha + spread, -beta + spread, limit};
+      for (const double sign : {-1.0, 1.0}) {
+        rows[n++] = {alpha + spread + sign * lift, beta + spread - sign * lift, limit};
+        rows[n++] = {-alpha + spread + sign * lift, -beta + spread - sign * lift, limit};
+      }
     }
   }
   return n;
@@ -185,8 +191,8 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
 
 // Largest u0 >= 0 such that some u1 in [0, h1] satisfies every row (Fourier-Motzkin, eq. 13).
 double controllable_max(std::span<const Line> rows, double h1, double bound) noexcept {
-  std::array<std::pair<double, double>, 11> upper{};
-  std::array<std::pair<double, double>, 11> lower{};
+  std::array<std::pair<double, double>, kMaxRows + 1> upper{};
+  std::array<std::pair<double, double>, kMaxRows + 1> lower{};
   std::size_t nu = 0;
   std::size_t nl = 0;
   upper[nu++] = {h1, 0.0};
@@ -221,7 +227,7 @@ double reachable_max(std::span<const Line> rows, double u0, double h1) noexcept 
       lo = std::max(lo, (r.c - r.a * u0) / r.b);
     }
   }
-  return hi >= lo ? hi : lo;
+  return std::min(hi >= lo ? hi : lo, h1);  // lo > hi only by rounding
 }
 
 }  // namespace
@@ -356,8 +362,19 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     const double step = grid_step(arrays.piece(i), c, max_spacing);
     const double ds = ps[i + 1] - ps[i];
     counts[i] = step >= ds ? std::size_t{1}
-                           : static_cast<std::size_t>(std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0, 1e6));
+                           : static_cast<std::size_t>(std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0,
+                                                                 static_cast<double>(kMaxPiecesPerSegment)));
     total += counts[i] + 1;  // and room for a zero of the curvature
+  }
+  if (total > kMaxGridNodes) {
+    // A curvature that swings wildly everywhere: coarser than kGridLoss asks (the margins keep
+    // every limit; only optimality suffers), so that memory stays bounded.
+    const double scale = static_cast<double>(kMaxGridNodes) / static_cast<double>(total);
+    total = splits.size() + 16;
+    for (std::size_t& count : counts) {
+      count = std::max<std::size_t>(1, static_cast<std::size_t>(static_cast<double>(count) * scale));
+      total += count + 1;
+    }
   }
   Grid g;
   g.points.reserve(total);
@@ -376,17 +393,22 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     double f_prev = 0.0;
     double k2_prev = piece.second0;
-    // Appends the node at fraction f and the margins of the grid segment that it ends (eq. 11).
-    const auto put = [&](double f, Trajectory::GridPoint p) {
+    double forced_prev = 0.0;  // |κ| the previous node's curvature was moved by to make it 0
+    // Appends the node at fraction f and the margins of the grid segment that it ends (eq. 11);
+    // a node whose curvature was set to 0 adds how far it moved to both of its segments.
+    const auto put = [&](double f, Trajectory::GridPoint p, double forced) {
       const double k2 = f == 1.0 ? piece.second1 : piece.second(f);
       const double d = p.s - g.points.back().s;
       const double ka = g.points.back().curvature;
       const double kb = p.curvature;
-      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + model * (1.0 + std::max(std::abs(ka), std::abs(kb))));
-      g.dmargin.push_back(d * std::max(std::abs(k2_prev), std::abs(k2)));
+      const double moved = forced + forced_prev;
+      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved +
+                         model * (1.0 + std::max(std::abs(ka), std::abs(kb))));
+      g.dmargin.push_back(d * std::max(std::abs(k2_prev), std::abs(k2)) + moved / d);
       g.points.push_back(p);
       f_prev = f;
       k2_prev = k2;
+      forced_prev = forced;
     };
     // Where the curvature changes sign |κ| is not linear: a node at its zero keeps each side
     // one-signed (eq. 14). Bisection on the cubic, then κ = 0 exactly.
@@ -398,18 +420,20 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       if (k_prev * next.curvature < 0.0) {
         double lo = f_prev;
         double hi = f;
-        for (int it = 0; it < 60 && (hi - lo) * piece.ds > 1e-10; ++it) {
+        for (int it = 0; it < 64; ++it) {  // to the last bit of f
           const double mid = 0.5 * (lo + hi);
+          if (!(mid > lo && mid < hi)) break;
           (piece.curvature(mid) * k_prev > 0.0 ? lo : hi) = mid;
         }
         const double zero = 0.5 * (lo + hi);
         if ((zero - f_prev) * piece.ds > kSnap && (f - zero) * piece.ds > kSnap) {
           Trajectory::GridPoint p = piece.at(zero);
+          const double forced = std::abs(p.curvature);
           p.curvature = 0.0;
-          put(zero, p);
+          put(zero, p, forced);
         }
       }
-      put(f, next);
+      put(f, next, 0.0);
     };
     // Evenly spaced nodes merged with the split points inside (s0, s1).
     std::size_t q = 1;
@@ -527,7 +551,7 @@ Plan solve(const SolveInput& in) {
   // Backward pass: h[i] is the largest u at node i from which the end is still reachable (eq. 7).
   std::vector<double> h(n);
   h[last] = std::min(bound[last], u_end);
-  std::array<Line, 10> rows{};
+  Rows rows{};
   if (!in.wheel_acceleration_rows) {
     for (std::size_t j = last; j-- > 0;) {
       h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel(j) * (g.s(j + 1) - g.s(j)));

@@ -27,6 +27,15 @@ struct Grid {
  */
 inline constexpr double kGridLoss = 2e-3;
 
+/**
+ * Most pieces one path segment is divided into: beyond, the curvature varies so fast (a
+ * singular end, wild from_samples data) that finer steps buy nothing; the margins keep the limits.
+ */
+inline constexpr std::size_t kMaxPiecesPerSegment = 256;
+
+/** Most nodes a grid takes (bounded memory); beyond it the steps are coarser than kGridLoss. */
+inline constexpr std::size_t kMaxGridNodes = 1'000'000;
+
 /** Longest grid segment in the modes that keep a fine grid (jerk limit, wheel acceleration), m. */
 inline constexpr double kFineGridSpacing = 0.005;
 

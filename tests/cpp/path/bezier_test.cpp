@@ -200,6 +200,31 @@ TEST(CubicBezier, AcceptsAControlPointOnItsAnchor) {
   EXPECT_NEAR(path.length(), simpson / (3.0 * n), 1e-9);
 }
 
+TEST(CubicBezier, StalledEndsAreOneShortStepWithBoundedCurvature) {
+  // A control point on the anchor at a segment's end: there |r'| ~ t and r' x r'' ~ t², so the
+  // curvature grows like s^(-1/2) and no step meets the curvature goal. The last 1e-4 of the
+  // segment is one step, its curvature taken at the far side (and a zero slope), so the path
+  // stays small and its curvature finite. (Before: 40 halvings per step, then equal arc lengths.)
+  const std::vector<std::vector<Vec2>> cases = {
+      {{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}, {2.0, 0.0}},
+      {{0.0, 0.0}, {0.0, 0.0}, {1.0, 0.001}, {1.0, 0.001}},
+      {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {1.0, 1.0}, {1.0, 1.0}, {2.0, 2.0}, {3.0, 1.0}},
+      {{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}}};
+  for (const auto& points : cases) {
+    const Path path = Path::bezier(points);
+    EXPECT_LT(path.size(), 400u);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      EXPECT_LT(std::abs(path.curvature()[i]), 50.0) << i;
+      EXPECT_TRUE(std::isfinite(path.dcurvature()[i])) << i;
+    }
+    // The samples are still on the curve's arc length: the chords never exceed the steps.
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const double chord = std::hypot(path.x()[i] - path.x()[i - 1], path.y()[i] - path.y()[i - 1]);
+      EXPECT_LE(chord, path.s()[i] - path.s()[i - 1] + 1e-12);
+    }
+  }
+}
+
 TEST(CubicBezier, KeepsAKinkAsAHeadingJumpAtTheAnchor) {
   // A 90-degree corner between two straight segments (a path.jerryio polyline).
   const Path path = Path::bezier(

@@ -63,6 +63,71 @@ TEST(Trajectory, GridIsOnlyAsFineAsTheBindingLimitsNeed) {
   EXPECT_LT(v.geometry, 1e-9);
 }
 
+TEST(Trajectory, WheelAccelerationHoldsAtAZeroOfTheCurvatureNextToANode) {
+  // Curvature linear through zero 1.4e-9 m before a grid node (0.05 m): the zero's node is placed
+  // to the last bit and the curvature it was moved by is kept in both segments' margins, so the
+  // chord slope over the 1e-9 m segment cannot break the wheel rows (eq. 12a).
+  tread::PathSamples samples;
+  samples.s = {0.0, 0.1};
+  samples.x = {0.0, 0.1};
+  samples.y = {0.0, 0.0};
+  samples.curvature = {-50.0 + 1.42e-6, 50.0 + 1.42e-6};
+  samples.dcurvature = {1000.0, 1000.0};
+  samples.heading = {0.0, 0.1 * (samples.curvature[0] + samples.curvature[1]) / 2.0};
+  const Path path = Path::from_samples(samples);
+  Constraints c = basic(1.0, 2.0);
+  c.track_width = 0.3;
+  c.max_wheel_acceleration = 2.0;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  EXPECT_TRUE(std::isfinite(trajectory.duration()));
+  const double zero = 0.05 - 1.42e-9;
+  double worst = 0.0;
+  for (int i = -1000; i <= 1000; ++i) {
+    const TrajectoryState st = trajectory.sample(trajectory.time_at_distance(zero + i * 1e-10));
+    worst = std::max({worst, std::abs(st.left_acceleration), std::abs(st.right_acceleration)});
+  }
+  EXPECT_LE(worst, 2.0 * (1.0 + 1e-6));
+  EXPECT_LT(check(trajectory, path, c, 1e-3).wheel_acceleration, 1e-6);
+}
+
+TEST(Trajectory, StalledBezierEndsGiveFiniteTrajectoriesWithinTheLimits) {
+  // Control points on their anchors (curvature ~ s^(-1/2) at the stalled ends), planned with a
+  // wheel acceleration limit: a finite duration within every limit (was infinite or NaN).
+  for (const auto& points : {std::vector<tread::Vec2>{{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}, {2.0, 0.0}},
+                             std::vector<tread::Vec2>{{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}}}) {
+    const Path path = Path::bezier(points);
+    Constraints c = basic(2.0, 3.0);
+    c.track_width = 0.3;
+    c.max_wheel_acceleration = 5.0;
+    const Trajectory trajectory = Trajectory::generate(path, c);
+    EXPECT_GT(trajectory.duration(), 1.0);
+    EXPECT_LT(trajectory.duration(), 5.0);
+    const Violations v = check(trajectory, path, c, 1e-3);
+    EXPECT_LT(v.velocity, 1e-9);
+    EXPECT_LT(v.wheel_acceleration, 1e-6);
+  }
+}
+
+TEST(Trajectory, WildCurvatureDataKeepsTheGridBounded) {
+  // dcurvature alternating +-1e6 over 10 cm segments: the grid divides each segment at most
+  // kMaxPiecesPerSegment times (it was unbounded: 1e7 pieces, 1.5 GB), and the limits still hold.
+  tread::PathSamples samples;
+  for (int i = 0; i <= 10; ++i) {
+    samples.s.push_back(0.1 * i);
+    samples.x.push_back(0.1 * i);
+    samples.y.push_back(0.0);
+    samples.heading.push_back(0.2 * 0.1 * i);
+    samples.curvature.push_back(2.0);
+    samples.dcurvature.push_back(i % 2 == 0 ? 1e6 : -1e6);
+  }
+  const Path path = Path::from_samples(samples);
+  Constraints c = basic(3.0, 2.5);
+  c.max_centripetal_acceleration = 2.0;
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  EXPECT_LE(trajectory.size(), 2u * 10u * 256u);  // nodes, plus the breakpoints of eq. 13a
+  EXPECT_LT(check(trajectory, path, c, 1e-3).centripetal, 1e-9);
+}
+
 TEST(Trajectory, ShortLineMakesATriangleWithSeparateDeceleration) {
   const Path path = make_path({line_piece(2.0)});
   Constraints c = basic(3.0, 2.0);
