@@ -77,6 +77,8 @@ constexpr int kMaxDepth = 40;               // halvings of one initial step
 // Steps this short are not halved again, m: next to a control point on its anchor the curvature
 // grows like s^(-1/2) toward the stalled end, so its goal cannot be met there by any step.
 constexpr double kMinStep = 1e-6;
+// Where two segments meet at a kink or a curvature jump, the step that holds the jump, m.
+constexpr double kJointStep = 1e-6;
 
 /** One sample candidate: parameter, arc length and the curve's state there. */
 struct Node {
@@ -213,9 +215,27 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
     const auto steps = static_cast<std::size_t>(
         std::clamp(std::ceil(1.1 * fastest / spacing), 1.0, std::ceil(4.0 * segment_length[k] / spacing) + 1.0));
     Node a = node_at(curve, k, 0.0, knot_s[k], sampler.stall, sampler.stall_zone);
-    if (k == 0) sampler.put(a);
+    if (k == 0) {
+      sampler.put(a);
+    } else if (std::abs(angle_difference(a.g.heading, out.heading.back())) > kHeadingTolerance ||
+               std::abs(a.g.curvature - out.curvature.back()) >
+                   kPathCurvatureTolerance * (1.0 + std::abs(a.g.curvature))) {
+      // A kink or a curvature jump at the joint (a Bezier chain is only G1 where its handles are
+      // collinear): the stored joint keeps the previous segment's end, and this segment's start
+      // follows kJointStep later (a stalled start: its stall zone), so the jump is confined to
+      // that step, not smeared over a whole adaptive one.
+      const double bend = std::sqrt(curve.evaluate(k, 0.0).d2.squared_norm());
+      const double du = !a.stalled ? kJointStep / speed(0.0)
+                        : bend > 0.0 ? std::sqrt(2.0 * sampler.stall_zone / bend)
+                                     : 1e-7;
+      const double u0 = std::min(du, 0.5 / static_cast<double>(steps));
+      a = node_at(curve, k, u0, knot_s[k] + step_length(speed, 0.0, u0), sampler.stall, sampler.stall_zone);
+      sampler.put(a);
+    }
+    const double u_first = a.u;
     for (std::size_t j = 1; j <= steps; ++j) {
-      const double u = j == steps ? 1.0 : static_cast<double>(j) / static_cast<double>(steps);
+      const double u = j == steps ? 1.0
+                                  : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
       const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u), sampler.stall, sampler.stall_zone);
       sampler.emit(curve, k, a, b, 0);
       a = b;

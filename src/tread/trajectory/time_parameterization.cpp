@@ -151,6 +151,9 @@ struct Line {
   double a, b, c;  // a u0 + b u1 <= c on one segment
 };
 
+// Share of the speed² reachable from rest that every node keeps reachable (eq. 13b).
+constexpr double kContinuation = 0.25;
+
 // Rows per segment: 2 tangential (eq. 6) and 16 for the wheels (eq. 12a).
 constexpr std::size_t kMaxRows = 18;
 using Rows = std::array<Line, kMaxRows>;
@@ -189,14 +192,14 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
   return n;
 }
 
-// Largest u0 >= 0 such that some u1 in [0, h1] satisfies every row (Fourier-Motzkin, eq. 13).
-double controllable_max(std::span<const Line> rows, double h1, double bound) noexcept {
+// Largest u0 >= 0 such that some u1 in [low1, h1] satisfies every row (Fourier-Motzkin, eq. 13).
+double controllable_max(std::span<const Line> rows, double h1, double low1, double bound) noexcept {
   std::array<std::pair<double, double>, kMaxRows + 1> upper{};
   std::array<std::pair<double, double>, kMaxRows + 1> lower{};
   std::size_t nu = 0;
   std::size_t nl = 0;
   upper[nu++] = {h1, 0.0};
-  lower[nl++] = {0.0, 0.0};
+  lower[nl++] = {low1, 0.0};
   double best = bound;
   for (const Line& r : rows) {
     if (r.b > 0.0) {
@@ -361,7 +364,8 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double step = grid_step(arrays.piece(i), c, max_spacing);
     const double ds = ps[i + 1] - ps[i];
-    counts[i] = step >= ds ? std::size_t{1}
+    // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
+    counts[i] = step >= ds ? (n == 2 ? std::size_t{2} : std::size_t{1})
                            : static_cast<std::size_t>(std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0,
                                                                  static_cast<double>(kMaxPiecesPerSegment)));
     total += counts[i] + 1;  // and room for a zero of the curvature
@@ -559,7 +563,12 @@ Plan solve(const SolveInput& in) {
   } else {
     for (std::size_t j = last; j-- > 0;) {
       const std::size_t m = segment_rows(in, j, accel(j), decel(j), rows);
-      h[j] = controllable_max(std::span<const Line>(rows.data(), m), h[j + 1], bound[j]);
+      const std::span<const Line> segment(rows.data(), m);
+      // With wheel rows a larger u0 can leave a smaller u1 (rows with both coefficients > 0), so
+      // the greedy forward pass could reach a node at u = 0 and stall there: keep every node
+      // controllable into at least kContinuation of what is reachable from rest (eq. 13b).
+      const double from_rest = reachable_max(segment, 0.0, h[j + 1]);
+      h[j] = controllable_max(segment, h[j + 1], kContinuation * from_rest, bound[j]);
     }
   }
 

@@ -225,6 +225,30 @@ TEST(CubicBezier, StalledEndsAreOneShortStepWithBoundedCurvature) {
   }
 }
 
+TEST(CubicBezier, AKinkOrCurvatureJumpAtAJointStaysWithinAMicrometre) {
+  // A straight segment, then a curved one leaving at 45 degrees: both the heading and the
+  // curvature jump at the joint. Just past the joint the path already has the second segment's
+  // state (the jump is held by a 1 um step), not a blend smeared over a whole adaptive step.
+  const std::vector<Vec2> points = {{0.0, 0.0}, {1.0 / 3, 0.0}, {2.0 / 3, 0.0}, {1.0, 0.0},
+                                    {1.2, 0.2}, {1.4, 0.5}, {1.5, 1.0}};
+  const Path path = Path::bezier(points);
+  const CubicBezierChain chain = CubicBezierChain::from_points(points);
+  const double joint = path.knot_s()[1];
+  EXPECT_NEAR(path.sample_at_distance(joint - 1e-3).heading, 0.0, 1e-12);
+  for (const double after : {2e-6, 1e-3, 2e-2}) {
+    // The curve's own state at that arc length past the joint (u from the arc length, by bisection).
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (tread::arc_length(chain, 1, 0.0, mid) < after ? lo : hi) = mid;
+    }
+    const auto g = tread::curve_geometry(chain.evaluate(1, 0.5 * (lo + hi)));
+    const tread::PathSample p = path.sample_at_distance(joint + after);
+    EXPECT_NEAR(tread::angle_difference(p.heading, g.heading), 0.0, 2e-5) << after;
+    EXPECT_NEAR(p.curvature, g.curvature, 1e-4) << after;
+  }
+}
+
 TEST(CubicBezier, KeepsAKinkAsAHeadingJumpAtTheAnchor) {
   // A 90-degree corner between two straight segments (a path.jerryio polyline).
   const Path path = Path::bezier(
