@@ -108,6 +108,32 @@ TEST(Trajectory, StalledBezierEndsGiveFiniteTrajectoriesWithinTheLimits) {
   }
 }
 
+TEST(Trajectory, CoupledWheelRowsNeverStallAtAnInteriorNode) {
+  // A found-by-fuzzing path where a fast curvature change couples the wheel rows: the greedy
+  // forward pass reached a node at zero speed and the duration was infinite (eq. 13b).
+  tread::PathSamples samples;
+  samples.s = {0.0, 0.045102, 0.045622, 0.046162};
+  samples.x = samples.s;
+  samples.y = {0.0, 0.0, 0.0, 0.0};
+  samples.heading = {0.0, 0.0, 0.0, 0.0};
+  samples.curvature = {-0.495, 1.135, 4.131, 1.067};
+  samples.dcurvature = {0.0, 0.0, 0.0, 0.0};
+  Constraints c = basic(2.95, 1.2);
+  c.max_deceleration = 3.0;
+  c.track_width = 0.186;
+  c.max_wheel_acceleration = 7.1;
+  const Path path = Path::from_samples(samples);
+  const Trajectory trajectory = Trajectory::generate(path, c);
+  EXPECT_GT(trajectory.duration(), 0.2);
+  EXPECT_LT(trajectory.duration(), 1.0);
+  EXPECT_LT(check(trajectory, path, c, 1e-4).wheel_acceleration, 1e-6);
+  // A rest-to-rest move on a one-segment path of 3 mm, with a wheel limit (was infinite too).
+  const Path tiny = Path::quintic({{0.0, 0.0, 0.0}, {0.003, 0.0, 0.0}});
+  const Trajectory nudge = Trajectory::generate(tiny, c);
+  EXPECT_TRUE(std::isfinite(nudge.duration()));
+  EXPECT_LT(nudge.duration(), 0.2);
+}
+
 TEST(Trajectory, WildCurvatureDataKeepsTheGridBounded) {
   // dcurvature alternating +-1e6 over 10 cm segments: the grid divides each segment at most
   // kMaxPiecesPerSegment times (it was unbounded: 1e7 pieces, 1.5 GB), and the limits still hold.
