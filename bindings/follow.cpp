@@ -3,6 +3,7 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
@@ -164,6 +165,76 @@ PidGains gains_from(nb::handle value) {
   return g;
 }
 
+// The wheel loops' PidConfig as a dict of tread.Pid()'s keyword options.
+constexpr DoubleField<PidConfig> kWheelPidFields[] = {
+    {"unwind_tolerance", &PidConfig::unwind_tolerance, ""},
+    {"integral_zone", &PidConfig::integral_zone, ""},
+    {"max_integral", &PidConfig::max_integral, ""},
+    {"derivative_filter_time", &PidConfig::derivative_filter_time, ""},
+    {"derivative_filter_n", &PidConfig::derivative_filter_n, ""},
+    {"setpoint_weight_p", &PidConfig::setpoint_weight_p, ""},
+    {"setpoint_weight_d", &PidConfig::setpoint_weight_d, ""},
+    {"continuous_period", &PidConfig::continuous_period, ""},
+    {"max_output_rate", &PidConfig::max_output_rate, ""},
+};
+constexpr std::pair<const char*, AntiWindup> kAntiWindupNames[] = {
+    {"none", AntiWindup::none}, {"clamping", AntiWindup::clamping},
+    {"back_calculation", AntiWindup::back_calculation}, {"unwind", AntiWindup::unwind}};
+constexpr std::pair<const char*, DerivativeOn> kDerivativeOnNames[] = {
+    {"measurement", DerivativeOn::measurement}, {"error", DerivativeOn::error}};
+
+PidConfig pid_config_from(nb::handle value, PidConfig c) {
+  if (!nb::isinstance<nb::dict>(value)) {
+    throw_invalid_message("wheel_pid_config must be a dict of tread.Pid keyword options (output_limits, "
+                          "anti_windup, tracking_time, integral_zone, ...)");
+  }
+  for (auto [key, v] : nb::cast<nb::dict>(value)) {
+    const std::string name = nb::cast<std::string>(key);
+    if (name == "output_limits") {
+      const auto [lo, hi] = nb::cast<std::pair<double, double>>(v);
+      c.output_min = lo;
+      c.output_max = hi;
+    } else if (name == "anti_windup") {
+      c.anti_windup = enum_from<AntiWindup>(v, "wheel_pid_config.anti_windup",
+                                            {kAntiWindupNames[0], kAntiWindupNames[1], kAntiWindupNames[2],
+                                             kAntiWindupNames[3]});
+    } else if (name == "derivative_on") {
+      c.derivative_on = enum_from<DerivativeOn>(v, "wheel_pid_config.derivative_on",
+                                                {kDerivativeOnNames[0], kDerivativeOnNames[1]});
+    } else if (name == "tracking_time") {
+      c.tracking_time = v.is_none() ? std::nullopt : std::optional<double>(nb::cast<double>(v));
+    } else {
+      bool found = false;
+      for (const auto& field : kWheelPidFields) {
+        if (name == field.name) {
+          c.*field.member = nb::cast<double>(v);
+          found = true;
+        }
+      }
+      if (!found) throw_invalid_message("wheel_pid_config has no field '" + name + "'");
+    }
+  }
+  return c;
+}
+
+nb::dict pid_config_dict(const PidConfig& c) {
+  nb::dict d;
+  d["output_limits"] = std::make_pair(c.output_min, c.output_max);
+  for (const auto& [name, e] : kAntiWindupNames) {
+    if (e == c.anti_windup) d["anti_windup"] = name;
+  }
+  if (c.tracking_time) {
+    d["tracking_time"] = *c.tracking_time;
+  } else {
+    d["tracking_time"] = nb::none();
+  }
+  for (const auto& [name, e] : kDerivativeOnNames) {
+    if (e == c.derivative_on) d["derivative_on"] = name;
+  }
+  for (const auto& field : kWheelPidFields) d[field.name] = c.*field.member;
+  return d;
+}
+
 bool set_follower_field(FollowerConfig& c, const std::string& name, nb::handle value) {
   if (name == "track_width") c.track_width = nb::cast<double>(value);
   else if (name == "pursuit") {
@@ -178,6 +249,7 @@ bool set_follower_field(FollowerConfig& c, const std::string& name, nb::handle v
   } else if (name == "odometry") c.odometry = odometry_from(value, c.odometry);
   else if (name == "feedforward") c.feedforward = feedforward_from(value);
   else if (name == "wheel_pid") c.wheel_pid = gains_from(value);
+  else if (name == "wheel_pid_config") c.wheel_pid_config = pid_config_from(value, c.wheel_pid_config);
   else if (name == "battery_voltage") c.battery_voltage = nb::cast<double>(value);
   else if (name == "wheel_velocity_time_constant") c.wheel_velocity_time_constant = nb::cast<double>(value);
   else if (name == "max_rejected_readings") c.max_rejected_readings = nb::cast<std::uint32_t>(value);
@@ -205,7 +277,9 @@ void bind_follow(nb::module_& m) {
       "pursuit (PurePursuitConfig or a dict of its fields); odometry (dict: max_wheel_step,\n"
       "max_heading_step, velocity_time_constant, acceleration_time_constant); feedforward (a dict\n"
       "like tread.model_feedforward(params) returns, or a DifferentialFeedforward); wheel_pid\n"
-      "(PidGains or dict, V per m/s of wheel speed error); battery_voltage (V);\n"
+      "(PidGains or dict, V per m/s of wheel speed error); wheel_pid_config (dict of tread.Pid's\n"
+      "keyword options: output_limits, anti_windup, tracking_time, integral_zone, ...; infinite\n"
+      "output limits become +-battery_voltage); battery_voltage (V);\n"
       "wheel_velocity_time_constant (s); max_rejected_readings; telemetry_capacity.\n\n"
       ">>> config = tread.FollowerConfig(track_width=0.56, feedforward=tread.model_feedforward(params),\n"
       "...                               wheel_pid=tread.PidGains(kp=2.0))\n"
@@ -231,6 +305,9 @@ void bind_follow(nb::module_& m) {
                    "dict of the motor model gains (set with a dict or a DifferentialFeedforward)")
       .def_prop_rw("wheel_pid", [](const FollowerConfig& c) { return c.wheel_pid; },
                    [](FollowerConfig& c, nb::handle v) { c.wheel_pid = gains_from(v); }, "PidGains")
+      .def_prop_rw("wheel_pid_config", [](const FollowerConfig& c) { return pid_config_dict(c.wheel_pid_config); },
+                   [](FollowerConfig& c, nb::handle v) { c.wheel_pid_config = pid_config_from(v, c.wheel_pid_config); },
+                   "dict of the wheel loops' Pid options (set with a dict of any of them)")
       .def_rw("battery_voltage", &FollowerConfig::battery_voltage, "V")
       .def_rw("wheel_velocity_time_constant", &FollowerConfig::wheel_velocity_time_constant, "s")
       .def_rw("max_rejected_readings", &FollowerConfig::max_rejected_readings)

@@ -115,6 +115,33 @@ def test_config_round_trips_its_fields():
     c.validate()
 
 
+def test_wheel_pid_config_reaches_the_wheel_loops():
+    c = config(wheel_pid_config={"anti_windup": "back_calculation", "integral_zone": 0.5,
+                                 "output_limits": (-4.0, 4.0)})
+    options = c.wheel_pid_config
+    assert options["anti_windup"] == "back_calculation" and options["integral_zone"] == 0.5
+    assert options["output_limits"] == (-4.0, 4.0) and options["tracking_time"] is None
+    c.wheel_pid_config = {"derivative_on": tread.DerivativeOn.error, "tracking_time": 0.2}
+    assert c.wheel_pid_config["derivative_on"] == "error" and c.wheel_pid_config["tracking_time"] == 0.2
+    assert c.wheel_pid_config["integral_zone"] == 0.5  # a partial dict keeps the other options
+    # The limits bound the voltage the follower commands (feedforward included): the robot still
+    # gets there, never above 4 V, where the default follower uses more.
+    path, trajectory, sim, follower, first = rig(follower_config=c)
+    records, truth = tick_loop(follower, sim, first, trajectory.duration + 3.0)
+    voltages = np.abs([r.left_voltage for r in records] + [r.right_voltage for r in records])
+    assert voltages.max() <= 4.0 + 1e-12
+    _, free_trajectory, free_sim, free, free_first = rig()
+    free_records, _ = tick_loop(free, free_sim, free_first, free_trajectory.duration + 3.0)
+    assert max(abs(r.left_voltage) for r in free_records) > 4.0
+    with pytest.raises(ValueError, match=r"wheel_pid_config\.anti_windup must be one of 'none', 'clamping', "
+                                         r"'back_calculation', 'unwind', got 'nope'"):
+        config(wheel_pid_config={"anti_windup": "nope"})
+    with pytest.raises(ValueError, match=r"wheel_pid_config has no field 'kp'"):
+        config(wheel_pid_config={"kp": 1.0})
+    with pytest.raises(ValueError, match=r"wheel_pid_config\.output_max must be > output_min \(5\), got -5"):
+        config(wheel_pid_config={"output_limits": (5.0, -5.0)}).validate()
+
+
 def test_tick_by_tick_on_the_simulator():
     path, trajectory, sim, follower, first = rig()
     records, truth = tick_loop(follower, sim, first, trajectory.duration + 3.0)
