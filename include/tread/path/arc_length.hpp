@@ -115,15 +115,16 @@ double integrate_gauss_legendre(F&& f, double a, double b, double relative_toler
 double arc_length(const ParametricCurve& curve, std::size_t segment, double u0 = 0.0, double u1 = 1.0);
 
 /**
- * Samples a curve into a Path, adaptively.
+ * Samples a curve into a Path, adaptively (docs/paths.md, "Adaptive sampling").
  *
- * Each segment starts as ceil(length / spacing) steps even in u; a step is halved (in u) until,
- * at the curve's point in its middle, the Path's interpolation is within the goals: position
- * (linear) within `tolerance` meters, heading (linear) within 1e-3 rad, curvature (cubic Hermite
- * on κ and dκ/ds) within 1e-7 (1 + |κ|) 1/m, and the step is at most `spacing` long. Every
- * sample lies on the curve at its arc length, with heading, curvature and dκ/ds computed
- * analytically there. knot_s records the arc length of every segment joint (the waypoints),
- * including 0 and L.
+ * Each segment starts as steps even in u, enough that its fastest part (|r'| at 9 points, +10 %)
+ * takes steps of at most `spacing`; a step is halved (in u) until, at the curve's point in its
+ * middle, the Path's interpolation is within every goal: position (linear) within `tolerance`
+ * meters, heading (cubic Hermite with slopes κ) within 1e-5 rad, curvature (cubic Hermite with
+ * slopes dκ/ds) within kPathCurvatureTolerance (1 + |κ|) 1/m, and the step at most `spacing`
+ * long. Every sample lies on the curve at its arc length, with heading, curvature and dκ/ds
+ * computed analytically there (stalled ends and joints with a jump: see the guide). knot_s
+ * records the arc length of every segment joint (the waypoints), including 0 and L.
  * @param spacing largest arc-length step, meters, finite and > 0.
  * @param reversed the Path's reversed flag.
  * @param tolerance largest distance between polyline and curve, meters, finite and >= 1e-9.

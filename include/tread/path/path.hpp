@@ -180,7 +180,7 @@ class Path {
    *
    * Searched: the segments [i, i+1] for i = start_index, start_index + 1, ... while
    * s[i] < s[start_index] + window_length (at least one segment, never past the end): the window
-   * rounded up to whole segments, so the cost is at most window_length / spacing + 1 segment
+   * rounded up to whole segments, so the cost is the samples in the window + 1 segment
    * projections whatever the path length.
    * start_index is clamped to the last segment; a negative or NaN window_length searches one
    * segment.
@@ -220,8 +220,8 @@ class Path {
 
   /**
    * As circle_intersection(center, radius, min_s), but searches only the arc-length range
-   * [min_s, max_s]: cost O(log size()) + (max_s - min_s) / spacing segment tests, independent of
-   * the path length beyond max_s. Allocation-free.
+   * [min_s, max_s]: cost O(log size()) + one segment test per sample in the range, independent
+   * of the path length beyond max_s. Allocation-free.
    * @param max_s last arc length searched, meters; values below min_s search nothing.
    * @return the first crossing with min_s <= s <= max_s, or std::nullopt.
    */

@@ -28,8 +28,9 @@ constexpr double kSnap = 1e-9;
 constexpr double kMidTangent = 0.2;
 
 // A limit u <= C / h(σ)^p with h linear and positive on the segment (eq. 9). The chord through
-// (0, start) and (1, end) is the tangent at the end where h is larger, so it lies below the curve
-// on the whole segment (eq. 10).
+// (0, start) and (1, end) is a tangent of the convex C / h^p: at the middle where h changes
+// little (eq. 10a), else at the end where h is larger (eq. 10); either lies below the curve on the
+// whole segment.
 struct Chord {
   double start = kInf;
   double end = kInf;
