@@ -180,7 +180,7 @@ def unique_names(names: list[str]) -> list[str]:
 # Arc length along a cubic Bezier chain at a "waypoint-relative position" (segment index + u).
 #
 # Method: split segment i at u with De Casteljau's algorithm; the first half is itself a cubic
-# Bezier, and tread.Path.bezier measures its length (adaptive Gauss-Legendre, 1e-13 relative).
+# Bezier, and tread.Path.bezier measures its length (Gauss-Legendre per sampling step, at rounding).
 # s(i + u) = knot_s[i] + length(first half). A first half too short for the builder (< 1e-6 m
 # between its anchors) or rejected by it is measured by the 16-point Gauss-Legendre rule on
 # |B'(t)|, t in [0, u], instead (the error is far below a micrometre there).
