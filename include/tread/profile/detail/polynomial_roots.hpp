@@ -69,8 +69,11 @@ inline double bracketed_root(const Polynomial& c, double lo, double hi, double f
       hi = x;
     }
     double next = slope != 0.0 ? x - f / slope : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    // Converged first: a last Newton step below rounding lands on x itself, which is the bracket
+    // end just set, and must not count as leaving the bracket (that restarted a bisection of the
+    // whole bracket: ~50 more iterations).
     if (std::abs(next - x) <= 4.0 * 2.220446049250313e-16 * std::abs(x) || next == x) return next;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     x = next;
   }
   return x;
