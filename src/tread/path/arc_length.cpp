@@ -157,11 +157,11 @@ struct Sampler {
   void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth) const {
     const Speed<Curve> speed{&curve, k};
     const double um = 0.5 * (a.u + b.u);
-    double sm = a.s + step_length(speed, a.u, um);
+    const double left = step_length(speed, a.u, um);
+    double sm = a.s + left;
     if (!(sm > a.s && sm < b.s)) {
       // The quadrature of the half disagrees with the whole's (only near a stalled end or a
       // near-cusp): split b's arc length in the ratio of both halves, so s stays increasing.
-      const double left = step_length(speed, a.u, um);
       const double right = step_length(speed, um, b.u);
       sm = left > 0.0 && right > 0.0 ? a.s + (b.s - a.s) * left / (left + right) : 0.5 * (a.s + b.s);
     }
