@@ -468,40 +468,17 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   const double omega2 = c.max_angular_velocity * c.max_angular_velocity;
   const double wheel2 = c.max_wheel_speed * c.max_wheel_speed;
   const double half = c.track_width / 2.0;
-  const bool has_lateral = lateral < kInf;
-  const bool has_angular = omega2 < kInf;
-  const bool has_wheel = wheel2 < kInf;
-  // The same chords as chord() (eq. 10, 10a), inlined for the hot loop.
+  // The same chords as limits_of_segment(), without its zones and names (eq. 10, 10a).
   for (std::size_t j = 0; j < segments; ++j) {
     const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);  // eq. 11
-    const bool rising = h1 >= h0;  // the limits fall along the segment
-    double b_low = u_max;   // bound at the end with the larger h
-    double b_high = u_max;  // bound at the other end
-    // The tangent at the middle where h changes little (eq. 10a), else at the larger-h end (eq. 10).
-    const auto add = [&](double limit, double hmin, double hmax, int p) {
-      const double mid = 0.5 * (hmin + hmax);
-      const double inv = 1.0 / mid;
-      const double r = (hmax - hmin) * 0.5 * inv;
-      const double at = p == 1 ? limit * inv : limit * inv * inv;
-      if (p * r <= kMidTangent) {
-        b_low = std::min(b_low, at * (1.0 - p * r));
-        b_high = std::min(b_high, at * (1.0 + p * r));
-      } else {
-        const double inv_max = 1.0 / hmax;
-        const double at_max = p == 1 ? limit * inv_max : limit * inv_max * inv_max;
-        b_low = std::min(b_low, at_max);
-        b_high = std::min(b_high, at_max * (1.0 + p * (hmax - hmin) * inv_max));
-      }
-    };
-    const double hmin = rising ? h0 : h1;
-    const double hmax = rising ? h1 : h0;
-    if (hmax > 0.0) {
-      if (has_lateral) add(lateral, hmin, hmax, 1);
-      if (has_angular) add(omega2, hmin, hmax, 2);
+    Chord bound{u_max, u_max};
+    for (const Chord& limit : {chord(lateral, h0, h1, 1), chord(omega2, h0, h1, 2),
+                               chord(wheel2, 1.0 + h0 * half, 1.0 + h1 * half, 2)}) {
+      bound.start = std::min(bound.start, limit.start);
+      bound.end = std::min(bound.end, limit.end);
     }
-    if (has_wheel) add(wheel2, 1.0 + hmin * half, 1.0 + hmax * half, 2);
-    out.start[j] = rising ? b_high : b_low;
-    out.end[j] = rising ? b_low : b_high;
+    out.start[j] = bound.start;
+    out.end[j] = bound.end;
   }
   // Velocity zones: constant bounds on the segments whose midpoint lies in the zone.
   for (const VelocityZone& zone : c.velocity_zones) {
