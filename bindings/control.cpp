@@ -10,12 +10,14 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
 #include "bindings.hpp"
+#include "enum_names.hpp"
 #include "control_arrays.hpp"
 #include "tread/control/exit_conditions.hpp"
 #include "tread/control/feedforward.hpp"
@@ -36,7 +38,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /** An enum given as its member or as its name ("clamping"). */
 template <class Enum>
 Enum enum_from(const std::variant<Enum, std::string>& value, const char* parameter,
-               std::initializer_list<std::pair<const char*, Enum>> names) {
+               std::span<const std::pair<const char*, Enum>> names) {
   if (const Enum* member = std::get_if<Enum>(&value)) return *member;
   const std::string& text = std::get<std::string>(value);
   std::string listed;
@@ -49,17 +51,11 @@ Enum enum_from(const std::variant<Enum, std::string>& value, const char* paramet
 }
 
 AntiWindup anti_windup_from(const std::variant<AntiWindup, std::string>& value) {
-  return enum_from<AntiWindup>(value, "anti_windup",
-                               {{"none", AntiWindup::none},
-                                {"clamping", AntiWindup::clamping},
-                                {"back_calculation", AntiWindup::back_calculation},
-                                {"unwind", AntiWindup::unwind}});
+  return enum_from<AntiWindup>(value, "anti_windup", kAntiWindupNames);
 }
 
 DerivativeOn derivative_on_from(const std::variant<DerivativeOn, std::string>& value) {
-  return enum_from<DerivativeOn>(value, "derivative_on",
-                                 {{"measurement", DerivativeOn::measurement},
-                                  {"error", DerivativeOn::error}});
+  return enum_from<DerivativeOn>(value, "derivative_on", kDerivativeOnNames);
 }
 
 std::string repr_gains(const PidGains& g) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "enum_names.hpp"
 #include "pursuit_support.hpp"
 #include "tread/error.hpp"
 #include "tread/follow/closed_loop.hpp"
@@ -177,11 +178,6 @@ constexpr DoubleField<PidConfig> kWheelPidFields[] = {
     {"continuous_period", &PidConfig::continuous_period, ""},
     {"max_output_rate", &PidConfig::max_output_rate, ""},
 };
-constexpr std::pair<const char*, AntiWindup> kAntiWindupNames[] = {
-    {"none", AntiWindup::none}, {"clamping", AntiWindup::clamping},
-    {"back_calculation", AntiWindup::back_calculation}, {"unwind", AntiWindup::unwind}};
-constexpr std::pair<const char*, DerivativeOn> kDerivativeOnNames[] = {
-    {"measurement", DerivativeOn::measurement}, {"error", DerivativeOn::error}};
 
 PidConfig pid_config_from(nb::handle value, PidConfig c) {
   if (!nb::isinstance<nb::dict>(value)) {
@@ -195,12 +191,9 @@ PidConfig pid_config_from(nb::handle value, PidConfig c) {
       c.output_min = lo;
       c.output_max = hi;
     } else if (name == "anti_windup") {
-      c.anti_windup = enum_from<AntiWindup>(v, "wheel_pid_config.anti_windup",
-                                            {kAntiWindupNames[0], kAntiWindupNames[1], kAntiWindupNames[2],
-                                             kAntiWindupNames[3]});
+      c.anti_windup = enum_from<AntiWindup>(v, "wheel_pid_config.anti_windup", kAntiWindupNames);
     } else if (name == "derivative_on") {
-      c.derivative_on = enum_from<DerivativeOn>(v, "wheel_pid_config.derivative_on",
-                                                {kDerivativeOnNames[0], kDerivativeOnNames[1]});
+      c.derivative_on = enum_from<DerivativeOn>(v, "wheel_pid_config.derivative_on", kDerivativeOnNames);
     } else if (name == "tracking_time") {
       c.tracking_time = v.is_none() ? std::nullopt : std::optional<double>(nb::cast<double>(v));
     } else {

@@ -4,8 +4,11 @@
 #include <nanobind/nanobind.h>
 
 #include <cstdint>
+#include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "tread/error.hpp"
 #include "tread/geometry/pose2.hpp"
@@ -37,7 +40,7 @@ struct DoubleField {
 
 /** An enum value from the enum itself or its name ("pure"); ValueError names the choices. */
 template <class E>
-E enum_from(nanobind::handle value, const char* field, std::initializer_list<std::pair<const char*, E>> names) {
+E enum_from(nanobind::handle value, const char* field, std::span<const std::pair<const char*, E>> names) {
   namespace nb = nanobind;
   if (nb::isinstance<E>(value)) return nb::cast<E>(value);
   std::string choices;
@@ -50,6 +53,11 @@ E enum_from(nanobind::handle value, const char* field, std::initializer_list<std
   for (const auto& [n, e] : names) choices += std::string(choices.empty() ? "" : ", ") + "'" + n + "'";
   throw_invalid_message(std::string(field) + " must be one of " + choices + ", got " +
                         nb::cast<std::string>(nb::repr(value)));
+}
+
+template <class E>
+E enum_from(nanobind::handle value, const char* field, std::initializer_list<std::pair<const char*, E>> names) {
+  return enum_from<E>(value, field, std::span<const std::pair<const char*, E>>(names.begin(), names.size()));
 }
 
 inline SteeringLaw steering_from(nanobind::handle value) {
