@@ -8,26 +8,15 @@
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
 #include "error_message.hpp"
+#include "test_paths.hpp"
 
 using tread::Path;
 using tread::PathSamples;
 
 namespace {
 
-// A quarter circle of radius r sampled every ds, as a builder would produce it.
-PathSamples quarter_circle(double r, std::size_t n) {
-  PathSamples p;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double phi = (tread::kPi / 2) * static_cast<double>(i) / static_cast<double>(n - 1);
-    p.s.push_back(r * phi);
-    p.x.push_back(r * std::sin(phi));
-    p.y.push_back(r - r * std::cos(phi));
-    p.heading.push_back(phi);
-    p.curvature.push_back(1.0 / r);
-    p.dcurvature.push_back(0.0);
-  }
-  return p;
-}
+// A quarter circle of radius r in n samples, as a builder would produce it.
+PathSamples quarter_circle(double r, std::size_t n) { return tread::testing::arc_samples(r, tread::kPi / 2, n); }
 
 using tread::testing::message_of;
 

@@ -7,8 +7,8 @@
 
 namespace tread::testing {
 
-/** A circular arc of radius r (m) from the origin heading +x, turning left over sweep rad. */
-inline Path arc_path(double r, double sweep, std::size_t n) {
+/** The samples of a circular arc of radius r (m) from the origin heading +x, turning left over sweep rad. */
+inline PathSamples arc_samples(double r, double sweep, std::size_t n) {
   PathSamples p;
   for (std::size_t i = 0; i < n; ++i) {
     const double phi = sweep * static_cast<double>(i) / static_cast<double>(n - 1);
@@ -19,7 +19,10 @@ inline Path arc_path(double r, double sweep, std::size_t n) {
     p.curvature.push_back(1.0 / r);
     p.dcurvature.push_back(0.0);
   }
-  return Path::from_samples(p);
+  return p;
 }
+
+/** The same arc as a Path. */
+inline Path arc_path(double r, double sweep, std::size_t n) { return Path::from_samples(arc_samples(r, sweep, n)); }
 
 }  // namespace tread::testing
