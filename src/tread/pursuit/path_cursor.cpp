@@ -17,6 +17,18 @@ Vec2 end_tangent(const Path& path) noexcept {
   return {std::cos(end.heading), std::sin(end.heading)};
 }
 
+// The straight continuation of an end sample by `along` meters in direction `unit`, reported at
+// arc length s (beyond either end the path continues straight, with no curvature).
+PathSample straight_from(PathSample out, Vec2 unit, double along, double s) noexcept {
+  const Vec2 p = out.point() + unit * along;
+  out.s = s;
+  out.x = p.x;
+  out.y = p.y;
+  out.curvature = 0.0;
+  out.dcurvature = 0.0;
+  return out;
+}
+
 }  // namespace
 
 double arc_curvature(const Pose2& pose, Vec2 target) noexcept {
@@ -33,26 +45,10 @@ PathSample extended_sample(const Path& path, double s) noexcept {
 
 PathSample extended_sample(const Path& path, double s, std::size_t& hint) noexcept {
   const double length = path.length();
-  if (s > length) {
-    PathSample out = path.sample(path.size() - 1);
-    const Vec2 p = out.point() + end_tangent(path) * (s - length);
-    out.s = s;
-    out.x = p.x;
-    out.y = p.y;
-    out.curvature = 0.0;
-    out.dcurvature = 0.0;
-    return out;
-  }
+  if (s > length) return straight_from(path.sample(path.size() - 1), end_tangent(path), s - length, s);
   if (s < 0.0) {
-    PathSample out = path.sample(0);
-    const Vec2 u{std::cos(out.heading), std::sin(out.heading)};
-    const Vec2 p = out.point() + u * s;
-    out.s = s;
-    out.x = p.x;
-    out.y = p.y;
-    out.curvature = 0.0;
-    out.dcurvature = 0.0;
-    return out;
+    const PathSample start = path.sample(0);
+    return straight_from(start, {std::cos(start.heading), std::sin(start.heading)}, s, s);
   }
   return path.sample_at_distance(std::isnan(s) ? 0.0 : s, hint);
 }
