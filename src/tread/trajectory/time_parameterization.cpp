@@ -359,11 +359,15 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   const auto ps = arrays.s;
   const double model = 2.0 * path.curvature_tolerance();  // eq. 11: the builder's curve
   const std::size_t n = path.size();
-  // Pieces per path segment first, so the grid's storage is reserved once (it can be large).
+  // Each path segment's interpolation and how many pieces it gets, first, so the grid's storage
+  // is reserved once (it can be large).
+  std::vector<PathPiece> segments;
+  segments.reserve(n - 1);
   std::vector<std::size_t> counts(n - 1);
   std::size_t total = splits.size() + 16;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double step = grid_step(arrays.piece(i), c, max_spacing);
+    segments.push_back(arrays.piece(i));
+    const double step = grid_step(segments.back(), c, max_spacing);
     const double ds = ps[i + 1] - ps[i];
     // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
     counts[i] = step >= ds ? (n == 2 ? std::size_t{2} : std::size_t{1})
@@ -387,11 +391,11 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   g.dmargin.reserve(total);
   std::size_t k = 0;
   {
-    const PathPiece first = arrays.piece(0);
+    const PathPiece& first = segments.front();
     g.points.push_back({first.s0, first.x0, first.y0, first.heading0, first.k0, first.k0, first.dk0});
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const PathPiece piece = arrays.piece(i);
+    const PathPiece& piece = segments[i];
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
     const std::size_t pieces = counts[i];
