@@ -156,12 +156,7 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
                       format_number(hold_start + hold_end) + " m)",
                   c.max_jerk);
   }
-  std::vector<double> splits;
-  for (const VelocityZone& zone : c.velocity_zones) {
-    for (const double s : {zone.start_distance, zone.end_distance}) {
-      if (s > 0.0 && s < length) splits.push_back(s);
-    }
-  }
+  std::vector<double> splits = zone_splits(c, length);
   if (hold_start > 0.0) splits.push_back(hold_start);
   if (hold_end > 0.0) splits.push_back(length - hold_end);
   std::sort(splits.begin(), splits.end());

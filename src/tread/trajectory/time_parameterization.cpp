@@ -354,6 +354,17 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing) n
 
 }  // namespace
 
+std::vector<double> zone_splits(const Constraints& c, double length) {
+  std::vector<double> splits;
+  for (const VelocityZone& zone : c.velocity_zones) {
+    for (const double s : {zone.start_distance, zone.end_distance}) {
+      if (s > 0.0 && s < length) splits.push_back(s);
+    }
+  }
+  std::sort(splits.begin(), splits.end());
+  return splits;
+}
+
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing) {
   const PathArrays arrays(path);
   const auto ps = arrays.s;

@@ -39,6 +39,9 @@ inline constexpr std::size_t kMaxGridNodes = 1'000'000;
 /** Longest grid segment in the modes that keep a fine grid (jerk limit, wheel acceleration), m. */
 inline constexpr double kFineGridSpacing = 0.005;
 
+/** Velocity zone boundaries inside (0, length), sorted: the grid gets a node at each (eq. 14). */
+std::vector<double> zone_splits(const Constraints& c, double length);
+
 /**
  * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted, each
  * path segment divided evenly where a limit of c can bind so that the chord and margin losses

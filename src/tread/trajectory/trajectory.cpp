@@ -17,18 +17,6 @@ namespace {
 
 std::string rounded(double x) { return format_number(std::round(x * 1e6) / 1e6); }
 
-// Velocity zone boundaries inside (0, length): the grid gets a node at each (eq. 14).
-std::vector<double> zone_splits(const Constraints& c, double length) {
-  std::vector<double> splits;
-  for (const VelocityZone& zone : c.velocity_zones) {
-    for (const double s : {zone.start_distance, zone.end_distance}) {
-      if (s > 0.0 && s < length) splits.push_back(s);
-    }
-  }
-  std::sort(splits.begin(), splits.end());
-  return splits;
-}
-
 void validate_against_path(const Constraints& c, const Path& path) {
   for (std::size_t i = 0; i < c.velocity_zones.size(); ++i) {
     const double start = c.velocity_zones[i].start_distance;
@@ -40,7 +28,7 @@ void validate_against_path(const Constraints& c, const Path& path) {
 }
 
 Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool reversed) {
-  const std::vector<double> splits = zone_splits(c, path.length());
+  const std::vector<double> splits = detail::zone_splits(c, path.length());
   // With wheel acceleration rows a segment's constant acceleration must serve both of its ends,
   // so that mode keeps a fine grid; otherwise the grid is as coarse as the limits allow (eq. 14a).
   const double spacing = std::isfinite(c.max_wheel_acceleration) ? detail::kFineGridSpacing
