@@ -37,6 +37,17 @@ def max_distance(path, xs, ys):
     return max(path.closest(float(x), float(y)).distance for x, y in zip(xs, ys))
 
 
+def distance_to_choreo_samples(result, built):
+    """Farthest of a Choreo import's samples from its built path (result.build()) of the piece that holds it, m."""
+    reference = next(iter(result.reference.values()))
+    distance = 0.0
+    for piece in result.metadata["pieces"]:
+        first, last = piece["first_sample"], piece["last_sample"]
+        distance = max(distance, max_distance(built[piece["name"]], reference["x"][first: last + 1],
+                                              reference["y"][first: last + 1]))
+    return distance
+
+
 def test_the_real_folder_holds_the_files_sources_md_lists():
     assert len(PATH_FILES) == 18 and len(TRAJECTORY_FILES) == 2
 
@@ -371,14 +382,7 @@ def test_choreo_paths_stay_near_the_optimized_samples():
     worst = {}
     for name in CHOREO:
         result = importers.load(REAL / "choreo" / name)
-        reference = next(iter(result.reference.values()))
-        built = result.build()
-        distance = 0.0
-        for piece in result.metadata["pieces"]:
-            first, last = piece["first_sample"], piece["last_sample"]
-            distance = max(distance, max_distance(built[piece["name"]], reference["x"][first: last + 1],
-                                                  reference["y"][first: last + 1]))
-        worst[name] = distance
+        worst[name] = distance_to_choreo_samples(result, result.build())
     assert worst["ddocc-collect1.traj"] < 0.7 and worst["kop-kitbot-kop.traj"] < 0.7, worst
 
 
@@ -444,13 +448,8 @@ def test_wpilib_trajectory_json_reads_into_arrays(name, states, duration):
 def test_choreo_knot_spacing_follows_the_optimized_curve():
     for name in CHOREO:
         result = importers.load(REAL / "choreo" / name, knot_spacing=0.5)
-        reference = next(iter(result.reference.values()))
         built = result.build()
-        distance = 0.0
-        for piece in result.metadata["pieces"]:
-            first, last = piece["first_sample"], piece["last_sample"]
-            distance = max(distance, max_distance(built[piece["name"]], reference["x"][first: last + 1],
-                                                  reference["y"][first: last + 1]))
+        distance = distance_to_choreo_samples(result, built)
         # kop: 4 cm is where a reversal 4 samples past a waypoint was moved onto the waypoint.
         assert distance < 0.07, (name, distance)
         assert any("knots added at trajectory samples about 0.5 m apart" in w for w in result.warnings)
