@@ -92,6 +92,12 @@ struct Node {
 // Arc length, as a fraction of the segment's, over which a stalled end is taken as one step.
 constexpr double kStallZone = 1e-4;
 
+// The parameter distance from a stalled end that covers stall_zone meters of arc: near such an
+// end s ~ |r''| t² / 2.
+double stall_parameter(double bend, double stall_zone) noexcept {
+  return bend > 0.0 ? std::sqrt(2.0 * stall_zone / bend) : 1e-7;
+}
+
 template <class Curve>
 Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone) noexcept {
   const CurveDerivatives d = curve.evaluate(k, u);
@@ -111,8 +117,7 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
   // zero slope.
   const double inside = u < 0.5 ? 1.0 : -1.0;
   n.g = curve_geometry(curve.evaluate(k, u + inside * 1e-7));
-  const double bend = std::sqrt(d.d2.squared_norm());
-  const double t = bend > 0.0 ? std::clamp(std::sqrt(2.0 * stall_zone / bend), 1e-7, 0.01) : 1e-7;
+  const double t = std::clamp(stall_parameter(std::sqrt(d.d2.squared_norm()), stall_zone), 1e-7, 0.01);
   n.g.curvature = curve_geometry(curve.evaluate(k, u + inside * t)).curvature;
   n.g.dcurvature = 0.0;
   return n;
@@ -224,10 +229,9 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
       // collinear): the stored joint keeps the previous segment's end, and this segment's start
       // follows kJointStep later (a stalled start: its stall zone), so the jump is confined to
       // that step, not smeared over a whole adaptive one.
-      const double bend = std::sqrt(curve.evaluate(k, 0.0).d2.squared_norm());
       const double du = !a.stalled ? kJointStep / speed(0.0)
-                        : bend > 0.0 ? std::sqrt(2.0 * sampler.stall_zone / bend)
-                                     : 1e-7;
+                                   : stall_parameter(std::sqrt(curve.evaluate(k, 0.0).d2.squared_norm()),
+                                                     sampler.stall_zone);
       const double u0 = std::min(du, 0.5 / static_cast<double>(steps));
       a = node_at(curve, k, u0, knot_s[k] + step_length(speed, 0.0, u0), sampler.stall, sampler.stall_zone);
       sampler.put(a);
