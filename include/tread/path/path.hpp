@@ -53,14 +53,34 @@ struct CubicAt {
  * ~1e-6 (docs/paths.md, "Interpolation"). Where a builder does not know dκ/ds (0 at both ends)
  * the curvature is a smooth step between the two values.
  */
+constexpr CubicAt cubic_hermite(double y0, double dy0, double y1, double dy1, double ds, double t) noexcept;
+
+/** The cubic Hermite basis at fraction t of a step of length ds: evaluates several cubics there. */
+struct HermiteBasis {
+  double ds = 1.0;
+  double h00 = 1.0, h10 = 0.0, h01 = 0.0, h11 = 0.0;  // value weights of y0, ds dy0, y1, ds dy1
+  double g00 = 0.0, g10 = 1.0, g11 = 0.0;             // slope weights of (y0 - y1) / ds, dy0, dy1
+
+  constexpr HermiteBasis(double step, double t) noexcept : ds(step) {
+    const double t2 = t * t;
+    const double t3 = t2 * t;
+    h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+    h10 = t3 - 2.0 * t2 + t;
+    h01 = 3.0 * t2 - 2.0 * t3;
+    h11 = t3 - t2;
+    g00 = 6.0 * (t2 - t);
+    g10 = 3.0 * t2 - 4.0 * t + 1.0;
+    g11 = 3.0 * t2 - 2.0 * t;
+  }
+  /** The cubic through y0, y1 with arc-length derivatives dy0, dy1 at the step's ends. */
+  constexpr CubicAt operator()(double y0, double dy0, double y1, double dy1) const noexcept {
+    return {h00 * y0 + h10 * ds * dy0 + h01 * y1 + h11 * ds * dy1,
+            g00 * (y0 - y1) / ds + g10 * dy0 + g11 * dy1};
+  }
+};
+
 constexpr CubicAt cubic_hermite(double y0, double dy0, double y1, double dy1, double ds, double t) noexcept {
-  const double t2 = t * t;
-  const double t3 = t2 * t;
-  const double value = (2.0 * t3 - 3.0 * t2 + 1.0) * y0 + (t3 - 2.0 * t2 + t) * ds * dy0 +
-                       (3.0 * t2 - 2.0 * t3) * y1 + (t3 - t2) * ds * dy1;
-  const double slope = 6.0 * (t2 - t) * (y0 - y1) / ds + (3.0 * t2 - 4.0 * t + 1.0) * dy0 +
-                       (3.0 * t2 - 2.0 * t) * dy1;
-  return {value, slope};
+  return HermiteBasis(ds, t)(y0, dy0, y1, dy1);
 }
 
 /** The raw arrays a Path is built from (one entry per sample). */

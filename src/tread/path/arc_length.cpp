@@ -150,10 +150,11 @@ struct Sampler {
     const double f = (m.s - a.s) / ds;
     const Vec2 chord = a.position + (b.position - a.position) * f;
     if (!((chord - m.position).squared_norm() <= tolerance * tolerance)) return false;
+    const HermiteBasis basis(ds, f);
     const double turn = angle_difference(b.g.heading, a.g.heading);
-    const double heading = a.g.heading + cubic_hermite(0.0, a.g.curvature, turn, b.g.curvature, ds, f).value;
+    const double heading = a.g.heading + basis(0.0, a.g.curvature, turn, b.g.curvature).value;
     if (!(std::abs(angle_difference(m.g.heading, heading)) <= kHeadingTolerance)) return false;
-    const double k = cubic_hermite(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature, ds, f).value;
+    const double k = basis(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature).value;
     return std::abs(k - m.g.curvature) <= kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature));
   }
 

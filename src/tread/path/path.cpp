@@ -110,8 +110,9 @@ PathSample Path::interpolate(std::size_t i, double t) const noexcept {
   const double ds = arc[i + 1] - arc[i];
   const double k0 = samples_.curvature[i];
   const double k1 = samples_.curvature[i + 1];
-  const CubicAt k = cubic_hermite(k0, samples_.dcurvature[i], k1, samples_.dcurvature[i + 1], ds, t);
-  const CubicAt turn = cubic_hermite(0.0, k0, dheading, k1, ds, t);  // dheading/ds = κ
+  const HermiteBasis basis(ds, t);
+  const CubicAt k = basis(k0, samples_.dcurvature[i], k1, samples_.dcurvature[i + 1]);
+  const CubicAt turn = basis(0.0, k0, dheading, k1);  // dheading/ds = κ
   return PathSample{lerp_scalar(arc[i], arc[i + 1], t),
                     lerp_scalar(samples_.x[i], samples_.x[i + 1], t),
                     lerp_scalar(samples_.y[i], samples_.y[i + 1], t),

@@ -261,31 +261,22 @@ struct PathPiece {
   double heading0 = 0.0, turn = 0.0;  // heading at the start and its change over the piece
   double k0 = 0.0, k1 = 0.0, dk0 = 0.0, dk1 = 0.0;
   double second0 = 0.0, second1 = 0.0;  // d²κ/ds² of the cubic at both ends (eq. 11)
-  double inv_ds = 0.0;
 
   PathPiece(double s_0, double s_1, double x_0, double y_0, double x_1, double y_1, double h0, double h1,
             double c0, double c1, double d0, double d1) noexcept
       : s0(s_0), ds(s_1 - s_0), x0(x_0), y0(y_0), x1(x_1), y1(y_1), heading0(h0),
         turn(angle_difference(h1, h0)), k0(c0), k1(c1), dk0(d0), dk1(d1) {
-    inv_ds = 1.0 / ds;
-    const double inv = inv_ds * inv_ds;
+    const double inv = 1.0 / (ds * ds);
     second0 = (-6.0 * (k0 - k1) - ds * (4.0 * dk0 + 2.0 * dk1)) * inv;
     second1 = (6.0 * (k0 - k1) + ds * (2.0 * dk0 + 4.0 * dk1)) * inv;
   }
-  // cubic_hermite() of the curvature (with dκ/ds) and of the heading (with κ), sharing the basis.
+  // The curvature (slopes dκ/ds) and the heading (slopes κ) as Path::sample_at_distance has them.
   Trajectory::GridPoint at(double f) const noexcept {
-    const double f2 = f * f;
-    const double f3 = f2 * f;
-    const double h00 = 2.0 * f3 - 3.0 * f2 + 1.0, h10 = (f3 - 2.0 * f2 + f) * ds;
-    const double h01 = 3.0 * f2 - 2.0 * f3, h11 = (f3 - f2) * ds;
-    const double g00 = 6.0 * (f2 - f) * inv_ds, g10 = 3.0 * f2 - 4.0 * f + 1.0, g11 = 3.0 * f2 - 2.0 * f;
-    return {s0 + ds * f,
-            x0 + (x1 - x0) * f,
-            y0 + (y1 - y0) * f,
-            wrap_angle(heading0 + h10 * k0 + h01 * turn + h11 * k1),
-            h00 * k0 + h10 * dk0 + h01 * k1 + h11 * dk1,
-            -g00 * turn + g10 * k0 + g11 * k1,
-            g00 * (k0 - k1) + g10 * dk0 + g11 * dk1};
+    const HermiteBasis basis(ds, f);
+    const CubicAt k = basis(k0, dk0, k1, dk1);
+    const CubicAt h = basis(0.0, k0, turn, k1);
+    return {s0 + ds * f, x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, wrap_angle(heading0 + h.value),
+            k.value, h.slope, k.slope};
   }
   double curvature(double f) const noexcept { return cubic_hermite(k0, dk0, k1, dk1, ds, f).value; }
   // d²κ/ds² of the cubic, linear in f.

@@ -171,11 +171,12 @@ TrajectoryState Trajectory::sample_part(const Part& part, double t, std::size_t&
   const double f = std::clamp((s - p0.s) / ds, 0.0, 1.0);
   // The path's own interpolation (Path::sample_at_distance): the cubic Hermite of a node pair
   // inside one path segment is that segment's cubic.
-  const CubicAt curve = cubic_hermite(p0.curvature, p0.dcurvature, p1.curvature, p1.dcurvature, ds, f);
+  const HermiteBasis basis(ds, f);
+  const CubicAt curve = basis(p0.curvature, p0.dcurvature, p1.curvature, p1.dcurvature);
   const double kappa = curve.value;
   const double dkappa = curve.slope;
   const double turn = angle_difference(p1.heading, p0.heading);
-  double heading = wrap_angle(p0.heading + cubic_hermite(0.0, p0.dheading, turn, p1.dheading, ds, f).value);
+  double heading = wrap_angle(p0.heading + basis(0.0, p0.dheading, turn, p1.dheading).value);
   const double sign = part.reversed ? -1.0 : 1.0;
   if (part.reversed) heading += kPi;
 
