@@ -47,9 +47,8 @@ if(TREAD_BUILD_TESTS)
   include(GoogleTest)
   add_executable(tread_tests)
   target_link_libraries(tread_tests PRIVATE tread tread_warnings GTest::gtest GTest::gtest_main)
-  # Reference cases live in shared/ beside the checkout (../shared).
-  set(TREAD_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "shared/ with reference cases")
-  target_compile_definitions(tread_tests PRIVATE TREAD_SHARED_DIR="${TREAD_SHARED_DIR}")
+  # Every file the tests read lives in tests/data (reference cases, real team files).
+  target_compile_definitions(tread_tests PRIVATE TREAD_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
   foreach(layer IN LISTS TREAD_LAYERS)
     include(tests/cpp/${layer}/tests.cmake)
   endforeach()

@@ -1,6 +1,6 @@
 """Path building: tread's quintic builder vs WPILib's spline generation, same poses, same run.
 
-For each reference path of shared/reference/scenarios.json (`paths[*].poses`):
+For each reference path of tests/data/scenarios.json (`paths[*].poses`):
   - tread: Path.quintic(poses) (curvature-continuous quintic Hermite, adaptive samples at exact arc
     length, default spacing and tolerance);
   - WPILib (robotpy-wpimath): SplineHelper.quinticSplinesFromWaypoints + optimizeCurvature (what
@@ -25,7 +25,10 @@ from wpimath.geometry import Pose2d, Rotation2d
 from wpimath.spline import SplineHelper, SplineParameterizer
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-SCENARIOS = ROOT.parent / "shared" / "reference" / "scenarios.json"
+sys.path.insert(0, str(ROOT / "tests"))
+from data_dir import DATA  # noqa: E402
+
+SCENARIOS = DATA / "scenarios.json"
 
 
 def wpilib_build(poses):

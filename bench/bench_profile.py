@@ -12,7 +12,6 @@ the construction alone in a C++ loop (tread._core._bench_*), without the Python 
 
 from __future__ import annotations
 
-import json
 import pathlib
 import sys
 import time
@@ -23,14 +22,10 @@ import tread
 from tread import _core
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+from data_dir import scenarios  # noqa: E402
 
 
-def scenarios() -> dict:
-    for shared in (ROOT.parent / "shared", ROOT.parent.parent / "shared", pathlib.Path("/work/shared")):
-        path = shared / "reference" / "scenarios.json"
-        if path.exists():
-            return json.loads(path.read_text())
-    raise SystemExit("error: reference/scenarios.json not found beside the checkout")
 
 
 def per_call(fn, repeats: int) -> float:

@@ -3,7 +3,7 @@ search cost against path length.
 
     .venv/bin/python bench/bench_pursuit.py [--quick]
 
-1. The reference tracking setting of shared/reference/scenarios.json: a kinematic drive whose
+1. The reference tracking setting of tests/data/scenarios.json: a kinematic drive whose
    wheel speeds follow their commands through a first-order lag (wheel_time_constant 0.05 s),
    dt 0.005 s, the 8 reference paths, one tread trajectory per path for every controller; with
    the robot on the path at the start and with the scenarios' initial offsets. Rows: tread's
@@ -21,9 +21,7 @@ finish time minus the trajectory's duration); accuracy does not vary between run
 
 from __future__ import annotations
 
-import json
 import math
-import os
 import pathlib
 import sys
 
@@ -32,7 +30,8 @@ import numpy as np
 import tread
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-SHARED = pathlib.Path(os.environ.get("TREAD_SHARED_DIR", ROOT.parent / "shared"))
+sys.path.insert(0, str(ROOT / "tests"))
+from data_dir import scenarios as reference_scenarios  # noqa: E402
 
 
 class LaggedDrive:
@@ -145,7 +144,7 @@ def row(name, results, reference=None):
 
 def main(argv):
     quick = "--quick" in argv
-    scenarios = json.loads((SHARED / "reference" / "scenarios.json").read_text())
+    scenarios = reference_scenarios()
     tracking, cases = scenarios["tracking"], scenarios["paths"]
     if quick:
         cases = cases[:4]

@@ -2,7 +2,7 @@
 
     .venv/bin/python bench/bench_tracking.py [--quick]
 
-1. The 8 reference paths of shared/reference/scenarios.json, each started from the scenarios'
+1. The 8 reference paths of tests/data/scenarios.json, each started from the scenarios'
    initial offset, on tread.DrivetrainSim (FRC kitbot preset at the scenarios' 0.6 m track
    width, exact model feedforward, per-wheel velocity PID kp 2 V/(m/s), encoder odometry with
    IMU heading, controller period 5 ms). One tread trajectory per path is the reference for
@@ -16,9 +16,7 @@
 
 from __future__ import annotations
 
-import json
 import math
-import os
 import pathlib
 import statistics
 import sys
@@ -33,7 +31,8 @@ HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import tracking_peers as peers  # noqa: E402
 
-SHARED = pathlib.Path(os.environ.get("TREAD_SHARED_DIR", HERE.parent.parent / "shared"))
+sys.path.insert(0, str(HERE.parent / "tests"))
+from data_dir import scenarios as reference_scenarios  # noqa: E402
 
 
 def pursuit_controller(path, trajectory, robot, dt, **fields):
@@ -152,7 +151,7 @@ def cost_table(quick: bool) -> str:
 
 def main(argv: list[str]) -> int:
     quick = "--quick" in argv
-    scenarios = json.loads((SHARED / "reference" / "scenarios.json").read_text())
+    scenarios = reference_scenarios()
     print(tracking_table(scenarios, quick, use_offsets=True))
     print(tracking_table(scenarios, quick, use_offsets=False))
     print(cost_table(quick))

@@ -1,6 +1,6 @@
 """Trajectory generation: tread vs WPILib's TrajectoryGenerator, same poses, same limits, one process.
 
-For each reference path of shared/reference/scenarios.json (`paths[*]`, poses and constraints):
+For each reference path of tests/data/scenarios.json (`paths[*]`, poses and constraints):
   - tread: Path.quintic(poses) + Trajectory.generate(path, Constraints(max_velocity,
     max_acceleration, max_centripetal_acceleration, track_width, max_wheel_speed)); the time
     includes building the path from the poses;
@@ -34,7 +34,10 @@ HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import trajectory_reference as ref  # noqa: E402
 
-SCENARIOS = HERE.parents[0].parent / "shared" / "reference" / "scenarios.json"
+sys.path.insert(0, str(HERE.parent / "tests"))
+from data_dir import DATA  # noqa: E402
+
+SCENARIOS = DATA / "scenarios.json"
 
 
 def main(argv: list[str]) -> int:

@@ -105,9 +105,9 @@ def test_schema_prints_json(capsys):
 
 
 def test_import_then_plan_a_pathplanner_file(tmp_path, capsys):
-    from conftest import SHARED
+    from conftest import REAL
 
-    source = SHARED / "reference" / "real" / "pathplanner" / "huskie3061-2025-OvalTestFast1.path"
+    source = REAL / "pathplanner" / "huskie3061-2025-OvalTestFast1.path"
     route = tmp_path / "oval.json"
     assert main(["import", str(source), "--out", str(route)]) == 0
     assert json.loads(route.read_text())["format"] == "tread-route"

@@ -15,9 +15,9 @@ M_PER_IN = 0.0254
 
 
 def _real_folder() -> pathlib.Path:
-    from conftest import SHARED
+    from conftest import REAL
 
-    folder = SHARED / "reference" / "real"
+    folder = REAL
     if not folder.exists():
         pytest.fail(f"real path files not found at {folder}")
     return folder

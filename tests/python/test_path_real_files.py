@@ -11,9 +11,9 @@ import tread
 
 @pytest.fixture(scope="module")
 def real():
-    from conftest import SHARED
+    from conftest import REAL
 
-    folder = SHARED / "reference" / "real"
+    folder = REAL
     if not folder.exists():
         pytest.fail(f"real path files not found at {folder}")
     return folder

@@ -6,7 +6,7 @@ import shutil
 
 import pytest
 
-from conftest import ROOT, SHARED
+from conftest import REAL, ROOT
 
 BLOCKS = re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), flags=re.S)
 
@@ -18,7 +18,7 @@ def test_readme_has_python_examples():
 @pytest.mark.parametrize("index", range(len(BLOCKS)))
 def test_readme_block_runs(index, tmp_path, monkeypatch):
     # The importer example names files a user would have; give it real ones.
-    real = SHARED / "reference" / "real"
+    real = REAL
     shutil.copy(real / "jerryio" / "75409A-Automs.tarball.txt", tmp_path / "skills.txt")
     shutil.copy(real / "choreo" / "ddocc-collect1.traj", tmp_path / "auto.traj")
     monkeypatch.chdir(tmp_path)

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import tread
+from conftest import REAL
 from tread import trajectory_export as export
 
 POSES = [(0.0, 0.0, 0.0), (2.0, 1.0, 0.5), (4.0, 0.0, -0.3)]
@@ -54,7 +55,7 @@ def test_json_holds_columns_units_and_figures(trajectory):
 
 
 def test_wpilib_json_has_pathweavers_layout(trajectory):
-    real = pathlib.Path(__file__).resolve().parents[2].parent / "shared/reference/real/pathweaver"
+    real = REAL / "pathweaver"
     sample = json.loads(next(real.glob("*.wpilib.json")).read_text())[1]
     ours = json.loads(export.to_wpilib_json(trajectory, dt=0.02))[1]
 

@@ -20,7 +20,7 @@ namespace {
 
 using tread::testing::message_of;
 
-// The reference tight slalom (shared/reference/scenarios.json, "tight_slalom").
+// The reference tight slalom (tests/data/scenarios.json, "tight_slalom").
 const std::vector<Pose2> kTightSlalom = {{0.0, 0.0, 0.0}, {1.0, 0.5, 0.0},  {2.0, -0.5, 0.0},
                                          {3.0, 0.5, 0.0}, {4.0, -0.5, 0.0}, {5.0, 0.5, 0.0},
                                          {6.0, 0.0, 0.0}};

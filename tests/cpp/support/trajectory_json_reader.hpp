@@ -1,6 +1,6 @@
 #pragma once
 // A tiny JSON reader for tests (the trajectory layer's): enough of RFC 8259 to read
-// shared/reference/scenarios.json (objects, arrays, numbers, strings without unicode escapes,
+// tests/data/scenarios.json (objects, arrays, numbers, strings without unicode escapes,
 // true, false, null). Throws std::runtime_error on anything else.
 #include <cstdlib>
 #include <fstream>

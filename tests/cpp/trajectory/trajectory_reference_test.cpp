@@ -1,4 +1,4 @@
-// The reference paths of shared/reference/scenarios.json, built with the quintic builder: every
+// The reference paths of tests/data/scenarios.json, built with the quintic builder: every
 // limit at 1 ms samples, and the total time within 0.1 % of the fine-grid optimum.
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ tread::Constraints constraints_of(const json::Value& c) {
 }  // namespace
 
 TEST(TrajectoryReference, ScenarioPathsAreExactAndWithinATenthOfAPercentOfTheOptimum) {
-  const json::Value scenarios = json::read_file(std::string(TREAD_SHARED_DIR) + "/reference/scenarios.json");
+  const json::Value scenarios = json::read_file(std::string(TREAD_DATA_DIR) + "/scenarios.json");
   const json::Value& paths = scenarios["paths"];
   ASSERT_EQ(paths.size(), 8u);
   for (std::size_t i = 0; i < paths.size(); ++i) {
