@@ -151,7 +151,7 @@ def test_pushed_beyond_max_deviation_stops_with_a_fault():
     pursuit.update((0.0, 0.0, 0.0), 0.01)
     out = pursuit.update((0.05, -0.9, 0.0), 0.01)
     assert out.state == tread.PursuitState.fault and out.fault == tread.PursuitFault.off_path
-    assert out.done and out.exit_reason == tread.ExitReason.none and out.v == 0.0
+    assert out.done and out.exit_reason == tread.ExitReason.fault and out.v == 0.0
 
 
 @pytest.mark.parametrize("timing", ["temporal", "spatial"])

@@ -4,7 +4,8 @@
  * Exit conditions: small per-tick objects that decide when a motion is finished, and
  * ExitConditions, which ends a motion on the first of them and says which one it was.
  *
- * Each takes dt explicitly (no clock). A tick with dt not finite and > 0 is ignored. Durations are
+ * Each takes dt explicitly (no clock). A tick with dt outside [kMinDt, kMaxDt] (tread/tick.hpp) is
+ * ignored and flagged by rejected(). Durations are
  * measured between observations: a condition "held for 0.1 s" has been seen true on ticks
  * spanning at least 0.1 s (within 1e-9 s, so ten 0.01 s ticks make 0.1 s despite rounding).
  */
@@ -31,6 +32,8 @@ class ErrorExit {
   bool update(double error, double dt) noexcept;
   /** Forgets the time spent within the tolerance. */
   void reset() noexcept;
+  /** The last update's dt was outside [kMinDt, kMaxDt]; the tick was not counted. */
+  bool rejected() const noexcept { return rejected_; }
   /** Time the error has stayed within, seconds; 0 when it is outside. */
   double time_within() const noexcept { return within_ ? time_ : 0.0; }
   double tolerance() const noexcept { return tolerance_; }  ///< error units
@@ -41,6 +44,7 @@ class ErrorExit {
   double duration_;
   double time_ = 0.0;
   bool within_ = false;
+  bool rejected_ = false;
 };
 
 /**
@@ -58,6 +62,8 @@ class SpeedExit {
   /** One tick. A non-finite speed counts as moving. @return whether the condition holds. */
   bool update(double speed, double dt) noexcept;
   void reset() noexcept;
+  /** The last update's dt was outside [kMinDt, kMaxDt]; the tick was not counted. */
+  bool rejected() const noexcept { return below_.rejected(); }
   /** Time the speed has stayed under the threshold, seconds. */
   double time_below() const noexcept { return below_.time_within(); }
 
@@ -72,13 +78,19 @@ class TimeoutExit {
   explicit TimeoutExit(double timeout);
   /** One tick. @return whether the elapsed time has reached the timeout. */
   bool update(double dt) noexcept;
-  void reset() noexcept { elapsed_ = 0.0; }
+  void reset() noexcept {
+    elapsed_ = 0.0;
+    rejected_ = false;
+  }
+  /** The last update's dt was outside [kMinDt, kMaxDt]; it was not added. */
+  bool rejected() const noexcept { return rejected_; }
   double elapsed() const noexcept { return elapsed_; }  ///< seconds since construction or reset
   double timeout() const noexcept { return timeout_; }  ///< seconds
 
  private:
   double timeout_;
   double elapsed_ = 0.0;
+  bool rejected_ = false;
 };
 
 /** Why a motion finished. */
@@ -87,6 +99,11 @@ enum class ExitReason {
   error_within_tolerance,  ///< the ErrorExit held: the motion arrived
   speed_below_threshold,   ///< the SpeedExit held: the robot stopped (arrived or stuck)
   timeout,                 ///< the TimeoutExit fired
+  /**
+   * The motion stopped on a fault, not on an exit condition (a PurePursuit or Follower: see its
+   * PursuitFault). Never reported by ExitConditions.
+   */
+  fault,
 };
 
 /**
@@ -113,6 +130,8 @@ class ExitConditions {
   ExitReason update(double error, double speed, double dt) noexcept;
   /** Resets every condition and the latched reason. */
   void reset() noexcept;
+  /** The last update's dt was outside [kMinDt, kMaxDt]; no condition counted the tick. */
+  bool rejected() const noexcept { return rejected_; }
   ExitReason reason() const noexcept { return reason_; }
   bool done() const noexcept { return reason_ != ExitReason::none; }
   const std::optional<ErrorExit>& error_exit() const noexcept { return error_; }
@@ -124,6 +143,7 @@ class ExitConditions {
   std::optional<SpeedExit> speed_;
   std::optional<TimeoutExit> timeout_;
   ExitReason reason_ = ExitReason::none;
+  bool rejected_ = false;
 };
 
 }  // namespace tread

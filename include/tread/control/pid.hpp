@@ -134,7 +134,10 @@ struct PidTerms {
   double output = 0.0;     ///< the returned output after limits and slew, output units
   double error = 0.0;      ///< setpoint - measurement (wrapped for continuous input)
   bool saturated = false;  ///< the output limits or the slew limit changed this tick's output
-  /** The last update was rejected (non-finite input or dt <= 0); the output was held. */
+  /**
+   * The last update was rejected (dt outside [kMinDt, kMaxDt], an input non-finite or beyond
+   * kMaxReading, or an overflow; tread/tick.hpp): the output was held.
+   */
   bool fault = false;
   constexpr bool operator==(const PidTerms&) const = default;
 };
@@ -175,11 +178,12 @@ class Pid {
 
   /**
    * One control tick.
-   * @param setpoint target, measurement units.
-   * @param measurement current value, measurement units.
-   * @param dt time since the last tick, seconds, finite and > 0.
-   * @return the output, within [output_min, output_max]. On non-finite input or dt <= 0 the
-   *   previous output is returned unchanged, nothing else changes, and terms().fault is set.
+   * @param setpoint target, measurement units, |setpoint| <= kMaxReading (1e9, tread/tick.hpp).
+   * @param measurement current value, measurement units, |measurement| <= kMaxReading.
+   * @param dt time since the last tick, seconds, kMinDt (1e-6) to kMaxDt (1).
+   * @return the output, within [output_min, output_max]. When dt or an input is outside its
+   *   range (NaN included) the previous output is returned unchanged, nothing else changes,
+   *   and terms().fault is set.
    */
   double update(double setpoint, double measurement, double dt) noexcept;
   /** As above, with an external feedforward and/or a scheduling variable. */

@@ -20,9 +20,13 @@ class SlewRateLimiter {
   explicit SlewRateLimiter(double max_rate, double initial_value = 0.0);
   /**
    * Moves toward target by at most max_rate*dt.
-   * @return the new value; unchanged when target or dt is not finite or dt <= 0.
+   * @param dt seconds, kMinDt to kMaxDt (tread/tick.hpp).
+   * @return the new value; unchanged (and rejected() set) when target is not finite or dt is
+   *         outside its range.
    */
   double update(double target, double dt) noexcept;
+  /** The last update's input was rejected and the value held. */
+  bool rejected() const noexcept { return rejected_; }
   /** Jumps to value (ignored unless finite). */
   void reset(double value = 0.0) noexcept;
   double value() const noexcept { return value_; }
@@ -31,6 +35,7 @@ class SlewRateLimiter {
  private:
   double max_rate_;
   double value_;
+  bool rejected_ = false;
 };
 
 }  // namespace tread

@@ -61,6 +61,15 @@ struct FollowerConfig {
    * the readings carry no wheel speed), s, finite and >= 0.
    */
   double wheel_velocity_time_constant = 0.01;
+  /**
+   * Fastest plausible wheel-speed reading, m/s, > 0; 0 (the default) derives it from the robot:
+   * twice the free speed of the feedforward model (2 battery_voltage / feedforward.kv_linear)
+   * when kv_linear > 0, else twice pursuit.max_wheel_speed when that is finite, else 50 m/s. A
+   * FollowerReadings::left_velocity or right_velocity that is not finite or faster is rejected:
+   * the speed differentiated from the encoders is used instead, and the record's
+   * wheel_velocity_rejected is set.
+   */
+  double max_wheel_speed_reading = 0.0;
   /** Odometry readings rejected in a row before the motion stops with PursuitFault::sensor_lost, >= 1. */
   std::uint32_t max_rejected_readings = 10;
   /**
@@ -89,7 +98,9 @@ struct FollowerReadings {
  *
  * Per tick (update): the odometry integrates the readings (rejecting non-finite or jumping
  * ones, which are flagged in the record's odometry.faults and held), the pure pursuit turns the
- * pose into wheel speed and acceleration targets, each wheel's Pid tracks its speed on top of
+ * pose into wheel speed and acceleration targets (a wheel-speed reading that is not finite or
+ * faster than max_wheel_speed_reading is replaced by the encoders' and flagged in
+ * wheel_velocity_rejected), each wheel's Pid tracks its speed on top of
  * the motor feedforward, and the voltages are clamped to the battery. A voltage is never NaN or
  * infinite: a non-finite result is replaced by 0 V and flagged. The motion ends with the
  * pursuit's state machine (done with an ExitReason), or on a fault: off the path by more than
@@ -136,8 +147,8 @@ class Follower {
   /**
    * One tick.
    * @param readings this tick's sensor readings.
-   * @param dt seconds since the last tick (finite and > 0; else the tick is rejected and the
-   *        last voltages are held).
+   * @param dt seconds since the last tick, kMinDt to kMaxDt (tread/tick.hpp); else the tick is
+   *        rejected (odometry invalid_dt, pursuit input_rejected) and the last voltages are held.
    * @return the tick's record (also appended to telemetry()).
    */
   const TelemetryRecord& update(const FollowerReadings& readings, double dt) noexcept;
@@ -179,6 +190,7 @@ class Follower {
   double left_speed_ = 0.0;   // m/s, filtered wheel speeds from the encoders
   double right_speed_ = 0.0;
   double pending_dt_ = 0.0;   // s of rejected ticks since the last good reading
+  double max_speed_reading_ = 0.0;  // m/s, max_wheel_speed_reading resolved
 };
 
 }  // namespace tread

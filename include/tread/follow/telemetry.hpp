@@ -27,6 +27,11 @@ struct TelemetryRecord {
   OdometryOutput odometry;      ///< the pose estimate and the reading's faults
   double left_measured_velocity = 0.0;   ///< m/s, wheel speed the left loop used
   double right_measured_velocity = 0.0;  ///< m/s
+  /**
+   * A wheel-speed reading was given but not finite or faster than max_wheel_speed_reading: the
+   * speed from the encoders was used instead.
+   */
+  bool wheel_velocity_rejected = false;
   PursuitOutput pursuit;        ///< the pursuit's decisions (targets, errors, state)
   double left_feedforward = 0.0;   ///< V, motor model voltage for the left target
   double right_feedforward = 0.0;  ///< V

@@ -41,11 +41,14 @@ struct EncoderOdometryConfig {
  * reset + (reading - reading at reset) (eq. 10). Without a reading at reset, the first IMU reading
  * received becomes the reference (that tick's rotation comes from the wheels).
  *
- * A reading that is not finite, or moves a wheel more than max_wheel_step (turns more than
- * max_heading_step) since the last good reading, is rejected: the estimate is held, the fault is
- * reported, and the next good reading integrates relative to the last good one. The limits grow
- * by one step per rejected tick, so a robot still moving is picked up again. If readings keep
- * being rejected (an encoder was re-zeroed), call reset() with the new readings.
+ * A reading that is not finite or beyond kMaxReading (1e9 m or rad, tread/tick.hpp), or moves a
+ * wheel more than max_wheel_step (turns more than max_heading_step) since the last good reading,
+ * is rejected: the estimate is held, the fault is reported, and the next good reading integrates
+ * relative to the last good one. The limits grow by one step per rejected tick, so a robot still
+ * moving is picked up again; the heading limit stops at a quarter turn
+ * (OdometryCore::kMaxHeadingGap) or max_heading_step if larger, so a heading that flipped during
+ * an outage is never integrated. If readings keep being rejected (an encoder was re-zeroed), call
+ * reset() with the new readings.
  *
  * @code
  * tread::EncoderOdometry odometry({.track_width = 0.30}, tread::Pose2{0.5, 1.0, 0.0});
@@ -74,7 +77,8 @@ class EncoderOdometry {
    * Integrates one tick of readings.
    * @param left_distance left wheel's cumulative distance, m, forward positive.
    * @param right_distance right wheel's cumulative distance, m, forward positive.
-   * @param dt time since the previous tick, s (finite, >= 1e-6; else the tick is rejected).
+   * @param dt time since the previous tick, s, kMinDt to kMaxDt (1e-6 to 1; else the tick is
+   *        rejected as OdometryFault::invalid_dt).
    * @param heading IMU heading, rad, counter-clockwise, any range; nullopt = from the wheels.
    * @return the new state; faults says whether and why the reading was rejected.
    */

@@ -47,15 +47,28 @@ class OdometryCore {
   OdometryCore(const OdometryTuning& tuning, const Pose2& pose,
                std::optional<double> imu_heading) noexcept;
 
-  /** Shortest tick accepted, s: no control loop runs faster; it bounds the finite differences. */
-  static constexpr double kMinDt = 1e-6;
-
-  /** OdometryFault::invalid_dt unless dt is finite and >= kMinDt. */
+  /** OdometryFault::invalid_dt unless valid_dt(dt) (tread/tick.hpp). */
   static OdometryFault check_dt(double dt) noexcept;
+
+  /**
+   * OdometryFault::non_finite for a NaN or infinite reading, out_of_range for a finite one beyond
+   * kMaxReading (tread/tick.hpp), none otherwise.
+   */
+  static OdometryFault check_reading(double value) noexcept;
+
+  /**
+   * Largest rotation the heading limit grows to, rad: a quarter turn. A wrapped heading
+   * difference near half a turn no longer says which way the robot turned, so a heading that
+   * flipped while readings were rejected is never taken as motion, however long the outage.
+   */
+  static constexpr double kMaxHeadingGap = 1.5707963267948966;
 
   /** Largest plausible wheel travel since the last good reading, m (grows per rejected tick). */
   double wheel_step_limit() const noexcept;
-  /** The largest plausible rotation since the last good reading, rad. */
+  /**
+   * The largest plausible rotation since the last good reading, rad: max_heading_step per tick
+   * since then, but at most max(max_heading_step, kMaxHeadingGap).
+   */
   double heading_step_limit() const noexcept;
 
   /**

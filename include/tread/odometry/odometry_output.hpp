@@ -21,8 +21,9 @@ enum class OdometryFault : std::uint8_t {
   non_finite = 1U << 0U,   ///< a distance or heading reading was NaN or infinite
   jump = 1U << 1U,         ///< a wheel moved more than max_wheel_step, or the heading turned
                            ///< more than max_heading_step, since the last good reading
-  invalid_dt = 1U << 2U,   ///< dt was not finite and >= 1e-6 s
+  invalid_dt = 1U << 2U,   ///< dt was outside [kMinDt, kMaxDt] = [1e-6, 1] s (tread/tick.hpp)
   missing_heading = 1U << 3U,  ///< the odometry needs an IMU heading and the tick had none
+  out_of_range = 1U << 4U, ///< a reading was finite but beyond kMaxReading (1e9 m or rad)
 };
 
 /** The union of two fault sets. */

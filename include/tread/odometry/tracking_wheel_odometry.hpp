@@ -97,7 +97,8 @@ class TrackingWheelOdometry {
   /**
    * Integrates one tick of readings.
    * @param reading cumulative wheel distances (m) and optional IMU heading (rad).
-   * @param dt time since the previous tick, s (finite, >= 1e-6; else the tick is rejected).
+   * @param dt time since the previous tick, s, kMinDt to kMaxDt (1e-6 to 1; else the tick is
+   *        rejected as OdometryFault::invalid_dt).
    * @return the new state; faults says whether and why the reading was rejected.
    */
   OdometryOutput update(const TrackingWheelReading& reading, double dt) noexcept;

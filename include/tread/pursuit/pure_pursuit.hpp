@@ -64,14 +64,15 @@ enum class PursuitState {
   following,  ///< driving the trajectory
   settling,   ///< the trajectory is over: closing the last distance (and heading) to the goal
   done,       ///< finished; see exit_reason. Commands are zero.
-  fault,      ///< stopped on a fault; see PursuitFault. Commands are zero.
+  fault,      ///< stopped on a fault; see PursuitFault (exit_reason is ExitReason::fault). Commands are zero.
 };
 
 /** Why a pursuit stopped on a fault. */
 enum class PursuitFault : std::uint8_t {
   none,           ///< no fault
   off_path,       ///< |cross-track error| exceeded max_deviation
-  invalid_input,  ///< more than max_rejected_ticks ticks in a row had a non-finite pose or a bad dt
+  invalid_input,  ///< more than max_rejected_ticks ticks in a row had a non-finite pose or a dt
+                  ///< outside [kMinDt, kMaxDt]
   sensor_lost,    ///< (Follower) odometry rejected more than max_rejected_ticks readings in a row
 };
 
@@ -214,7 +215,7 @@ struct PursuitOutput {
   bool input_rejected = false;        ///< the pose or dt was not usable; the last command is held
   PursuitState state = PursuitState::following;
   bool done = false;                  ///< state is done or fault
-  ExitReason exit_reason = ExitReason::none;  ///< why it is done (none while running or on a fault)
+  ExitReason exit_reason = ExitReason::none;  ///< why it is done (none while running, fault on a fault)
   PursuitFault fault = PursuitFault::none;
 };
 
@@ -261,11 +262,12 @@ class PurePursuit {
   /**
    * One tick.
    * @param pose robot pose estimate (m, m, rad).
-   * @param dt seconds since the last tick, finite and > 0.
+   * @param dt seconds since the last tick, kMinDt (1e-6) to kMaxDt (1) (tread/tick.hpp).
    * @param measured_speed the robot's measured forward speed, m/s, for the stop exit; without
    *        it the commanded speed is used.
-   * @return the commands; a non-finite pose or bad dt holds the last command and sets
-   *         input_rejected (a fault after max_rejected_ticks in a row).
+   * @return the commands; a pose that is not finite (or beyond kMaxReading) or a dt outside
+   *         [kMinDt, kMaxDt] holds the last command, does not advance the motion's clock, and
+   *         sets input_rejected (a fault after max_rejected_ticks in a row).
    */
   PursuitOutput update(const Pose2& pose, double dt,
                        std::optional<double> measured_speed = std::nullopt) noexcept;
@@ -273,7 +275,7 @@ class PurePursuit {
   /** Starts over: following from the start of the path, clock 0. */
   void reset() noexcept;
 
-  /** Stops the motion with a fault (used by Follower for sensor faults). */
+  /** Stops the motion with a fault (used by Follower for sensor faults): exit_reason fault. */
   void stop(PursuitFault fault) noexcept;
 
   const PursuitOutput& output() const noexcept { return output_; }

@@ -136,7 +136,7 @@ struct SimStepResult {
   double right_current = 0.0;  ///< A per right motor
   /** A voltage input was NaN or infinite; 0 V was applied on that side instead. */
   bool voltage_fault = false;
-  /** dt was negative, not finite or over 3600 s; the simulation did not advance. */
+  /** dt was neither 0 nor within [kMinDt, kMaxDt] (tread/tick.hpp); the simulation did not advance. */
   bool dt_fault = false;
 };
 
@@ -177,7 +177,8 @@ class DrivetrainSim {
 
   /**
    * Holds left_voltage and right_voltage (V, clamped to ±battery_voltage) for dt seconds.
-   * @param dt seconds, >= 0; a bad dt advances nothing and sets dt_fault.
+   * @param dt seconds, kMinDt to kMaxDt (1e-6 to 1, tread/tick.hpp), or 0 to read the sensors
+   *        without advancing; any other dt advances nothing and sets dt_fault.
    */
   SimStepResult step(double left_voltage, double right_voltage, double dt) noexcept;
 

@@ -3,14 +3,13 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 
 namespace tread {
 
 namespace {
 // Sums of dt drift by an ulp or so; a millionth of a millisecond is far below any tick.
 constexpr double kTimeSlack = 1e-9;
-
-bool good_dt(double dt) noexcept { return std::isfinite(dt) && dt > 0.0; }
 }  // namespace
 
 ErrorExit::ErrorExit(double tolerance, double duration) : tolerance_(tolerance), duration_(duration) {
@@ -19,7 +18,8 @@ ErrorExit::ErrorExit(double tolerance, double duration) : tolerance_(tolerance),
 }
 
 bool ErrorExit::update(double error, double dt) noexcept {
-  if (good_dt(dt)) {
+  rejected_ = !valid_dt(dt);
+  if (!rejected_) {
     if (std::abs(error) <= tolerance_) {  // false for NaN
       // The first tick within starts the clock; each later one extends it by its dt.
       time_ = within_ ? time_ + dt : 0.0;
@@ -35,6 +35,7 @@ bool ErrorExit::update(double error, double dt) noexcept {
 void ErrorExit::reset() noexcept {
   time_ = 0.0;
   within_ = false;
+  rejected_ = false;
 }
 
 SpeedExit::SpeedExit(double max_speed, double duration)
@@ -47,7 +48,8 @@ void SpeedExit::reset() noexcept { below_.reset(); }
 TimeoutExit::TimeoutExit(double timeout) : timeout_(timeout) { require_positive("timeout", timeout); }
 
 bool TimeoutExit::update(double dt) noexcept {
-  if (good_dt(dt)) elapsed_ += dt;
+  rejected_ = !valid_dt(dt);
+  if (!rejected_) elapsed_ += dt;
   return elapsed_ >= timeout_ - kTimeSlack;
 }
 
@@ -60,6 +62,7 @@ ExitConditions::ExitConditions(std::optional<ErrorExit> error, std::optional<Spe
 }
 
 ExitReason ExitConditions::update(double error, double speed, double dt) noexcept {
+  rejected_ = !valid_dt(dt);
   // Every condition sees every tick, so their clocks stay true even after one fires.
   const bool error_done = error_ && error_->update(error, dt);
   const bool speed_done = speed_ && speed_->update(speed, dt);
@@ -81,6 +84,7 @@ void ExitConditions::reset() noexcept {
   if (speed_) speed_->reset();
   if (timeout_) timeout_->reset();
   reason_ = ExitReason::none;
+  rejected_ = false;
 }
 
 }  // namespace tread

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 
 namespace tread {
 
@@ -127,10 +128,12 @@ double Pid::update(double setpoint, double measurement, double dt) noexcept {
 
 double Pid::update(double setpoint, double measurement, double dt,
                    const PidInputs& inputs) noexcept {
+  // tick.hpp: a dt outside [kMinDt, kMaxDt] or a reading beyond kMaxReading is rejected; an
+  // absurd measurement would otherwise leave a huge derivative in the filter for many ticks.
   const bool scheduled_ok =
-      !inputs.scheduling_variable || is_finite(*inputs.scheduling_variable);
-  if (!(is_finite(setpoint) && is_finite(measurement) && is_finite(dt) && dt > 0.0 &&
-        is_finite(inputs.feedforward) && scheduled_ok)) {
+      !inputs.scheduling_variable || plausible_reading(*inputs.scheduling_variable);
+  if (!(plausible_reading(setpoint) && plausible_reading(measurement) && valid_dt(dt) &&
+        plausible_reading(inputs.feedforward) && scheduled_ok)) {
     terms_.fault = true;
     return terms_.output;
   }

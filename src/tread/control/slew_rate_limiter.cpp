@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 
 namespace tread {
 
@@ -14,7 +15,8 @@ SlewRateLimiter::SlewRateLimiter(double max_rate, double initial_value)
 }
 
 double SlewRateLimiter::update(double target, double dt) noexcept {
-  if (!(std::isfinite(target) && std::isfinite(dt) && dt > 0.0)) return value_;
+  rejected_ = !(std::isfinite(target) && valid_dt(dt));
+  if (rejected_) return value_;
   const double step = max_rate_ * dt;
   value_ = std::clamp(target, value_ - step, value_ + step);
   return value_;

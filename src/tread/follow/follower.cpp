@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 
 namespace tread {
 namespace {
@@ -67,6 +68,14 @@ double finite_or(std::optional<double> value, double fallback) noexcept {
   return value && std::isfinite(*value) ? *value : fallback;
 }
 
+// FollowerConfig::max_wheel_speed_reading, with 0 resolved from the robot (see its comment).
+double speed_reading_limit(const FollowerConfig& c) noexcept {
+  if (c.max_wheel_speed_reading > 0.0) return c.max_wheel_speed_reading;
+  if (c.feedforward.kv_linear > 0.0) return 2.0 * c.battery_voltage / c.feedforward.kv_linear;
+  if (std::isfinite(c.pursuit.max_wheel_speed)) return 2.0 * c.pursuit.max_wheel_speed;
+  return 50.0;
+}
+
 }  // namespace
 
 void FollowerConfig::validate() const {
@@ -84,6 +93,7 @@ void FollowerConfig::validate() const {
   prefixed("wheel_pid_config.", [&] { return Pid(wheel_pid, wheel_pid_config); });
   require_positive("battery_voltage", battery_voltage);
   require_non_negative("wheel_velocity_time_constant", wheel_velocity_time_constant);
+  require_non_negative("max_wheel_speed_reading", max_wheel_speed_reading);
   if (max_rejected_readings < 1) {
     throw_invalid("max_rejected_readings", ">= 1", static_cast<double>(max_rejected_readings));
   }
@@ -111,7 +121,8 @@ Follower::Follower(Path path, Trajectory trajectory, const FollowerConfig& confi
       right_pid_(config_.wheel_pid, config_.wheel_pid_config),
       telemetry_(config_.telemetry_capacity),
       last_left_(initial_readings.left_distance),
-      last_right_(initial_readings.right_distance) {
+      last_right_(initial_readings.right_distance),
+      max_speed_reading_(speed_reading_limit(config_)) {
   last_.odometry = odometry_.output();
   last_.pursuit = pursuit_.output();
   last_.left_distance = initial_readings.left_distance;
@@ -129,7 +140,7 @@ const TelemetryRecord& Follower::update(const FollowerReadings& readings, double
   rec.imu_heading = readings.heading ? *readings.heading : std::numeric_limits<double>::quiet_NaN();
 
   rec.odometry = odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
-  const bool good_dt = std::isfinite(dt) && dt > 0.0;
+  const bool good_dt = valid_dt(dt);
   if (rec.odometry.accepted()) {
     // Wheel speeds from the encoders (filtered), over the time since the last good reading.
     const double span = pending_dt_ + dt;
@@ -142,8 +153,15 @@ const TelemetryRecord& Follower::update(const FollowerReadings& readings, double
   } else if (good_dt) {
     pending_dt_ += dt;
   }
-  rec.left_measured_velocity = finite_or(readings.left_velocity, left_speed_);
-  rec.right_measured_velocity = finite_or(readings.right_velocity, right_speed_);
+  // A smart motor's speed is used when it is plausible; else the encoders' speed, flagged.
+  const auto wheel_speed = [&](std::optional<double> reading, double from_encoders) noexcept {
+    if (!reading) return from_encoders;
+    if (std::abs(*reading) <= max_speed_reading_) return *reading;  // false for NaN
+    rec.wheel_velocity_rejected = true;
+    return from_encoders;
+  };
+  rec.left_measured_velocity = wheel_speed(readings.left_velocity, left_speed_);
+  rec.right_measured_velocity = wheel_speed(readings.right_velocity, right_speed_);
   if (rec.odometry.consecutive_rejections > config_.max_rejected_readings) {
     pursuit_.stop(PursuitFault::sensor_lost);
   }

@@ -104,6 +104,8 @@ constexpr std::array kColumns = {
     TelemetryColumn{"right_d", Kind::real, [](const R& r) noexcept { return r.right_pid.d; }},
     TelemetryColumn{"left_voltage", Kind::real, [](const R& r) noexcept { return r.left_voltage; }},
     TelemetryColumn{"right_voltage", Kind::real, [](const R& r) noexcept { return r.right_voltage; }},
+    TelemetryColumn{"wheel_velocity_rejected", Kind::flag,
+                    [](const R& r) noexcept { return as_double(r.wheel_velocity_rejected); }},
     TelemetryColumn{"voltage_limited", Kind::flag,
                     [](const R& r) noexcept { return as_double(r.voltage_limited); }},
 };

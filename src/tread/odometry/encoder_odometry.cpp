@@ -42,9 +42,11 @@ OdometryOutput EncoderOdometry::update(double left_distance, double right_distan
   OdometryFault faults = detail::OdometryCore::check_dt(dt);
   double dtheta = 0.0;
   double forward = 0.0;
-  if (!std::isfinite(left_distance) || !std::isfinite(right_distance) ||
-      (heading && !std::isfinite(*heading))) {
-    faults |= OdometryFault::non_finite;
+  OdometryFault reading_faults = detail::OdometryCore::check_reading(left_distance) |
+                                detail::OdometryCore::check_reading(right_distance);
+  if (heading) reading_faults |= detail::OdometryCore::check_reading(*heading);
+  if (reading_faults != OdometryFault::none) {
+    faults |= reading_faults;
   } else {
     const double dl = left_distance - left_;
     const double dr = right_distance - right_;

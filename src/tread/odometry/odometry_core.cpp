@@ -1,10 +1,12 @@
 #include "tread/odometry/odometry_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
+#include "tread/tick.hpp"
 
 namespace tread::detail {
 namespace {
@@ -51,7 +53,12 @@ OdometryCore::OdometryCore(const OdometryTuning& tuning, const Pose2& pose,
 }
 
 OdometryFault OdometryCore::check_dt(double dt) noexcept {
-  return std::isfinite(dt) && dt >= kMinDt ? OdometryFault::none : OdometryFault::invalid_dt;
+  return valid_dt(dt) ? OdometryFault::none : OdometryFault::invalid_dt;
+}
+
+OdometryFault OdometryCore::check_reading(double value) noexcept {
+  if (!std::isfinite(value)) return OdometryFault::non_finite;
+  return plausible_reading(value) ? OdometryFault::none : OdometryFault::out_of_range;
 }
 
 double OdometryCore::wheel_step_limit() const noexcept {
@@ -59,7 +66,8 @@ double OdometryCore::wheel_step_limit() const noexcept {
 }
 
 double OdometryCore::heading_step_limit() const noexcept {
-  return tuning_.max_heading_step * static_cast<double>(ticks_since_good_);
+  const double cap = std::max(tuning_.max_heading_step, kMaxHeadingGap);
+  return std::min(tuning_.max_heading_step * static_cast<double>(ticks_since_good_), cap);
 }
 
 std::optional<double> OdometryCore::imu_rotation(double imu_heading) const noexcept {

@@ -60,8 +60,16 @@ OdometryOutput TrackingWheelOdometry::update(const TrackingWheelReading& reading
                                              double dt) noexcept {
   OdometryFault faults = detail::OdometryCore::check_dt(dt);
   Twist2 step;
-  if (!readings_finite(reading)) {
-    faults |= OdometryFault::non_finite;
+  OdometryFault reading_faults = detail::OdometryCore::check_reading(reading.parallel);
+  if (config_.second_parallel_offset) {
+    reading_faults |= detail::OdometryCore::check_reading(reading.second_parallel);
+  }
+  if (config_.perpendicular_offset) {
+    reading_faults |= detail::OdometryCore::check_reading(reading.perpendicular);
+  }
+  if (reading.heading) reading_faults |= detail::OdometryCore::check_reading(*reading.heading);
+  if (reading_faults != OdometryFault::none) {
+    faults |= reading_faults;
   } else {
     const double o1 = config_.parallel_offset;
     const double d1 = reading.parallel - last_.parallel;

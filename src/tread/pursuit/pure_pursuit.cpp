@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
@@ -24,8 +25,9 @@ const PurePursuitConfig& validated(const PurePursuitConfig& config) {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-bool finite(const Pose2& pose) noexcept {
-  return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.heading);
+// Finite and within kMaxReading (tick.hpp): a pose a billion metres away is a corrupt estimate.
+bool plausible(const Pose2& pose) noexcept {
+  return plausible_reading(pose.x) && plausible_reading(pose.y) && plausible_reading(pose.heading);
 }
 
 // sign(x) * min(gain |x|, sqrt(2 accel |x|), max): a linear approach near zero that is never
@@ -143,7 +145,7 @@ void PurePursuit::finish(ExitReason reason) noexcept {
 
 void PurePursuit::stop(PursuitFault fault) noexcept {
   if (output_.done) return;
-  finish(ExitReason::none);
+  finish(ExitReason::fault);
   output_.state = PursuitState::fault;
   output_.fault = fault;
 }
@@ -154,7 +156,8 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
     output_.input_rejected = false;
     return output_;
   }
-  if (!finite(pose) || !(std::isfinite(dt) && dt > 0.0)) {
+  // tick.hpp: one absurd dt must neither jump the clock past the timeout nor divide by ~0.
+  if (!plausible(pose) || !valid_dt(dt)) {
     output_.input_rejected = true;
     if (++rejected_ > config_.max_rejected_ticks) stop(PursuitFault::invalid_input);
     return output_;

@@ -5,13 +5,12 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
 namespace {
 
-// Longest dt one step() call accepts; beyond it the call is treated as a fault.
-constexpr double kMaxStepDt = 3600.0;
 // The simulator refuses parameter sets that need an RK4 step shorter than this.
 constexpr double kMinInternalStep = 1e-6;
 // eq. 19: the internal step is chosen so that (stiffness bound) * step <= this. RK4 is stable up
@@ -266,7 +265,8 @@ SimStepResult DrivetrainSim::step(double left_voltage, double right_voltage, dou
   applied_left_ = std::clamp(left_voltage, -battery, battery);
   applied_right_ = std::clamp(right_voltage, -battery, battery);
 
-  if (std::isfinite(dt) && dt >= 0.0 && dt <= kMaxStepDt) {
+  // tick.hpp's range; dt = 0 exactly reads the sensors without advancing.
+  if (dt == 0.0 || valid_dt(dt)) {
     pending_time_ += dt;
   } else {
     result.dt_fault = true;

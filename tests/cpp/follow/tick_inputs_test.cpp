@@ -184,6 +184,8 @@ TEST(TickInputs, FollowerRejectsANonFiniteWheelSpeedReading) {
     if (k == 90) r.left_velocity = kNan;
   });
   const TelemetryRecord& r = loop.records[90];
+  EXPECT_TRUE(r.wheel_velocity_rejected);
+  EXPECT_FALSE(loop.records[89].wheel_velocity_rejected);
   EXPECT_TRUE(std::isfinite(r.left_measured_velocity));
   EXPECT_NEAR(r.left_measured_velocity, loop.records[89].left_measured_velocity, 0.1);
 }
@@ -196,6 +198,7 @@ TEST(TickInputs, FollowerRejectsAWheelSpeedSpikeInsteadOfDrivingFullVoltage) {
   });
   for (int k = 60; k < 70; ++k) {
     const TelemetryRecord& r = loop.records[static_cast<std::size_t>(k)];
+    EXPECT_TRUE(r.wheel_velocity_rejected) << k;
     EXPECT_LT(std::abs(r.right_measured_velocity), 10.0) << k;
     if (std::abs(r.right_voltage) >= kRobot.battery_voltage) ++full_scale;
   }
@@ -212,6 +215,7 @@ TEST(TickInputs, OdometryRejectsAHeadingFlipAfterRejectedTicks) {
   for (int k = 0; k < 4; ++k) EXPECT_FALSE(odometry.update(0.01, 0.01, kDt, kNan).accepted());
   // The heading flips by 180 degrees while the wheels say the robot drove straight.
   const tread::OdometryOutput flipped = odometry.update(0.02, 0.02, kDt, tread::kPi);
+  EXPECT_EQ(flipped.consecutive_rejections, 5u);
   EXPECT_FALSE(flipped.accepted());
   EXPECT_TRUE(has_fault(flipped.faults, OdometryFault::jump));
   EXPECT_NEAR(odometry.pose().heading, 0.0, 1e-12);
@@ -225,11 +229,12 @@ TEST(TickInputs, OdometryRejectsAbsurdlyLargeReadings) {
   tread::EncoderOdometry odometry({.track_width = 0.3}, Pose2{}, 0.0, 0.0, 0.0);
   ASSERT_TRUE(odometry.update(0.01, 0.01, kDt, 0.0).accepted());
   for (const double heading : {1e300, -1e300, 1e10, 2 * tread::kPi * 1e12}) {
-    EXPECT_FALSE(odometry.update(0.02, 0.02, kDt, heading).accepted()) << heading;
+    EXPECT_TRUE(has_fault(odometry.update(0.02, 0.02, kDt, heading).faults, OdometryFault::out_of_range))
+        << heading;
   }
   EXPECT_NEAR(odometry.pose().heading, 0.0, 1e-12);
   tread::EncoderOdometry unchecked({.track_width = 0.3, .max_wheel_step = kInf, .max_heading_step = kInf});
-  EXPECT_FALSE(unchecked.update(1e300, 1e300, kDt).accepted());
+  EXPECT_TRUE(has_fault(unchecked.update(1e300, 1e300, kDt).faults, OdometryFault::out_of_range));
   EXPECT_TRUE(unchecked.update(1e6, 1e6, kDt).accepted());
   tread::TrackingWheelOdometry wheels({.parallel_offset = 0.0});
   EXPECT_FALSE(wheels.update({.parallel = 0.01, .heading = 1e300}, kDt).accepted());
@@ -256,4 +261,73 @@ TEST(TickInputs, PidRejectsAnAbsurdMeasurementWithoutPoisoningTheDerivative) {
   (void)pid.update(1.0, 0.5, kDt);
   EXPECT_FALSE(pid.terms().fault);
   EXPECT_LT(std::abs(pid.terms().d), 1.0);
+}
+
+// --- every per-tick object rejects and flags a dt outside the range ------------------------
+
+TEST(TickInputs, EveryPerTickObjectRejectsAndFlagsABadDt) {
+  for (const double dt : kBadDts) {
+    SCOPED_TRACE(dt);
+    tread::Pid pid({.kp = 1.0});
+    (void)pid.update(1.0, 0.0, kDt);
+    EXPECT_EQ(pid.update(1.0, 0.5, dt), 1.0);
+    EXPECT_TRUE(pid.terms().fault);
+
+    tread::SlewRateLimiter ramp(10.0);
+    (void)ramp.update(1.0, kDt);
+    EXPECT_EQ(ramp.update(1.0, dt), 0.1);
+    EXPECT_TRUE(ramp.rejected());
+    (void)ramp.update(1.0, kDt);
+    EXPECT_FALSE(ramp.rejected());
+
+    tread::ErrorExit error_exit(0.1, 0.05);
+    tread::SpeedExit speed_exit(0.1, 0.05);
+    tread::TimeoutExit timeout(0.5);
+    tread::ExitConditions exits(error_exit, speed_exit, timeout);
+    EXPECT_FALSE(error_exit.update(0.0, dt));
+    EXPECT_TRUE(error_exit.rejected());
+    EXPECT_FALSE(speed_exit.update(0.0, dt));
+    EXPECT_TRUE(speed_exit.rejected());
+    EXPECT_FALSE(timeout.update(dt));
+    EXPECT_TRUE(timeout.rejected());
+    EXPECT_EQ(timeout.elapsed(), 0.0);
+    EXPECT_EQ(exits.update(1.0, 1.0, dt), ExitReason::none);
+    EXPECT_TRUE(exits.rejected());
+
+    tread::EncoderOdometry encoder({.track_width = 0.3});
+    EXPECT_TRUE(has_fault(encoder.update(0.01, 0.01, dt).faults, OdometryFault::invalid_dt));
+    tread::TrackingWheelOdometry wheels({.parallel_offset = 0.0});
+    EXPECT_TRUE(has_fault(wheels.update({.parallel = 0.01, .heading = 0.0}, dt).faults,
+                          OdometryFault::invalid_dt));
+
+    const Path path = s_curve();
+    tread::PurePursuit pursuit(path, plan_for(path), {.track_width = 0.5});
+    (void)pursuit.update(path.sample(0).pose(), kDt);
+    EXPECT_TRUE(pursuit.update(path.sample(0).pose(), dt).input_rejected);
+    EXPECT_EQ(pursuit.output().time, 0.0);
+
+    Loop loop;
+    loop.run(0.5, [&](int k, FollowerReadings&, double& tick) {
+      if (k == 30) tick = dt;
+    });
+    EXPECT_TRUE(loop.records[30].pursuit.input_rejected);
+    EXPECT_TRUE(has_fault(loop.records[30].odometry.faults, OdometryFault::invalid_dt));
+    EXPECT_TRUE(loop.records[30].left_pid.fault);
+    EXPECT_EQ(loop.records[30].left_voltage, loop.records[29].left_voltage);
+
+    tread::DrivetrainSim sim(kRobot);
+    const tread::SimStepResult step = sim.step(6.0, 6.0, dt);
+    EXPECT_EQ(step.dt_fault, dt != 0.0);  // 0 reads the sensors: no fault, no motion
+    EXPECT_EQ(sim.time(), 0.0);
+  }
+}
+
+TEST(TickInputs, AMotionThatStopsOnAFaultSaysSoInItsExitReason) {
+  Loop loop;
+  loop.run(3.0, [&](int k, FollowerReadings& r, double&) {
+    if (k >= 50) r.left_distance = kNan;
+  });
+  EXPECT_EQ(loop.follower.state(), PursuitState::fault);
+  EXPECT_EQ(loop.follower.exit_reason(), ExitReason::fault);
+  EXPECT_EQ(loop.records.back().pursuit.exit_reason, ExitReason::fault);
 }

@@ -398,7 +398,7 @@ TEST(PurePursuit, StopsWhenPushedBeyondTheMaximumDeviation) {
   EXPECT_EQ(out.state, PursuitState::fault);
   EXPECT_EQ(out.fault, PursuitFault::off_path);
   EXPECT_TRUE(out.done);
-  EXPECT_EQ(out.exit_reason, ExitReason::none);
+  EXPECT_EQ(out.exit_reason, ExitReason::fault);
   EXPECT_EQ(out.v, 0.0);
   EXPECT_EQ(out.omega, 0.0);
 }
