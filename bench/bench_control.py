@@ -43,7 +43,7 @@ def main(argv=None) -> int:
             update(r, y, dt)
 
     def tread_full_loop():
-        pid = tread.Pid(kp=1.3, ki=0.7, kd=0.05, output_limits=(-1, 1),
+        pid = tread.Pid(kp=1.3, ki=0.7, kd=0.05, output_min=-1, output_max=1,
                         anti_windup="back_calculation", derivative_filter_time=0.02,
                         max_output_rate=50.0)
         update = pid.update
@@ -51,7 +51,7 @@ def main(argv=None) -> int:
             update(r, y, dt)
 
     def tread_replay():
-        pid = tread.Pid(kp=1.3, ki=0.7, kd=0.05, output_limits=(-1, 1),
+        pid = tread.Pid(kp=1.3, ki=0.7, kd=0.05, output_min=-1, output_max=1,
                         anti_windup="back_calculation", derivative_filter_time=0.02)
         pid.replay(setpoints, measurements, dt)
 

@@ -49,7 +49,7 @@ def main(argv: list[str]) -> int:
         odometry = tread.EncoderOdometry(TRACK_WIDTH, heading=GYRO_AT_START)
         update = odometry.update
         for l, r, g in zip(lefts, rights, gyros):
-            update(l, r, g, dt=DT)
+            update(l, r, DT, g)
 
     def tread_bulk():
         tread.EncoderOdometry(TRACK_WIDTH, heading=GYRO_AT_START).run(left, right, dt=DT, headings=gyro)

@@ -68,17 +68,17 @@ using DerivativeOnArg = std::variant<DerivativeOn, std::string>;
 
 // The PidConfig keyword arguments, shared by Pid(), Pid.series() and Pid.scheduled().
 #define TREAD_PID_CONFIG_PARAMS                                                             \
-  std::pair<double, double> output_limits, AntiWindupArg anti_windup,                      \
+  double output_min, double output_max, AntiWindupArg anti_windup,                        \
       std::optional<double> tracking_time, double unwind_tolerance, double integral_zone,  \
       double max_integral, DerivativeOnArg derivative_on, double derivative_filter_time,   \
       double derivative_filter_n, double setpoint_weight_p, double setpoint_weight_d,      \
       double continuous_period, double max_output_rate
 #define TREAD_PID_CONFIG_FORWARD                                                                \
-  output_limits, anti_windup, tracking_time, unwind_tolerance, integral_zone, max_integral,     \
+  output_min, output_max, anti_windup, tracking_time, unwind_tolerance, integral_zone, max_integral,     \
       derivative_on, derivative_filter_time, derivative_filter_n, setpoint_weight_p,           \
       setpoint_weight_d, continuous_period, max_output_rate
 #define TREAD_PID_CONFIG_ARGS                                                                   \
-  nb::kw_only(), "output_limits"_a = std::make_pair(-kInf, kInf), "anti_windup"_a = AntiWindup::clamping, \
+  nb::kw_only(), "output_min"_a = -kInf, "output_max"_a = kInf, "anti_windup"_a = AntiWindup::clamping, \
       "tracking_time"_a = nb::none(), "unwind_tolerance"_a = 0.0, "integral_zone"_a = kInf,    \
       "max_integral"_a = kInf, "derivative_on"_a = DerivativeOn::measurement,                               \
       "derivative_filter_time"_a = 0.0, "derivative_filter_n"_a = 0.0,                          \
@@ -86,8 +86,8 @@ using DerivativeOnArg = std::variant<DerivativeOn, std::string>;
       "max_output_rate"_a = kInf
 
 PidConfig make_config(TREAD_PID_CONFIG_PARAMS) {
-  return PidConfig{.output_min = output_limits.first,
-                   .output_max = output_limits.second,
+  return PidConfig{.output_min = output_min,
+                   .output_max = output_max,
                    .anti_windup = anti_windup_from(anti_windup),
                    .tracking_time = tracking_time,
                    .unwind_tolerance = unwind_tolerance,
@@ -104,7 +104,7 @@ PidConfig make_config(TREAD_PID_CONFIG_PARAMS) {
 
 #define TREAD_PID_CONFIG_DOC \
   "Keyword options (all validated; ValueError names the bad one):\n" \
-  "  output_limits=(lo, hi): output range, lo < hi (default unbounded).\n" \
+  "  output_min, output_max: output range, output_min < output_max (default unbounded).\n" \
   "  anti_windup: AntiWindup or 'none' | 'clamping' (default) | 'back_calculation' | 'unwind'.\n" \
   "  tracking_time: back-calculation Tt in s (default sqrt(Ti*Td), or Ti without D).\n" \
   "  unwind_tolerance: |error| at or under which unwind resets the integral.\n" \
@@ -197,7 +197,8 @@ void bind_control(nb::module_& m) {
       .value("none", ExitReason::none)
       .value("error_within_tolerance", ExitReason::error_within_tolerance)
       .value("speed_below_threshold", ExitReason::speed_below_threshold)
-      .value("timeout", ExitReason::timeout);
+      .value("timeout", ExitReason::timeout)
+      .value("fault", ExitReason::fault, "the motion stopped on a fault (see its PursuitFault)");
 
   // ---- Gains -------------------------------------------------------------------------------
   nb::class_<PidGains>(m, "PidGains",
@@ -303,8 +304,8 @@ void bind_control(nb::module_& m) {
           },
           "setpoint"_a, "measurement"_a, "dt"_a, "feedforward"_a = 0.0,
           "scheduling_variable"_a = nb::none(),
-          "One tick; returns the output. Non-finite input or dt <= 0 holds the last output and "
-          "sets terms.fault.")
+          "One tick; returns the output. A dt outside [MIN_DT, MAX_DT] or an input that is not "
+          "finite or beyond MAX_READING holds the last output and sets terms.fault.")
       .def("replay", &replay, "setpoints"_a, "measurements"_a, "dt"_a,
            "feedforward"_a = nb::none(), "scheduling_variable"_a = nb::none(),
            "Runs update() over logged float64 arrays (dt a float or an array) and returns a dict "
@@ -316,9 +317,8 @@ void bind_control(nb::module_& m) {
       .def_prop_ro("gains", [](const Pid& pid) { return pid.gains(); },
                    "The gains the last update used (a copy).")
       .def_prop_ro("schedule", &Pid::schedule, "The GainSchedule, or None.")
-      .def_prop_ro("output_limits", [](const Pid& pid) {
-        return std::make_pair(pid.config().output_min, pid.config().output_max);
-      })
+      .def_prop_ro("output_min", [](const Pid& pid) { return pid.config().output_min; })
+      .def_prop_ro("output_max", [](const Pid& pid) { return pid.config().output_max; })
       .def_prop_ro("anti_windup", [](const Pid& pid) { return pid.config().anti_windup; });
 
   // ---- Feedforward -------------------------------------------------------------------------
@@ -413,6 +413,7 @@ void bind_control(nb::module_& m) {
       .def(nb::init<double, double>(), "tolerance"_a, "duration"_a)
       .def("update", &ErrorExit::update, "error"_a, "dt"_a)
       .def("reset", &ErrorExit::reset)
+      .def_prop_ro("rejected", &ErrorExit::rejected, "the last dt was outside [MIN_DT, MAX_DT]")
       .def_prop_ro("time_within", &ErrorExit::time_within)
       .def_prop_ro("tolerance", &ErrorExit::tolerance)
       .def_prop_ro("duration", &ErrorExit::duration);
@@ -420,11 +421,13 @@ void bind_control(nb::module_& m) {
       .def(nb::init<double, double>(), "max_speed"_a, "duration"_a)
       .def("update", &SpeedExit::update, "speed"_a, "dt"_a)
       .def("reset", &SpeedExit::reset)
+      .def_prop_ro("rejected", &SpeedExit::rejected, "the last dt was outside [MIN_DT, MAX_DT]")
       .def_prop_ro("time_below", &SpeedExit::time_below);
   nb::class_<TimeoutExit>(m, "TimeoutExit", "True once timeout seconds have elapsed.")
       .def(nb::init<double>(), "timeout"_a)
       .def("update", &TimeoutExit::update, "dt"_a)
       .def("reset", &TimeoutExit::reset)
+      .def_prop_ro("rejected", &TimeoutExit::rejected, "the last dt was outside [MIN_DT, MAX_DT]")
       .def_prop_ro("elapsed", &TimeoutExit::elapsed)
       .def_prop_ro("timeout", &TimeoutExit::timeout);
   nb::class_<ExitConditions>(m, "ExitConditions",
@@ -435,6 +438,7 @@ void bind_control(nb::module_& m) {
       .def("update", &ExitConditions::update, "error"_a, "speed"_a, "dt"_a,
            "One tick; returns the ExitReason (ExitReason.none while running).")
       .def("reset", &ExitConditions::reset)
+      .def_prop_ro("rejected", &ExitConditions::rejected, "the last dt was outside [MIN_DT, MAX_DT]")
       .def_prop_ro("reason", &ExitConditions::reason)
       .def_prop_ro("done", &ExitConditions::done)
       .def_prop_ro("error_exit", [](const ExitConditions& e) { return e.error_exit(); },
@@ -446,6 +450,8 @@ void bind_control(nb::module_& m) {
       .def(nb::init<double, double>(), "max_rate"_a, "initial_value"_a = 0.0)
       .def("update", &SlewRateLimiter::update, "target"_a, "dt"_a)
       .def("reset", &SlewRateLimiter::reset, "value"_a = 0.0)
+      .def_prop_ro("rejected", &SlewRateLimiter::rejected,
+                   "the last update was rejected (target not finite, dt outside [MIN_DT, MAX_DT])")
       .def_prop_ro("value", &SlewRateLimiter::value)
       .def_prop_ro("max_rate", &SlewRateLimiter::max_rate);
 }

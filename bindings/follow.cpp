@@ -168,6 +168,8 @@ PidGains gains_from(nb::handle value) {
 
 // The wheel loops' PidConfig as a dict of tread.Pid()'s keyword options.
 constexpr DoubleField<PidConfig> kWheelPidFields[] = {
+    {"output_min", &PidConfig::output_min, ""},
+    {"output_max", &PidConfig::output_max, ""},
     {"unwind_tolerance", &PidConfig::unwind_tolerance, ""},
     {"integral_zone", &PidConfig::integral_zone, ""},
     {"max_integral", &PidConfig::max_integral, ""},
@@ -181,16 +183,12 @@ constexpr DoubleField<PidConfig> kWheelPidFields[] = {
 
 PidConfig pid_config_from(nb::handle value, PidConfig c) {
   if (!nb::isinstance<nb::dict>(value)) {
-    throw_invalid_message("wheel_pid_config must be a dict of tread.Pid keyword options (output_limits, "
+    throw_invalid_message("wheel_pid_config must be a dict of tread.Pid keyword options (output_min, "
                           "anti_windup, tracking_time, integral_zone, ...)");
   }
   for (auto [key, v] : nb::cast<nb::dict>(value)) {
     const std::string name = nb::cast<std::string>(key);
-    if (name == "output_limits") {
-      const auto [lo, hi] = nb::cast<std::pair<double, double>>(v);
-      c.output_min = lo;
-      c.output_max = hi;
-    } else if (name == "anti_windup") {
+    if (name == "anti_windup") {
       c.anti_windup = enum_from<AntiWindup>(v, "wheel_pid_config.anti_windup", kAntiWindupNames);
     } else if (name == "derivative_on") {
       c.derivative_on = enum_from<DerivativeOn>(v, "wheel_pid_config.derivative_on", kDerivativeOnNames);
@@ -212,7 +210,6 @@ PidConfig pid_config_from(nb::handle value, PidConfig c) {
 
 nb::dict pid_config_dict(const PidConfig& c) {
   nb::dict d;
-  d["output_limits"] = std::make_pair(c.output_min, c.output_max);
   for (const auto& [name, e] : kAntiWindupNames) {
     if (e == c.anti_windup) d["anti_windup"] = name;
   }
@@ -246,6 +243,7 @@ bool set_follower_field(FollowerConfig& c, const std::string& name, nb::handle v
   else if (name == "battery_voltage") c.battery_voltage = nb::cast<double>(value);
   else if (name == "wheel_velocity_time_constant") c.wheel_velocity_time_constant = nb::cast<double>(value);
   else if (name == "max_rejected_readings") c.max_rejected_readings = nb::cast<std::uint32_t>(value);
+  else if (name == "max_wheel_speed_reading") c.max_wheel_speed_reading = nb::cast<double>(value);
   else if (name == "telemetry_capacity") c.telemetry_capacity = nb::cast<std::size_t>(value);
   else return false;
   return true;
@@ -271,9 +269,10 @@ void bind_follow(nb::module_& m) {
       "max_heading_step, velocity_time_constant, acceleration_time_constant); feedforward (a dict\n"
       "like tread.model_feedforward(params) returns, or a DifferentialFeedforward); wheel_pid\n"
       "(PidGains or dict, V per m/s of wheel speed error); wheel_pid_config (dict of tread.Pid's\n"
-      "keyword options: output_limits, anti_windup, tracking_time, integral_zone, ...; infinite\n"
+      "keyword options: output_min, output_max, anti_windup, tracking_time, integral_zone, ...; infinite\n"
       "output limits become +-battery_voltage); battery_voltage (V);\n"
-      "wheel_velocity_time_constant (s); max_rejected_readings; telemetry_capacity.\n\n"
+      "wheel_velocity_time_constant (s); max_wheel_speed_reading (m/s, 0: from the robot);\n"
+      "max_rejected_readings; telemetry_capacity.\n\n"
       ">>> config = tread.FollowerConfig(track_width=0.56, feedforward=tread.model_feedforward(params),\n"
       "...                               wheel_pid=tread.PidGains(kp=2.0))\n"
       ">>> config.pursuit.max_wheel_speed = 3.0")
@@ -304,6 +303,8 @@ void bind_follow(nb::module_& m) {
       .def_rw("battery_voltage", &FollowerConfig::battery_voltage, "V")
       .def_rw("wheel_velocity_time_constant", &FollowerConfig::wheel_velocity_time_constant, "s")
       .def_rw("max_rejected_readings", &FollowerConfig::max_rejected_readings)
+      .def_rw("max_wheel_speed_reading", &FollowerConfig::max_wheel_speed_reading,
+              "m/s; a faster (or non-finite) wheel-speed reading is rejected; 0: from the robot")
       .def_rw("telemetry_capacity", &FollowerConfig::telemetry_capacity, "records kept")
       .def("validate", &FollowerConfig::validate, "Raise ValueError naming the first invalid field.");
 

@@ -2,9 +2,11 @@
 
 #include "bindings.hpp"
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 #include "tread/version.hpp"
 
 namespace nb = nanobind;
+using namespace nb::literals;
 
 NB_MODULE(_core, m) {
   m.doc() = "tread's C++ core: planning, control, estimation and simulation for differential drives.";
@@ -17,6 +19,14 @@ NB_MODULE(_core, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
+  // tread/tick.hpp: the range every per-tick call accepts (docs/api.md, "Tick inputs").
+  m.attr("MIN_DT") = tread::kMinDt;
+  m.attr("MAX_DT") = tread::kMaxDt;
+  m.attr("MAX_READING") = tread::kMaxReading;
+  m.def("valid_dt", &tread::valid_dt, "dt"_a,
+        "True when dt (s) is a usable tick: MIN_DT <= dt <= MAX_DT (False for NaN).");
+  m.def("plausible_reading", &tread::plausible_reading, "value"_a,
+        "True when |value| <= MAX_READING (False for NaN and infinities).");
   using namespace tread::bindings;
   bind_geometry(m);
   bind_path(m);

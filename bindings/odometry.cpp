@@ -237,9 +237,11 @@ void bind_odometry(nb::module_& m) {
       .value("none", OdometryFault::none, "the reading was integrated")
       .value("non_finite", OdometryFault::non_finite, "a reading was NaN or infinite")
       .value("jump", OdometryFault::jump, "a wheel or the heading moved implausibly far")
-      .value("invalid_dt", OdometryFault::invalid_dt, "dt was not finite and >= 1e-6 s")
+      .value("invalid_dt", OdometryFault::invalid_dt, "dt was outside [MIN_DT, MAX_DT] (1e-6 to 1 s)")
       .value("missing_heading", OdometryFault::missing_heading,
-             "the odometry needs an IMU heading and the tick had none");
+             "the odometry needs an IMU heading and the tick had none")
+      .value("out_of_range", OdometryFault::out_of_range,
+             "a reading was finite but beyond MAX_READING (1e9 m or rad)");
 
   nb::class_<OdometryOutput>(m, "OdometryOutput",
                              "State after an odometry tick: pose, robot- and field-frame velocity "
@@ -278,7 +280,8 @@ void bind_odometry(nb::module_& m) {
       "IMU headings are used relative to the reading at construction/reset (the first one\n"
       "received if none was given), like WPILib's DifferentialDriveOdometry.\n\n"
       ">>> odometry = tread.EncoderOdometry(0.3, pose=(0.0, 0.0, 0.0))\n"
-      ">>> odometry.update(0.01, 0.012, dt=0.01)")
+      ">>> out = odometry.update(0.01, 0.012, 0.01)   # left m, right m, dt s -> OdometryOutput\n"
+      ">>> out.pose, out.accepted")
       .def("__init__",
            [](EncoderOdometry* self, double track_width, nb::handle pose, double left_distance,
               double right_distance, std::optional<double> heading, double max_wheel_step,
@@ -297,13 +300,10 @@ void bind_odometry(nb::module_& m) {
            "acceleration_time_constant"_a = encoder_defaults.acceleration_time_constant,
            "track_width (m, > 0); pose: tread.Pose2 or (x, y, heading); left/right_distance: the\n"
            "wheel readings at pose (m); heading: the IMU reading at pose (rad) if known.")
-      .def("update",
-           [](EncoderOdometry& o, double left, double right, std::optional<double> heading,
-              double dt) { return o.update(left, right, dt, heading).pose; },
-           "left_distance"_a, "right_distance"_a, "heading"_a = nb::none(), nb::kw_only(),
-           "dt"_a = 0.01,
-           "Integrates one tick (distances m, heading rad or None for the wheels, dt s) and\n"
-           "returns the pose; the full result is in .output.")
+      .def("update", &EncoderOdometry::update, "left_distance"_a, "right_distance"_a, "dt"_a,
+           "heading"_a = nb::none(),
+           "Integrates one tick (distances m, dt s, IMU heading rad or None for the wheels) and\n"
+           "returns the OdometryOutput (.pose, .faults, .accepted), as in C++.")
       .def("set_pose",
            [](EncoderOdometry& o, nb::handle pose) { (void)o.set_pose(to_valid_pose(pose)); },
            "pose"_a, "Moves the estimate to pose, keeping readings and motion.")
@@ -345,8 +345,7 @@ void bind_odometry(nb::module_& m) {
              });
              return array;
            },
-           "left_distances"_a, "right_distances"_a, "dt"_a = 0.01, "headings"_a = nb::none(),
-           kRunDoc)
+           "left_distances"_a, "right_distances"_a, "dt"_a, "headings"_a = nb::none(), kRunDoc)
       .def("run_outputs",
            [](EncoderOdometry& o, nb::handle left, nb::handle right, nb::handle dt,
               nb::handle headings) {
@@ -358,7 +357,7 @@ void bind_odometry(nb::module_& m) {
                          [&](std::size_t i, const OdometryOutput& out) { columns.set(i, out); });
              return columns.as_dict();
            },
-           "left_distances"_a, "right_distances"_a, "dt"_a = 0.01, "headings"_a = nb::none(),
+           "left_distances"_a, "right_distances"_a, "dt"_a, "headings"_a = nb::none(),
            kRunOutputsDoc);
 
   nb::class_<TrackingWheelReading>(m, "TrackingWheelReading",
@@ -390,7 +389,8 @@ void bind_odometry(nb::module_& m) {
       "heading; with one, every update needs an IMU heading. Without a perpendicular wheel the\n"
       "robot is assumed not to slip sideways.\n\n"
       ">>> odometry = tread.TrackingWheelOdometry(parallel_offset=0.0, perpendicular_offset=-0.05)\n"
-      ">>> odometry.update(0.01, perpendicular=0.0, heading=0.0, dt=0.01)")
+      ">>> odometry.update(0.01, 0.01, perpendicular=0.0, heading=0.0)   # parallel m, dt s, ...\n"
+      ">>> odometry.update(tread.TrackingWheelReading(0.02, heading=0.0), 0.01)  # as in C++")
       .def("__init__",
            [](TrackingWheelOdometry* self, double parallel_offset,
               std::optional<double> second_parallel_offset,
@@ -414,19 +414,23 @@ void bind_odometry(nb::module_& m) {
            "acceleration_time_constant"_a = tracking_defaults.acceleration_time_constant,
            "Offsets in m; pose: tread.Pose2 or (x, y, heading); reading: the TrackingWheelReading\n"
            "at pose (default all zero, no IMU reference).")
+      .def("update", &TrackingWheelOdometry::update, "reading"_a, "dt"_a,
+           "Integrates one tick of a TrackingWheelReading (dt s) and returns the OdometryOutput,\n"
+           "as in C++.")
       .def("update",
-           [](TrackingWheelOdometry& o, double parallel, std::optional<double> second_parallel,
-              std::optional<double> perpendicular, std::optional<double> heading, double dt) {
+           [](TrackingWheelOdometry& o, double parallel, double dt,
+              std::optional<double> second_parallel, std::optional<double> perpendicular,
+              std::optional<double> heading) {
              require_reading(o, second_parallel.has_value(), perpendicular.has_value(),
                              "second_parallel", "perpendicular");
              const TrackingWheelReading reading{parallel, second_parallel.value_or(0.0),
                                                 perpendicular.value_or(0.0), heading};
-             return o.update(reading, dt).pose;
+             return o.update(reading, dt);
            },
-           "parallel"_a, "second_parallel"_a = nb::none(), "perpendicular"_a = nb::none(),
-           "heading"_a = nb::none(), nb::kw_only(), "dt"_a = 0.01,
-           "Integrates one tick (cumulative distances m, IMU heading rad, dt s) and returns the\n"
-           "pose; give exactly the wheels the odometry has. The full result is in .output.")
+           "parallel"_a, "dt"_a, "second_parallel"_a = nb::none(), "perpendicular"_a = nb::none(),
+           "heading"_a = nb::none(),
+           "Integrates one tick (cumulative distances m, dt s, IMU heading rad) and returns the\n"
+           "OdometryOutput; give exactly the wheels the odometry has.")
       .def("set_pose",
            [](TrackingWheelOdometry& o, nb::handle pose) { (void)o.set_pose(to_valid_pose(pose)); },
            "pose"_a, "Moves the estimate to pose, keeping readings and motion.")
@@ -450,8 +454,8 @@ void bind_odometry(nb::module_& m) {
       .def_prop_ro("has_wheel_heading", &TrackingWheelOdometry::has_wheel_heading,
                    "True with two parallel wheels (heading without an IMU).")
       .def("run",
-           [](TrackingWheelOdometry& o, nb::handle parallel, nb::handle second,
-              nb::handle perpendicular, nb::handle dt, nb::handle headings) {
+           [](TrackingWheelOdometry& o, nb::handle parallel, nb::handle dt, nb::handle second,
+              nb::handle perpendicular, nb::handle headings) {
              std::size_t n = 0;
              const char* first = nullptr;
              (void)as_stream(parallel, "parallel", n, first);
@@ -464,11 +468,11 @@ void bind_odometry(nb::module_& m) {
                           });
              return array;
            },
-           "parallel"_a, "second_parallel"_a = nb::none(), "perpendicular"_a = nb::none(),
-           "dt"_a = 0.01, "headings"_a = nb::none(), kRunDoc)
+           "parallel"_a, "dt"_a, "second_parallel"_a = nb::none(), "perpendicular"_a = nb::none(),
+           "headings"_a = nb::none(), kRunDoc)
       .def("run_outputs",
-           [](TrackingWheelOdometry& o, nb::handle parallel, nb::handle second,
-              nb::handle perpendicular, nb::handle dt, nb::handle headings) {
+           [](TrackingWheelOdometry& o, nb::handle parallel, nb::handle dt, nb::handle second,
+              nb::handle perpendicular, nb::handle headings) {
              std::size_t n = 0;
              const char* first = nullptr;
              (void)as_stream(parallel, "parallel", n, first);
@@ -477,8 +481,8 @@ void bind_odometry(nb::module_& m) {
                           [&](std::size_t i, const OdometryOutput& out) { columns.set(i, out); });
              return columns.as_dict();
            },
-           "parallel"_a, "second_parallel"_a = nb::none(), "perpendicular"_a = nb::none(),
-           "dt"_a = 0.01, "headings"_a = nb::none(), kRunOutputsDoc);
+           "parallel"_a, "dt"_a, "second_parallel"_a = nb::none(), "perpendicular"_a = nb::none(),
+           "headings"_a = nb::none(), kRunOutputsDoc);
 }
 
 }  // namespace tread::bindings

@@ -27,6 +27,7 @@ const char* name(tread::ExitReason reason) {
     case tread::ExitReason::error_within_tolerance: return "error_within_tolerance";
     case tread::ExitReason::speed_below_threshold: return "speed_below_threshold";
     case tread::ExitReason::timeout: return "timeout";
+    case tread::ExitReason::fault: return "fault";
     case tread::ExitReason::none: break;
   }
   return "none";

@@ -26,7 +26,7 @@ def spin_up(anti_windup: str, label: str) -> None:
     setpoint = 300.0  # rad/s
     # The characterized model is a little off (ks 0.3, kv 0.03, ka 0.01 really); the PID fixes the rest.
     feedforward = tread.MotorFeedforward(0.25, 0.028, 0.009)
-    pid = tread.Pid(kp=0.1, ki=0.5, output_limits=(-12.0, 12.0), anti_windup=anti_windup)
+    pid = tread.Pid(kp=0.1, ki=0.5, output_min=-12.0, output_max=12.0, anti_windup=anti_windup)
     # Done when within 3 rad/s for 0.2 s; stuck when the speed changes less than 5 rad/s^2 for
     # 0.5 s; give up after 3 s.
     exit_conditions = tread.ExitConditions(tread.ErrorExit(3.0, 0.2), tread.SpeedExit(5.0, 0.5),

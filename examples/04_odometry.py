@@ -41,12 +41,13 @@ def main() -> int:
         right = encoder((RADIUS + TRACK_WIDTH / 2) * theta, 3.25)
         if tick == 80:
             left = math.nan  # a dropped reading
-        wheels_only.update(left, right, dt=DT)
-        with_imu.update(left, right, heading=theta, dt=DT)
-        rejected += not with_imu.output.accepted
+        wheels_only.update(left, right, DT)
+        rejected += not with_imu.update(left, right, DT, heading=theta).accepted
         # 2.75 in tracking wheels; the sideways wheel moves b theta for a wheel b ahead of the center.
-        tracking.update(encoder((RADIUS - 0.12) * theta, 2.75), encoder((RADIUS + 0.12) * theta, 2.75),
-                        encoder(-0.05 * theta, 2.75), dt=DT)
+        tracking.update(tread.TrackingWheelReading(parallel=encoder((RADIUS - 0.12) * theta, 2.75),
+                                                   second_parallel=encoder((RADIUS + 0.12) * theta, 2.75),
+                                                   perpendicular=encoder(-0.05 * theta, 2.75)),
+                        DT)
     truth = tread.Pose2(RADIUS * math.sin(theta), RADIUS * (1.0 - math.cos(theta)), theta)
     print(f"after {TICKS * DT:.2f} s on a {RADIUS:.1f} m arc the robot is at "
           f"({truth.x:.4f}, {truth.y:.4f}, {truth.heading:.4f} rad)")

@@ -94,7 +94,7 @@ def step_figure(title, curves, path, *, show_input=True):
 def figure_p(out):
     curves = []
     for kp in (1.0, 4.0, 16.0):
-        pid = tread.Pid(kp=kp, output_limits=(-2.0, 2.0))
+        pid = tread.Pid(kp=kp, output_min=-2.0, output_max=2.0)
         curves.append((f"kp = {kp:g}", *run(pid, LaggedPlant())[:4]))
     step_figure("P only: more kp, less steady-state error, more ringing", curves,
                 out / "tuning_p.png")
@@ -103,7 +103,7 @@ def figure_p(out):
 def figure_d(out):
     curves = []
     for kd in (0.0, 0.4, 1.0):
-        pid = tread.Pid(kp=16.0, kd=kd, output_limits=(-2.0, 2.0), derivative_filter_time=0.01)
+        pid = tread.Pid(kp=16.0, kd=kd, output_min=-2.0, output_max=2.0, derivative_filter_time=0.01)
         curves.append((f"kp = 16, kd = {kd:g}", *run(pid, LaggedPlant())[:4]))
     step_figure("Add D against the ringing (derivative on measurement)", curves,
                 out / "tuning_d.png")
@@ -112,7 +112,7 @@ def figure_d(out):
 def figure_i(out):
     curves = []
     for ki in (0.0, 10.0, 40.0, 200.0):
-        pid = tread.Pid(kp=16.0, ki=ki, kd=1.0, output_limits=(-2.0, 2.0),
+        pid = tread.Pid(kp=16.0, ki=ki, kd=1.0, output_min=-2.0, output_max=2.0,
                         derivative_filter_time=0.01, anti_windup="clamping")
         curves.append((f"kp = 16, kd = 1, ki = {ki:g}", *run(pid, LaggedPlant())[:4]))
     step_figure("Add I for the steady-state error; too much I overshoots", curves,
@@ -150,7 +150,7 @@ def figure_anti_windup(out):
     # A tight actuator (1.25 where 1.0 is needed at the setpoint): the rise runs on the limit.
     anti_windup_figure(
         "Anti-windup on the lagged plant (PI, output limited to +-1.25)",
-        lambda mode: tread.Pid(kp=3.0, ki=6.0, output_limits=(-1.25, 1.25), anti_windup=mode,
+        lambda mode: tread.Pid(kp=3.0, ki=6.0, output_min=-1.25, output_max=1.25, anti_windup=mode,
                                unwind_tolerance=0.002),
         lambda: LaggedPlant(max_input=1.25), 6.0, out / "tuning_anti_windup.png")
 
@@ -175,7 +175,7 @@ class DrivePlant:
 def figure_anti_windup_drive(out):
     anti_windup_figure(
         "Anti-windup driving 1 m (PI, speed command limited to +-1 m/s)",
-        lambda mode: tread.Pid(kp=2.0, ki=1.0, output_limits=(-1.0, 1.0), anti_windup=mode,
+        lambda mode: tread.Pid(kp=2.0, ki=1.0, output_min=-1.0, output_max=1.0, anti_windup=mode,
                                unwind_tolerance=0.005),
         DrivePlant, 6.0, out / "tuning_anti_windup_drive.png")
 
@@ -186,7 +186,7 @@ def figure_derivative_kick(out):
                              gridspec_kw={"height_ratios": [2, 1, 1]})
     t = r = None
     for where, style in (("error", {"ls": "-", "lw": 1.5}), ("measurement", {"ls": "--", "lw": 2.0})):
-        pid = tread.Pid(kp=16.0, ki=5.0, kd=1.0, output_limits=(-2.0, 2.0),
+        pid = tread.Pid(kp=16.0, ki=5.0, kd=1.0, output_min=-2.0, output_max=2.0,
                         derivative_on=where, derivative_filter_time=0.01)
         plant = LaggedPlant()
         n = 100
@@ -247,9 +247,9 @@ def figure_feedforward(out):
     # The feedforward model is 10% off the true plant, as a real characterization would be.
     model = tread.MotorFeedforward(ks=0.55, kv=1.8, ka=0.36)
     cases = {
-        "P only (kp = 8)": (tread.Pid(kp=8.0, output_limits=(-12, 12)), False),
+        "P only (kp = 8)": (tread.Pid(kp=8.0, output_min=-12, output_max=12), False),
         "feedforward only": (None, True),
-        "feedforward + P (kp = 8)": (tread.Pid(kp=8.0, output_limits=(-12, 12)), True),
+        "feedforward + P (kp = 8)": (tread.Pid(kp=8.0, output_min=-12, output_max=12), True),
     }
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 5.6), sharex=True,
                              gridspec_kw={"height_ratios": [2, 1]})
@@ -276,11 +276,11 @@ def anti_windup_table():
     """Markdown table of overshoot and 2% settling time per anti-windup mode on both plants."""
     plants = {
         "lagged plant, limit 1.25": (
-            lambda mode: tread.Pid(kp=3.0, ki=6.0, output_limits=(-1.25, 1.25), anti_windup=mode,
+            lambda mode: tread.Pid(kp=3.0, ki=6.0, output_min=-1.25, output_max=1.25, anti_windup=mode,
                                    unwind_tolerance=0.002),
             lambda: LaggedPlant(max_input=1.25)),
         "drive 1 m, limit 1 m/s": (
-            lambda mode: tread.Pid(kp=2.0, ki=1.0, output_limits=(-1.0, 1.0), anti_windup=mode,
+            lambda mode: tread.Pid(kp=2.0, ki=1.0, output_min=-1.0, output_max=1.0, anti_windup=mode,
                                    unwind_tolerance=0.005),
             DrivePlant),
     }

@@ -151,8 +151,8 @@ def _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, max
     finish = None
     ticks = int(math.ceil(max_time / dt))
     for tick in range(ticks):
-        pose = odometry.update(readings.left_distance, readings.right_distance,
-                               readings.heading if robot.use_imu else None, dt=dt)
+        pose = odometry.update(readings.left_distance, readings.right_distance, dt,
+                               readings.heading if robot.use_imu else None).pose
         command = controller(t, pose, trajectory.sample(t))
         v, omega = float(command[0]), float(command[1])
         done = bool(command[2]) if len(command) > 2 else t >= trajectory.duration

@@ -25,7 +25,7 @@ def overshoot(ys, r=1.0):
 # ---- Pid ------------------------------------------------------------------------------------
 
 def test_pid_update_returns_the_output_and_terms():
-    pid = tread.Pid(kp=2.0, ki=1.0, kd=0.1, kf=0.5, output_limits=(-10.0, 10.0))
+    pid = tread.Pid(kp=2.0, ki=1.0, kd=0.1, kf=0.5, output_min=-10.0, output_max=10.0)
     out = pid.update(1.0, 0.25, 0.01)
     t = pid.terms
     assert out == t.output
@@ -53,10 +53,10 @@ def test_pid_defaults_to_clamping_and_accepts_enum_or_name():
 
 
 def test_pid_series_form_matches_parallel_with_converted_gains():
-    series = tread.Pid.series(k=1.6, ti=0.8, td=0.05, kf=0.2, output_limits=(-2, 2),
+    series = tread.Pid.series(k=1.6, ti=0.8, td=0.05, kf=0.2, output_min=-2, output_max=2,
                               anti_windup="back_calculation", derivative_filter_time=0.02)
     gains = tread.to_parallel(tread.SeriesGains(k=1.6, ti=0.8, td=0.05, kf=0.2))
-    parallel = tread.Pid(kp=gains.kp, ki=gains.ki, kd=gains.kd, kf=gains.kf, output_limits=(-2, 2),
+    parallel = tread.Pid(kp=gains.kp, ki=gains.ki, kd=gains.kd, kf=gains.kf, output_min=-2, output_max=2,
                          anti_windup="back_calculation", derivative_filter_time=0.02)
     rng = np.random.default_rng(1)
     for r, y in rng.uniform(-3, 3, size=(500, 2)):
@@ -71,7 +71,7 @@ def test_pid_series_without_integral():
 
 
 def test_anti_windup_cuts_overshoot_on_a_saturating_plant():
-    runs = {mode: simulate(tread.Pid(kp=2.0, ki=3.0, output_limits=(-1.2, 1.2), anti_windup=mode))
+    runs = {mode: simulate(tread.Pid(kp=2.0, ki=3.0, output_min=-1.2, output_max=1.2, anti_windup=mode))
             for mode in ("none", "clamping", "back_calculation")}
     assert overshoot(runs["none"]) > 0.10
     assert overshoot(runs["clamping"]) < overshoot(runs["none"]) / 5
@@ -113,7 +113,7 @@ def test_reset_clears_the_state():
 
 
 def test_replay_returns_float64_and_bool_arrays():
-    pid = tread.Pid(kp=2.0, ki=1.0, kd=0.05, output_limits=(-1, 1))
+    pid = tread.Pid(kp=2.0, ki=1.0, kd=0.05, output_min=-1, output_max=1)
     n = 50
     out = pid.replay(np.ones(n), np.linspace(0, 1.2, n), 0.01)
     assert set(out) == {"p", "i", "d", "f", "output", "error", "saturated", "fault"}
@@ -121,7 +121,7 @@ def test_replay_returns_float64_and_bool_arrays():
         assert out[key].dtype == np.float64 and out[key].shape == (n,)
     assert out["saturated"].dtype == np.bool_
     assert out["saturated"][0] and not out["saturated"][-1]
-    again = tread.Pid(kp=2.0, ki=1.0, kd=0.05, output_limits=(-1, 1))
+    again = tread.Pid(kp=2.0, ki=1.0, kd=0.05, output_min=-1, output_max=1)
     manual = [again.update(1.0, y, 0.01) for y in np.linspace(0, 1.2, n)]
     np.testing.assert_array_equal(out["output"], manual)
 
@@ -144,7 +144,7 @@ def test_replay_with_dt_array_feedforward_and_schedule():
         ({"ki": math.nan}, "ki must be finite and >= 0, got nan"),
         ({"kd": math.inf}, "kd must be finite and >= 0, got inf"),
         ({"kf": -0.5}, "kf must be finite and >= 0, got -0.5"),
-        ({"output_limits": (1.0, -1.0)}, r"output_max must be > output_min \(1\), got -1"),
+        ({"output_min": 1.0, "output_max": -1.0}, r"output_max must be > output_min \(1\), got -1"),
         ({"anti_windup": "sometimes"},
          "anti_windup must be one of none, clamping, back_calculation, unwind, got 'sometimes'"),
         ({"derivative_on": "setpoint"}, "derivative_on must be one of measurement, error, got 'setpoint'"),
@@ -190,7 +190,7 @@ def test_gain_schedule_rejects_bad_tables():
 
 def test_scheduled_pid_uses_the_interpolated_gains():
     s = tread.GainSchedule([(0.0, tread.PidGains(kp=1.0)), (2.0, tread.PidGains(kp=3.0))])
-    pid = tread.Pid.scheduled(s, output_limits=(-12, 12))
+    pid = tread.Pid.scheduled(s, output_min=-12, output_max=12)
     assert pid.update(1.0, 0.0, 0.01, scheduling_variable=1.0) == pytest.approx(2.0)
     assert pid.gains.kp == pytest.approx(2.0)
     assert pid.schedule is not None and tread.Pid(kp=1.0).schedule is None

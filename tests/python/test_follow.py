@@ -117,10 +117,10 @@ def test_config_round_trips_its_fields():
 
 def test_wheel_pid_config_reaches_the_wheel_loops():
     c = config(wheel_pid_config={"anti_windup": "back_calculation", "integral_zone": 0.5,
-                                 "output_limits": (-4.0, 4.0)})
+                                 "output_min": -4.0, "output_max": 4.0})
     options = c.wheel_pid_config
     assert options["anti_windup"] == "back_calculation" and options["integral_zone"] == 0.5
-    assert options["output_limits"] == (-4.0, 4.0) and options["tracking_time"] is None
+    assert (options["output_min"], options["output_max"]) == (-4.0, 4.0) and options["tracking_time"] is None
     c.wheel_pid_config = {"derivative_on": tread.DerivativeOn.error, "tracking_time": 0.2}
     assert c.wheel_pid_config["derivative_on"] == "error" and c.wheel_pid_config["tracking_time"] == 0.2
     assert c.wheel_pid_config["integral_zone"] == 0.5  # a partial dict keeps the other options
@@ -139,7 +139,7 @@ def test_wheel_pid_config_reaches_the_wheel_loops():
     with pytest.raises(ValueError, match=r"wheel_pid_config has no field 'kp'"):
         config(wheel_pid_config={"kp": 1.0})
     with pytest.raises(ValueError, match=r"wheel_pid_config\.output_max must be > output_min \(5\), got -5"):
-        config(wheel_pid_config={"output_limits": (5.0, -5.0)}).validate()
+        config(wheel_pid_config={"output_min": 5.0, "output_max": -5.0}).validate()
 
 
 def test_tick_by_tick_on_the_simulator():

@@ -12,13 +12,14 @@ Fault = tread.OdometryFault
 
 # --- EncoderOdometry --------------------------------------------------------------------------
 
-def test_update_returns_a_pose2_and_output_holds_the_full_state():
+def test_update_returns_the_odometry_output_as_in_cpp():
     odometry = tread.EncoderOdometry(0.3, pose=(1.0, 2.0, 0.5))
-    pose = odometry.update(0.01, 0.01, dt=0.01)
+    out = odometry.update(0.01, 0.01, 0.01)
+    assert isinstance(out, tread.OdometryOutput)
+    pose = out.pose
     assert isinstance(pose, tread.Pose2)
     assert pose.x == pytest.approx(1.0 + 0.01 * math.cos(0.5))
-    out = odometry.output
-    assert isinstance(out, tread.OdometryOutput)
+    assert out == odometry.output
     assert out.pose == pose == odometry.pose
     assert out.accepted and out.faults == Fault.none and out.consecutive_rejections == 0
     assert isinstance(out.velocity_robot, tread.Vec2)
@@ -49,7 +50,7 @@ def test_config_is_readable_and_defaults_come_from_cpp():
 
 def test_unfiltered_velocity_is_the_step_over_dt():
     odometry = tread.EncoderOdometry(0.3, velocity_time_constant=0.0, acceleration_time_constant=0.0)
-    odometry.update(0.01, 0.01, dt=0.02)
+    odometry.update(0.01, 0.01, 0.02)
     assert odometry.output.velocity_robot.x == pytest.approx(0.5)
     odometry.update(0.03, 0.03, dt=0.02)
     assert odometry.output.velocity_robot.x == pytest.approx(1.0)
@@ -58,7 +59,23 @@ def test_unfiltered_velocity_is_the_step_over_dt():
 
 def test_heading_from_imu_is_relative_to_the_reading_at_construction():
     odometry = tread.EncoderOdometry(0.3, pose=(0, 0, 0.5), heading=2.0)
-    assert odometry.update(0.0, 0.0, 2.3).heading == pytest.approx(0.8)
+    assert odometry.update(0.0, 0.0, 0.01, 2.3).pose.heading == pytest.approx(0.8)
+
+
+def test_dt_comes_third_as_in_cpp_and_has_no_default():
+    """The C++ order (left, right, dt, heading): a heading is never read as dt, or dt as one."""
+    by_position = tread.EncoderOdometry(0.3, heading=0.0)
+    by_name = tread.EncoderOdometry(0.3, heading=0.0)
+    a = by_position.update(0.01, 0.012, 0.02, 0.005)
+    b = by_name.update(0.01, 0.012, heading=0.005, dt=0.02)
+    assert a == b and a.accepted and a.pose.heading == pytest.approx(0.005)
+    assert a.velocity_robot.x == pytest.approx(b.velocity_robot.x)
+    with pytest.raises(TypeError):
+        tread.EncoderOdometry(0.3).update(0.01, 0.01)
+    with pytest.raises(TypeError):
+        tread.EncoderOdometry(0.3).run([0.01], [0.01])
+    with pytest.raises(TypeError):
+        tread.TrackingWheelOdometry(0.0, 0.1).update(0.01)
 
 
 @pytest.mark.parametrize(
@@ -71,12 +88,17 @@ def test_heading_from_imu_is_relative_to_the_reading_at_construction():
         ((0.0, 0.0, 0.9), 0.01, Fault.jump),
         ((0.0, 0.0, None), 0.0, Fault.invalid_dt),
         ((0.0, 0.0, None), math.nan, Fault.invalid_dt),
+        ((0.0, 0.0, None), 1e4, Fault.invalid_dt),
+        ((0.0, 0.0, None), 5e-324, Fault.invalid_dt),
+        ((0.0, 0.0, 1e300), 0.01, Fault.out_of_range),
+        ((1e300, 0.0, None), 0.01, Fault.out_of_range),
     ],
 )
 def test_bad_readings_are_rejected_held_and_flagged(reading, dt, fault):
     odometry = tread.EncoderOdometry(0.3, pose=(1, 1, 0), heading=0.0, max_wheel_step=0.5,
                                      max_heading_step=0.5)
-    pose = odometry.update(*reading, dt=dt)
+    left, right, heading = reading
+    pose = odometry.update(left, right, dt, heading).pose
     assert pose == tread.Pose2(1, 1, 0)
     assert odometry.output.faults == fault
     assert fault in odometry.output.faults
@@ -86,7 +108,7 @@ def test_bad_readings_are_rejected_held_and_flagged(reading, dt, fault):
 
 def test_faults_combine_as_flags():
     odometry = tread.EncoderOdometry(0.3)
-    odometry.update(math.nan, 0.0, dt=-1.0)
+    odometry.update(math.nan, 0.0, -1.0)
     faults = odometry.output.faults
     assert faults == Fault.non_finite | Fault.invalid_dt
     assert Fault.jump not in faults
@@ -95,36 +117,36 @@ def test_faults_combine_as_flags():
 
 def test_set_pose_and_reset():
     odometry = tread.EncoderOdometry(0.3, velocity_time_constant=0.0)
-    odometry.update(0.1, 0.1)
+    odometry.update(0.1, 0.1, 0.01)
     odometry.set_pose((5.0, 5.0, 0.0))
     assert odometry.pose == tread.Pose2(5.0, 5.0, 0.0)
     assert odometry.output.velocity_robot.x == pytest.approx(10.0)  # motion is kept
     odometry.reset(tread.Pose2(0.0, 0.0, 0.0))
     assert odometry.output.velocity_robot.x == 0.0  # at rest
-    assert odometry.update(0.2, 0.2).x == pytest.approx(0.1)  # references kept
+    assert odometry.update(0.2, 0.2, 0.01).pose.x == pytest.approx(0.1)  # references kept
     odometry.reset((0.0, 0.0, 0.0), 0.0, 0.0)  # encoders re-zeroed
-    assert odometry.update(0.05, 0.05).x == pytest.approx(0.05)
+    assert odometry.update(0.05, 0.05, 0.01).pose.x == pytest.approx(0.05)
 
 
 def test_run_returns_float64_poses_of_shape_n_by_3_matching_update():
     rng = np.random.default_rng(1)
     left = np.cumsum(rng.uniform(0, 0.02, 50))
     right = np.cumsum(rng.uniform(0, 0.02, 50))
-    bulk = tread.EncoderOdometry(0.3).run(left, right, dt=0.01)
+    bulk = tread.EncoderOdometry(0.3).run(left, right, 0.01)
     assert bulk.shape == (50, 3) and bulk.dtype == np.float64
     one_by_one = tread.EncoderOdometry(0.3)
-    expected = np.array([tuple(one_by_one.update(l, r, dt=0.01)) for l, r in zip(left, right)])
+    expected = np.array([tuple(one_by_one.update(l, r, 0.01).pose) for l, r in zip(left, right)])
     np.testing.assert_array_equal(bulk, expected)
     # Lists, integer arrays and a per-tick dt array are accepted too.
     again = tread.EncoderOdometry(0.3).run(list(left), list(right), dt=np.full(50, 0.01))
     np.testing.assert_array_equal(again, bulk)
-    assert tread.EncoderOdometry(0.3).run(np.arange(3), np.arange(3)).dtype == np.float64
-    assert tread.EncoderOdometry(0.3).run([], []).shape == (0, 3)
+    assert tread.EncoderOdometry(0.3).run(np.arange(3), np.arange(3), 0.01).dtype == np.float64
+    assert tread.EncoderOdometry(0.3).run([], [], 0.01).shape == (0, 3)
 
 
 def test_run_outputs_returns_every_field_with_its_shape_and_dtype():
     odometry = tread.EncoderOdometry(0.3, heading=0.0)
-    out = odometry.run_outputs([0.01, math.nan, 0.02], [0.01, 0.0, 0.02], dt=0.01,
+    out = odometry.run_outputs([0.01, math.nan, 0.02], [0.01, 0.0, 0.02], 0.01,
                                headings=[0.0, 0.0, 0.01])
     shapes = {"pose": (3, 3), "velocity_robot": (3, 2), "velocity_field": (3, 2),
               "acceleration_robot": (3, 2), "acceleration_field": (3, 2),
@@ -169,11 +191,11 @@ def test_construction_errors_are_value_errors_with_the_cpp_message(kwargs, messa
 @pytest.mark.parametrize(
     "call, message",
     [
-        (lambda o: o.run([0.0, 1.0], [0.0]), "right_distances must have length 2 (like left_distances), got 1"),
-        (lambda o: o.run([[0.0, 1.0]], [0.0]), "left_distances must be a 1-D array, got shape (1, 2)"),
+        (lambda o: o.run([0.0, 1.0], [0.0], 0.01), "right_distances must have length 2 (like left_distances), got 1"),
+        (lambda o: o.run([[0.0, 1.0]], [0.0], 0.01), "left_distances must be a 1-D array, got shape (1, 2)"),
         (lambda o: o.run([0.0], [0.0], dt=[0.01, 0.01]), "dt must have length 1 (like left_distances), got 2"),
-        (lambda o: o.run([0.0], [0.0], headings=[]), "headings must have length 1 (like left_distances), got 0"),
-        (lambda o: o.run(["a"], [0.0]), "left_distances must be an array of numbers"),
+        (lambda o: o.run([0.0], [0.0], 0.01, headings=[]), "headings must have length 1 (like left_distances), got 0"),
+        (lambda o: o.run(["a"], [0.0], 0.01), "left_distances must be an array of numbers"),
         (lambda o: o.set_pose((0, math.inf, 0)), "pose.y must be finite, got inf"),
         (lambda o: o.reset((0, 0, 0), 1.0), "left_distance and right_distance must be given together"),
         (lambda o: o.reset((0, 0, 0), heading=1.0), "heading needs left_distance and right_distance"),
@@ -182,7 +204,7 @@ def test_construction_errors_are_value_errors_with_the_cpp_message(kwargs, messa
 )
 def test_call_errors_are_value_errors_and_leave_the_state_alone(call, message):
     odometry = tread.EncoderOdometry(0.3)
-    odometry.update(0.1, 0.1)
+    odometry.update(0.1, 0.1, 0.01)
     before = odometry.output
     with pytest.raises(ValueError) as error:
         call(odometry)
@@ -209,8 +231,8 @@ def test_tracking_wheels_trace_an_exact_circle_with_two_parallel_wheels():
     readings, _, end = circle_readings(500, 0.01, 1.0, 0.1, 1.4, (0.11, -0.09, -0.05))
     odometry = tread.TrackingWheelOdometry(0.11, -0.09, -0.05)
     assert odometry.has_wheel_heading
-    poses = odometry.run(readings["parallel"], readings["second_parallel"],
-                         readings["perpendicular"], dt=0.01)
+    poses = odometry.run(readings["parallel"], 0.01, readings["second_parallel"],
+                         readings["perpendicular"])
     assert poses.shape == (500, 3) and poses.dtype == np.float64
     assert poses[-1] == pytest.approx(tuple(end), abs=1e-10)
 
@@ -222,20 +244,19 @@ def test_tracking_wheels_trace_an_exact_circle_with_one_wheel_and_an_imu():
                                            reading=tread.TrackingWheelReading(heading=1.0))
     assert not odometry.has_wheel_heading
     for i in range(500):
-        pose = odometry.update(readings["parallel"][i], perpendicular=readings["perpendicular"][i],
-                               heading=imu[i])
+        pose = odometry.update(readings["parallel"][i], 0.01, perpendicular=readings["perpendicular"][i],
+                               heading=imu[i]).pose
     assert tuple(pose) == pytest.approx(tuple(end), abs=1e-10)
     again = tread.TrackingWheelOdometry(parallel_offset=0.03, perpendicular_offset=0.07,
                                         reading=tread.TrackingWheelReading(heading=1.0))
-    poses = again.run(readings["parallel"], perpendicular=readings["perpendicular"], headings=imu)
+    poses = again.run(readings["parallel"], 0.01, perpendicular=readings["perpendicular"], headings=imu)
     assert poses[-1] == pytest.approx(tuple(pose), abs=1e-15)
 
 
 def test_tracking_wheels_without_imu_or_pair_report_missing_heading():
     odometry = tread.TrackingWheelOdometry(parallel_offset=0.0)
-    odometry.update(0.01)
-    assert odometry.output.faults == Fault.missing_heading
-    out = odometry.run_outputs([0.01, 0.02], headings=[0.0, 0.0])
+    assert odometry.update(0.01, 0.01).faults == Fault.missing_heading
+    out = odometry.run_outputs([0.01, 0.02], 0.01, headings=[0.0, 0.0])
     assert list(out["accepted"]) == [True, True]
 
 
@@ -244,9 +265,10 @@ def test_tracking_wheel_config_and_reading_are_exposed():
                                            reading=tread.TrackingWheelReading(2.0, 3.0))
     assert odometry.config.second_parallel_offset == -0.1
     assert odometry.config.perpendicular_offset is None
-    assert odometry.update(2.1, 3.1).x == pytest.approx(1.1)
+    assert odometry.update(2.1, 0.01, 3.1).pose.x == pytest.approx(1.1)
     odometry.reset((0, 0, 0), tread.TrackingWheelReading(0.0, 0.0))
-    assert odometry.update(0.05, 0.05).x == pytest.approx(0.05)
+    # The C++ form: a TrackingWheelReading, then dt.
+    assert odometry.update(tread.TrackingWheelReading(0.05, 0.05), 0.01).pose.x == pytest.approx(0.05)
 
 
 @pytest.mark.parametrize(
@@ -271,10 +293,10 @@ def test_tracking_wheel_construction_errors(kwargs, message):
 @pytest.mark.parametrize(
     "call, message",
     [
-        (lambda o: o.update(0.0), "second_parallel is required: the odometry has a second parallel wheel"),
-        (lambda o: o.update(0.0, 0.0), "perpendicular is required: the odometry has a perpendicular wheel"),
-        (lambda o: o.run([0.0], [0.0]), "perpendicular is required: the odometry has a perpendicular wheel"),
-        (lambda o: o.run([0.0], [0.0, 1.0], [0.0]),
+        (lambda o: o.update(0.0, 0.01), "second_parallel is required: the odometry has a second parallel wheel"),
+        (lambda o: o.update(0.0, 0.01, 0.0), "perpendicular is required: the odometry has a perpendicular wheel"),
+        (lambda o: o.run([0.0], 0.01, [0.0]), "perpendicular is required: the odometry has a perpendicular wheel"),
+        (lambda o: o.run([0.0], 0.01, [0.0, 1.0], [0.0]),
          "second_parallel must have length 1 (like parallel), got 2"),
         (lambda o: o.reset((0, 0, 0), tread.TrackingWheelReading(perpendicular=math.inf)),
          "reading.perpendicular must be finite, got inf"),
@@ -292,7 +314,7 @@ def test_tracking_wheel_reading_for_a_missing_wheel_is_an_error():
     odometry = tread.TrackingWheelOdometry(0.0)
     with pytest.raises(ValueError, match=r"^second_parallel given, but the odometry has no second "
                                          r"parallel wheel \(second_parallel_offset is None\)$"):
-        odometry.update(0.0, 0.0, heading=0.0)
+        odometry.update(0.0, 0.01, 0.0, heading=0.0)
     with pytest.raises(ValueError, match=r"^perpendicular given, but the odometry has no "
                                          r"perpendicular wheel \(perpendicular_offset is None\)$"):
-        odometry.run([0.0], perpendicular=[0.0], headings=[0.0])
+        odometry.run([0.0], 0.01, perpendicular=[0.0], headings=[0.0])

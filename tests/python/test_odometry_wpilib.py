@@ -43,7 +43,7 @@ def test_matches_wpilib_with_gyro_heading(seed):
     ours = tread.EncoderOdometry(TRACK_WIDTH, pose=start, left_distance=left[0],
                                  right_distance=right[0], heading=gyro[0])
     for i in range(1, len(left)):
-        pose = ours.update(left[i], right[i], gyro[i], dt=0.02)
+        pose = ours.update(left[i], right[i], 0.02, gyro[i]).pose
         assert ours.output.accepted
         assert_same_pose(pose, theirs.update(Rotation2d(gyro[i]), left[i], right[i]), i)
 
@@ -58,7 +58,7 @@ def test_matches_wpilib_with_heading_from_the_encoders(seed):
     ours = tread.EncoderOdometry(TRACK_WIDTH, pose=tread.Pose2(*start), left_distance=left[0],
                                  right_distance=right[0])
     for i in range(1, len(left)):
-        pose = ours.update(left[i], right[i], dt=0.02)
+        pose = ours.update(left[i], right[i], 0.02).pose
         assert_same_pose(pose, theirs.update(Rotation2d(encoder_heading[i]), left[i], right[i]), i)
 
 
