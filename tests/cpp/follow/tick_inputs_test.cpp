@@ -155,11 +155,35 @@ TEST(TickInputs, FollowerLoopWithOneHugeDtStillDrivesToTheGoal) {
 
 // --- a denormal dt -------------------------------------------------------------------------
 
+TEST(TickInputs, ADenormalDtLeavesThePursuitsAccelerationsFinite) {
+  // With the wheel-speed limit cutting the plan, the acceleration is (v - v_last) / dt.
+  const Path path = s_curve();
+  const Trajectory plan = plan_for(path);
+  tread::PurePursuitConfig c{.track_width = 0.5};
+  c.max_wheel_speed = 1.0;
+  tread::PurePursuit pursuit(path, plan, c);
+  Pose2 pose = plan.start_state().pose;
+  int rejected = 0;
+  for (int k = 0; k < 3000 && !pursuit.done(); ++k) {
+    const PursuitOutput out = pursuit.update(pose, k % 7 == 3 ? kDenormal : kDt);
+    rejected += out.input_rejected ? 1 : 0;
+    for (const double value : {out.acceleration, out.angular_acceleration, out.left_acceleration,
+                               out.right_acceleration}) {
+      ASSERT_TRUE(std::isfinite(value)) << k;
+    }
+    pose = pose.exp({out.v * kDt, 0.0, out.omega * kDt});
+  }
+  EXPECT_GT(rejected, 50);
+  EXPECT_EQ(pursuit.exit_reason(), ExitReason::error_within_tolerance);
+}
+
 TEST(TickInputs, ADenormalDtLeavesTheFollowersRecordFinite) {
+  FollowerConfig slow = robot_config();
+  slow.pursuit.max_wheel_speed = 1.0;  // the limit cuts the plan, as above
   for (const double tiny : {kDenormal, 1e-300, 1e-9}) {
-    Loop loop;
+    Loop loop(slow);
     loop.run(2.0, [&](int k, FollowerReadings&, double& dt) {
-      if (k == 80) dt = tiny;
+      if (k % 7 == 3 || k == 80) dt = tiny;
     });
     const TelemetryRecord& r = loop.records[80];
     EXPECT_TRUE(r.pursuit.input_rejected) << tiny;
