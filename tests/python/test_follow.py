@@ -208,7 +208,7 @@ def test_run_closed_loop_runs_in_cpp_and_returns_truth():
     assert math.hypot(out["true_x"][-1] - 3.0, out["true_y"][-1] - 2.0) < 0.005
     finish = out["time"][np.argmax(out["done"])]
     assert abs(finish - trajectory.duration) < 0.2
-    with pytest.raises(ValueError, match=r"^dt must be finite and > 0, got 0$"):
+    with pytest.raises(ValueError, match=r"^dt must be within \[1e-6, 1\] s \(kMinDt, kMaxDt\), got 0$"):
         tread.run_closed_loop(follower, sim, 0.0, 1.0)
 
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 
 namespace tread {
 namespace {
@@ -25,7 +26,9 @@ FollowerReadings to_readings(const SensorReadings& s, const ClosedLoopOptions& o
 
 std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
                                               double max_time, const ClosedLoopOptions& options) {
-  require_positive("dt", dt);
+  // Every tick of a dt outside tick.hpp's range would be rejected; a tiny one would also ask for
+  // an absurd number of ticks.
+  if (!valid_dt(dt)) throw_invalid("dt", "within [1e-6, 1] s (kMinDt, kMaxDt)", dt);
   require_positive("max_time", max_time);
   require_non_negative("settle_after_done", options.settle_after_done);
   require_non_negative("rest_speed", options.rest_speed);

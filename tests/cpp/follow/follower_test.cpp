@@ -412,7 +412,9 @@ TEST(RunClosedLoop, RunsUntilDoneAndAtRest) {
   for (const auto& s : samples) worst = std::max(worst, std::abs(s.true_cross_track_error));
   EXPECT_LT(worst, 0.005);
   EXPECT_LT(tread::distance(samples.back().truth.pose.translation(), follower.pursuit().goal().translation()), 0.006);
-  EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, 0.0, 1.0); }), "dt must be finite and > 0, got 0");
+  EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, 0.0, 1.0); }), "dt must be within [1e-6, 1] s (kMinDt, kMaxDt), got 0");
+  EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, 1e-300, 1.0); }),
+            "dt must be within [1e-6, 1] s (kMinDt, kMaxDt), got 1e-300");
   EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, kDt, kInf); }),
             "max_time must be finite and > 0, got inf");
 }
