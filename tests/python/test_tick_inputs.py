@@ -134,3 +134,15 @@ def test_pid_limits_have_the_cpp_names():
         tread.Pid(kp=1.0, output_limits=(-1.0, 1.0))
     config = tread.FollowerConfig(track_width=0.5, wheel_pid_config={"output_min": -4.0, "output_max": 4.0})
     assert (config.wheel_pid_config["output_min"], config.wheel_pid_config["output_max"]) == (-4.0, 4.0)
+
+
+def test_the_remaining_cpp_python_differences_are_as_docs_api_md_says():
+    import sys
+    from tread.simulate import SimResult  # a from-import reaches the module ...
+    assert callable(tread.simulate)        # ... while tread.simulate is the function
+    assert sys.modules["tread.simulate"].SimResult is SimResult is tread.SimResult
+    # The tracking-wheel odometry takes the C++ struct, or its fields, with dt second either way.
+    a, b = tread.TrackingWheelOdometry(0.0), tread.TrackingWheelOdometry(0.0)
+    from_struct = a.update(tread.TrackingWheelReading(parallel=0.02, heading=0.01), 0.02)
+    from_fields = b.update(0.02, 0.02, heading=0.01)
+    assert from_struct == from_fields and from_struct.accepted
