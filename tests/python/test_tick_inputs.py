@@ -146,3 +146,10 @@ def test_the_remaining_cpp_python_differences_are_as_docs_api_md_says():
     from_struct = a.update(tread.TrackingWheelReading(parallel=0.02, heading=0.01), 0.02)
     from_fields = b.update(0.02, 0.02, heading=0.01)
     assert from_struct == from_fields and from_struct.accepted
+
+
+def test_the_wheel_speed_bound_is_a_follower_setting():
+    config = tread.FollowerConfig(track_width=0.5, max_wheel_speed_reading=4.0)
+    assert config.max_wheel_speed_reading == 4.0
+    with pytest.raises(ValueError, match=r"^max_wheel_speed_reading must be finite and >= 0, got -1$"):
+        tread.FollowerConfig(track_width=0.5, max_wheel_speed_reading=-1.0).validate()

@@ -162,6 +162,8 @@ TEST(FollowerConfig, RejectsBadFieldsNamingThem) {
   EXPECT_EQ(bad([](FollowerConfig& c) { c.battery_voltage = 0.0; }), "battery_voltage must be finite and > 0, got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_velocity_time_constant = kNan; }),
             "wheel_velocity_time_constant must be finite and >= 0, got nan");
+  EXPECT_EQ(bad([](FollowerConfig& c) { c.max_wheel_speed_reading = -1.0; }),
+            "max_wheel_speed_reading must be finite and >= 0, got -1");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.max_rejected_readings = 0; }), "max_rejected_readings must be >= 1, got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid_config.output_max = -13.0; c.wheel_pid_config.output_min = -20.0; }),
             "wheel_pid_config.output_max must be > output_min within ±battery_voltage (-12), got -13");

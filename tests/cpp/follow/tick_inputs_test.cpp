@@ -355,3 +355,25 @@ TEST(TickInputs, AMotionThatStopsOnAFaultSaysSoInItsExitReason) {
   EXPECT_EQ(loop.follower.exit_reason(), ExitReason::fault);
   EXPECT_EQ(loop.records.back().pursuit.exit_reason, ExitReason::fault);
 }
+
+TEST(TickInputs, TheWheelSpeedBoundComesFromTheRobotUnlessSet) {
+  const Path path = s_curve();
+  const Trajectory plan = plan_for(path);
+  const auto rejected = [&](const FollowerConfig& c, double speed) {
+    Follower follower(path, plan, c);
+    return follower.update({.left_velocity = speed, .right_velocity = 0.0}, kDt).wheel_velocity_rejected;
+  };
+  FollowerConfig c = robot_config();  // the kitbot's model: free speed 12 V / kv_linear
+  const double free_speed = c.battery_voltage / c.feedforward.kv_linear;
+  EXPECT_FALSE(rejected(c, 1.9 * free_speed));
+  EXPECT_TRUE(rejected(c, 2.1 * free_speed));
+  EXPECT_TRUE(rejected(c, -kInf));
+  c.feedforward = {};  // no model: twice pursuit.max_wheel_speed (3 m/s)
+  EXPECT_FALSE(rejected(c, 5.9));
+  EXPECT_TRUE(rejected(c, 6.1));
+  c.pursuit.max_wheel_speed = kInf;  // nothing known: 50 m/s
+  EXPECT_FALSE(rejected(c, 49.0));
+  EXPECT_TRUE(rejected(c, 51.0));
+  c.max_wheel_speed_reading = 1.0;  // set
+  EXPECT_TRUE(rejected(c, 1.5));
+}
