@@ -5,7 +5,7 @@
  * reading magnitude. Pid, SlewRateLimiter, the exit conditions, EncoderOdometry,
  * TrackingWheelOdometry, PurePursuit, Follower and DrivetrainSim all check their inputs with
  * these helpers; an input outside is rejected (the last good state is held and a fault flag set),
- * never thrown on (docs/reliability.md, "Tick inputs").
+ * never thrown on (docs/api.md, "Tick inputs").
  */
 
 namespace tread {
