@@ -4,6 +4,7 @@
 #include <nanobind/stl/array.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/list.h>
+#include <nanobind/stl/optional.h>
 
 #include <array>
 #include <chrono>
@@ -178,7 +179,8 @@ void bind_profile(nb::module_& m) {
       m, "TrapezoidProfile",
       "Time-optimal 1-D profile with |v| <= max_velocity and |a| <= max_acceleration from "
       "start=(position, velocity) to goal=(position, velocity). Overshoots and comes back when "
-      "the start is too fast to stop in time.")
+      "the start is too fast to stop in time; brakes a start beyond max_velocity back into the "
+      "limit first; clamps a goal velocity beyond it (goal_velocity_clamped).")
       .def("__init__",
            [](TrapezoidProfile* self, double max_velocity, double max_acceleration,
               nb::handle start, nb::handle goal) {
@@ -203,6 +205,14 @@ void bind_profile(nb::module_& m) {
       })
       .def_prop_ro("phase_durations", &TrapezoidProfile::phase_durations,
                    "Durations of the accelerate, cruise and decelerate phases, seconds.")
+      .def_prop_ro("brake_duration", &TrapezoidProfile::brake_duration,
+                   "Time spent braking a start beyond max_velocity back into the limit, seconds.")
+      .def_prop_ro("goal_velocity_clamped", &TrapezoidProfile::goal_velocity_clamped,
+                   "True when the requested goal velocity was beyond max_velocity; goal is the "
+                   "clamped goal.")
+      .def("time_left_until", &TrapezoidProfile::time_left_until, "position"_a,
+           "Seconds from the start until the profile first reaches position (m), or None when "
+           "it never does.")
       .def("sample", &TrapezoidProfile::sample, "t"_a,
            "State t seconds after the start; t is clamped to [0, duration].")
       .def("sample_many", &sample_many<TrapezoidProfile, false>, "t"_a,
@@ -270,6 +280,9 @@ void bind_profile(nb::module_& m) {
         }
         return out;
       }, "Constant-jerk pieces as (start_time s, duration s, jerk m/s^3).")
+      .def("time_left_until", &SCurveProfile::time_left_until, "position"_a,
+           "Seconds from the start until the profile first reaches position (m), or None when "
+           "it never does.")
       .def("sample", &SCurveProfile::sample, "t"_a,
            "State t seconds after the start; t is clamped to [0, duration].")
       .def("sample_many", &sample_many<SCurveProfile, true>, "t"_a,

@@ -119,9 +119,9 @@ def test_sample_many_returns_float64_arrays_shaped_like_t():
         (dict(max_velocity=0.0), "max_velocity must be finite and > 0, got 0"),
         (dict(max_velocity=float("nan")), "max_velocity must be finite and > 0, got nan"),
         (dict(max_acceleration=-1.0), "max_acceleration must be finite and > 0, got -1"),
-        (dict(start=(0.0, 1.5)), "start.velocity must be finite and in [-1, 1], got 1.5"),
+        (dict(start=(0.0, float("nan"))), "start.velocity must be finite, got nan"),
         (dict(goal=(float("inf"), 0.0)), "goal.position must be finite, got inf"),
-        (dict(goal=(1.0, -2.0)), "goal.velocity must be finite and in [-1, 1], got -2"),
+        (dict(goal=(1.0, float("-inf"))), "goal.velocity must be finite, got -inf"),
         (dict(start=(0.0, 0.0, 0.0)), "start must be a sequence of 2 numbers"),
     ],
 )
@@ -131,3 +131,39 @@ def test_bad_input_raises_value_error(kwargs, message):
     with pytest.raises(ValueError) as error:
         tread.TrapezoidProfile(**args)
     assert str(error.value).startswith(message)
+
+
+def test_direct_ramp_with_negative_velocities_is_the_mirror_of_the_positive_one():
+    # Issue 9, part 9: (0, -3) -> (-1, -1) took 1.5 s while its mirror took 0.5 s.
+    backward = tread.TrapezoidProfile(4.0, 4.0, start=(0.0, -3.0), goal=(-1.0, -1.0))
+    forward = tread.TrapezoidProfile(4.0, 4.0, start=(0.0, 3.0), goal=(1.0, 1.0))
+    assert backward.duration == pytest.approx(0.5, abs=1e-15)
+    assert forward.duration == pytest.approx(0.5, abs=1e-15)
+    t = np.linspace(0.0, 0.5, 51)
+    np.testing.assert_allclose(backward.sample_many(t)["position"], -forward.sample_many(t)["position"],
+                               rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_replanned_every_tick_along_a_direct_ramp_reaches_the_goal(sign):
+    state = (0.0, 3.0 * sign)
+    for _ in range(60):
+        s = tread.TrapezoidProfile(4.0, 4.0, start=state, goal=(sign, sign)).sample(0.01)
+        state = (s.position, s.velocity)
+    assert state == pytest.approx((sign, sign), abs=1e-12)
+
+
+def test_start_beyond_the_velocity_limit_brakes_at_the_acceleration_limit():
+    profile = tread.TrapezoidProfile(1.0, 2.0, start=(0.0, 3.0), goal=(10.0, 0.0))
+    assert profile.brake_duration == pytest.approx(1.0, abs=1e-15)
+    assert profile.duration == pytest.approx(9.25, abs=1e-14)
+    assert tuple(profile.sample(0.5)) == (1.25, 2.0, -2.0)
+    assert profile.sample(1.0).velocity == 1.0
+    assert not profile.goal_velocity_clamped
+
+
+def test_goal_velocity_beyond_the_limit_is_clamped_and_reported():
+    profile = tread.TrapezoidProfile(1.0, 2.0, start=(0.0, 0.0), goal=(5.0, -3.0))
+    assert profile.goal_velocity_clamped
+    assert profile.goal == (5.0, -1.0)
+    assert tuple(profile.sample(profile.duration)) == (5.0, -1.0, 0.0)

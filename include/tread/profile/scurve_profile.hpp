@@ -2,6 +2,7 @@
 /** @file Time-optimal jerk-limited 1-D profile ("S-curve") between arbitrary states. */
 #include <array>
 #include <cstddef>
+#include <optional>
 
 #include "tread/profile/profile_state.hpp"
 
@@ -52,6 +53,7 @@ struct SCurveSegment {
  *                              {.position = 0.0, .velocity = 0.0, .acceleration = 0.0},
  *                              {.position = 3.0, .velocity = 0.5, .acceleration = 0.0});
  * tread::SCurveState s = profile.sample(0.5 * profile.duration());
+ * std::optional<double> at_one_meter = profile.time_left_until(1.0);  // s from the start
  * @endcode
  */
 class SCurveProfile {
@@ -87,6 +89,17 @@ class SCurveProfile {
    * @param t seconds since the start.
    */
   SCurveState sample(double t) const noexcept;
+
+  /**
+   * Seconds from the profile's start until it first reaches position (WPILib's TimeLeftUntil:
+   * the profile is planned from the current state, so its start is "now"). 0 when the start is
+   * there; duration() at the latest when position is the goal. A position within 1e-12 (relative
+   * to 1 + |position|) counts as reached, so a turn-around exactly there is found.
+   * @param position meters.
+   * @return seconds in [0, duration()], or std::nullopt when the profile never gets there (or
+   *         position is not finite).
+   */
+  std::optional<double> time_left_until(double position) const noexcept;
 
   /** Number of pieces with a positive duration (0 when the start already is the goal). */
   std::size_t segment_count() const noexcept { return segment_count_; }

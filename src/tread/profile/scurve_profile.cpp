@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/profile/detail/first_time_at.hpp"
 #include "tread/profile/detail/polynomial_roots.hpp"
 
 // Equation numbers refer to docs/derivations/scurve.md.
@@ -590,6 +591,26 @@ SCurveState SCurveProfile::sample(double t) const noexcept {
   const Kinematics s = advance({seg.start.position, seg.start.velocity, seg.start.acceleration},
                                seg.jerk, t - seg.start_time);
   return {s.p, s.v, s.a, seg.jerk};
+}
+
+std::optional<double> SCurveProfile::time_left_until(double position) const noexcept {
+  if (!std::isfinite(position)) return std::nullopt;
+  std::array<detail::MotionPiece, kMaxSegments> pieces{};
+  for (std::size_t i = 0; i < segment_count_; ++i) {
+    const SCurveSegment& s = segments_[i];
+    pieces[i] = {s.start_time, s.duration, s.start.position, s.start.velocity,
+                 s.start.acceleration, s.jerk};
+  }
+  const std::size_t count = std::max<std::size_t>(segment_count_, 1);
+  if (segment_count_ == 0) pieces[0] = {0.0, 0.0, end_.position, end_.velocity, 0.0, 0.0};
+  const std::optional<double> found = detail::first_time_at(position, pieces.data(), count);
+  // The end state equals the goal to 1e-8 (see sample()), not exactly: the goal's position is
+  // reached at the end even where the last piece stops a rounding error short of it.
+  const double end_error = std::abs(end_.position - goal_.position);
+  if (!found && std::abs(position - goal_.position) <= end_error + detail::reach_tolerance(position)) {
+    return duration_;
+  }
+  return found;
 }
 
 }  // namespace tread

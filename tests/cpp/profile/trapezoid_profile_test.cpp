@@ -183,12 +183,115 @@ TEST(TrapezoidProfile, RejectsBadLimitsWithTheUniformMessage) {
 TEST(TrapezoidProfile, RejectsBadBoundariesWithTheUniformMessage) {
   EXPECT_EQ(message_of([] { make(1.0, 1.0, std::nan(""), 0.0, 1.0, 0.0); }),
             "start.position must be finite, got nan");
-  EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, 1.5, 1.0, 0.0); }),
-            "start.velocity must be finite and in [-1, 1], got 1.5");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, std::nan(""), 1.0, 0.0); }),
-            "start.velocity must be finite and in [-1, 1], got nan");
+            "start.velocity must be finite, got nan");
+  EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, std::numeric_limits<double>::infinity(), 1.0, 0.0); }),
+            "start.velocity must be finite, got inf");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, 0.0, -std::numeric_limits<double>::infinity(), 0.0); }),
             "goal.position must be finite, got -inf");
-  EXPECT_EQ(message_of([] { make(2.0, 1.0, 0.0, 0.0, 1.0, -2.5); }),
-            "goal.velocity must be finite and in [-2, 2], got -2.5");
+  EXPECT_EQ(message_of([] { make(2.0, 1.0, 0.0, 0.0, 1.0, std::nan("")); }),
+            "goal.velocity must be finite, got nan");
+}
+
+// Issue 9, part 9: translated from the peers' unit tests. (0, 3) -> (1, 1) at 4 m/s^2 is one
+// ramp of 0.5 s; its mirror image (0, -3) -> (-1, -1) took 1.5 s (the wrong root of eq. 2).
+TEST(TrapezoidProfile, DirectRampWithBothVelocitiesNegativeIsTheMirrorOfThePositiveOne) {
+  const auto forward = make(4.0, 4.0, 0.0, 3.0, 1.0, 1.0);
+  const auto backward = make(4.0, 4.0, 0.0, -3.0, -1.0, -1.0);
+  EXPECT_NEAR(forward.duration(), 0.5, 1e-15);
+  EXPECT_NEAR(backward.duration(), 0.5, 1e-15);
+  for (double t = 0.0; t <= 0.5; t += 0.01) {
+    const ProfileState f = forward.sample(t);
+    const ProfileState b = backward.sample(t);
+    EXPECT_NEAR(b.position, -f.position, 1e-15) << t;
+    EXPECT_NEAR(b.velocity, -f.velocity, 1e-15) << t;
+    EXPECT_EQ(b.acceleration, -f.acceleration) << t;
+    EXPECT_EQ(b.acceleration, 4.0) << t;
+  }
+}
+
+namespace {
+/** Re-plans from the profile's own sample every tick, as a mechanism's loop does. */
+ProfileState replan_every_tick(const ProfileBoundary& start, const ProfileBoundary& goal,
+                               double seconds, double tick) {
+  ProfileState state{start.position, start.velocity, 0.0};
+  const auto ticks = static_cast<int>(std::lround(seconds / tick));
+  for (int k = 0; k < ticks; ++k) {
+    const TrapezoidProfile profile({.max_velocity = 4.0, .max_acceleration = 4.0},
+                                   {state.position, state.velocity}, goal);
+    state = profile.sample(tick);
+  }
+  return state;
+}
+}  // namespace
+
+TEST(TrapezoidProfile, ReplannedEveryTickAlongADirectRampReachesTheGoalInEitherDirection) {
+  // Each re-plan starts on the ramp to within rounding; it must keep the ramp, not alternate
+  // with the 1.5 s detour (which ended at (-1.019 m, -0.92 m/s)).
+  for (double sign : {1.0, -1.0}) {
+    const ProfileState end =
+        replan_every_tick({0.0, sign * 3.0}, {sign * 1.0, sign * 1.0}, 0.6, 0.01);
+    EXPECT_NEAR(end.position, sign * 1.0, 1e-12) << sign;
+    EXPECT_NEAR(end.velocity, sign * 1.0, 1e-12) << sign;
+  }
+}
+
+TEST(TrapezoidProfile, StartBeyondTheVelocityLimitBrakesAtTheAccelerationLimit) {
+  // 3 m/s with a 1 m/s limit at 2 m/s^2: 1 s of braking covers 2 m; then 7.75 m at 1 m/s and
+  // 0.5 s to stop (0.25 m): 9.25 s in all.
+  const auto profile = make(1.0, 2.0, 0.0, 3.0, 10.0, 0.0);
+  EXPECT_NEAR(profile.brake_duration(), 1.0, 1e-15);
+  EXPECT_NEAR(profile.duration(), 9.25, 1e-14);
+  EXPECT_EQ(profile.sample(0.0), (ProfileState{0.0, 3.0, -2.0}));
+  EXPECT_EQ(profile.sample(0.5), (ProfileState{1.25, 2.0, -2.0}));
+  EXPECT_NEAR(profile.sample(1.0).position, 2.0, 1e-15);
+  EXPECT_EQ(profile.sample(1.0).velocity, 1.0);
+  EXPECT_NEAR(profile.phase_durations()[1], 7.75, 1e-14);
+  EXPECT_EQ(profile.sample(9.25), (ProfileState{10.0, 0.0, 0.0}));
+}
+
+TEST(TrapezoidProfile, StartBeyondTheLimitMovingAwayBrakesStraightIntoTheTurnAround) {
+  // -3 m/s with a 1 m/s limit, goal 5 m ahead: the brake (+2 m/s^2) and the turn-around
+  // toward the goal are one acceleration, with no pause at -1 m/s.
+  const auto profile = make(1.0, 2.0, 0.0, -3.0, 5.0, 0.0);
+  EXPECT_NEAR(profile.brake_duration(), 1.0, 1e-15);
+  const double tb = profile.brake_duration();
+  EXPECT_EQ(profile.sample(tb - 1e-9).acceleration, 2.0);
+  EXPECT_EQ(profile.sample(tb + 1e-9).acceleration, 2.0);
+  for (double t = tb; t <= profile.duration(); t += 0.01) {
+    EXPECT_LE(std::abs(profile.sample(t).velocity), 1.0 + 1e-12) << t;
+  }
+  EXPECT_EQ(profile.sample(profile.duration()), (ProfileState{5.0, 0.0, 0.0}));
+}
+
+TEST(TrapezoidProfile, GoalVelocityBeyondTheLimitIsClampedAndReported) {
+  const auto clamped = make(1.0, 2.0, 0.0, 0.0, 5.0, -3.0);
+  EXPECT_TRUE(clamped.goal_velocity_clamped());
+  EXPECT_EQ(clamped.goal(), (ProfileBoundary{5.0, -1.0}));
+  EXPECT_EQ(clamped.sample(clamped.duration()), (ProfileState{5.0, -1.0, 0.0}));
+  const auto within = make(1.0, 2.0, 0.0, 0.0, 5.0, -1.0);
+  EXPECT_FALSE(within.goal_velocity_clamped());
+  EXPECT_EQ(within.duration(), clamped.duration());
+}
+
+TEST(TrapezoidProfile, RandomStartsBeyondTheLimitBrakeBackAndReachTheGoal) {
+  std::mt19937_64 rng(9009);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int n = 0; n < 5000; ++n) {
+    const double v_max = 0.1 + 4.0 * unit(rng);
+    const double a_max = 0.1 + 8.0 * unit(rng);
+    const double v0 = (unit(rng) < 0.5 ? -1.0 : 1.0) * v_max * (1.0 + 3.0 * unit(rng));
+    const double vf = v_max * (2.0 * unit(rng) - 1.0);
+    const auto profile = make(v_max, a_max, -5.0 + 10.0 * unit(rng), v0, -5.0 + 10.0 * unit(rng), vf);
+    const double brake = profile.brake_duration();
+    ASSERT_NEAR(brake, (std::abs(v0) - v_max) / a_max, 1e-12 * (1.0 + brake)) << n;
+    ASSERT_EQ(profile.sample(0.0).velocity, v0);
+    ASSERT_EQ(profile.sample(0.0).acceleration, -std::copysign(a_max, v0));
+    ASSERT_EQ(profile.sample(profile.duration()).velocity, vf);
+    for (int k = 0; k <= 100; ++k) {
+      const double t = brake + (profile.duration() - brake) * k / 100.0;
+      ASSERT_LE(std::abs(profile.sample(t).velocity), v_max * (1.0 + 1e-12)) << n << " " << t;
+      ASSERT_LE(std::abs(profile.sample(t).acceleration), a_max) << n;
+    }
+  }
 }
