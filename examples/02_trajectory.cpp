@@ -49,6 +49,8 @@ int main() {
   const auto& phases = trapezoid.phase_durations();
   std::printf("trapezoid: %.4f s (accelerate %.4f, cruise %.4f, decelerate %.4f)\n", trapezoid.duration(),
               phases[0], phases[1], phases[2]);
+  // The time from the start until the profile first reaches a position (nullopt if never).
+  std::printf("trapezoid reaches 0.5 m at %.4f s\n", trapezoid.time_left_until(0.5).value_or(-1.0));
 
   const tread::SCurveProfile scurve({.max_velocity = 1.5, .max_acceleration = 2.5, .max_jerk = 15.0},
                                     {.position = 0.0, .velocity = 0.0, .acceleration = 0.0},

@@ -39,6 +39,8 @@ def main() -> int:
     accelerate, cruise, decelerate = trapezoid.phase_durations
     print(f"trapezoid: {trapezoid.duration:.4f} s (accelerate {accelerate:.4f}, cruise {cruise:.4f}, "
           f"decelerate {decelerate:.4f})")
+    # The time from the start until the profile first reaches a position (None if never).
+    print(f"trapezoid reaches 0.5 m at {trapezoid.time_left_until(0.5):.4f} s")
 
     scurve = tread.SCurveProfile(1.5, 2.5, 15.0, start=(0.0, 0.0, 0.0), goal=(1.0, 0.0, 0.0))
     half = scurve.sample(0.5 * scurve.duration)

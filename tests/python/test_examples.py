@@ -86,6 +86,8 @@ def test_trajectory_example_respects_its_limits(outputs):
     total, accelerate, cruise, decelerate = figures(
         rf"trapezoid: {NUMBER} s \(accelerate {NUMBER}, cruise {NUMBER}, decelerate {NUMBER}\)", text)
     assert total == pytest.approx(accelerate + cruise + decelerate, abs=2e-4)
+    halfway, = figures(rf"trapezoid reaches 0.5 m at {NUMBER} s", text)
+    assert halfway == pytest.approx(total / 2, abs=2e-4)  # a rest-to-rest move is symmetric
     scurve, = figures(rf"s-curve: {NUMBER} s", text)
     assert scurve > total  # the jerk limit costs time
 
