@@ -6,19 +6,35 @@ project(tread VERSION 0.1.0 LANGUAGES CXX)
 option(TREAD_BUILD_TESTS "Build the GoogleTest suite" OFF)
 option(TREAD_BUILD_PYTHON "Build the nanobind module tread._core" OFF)
 option(TREAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Our own development builds only: on when tread is the top-level project or its tests are
+# built, off when another project builds tread (add_subdirectory, FetchContent), so a newer
+# compiler's new warning never breaks a consumer's build.
+if(PROJECT_IS_TOP_LEVEL OR TREAD_BUILD_TESTS)
+  set(tread_dev_warnings_default ON)
+else()
+  set(tread_dev_warnings_default OFF)
+endif()
+option(TREAD_DEV_WARNINGS "Compiler-specific warnings as errors for tread's own code"
+       ${tread_dev_warnings_default})
+option(TREAD_INSTALL "Generate install rules for the C++ library (find_package(tread))"
+       ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# Warnings as errors for tread's own code only (never for GoogleTest or nanobind).
+# Warnings as errors for tread's own code only (never for GoogleTest or nanobind), and only in
+# tread's development builds (TREAD_DEV_WARNINGS).
 add_library(tread_warnings INTERFACE)
-target_compile_options(tread_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion
-  -Wnon-virtual-dtor -Wold-style-cast -Werror)
+if(TREAD_DEV_WARNINGS)
+  target_compile_options(tread_warnings INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion
+      -Wsign-conversion -Wdouble-promotion -Wnon-virtual-dtor -Wold-style-cast -Werror>
+    $<$<CXX_COMPILER_ID:MSVC>:/W4 /WX>)
+endif()
 
 if(TREAD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -29,17 +45,25 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tread/
 
 add_library(tread STATIC)
 add_library(tread::tread ALIAS tread)
+include(GNUInstallDirs)
 target_include_directories(tread PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
-target_link_libraries(tread PRIVATE tread_warnings)
-set_target_properties(tread PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tread PUBLIC cxx_std_20)  # the headers need C++20 in a consumer too
+# The warning options, not a link to tread_warnings: a static library's private links are
+# part of its exported interface, and consumers must not inherit them.
+target_compile_options(tread PRIVATE $<TARGET_PROPERTY:tread_warnings,INTERFACE_COMPILE_OPTIONS>)
+set_target_properties(tread PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME tread)
 
 # Explicit source lists, one file per layer so each layer owns its list.
 set(TREAD_LAYERS geometry path profile trajectory control kinematics odometry pursuit follow sim)
 foreach(layer IN LISTS TREAD_LAYERS)
   include(src/tread/${layer}/sources.cmake)
 endforeach()
+
+# install() and export() rules, tread-config.cmake: find_package(tread) (cmake/install.cmake).
+include(cmake/install.cmake)
 
 if(TREAD_BUILD_TESTS)
   enable_testing()
@@ -54,6 +78,7 @@ if(TREAD_BUILD_TESTS)
   endforeach()
   include(tests/cpp/support/tests.cmake)
   include(examples/examples.cmake)
+  include(tests/consumer/tests.cmake)
   gtest_discover_tests(tread_tests DISCOVERY_TIMEOUT 60)
 endif()
 

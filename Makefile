@@ -38,8 +38,10 @@ test-asan: build/asan/build.ninja
 install: $(VENV)/.stamp
 	$(PY) -m pip install -q --no-build-isolation --no-deps .
 
-test-python: install
-	$(PY) -m pytest -q tests/python
+# Strict: a missing peer library or C++ twin example fails instead of skipping (tests/strict_peers.py).
+test-python: install build/release/build.ninja
+	cmake --build build/release -j $(JOBS)
+	TREAD_STRICT_TESTS=1 TREAD_EXAMPLES_BIN=$(abspath build/release/examples) $(PY) -m pytest -q tests/python
 
 # --- Main entry points -------------------------------------------------------------------------
 test: test-cpp test-asan test-python

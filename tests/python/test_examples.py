@@ -1,7 +1,8 @@
 """Runs every numbered Python example as a user would (a fresh interpreter, the installed package)
 and checks that it exits 0 and prints its figures, that the figures say what the example claims,
-and, where the C++ twins are built next to the package (the dev build), that each C++ line is
-printed by the Python twin too."""
+and that each line the C++ twin prints is printed by the Python twin too. The C++ twins are found
+through $TREAD_EXAMPLES_BIN (`make test` passes build/release/examples) or beside a dev build's
+package; where the variable is set, or in CI, a missing twin fails instead of skipping."""
 
 import os
 import pathlib
@@ -10,6 +11,7 @@ import subprocess
 import sys
 
 import pytest
+from strict_peers import strict  # tests/, on sys.path through conftest.py
 
 import tread
 
@@ -129,7 +131,13 @@ def test_follow_example_tracks_the_path_and_finishes_near_the_plan(outputs):
 def test_cpp_twin_prints_the_same_figures(name, outputs, tmp_path):
     directory = cpp_examples_dir()
     if directory is None or not (directory / name).is_file():
-        pytest.skip("C++ examples not built beside this tread package (set TREAD_EXAMPLES_BIN)")
+        where = f"in {directory}" if directory else "beside this tread package"
+        if "TREAD_EXAMPLES_BIN" in os.environ or strict():
+            # `make test` and CI pass the build's examples directory: a missing twin there is
+            # a broken build, not a reason to skip the comparison.
+            pytest.fail(f"C++ example {name} not built {where} (TREAD_EXAMPLES_BIN="
+                        f"{os.environ.get('TREAD_EXAMPLES_BIN', 'unset')})")
+        pytest.skip(f"C++ examples not built {where} (set TREAD_EXAMPLES_BIN)")
     cpp_lines = run([str(directory / name)], tmp_path).splitlines()
     python_lines = outputs[name].splitlines()
     assert cpp_lines and python_lines[:len(cpp_lines)] == cpp_lines
