@@ -378,20 +378,23 @@ def test_choreo_reversals_match_the_sign_of_the_wheel_speeds():
 
 
 def test_choreo_paths_stay_near_the_optimized_samples():
-    """tread's quintic through Choreo's waypoints is not Choreo's optimized curve: a loose bound."""
+    """tread's quintic through Choreo's waypoints is not Choreo's optimized curve: the distances
+    docs/importers.md gives (0.58 m, 0.60 m), to the digits it prints them."""
     worst = {}
     for name in CHOREO:
         result = importers.load(REAL / "choreo" / name)
         worst[name] = distance_to_choreo_samples(result, result.build())
-    assert worst["ddocc-collect1.traj"] < 0.7 and worst["kop-kitbot-kop.traj"] < 0.7, worst
+    assert worst["ddocc-collect1.traj"] == pytest.approx(0.58, abs=0.005), worst
+    assert worst["kop-kitbot-kop.traj"] == pytest.approx(0.60, abs=0.005), worst
 
 
 # ------------------------------------------------------------------------------------------------
 # PathWeaver and WPILib trajectory JSON
 # ------------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name, bound", [("frc6391-Bounce2", 0.15), ("frc6391-Barrel1", 0.25)])
-def test_pathweaver_path_matches_its_wpilib_trajectory(name, bound):
+# The distances docs/importers.md gives (0.112 m, 0.200 m), to the digits it prints them.
+@pytest.mark.parametrize("name, documented", [("frc6391-Bounce2", 0.112), ("frc6391-Barrel1", 0.200)])
+def test_pathweaver_path_matches_its_wpilib_trajectory(name, documented):
     trajectory = importers.read_trajectory(REAL / "pathweaver" / f"{name}.wpilib.json")
     result = importers.load(REAL / "pathweaver" / f"{name}.path")
     assert result.metadata["y_offset"] == pytest.approx(4.572, abs=1e-12)  # the 15 ft at-home field
@@ -404,7 +407,7 @@ def test_pathweaver_path_matches_its_wpilib_trajectory(name, bound):
     assert math.cos(path.heading[0] - trajectory["heading"][0] - flip) == pytest.approx(1.0, abs=1e-12)
     assert math.cos(path.heading[-1] - trajectory["heading"][-1] - flip) == pytest.approx(1.0, abs=1e-12)
     distance = max_distance(path, trajectory["x"], trajectory["y"])
-    assert distance < bound, distance
+    assert distance == pytest.approx(documented, abs=5e-4), distance
     # WPILib's curve is longer (its zero second derivatives at interior knots bulge more); the
     # trajectory's polyline, a lower bound of its length, is 3 % above tread's length.
     polyline = np.sum(np.hypot(np.diff(trajectory["x"]), np.diff(trajectory["y"])))
@@ -451,7 +454,9 @@ def test_choreo_knot_spacing_follows_the_optimized_curve():
         built = result.build()
         distance = distance_to_choreo_samples(result, built)
         # kop: 4 cm is where a reversal 4 samples past a waypoint was moved onto the waypoint.
-        assert distance < 0.07, (name, distance)
+        # The distances docs/importers.md gives (0.022 m, 0.062 m), to the digits it prints.
+        documented = {"ddocc-collect1.traj": 0.022, "kop-kitbot-kop.traj": 0.062}[name]
+        assert distance == pytest.approx(documented, abs=5e-4), (name, distance)
         assert any("knots added at trajectory samples about 0.5 m apart" in w for w in result.warnings)
         start, _ = endpoints(next(iter(built.values())))
         waypoint = json.loads((REAL / "choreo" / name).read_text())["snapshot"]["waypoints"][0]

@@ -13,7 +13,7 @@ Pose2d = wpimath_geometry.Pose2d
 Rotation2d = wpimath_geometry.Rotation2d
 DifferentialDriveOdometry = wpimath_kinematics.DifferentialDriveOdometry
 
-TOL = 1e-9  # m and rad
+TOL = 1e-12  # m and rad: the README claims agreement with WPILib to 1e-12 m
 TRACK_WIDTH = 0.55
 
 

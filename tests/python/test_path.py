@@ -137,7 +137,7 @@ def test_bezier_flat_list_and_waypoints():
     flat = [(0.0, 0.0), (1.0 / 3, 0.0), (2.0 / 3, 1.0 / 3), (1.0, 1.0)]
     path = tread.Path.bezier(flat)
     exact = math.sqrt(5) / 2 + math.asinh(2) / 4  # arc length of y = x^2 on [0, 1]
-    assert path.length == pytest.approx(exact, rel=1e-9)
+    assert path.length == pytest.approx(exact, rel=1e-14)  # docs/paths.md: "to 1e-14 relative"
     np.testing.assert_allclose(path.y, path.x**2, atol=1e-12)
     same = tread.Path.bezier(
         [tread.BezierWaypoint((0.0, 0.0), next_control=flat[1]), tread.BezierWaypoint((1.0, 1.0), flat[2])]

@@ -111,7 +111,7 @@ def test_wpilib_curvature_jumps_at_the_tight_slalom_knots_and_tread_does_not(sce
         return (d.d1.x * d.d2.y - d.d1.y * d.d2.x) / math.hypot(d.d1.x, d.d1.y) ** 3
 
     for k in range(1, len(poses) - 1):
-        assert abs(curvature(k - 1, 1.0) - curvature(k, 0.0)) < 1e-9
+        assert abs(curvature(k - 1, 1.0) - curvature(k, 0.0)) < 1e-13  # README: "less than 1e-13 1/m"
         for eps in (1e-3, 1e-5):  # on each side of the knot, converging together
             assert abs(curvature(k - 1, 1.0 - eps) - curvature(k, eps)) < 20 * eps
     # And on the sampled Path: neighbours across each knot differ by no more than dκ/ds × Δs.

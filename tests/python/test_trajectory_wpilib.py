@@ -53,14 +53,16 @@ def test_reference_scenarios_are_all_measured(scenarios, measurements):
 
 
 def test_tread_is_within_a_tenth_of_a_percent_of_the_optimum(measurements):
+    # The README claims 0.05 % on the reference paths (measured 1.00000-1.00043).
     for name, row in measurements.items():
-        assert 0.999 < row["tread_ratio"] < 1.001, name
+        assert 0.9995 < row["tread_ratio"] < 1.0005, name
 
 
 def test_tread_never_exceeds_a_limit_on_the_true_geometry(measurements):
     for name, row in measurements.items():
-        assert row["tread"]["worst"] < 1e-6, (name, row["tread"])
-        assert row["tread"]["worst_reported"] < 1e-6, (name, row["tread"])
+        # The README: worst relative excess on the true geometry below 1e-12 (measured 1.2e-13).
+        assert row["tread"]["worst"] < 1e-12, (name, row["tread"])
+        assert row["tread"]["worst_reported"] < 1e-12, (name, row["tread"])
 
 
 def test_wpilib_is_near_optimal_but_exceeds_its_limits(measurements):

@@ -49,7 +49,7 @@ TEST(GaussLegendre, IntegratesTheParabolaArcLengthToMachinePrecision) {
 
 TEST(CubicBezier, ParabolaArcLengthMatchesItsClosedForm) {
   const Path path = Path::bezier(kParabola);
-  EXPECT_NEAR(path.length(), kParabolaLength, 1e-9 * kParabolaLength);
+  EXPECT_NEAR(path.length(), kParabolaLength, 1e-14 * kParabolaLength);  // docs/paths.md
   EXPECT_NEAR(tread::arc_length(CubicBezierChain::from_points(kParabola), 0), kParabolaLength,
               1e-14 * kParabolaLength);
   // Every sample is on y = x² with curvature 2 / (1 + 4x²)^(3/2).

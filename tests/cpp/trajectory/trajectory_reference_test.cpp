@@ -1,5 +1,6 @@
 // The reference paths of tests/data/scenarios.json, built with the quintic builder: every
-// limit at 1 ms samples, and the total time within 0.1 % of the fine-grid optimum.
+// limit at 1 ms samples, and the total time within 0.05 % of the fine-grid optimum (the README's
+// claim; measured 1.000002-1.000434).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -43,8 +44,8 @@ TEST(TrajectoryReference, ScenarioPathsAreExactAndWithinATenthOfAPercentOfTheOpt
     EXPECT_LT(v.worst(), 1e-6) << id;
     EXPECT_LT(v.geometry, 1e-9) << id;
     const double ratio = trajectory.duration() / reference_duration(path, c);
-    EXPECT_LT(ratio, 1.001) << id;
-    EXPECT_GT(ratio, 0.999) << id;
+    EXPECT_LT(ratio, 1.0005) << id;
+    EXPECT_GT(ratio, 0.9995) << id;
     // With a jerk limit as well: the same limits hold and |da/dt| stays within it.
     tread::Constraints jerk = c;
     jerk.max_jerk = 15.0;
