@@ -35,6 +35,13 @@ ReadOnlyArray view(std::span<const double> values, nb::handle owner) {
 
 std::string describe(nb::handle item) { return nb::cast<std::string>(nb::repr(item)); }
 
+// The quintic builder's interior convention from its Python name.
+QuinticInterior to_interior(const std::string& name) {
+  if (name == "c2") return QuinticInterior::kC2;
+  if (name == "wpilib") return QuinticInterior::kWpilib;
+  throw_invalid_message("interior must be \"c2\" or \"wpilib\", got \"" + name + "\"");
+}
+
 /** Sequence items as Pose2: a Pose2 or any (x, y, heading) sequence. */
 std::vector<Pose2> to_poses(nb::handle poses) {
   std::vector<Pose2> out;
@@ -171,19 +178,23 @@ void bind_path(nb::module_& m) {
       .def_static(
           "quintic",
           [](nb::handle poses, std::optional<std::vector<double>> tangent_scales, double spacing, bool reversed,
-             double tolerance) {
+             double tolerance, const std::string& interior, std::optional<std::vector<double>> tangent_lengths) {
             QuinticParams params;
             params.spacing = spacing;
             params.tolerance = tolerance;
             if (tangent_scales) params.tangent_scales = std::move(*tangent_scales);
             params.reversed = reversed;
+            params.interior = to_interior(interior);
+            if (tangent_lengths) params.tangent_lengths = std::move(*tangent_lengths);
             return Path::quintic(to_poses(poses), params);
           },
           "poses"_a, "tangent_scales"_a = nb::none(), "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
-          "tolerance"_a = kDefaultPathTolerance,
+          "tolerance"_a = kDefaultPathTolerance, "interior"_a = "c2", "tangent_lengths"_a = nb::none(),
           "Curvature-continuous quintic Hermite spline through poses (Pose2 or (x, y, heading)), "
           "sampled adaptively: steps of at most spacing m, the polyline within tolerance m of the curve. "
-          "Two poses give WPILib's quintic spline.")
+          "Two poses give WPILib's quintic spline. interior=\"wpilib\": zero second derivatives at "
+          "interior waypoints (WPILib's and PathWeaver's spline: curvature 0 there, its slope jumps); "
+          "tangent_lengths (m, with interior=\"wpilib\"): |dr/du| per waypoint, WPILib's control vectors.")
       .def_static(
           "bezier",
           [](nb::handle points, double spacing, bool reversed, double tolerance) {
@@ -269,10 +280,15 @@ void bind_path(nb::module_& m) {
                                    "Curvature-continuous quintic Hermite spline through poses.")
       .def_static(
           "through",
-          [](nb::handle poses, std::optional<std::vector<double>> tangent_scales) {
-            return QuinticHermiteSpline::through(to_poses(poses), tangent_scales ? *tangent_scales : std::vector<double>{});
+          [](nb::handle poses, std::optional<std::vector<double>> tangent_scales, const std::string& interior,
+             std::optional<std::vector<double>> tangent_lengths) {
+            QuinticParams params;
+            if (tangent_scales) params.tangent_scales = std::move(*tangent_scales);
+            params.interior = to_interior(interior);
+            if (tangent_lengths) params.tangent_lengths = std::move(*tangent_lengths);
+            return QuinticHermiteSpline::through(to_poses(poses), params);
           },
-          "poses"_a, "tangent_scales"_a = nb::none())
+          "poses"_a, "tangent_scales"_a = nb::none(), "interior"_a = "c2", "tangent_lengths"_a = nb::none())
       .def_prop_ro("segment_count", &QuinticHermiteSpline::segment_count)
       .def("evaluate", &QuinticHermiteSpline::evaluate, "segment"_a, "u"_a,
            "r and its u-derivatives on a segment at u in [0, 1].")

@@ -261,6 +261,25 @@ void bind_trajectory(nb::module_& m) {
           "join", [](nb::handle parts) { return Trajectory::join(to_trajectories(parts)); }, "parts"_a,
           "Motion chaining: the trajectories one after another. Each must start where the previous "
           "ends with the same velocity (generate it with start_velocity = the previous end_velocity).")
+      .def_static(
+          "from_samples",
+          [](std::vector<double> t, std::vector<double> x, std::vector<double> y, std::vector<double> heading,
+             std::vector<double> velocity, double track_width) {
+            const std::size_t n = t.size();
+            if (x.size() != n || y.size() != n || heading.size() != n || velocity.size() != n) {
+              throw_invalid_message("t, x, y, heading and velocity must have the same length, got " +
+                                    std::to_string(n) + ", " + std::to_string(x.size()) + ", " +
+                                    std::to_string(y.size()) + ", " + std::to_string(heading.size()) + ", " +
+                                    std::to_string(velocity.size()));
+            }
+            std::vector<TimedSample> samples(n);
+            for (std::size_t i = 0; i < n; ++i) samples[i] = {t[i], Pose2::make(x[i], y[i], heading[i]), velocity[i]};
+            return Trajectory::from_samples(samples, track_width);
+          },
+          "t"_a, "x"_a, "y"_a, "heading"_a, "velocity"_a, "track_width"_a = 0.0,
+          "A trajectory exact at timed samples (s, m, m, rad of the robot, m/s signed): sample(t_i) "
+          "gives each sample's pose and velocity. It stops at every sign change of the velocity "
+          "(interpolated between samples) and joins one-direction parts there.")
       .def("then", &Trajectory::then, "next"_a, "Trajectory.join([self, next]).")
       .def_prop_ro("duration", &Trajectory::duration, "total time, s")
       .def_prop_ro("length", &Trajectory::length, "total arc length, m")

@@ -199,7 +199,8 @@ def _cmd_import(args) -> int:
     from .importers import import_command
 
     text = import_command(args.file, args.out, field_height=args.field_height,
-                          length_unit=args.length_unit, knot_spacing=args.knot_spacing)
+                          length_unit=args.length_unit, knot_spacing=args.knot_spacing,
+                          full_speed=args.full_speed)
     if args.out:
         print(args.out)
     else:
@@ -256,8 +257,12 @@ def _parser() -> argparse.ArgumentParser:
                               "to a route file")
     imp.add_argument("file", help="the other tool's path file (format detected from its content)")
     imp.add_argument("--out", help="route file to write (atomically); default: stdout")
-    imp.add_argument("--field-height", type=float, help="PathWeaver: field height (m) to flip y by")
-    imp.add_argument("--length-unit", choices=("m", "ft", "in"), default="m", help="PathWeaver: its length unit")
+    imp.add_argument("--field-height", type=float,
+                     help="PathWeaver: field height (m) added to y (default: from pathweaver.json's game)")
+    imp.add_argument("--length-unit", choices=("m", "ft", "in", "cm"), default=None,
+                     help="PathWeaver: its length unit (default: pathweaver.json's lengthUnit, else m)")
+    imp.add_argument("--full-speed", type=float,
+                     help="path.jerryio: m/s at the file's top speed (127, or 600 for v0.1): speeds become limits")
     imp.add_argument("--knot-spacing", type=float, help="Choreo: add trajectory samples as knots every this many m")
     imp.set_defaults(run=_cmd_import)
 

@@ -203,6 +203,17 @@ def parse_route(document: Any, source: str = "<route>") -> Route:
                         f"{where}.tangent_scales: needs one entry per waypoint "
                         f"({len(raw['waypoints'])}), got {len(raw['tangent_scales'])}")
                 data["tangent_scales"] = list(raw["tangent_scales"])
+            if "interior" in raw:
+                data["interior"] = raw["interior"]
+            if "tangent_lengths" in raw:
+                if len(raw["tangent_lengths"]) != len(raw["waypoints"]):
+                    raise RouteError(
+                        f"{where}.tangent_lengths: needs one entry per waypoint "
+                        f"({len(raw['waypoints'])}), got {len(raw['tangent_lengths'])}")
+                if raw.get("interior") != "wpilib" or "tangent_scales" in raw:
+                    raise RouteError(f"{where}.tangent_lengths: needs \"interior\": \"wpilib\" and no tangent_scales "
+                                     "(they are WPILib's control-vector tangents)")
+                data["tangent_lengths"] = [length * to_m for length in raw["tangent_lengths"]]
         elif raw["builder"] == "bezier":
             _check_finite(raw["control_points"], f"{where}.control_points")
             data["points"] = [(x * to_m, y * to_m) for x, y in raw["control_points"]]
@@ -270,7 +281,7 @@ def load_route(file: str | pathlib.Path) -> Route:
 
 
 def _build_quintic(data: dict[str, Any], reversed_: bool) -> "_core.Path":
-    kwargs = {k: data[k] for k in ("spacing", "tolerance", "tangent_scales") if k in data}
+    kwargs = {k: data[k] for k in ("spacing", "tolerance", "tangent_scales", "interior", "tangent_lengths") if k in data}
     poses = data["poses"]
     if reversed_:
         # Waypoint headings are the robot's (as in WPILib); a reversed robot travels the other way.

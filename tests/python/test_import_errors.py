@@ -246,7 +246,7 @@ def test_malformed_pathweaver(tmp_path, text, message):
 
 def test_pathweaver_options_are_checked(tmp_path):
     file = write(tmp_path, "Slalom", PATHWEAVER)
-    fails(file, "length_unit must be one of ['ft', 'in', 'm'], got 'yd'", length_unit="yd")
+    fails(file, "length_unit must be one of ['cm', 'ft', 'in', 'm', 'mm', 'yd'], got 'furlong'", length_unit="furlong")
     fails(file, "field_height: must be finite, got inf", field_height=float("inf"))
 
 

@@ -33,6 +33,16 @@ inline constexpr double kMinPathTolerance = 1e-9;
 /** WPILib's tangent magnitude: |dr/du| at both ends of a segment = 1.2 × its chord length. */
 inline constexpr double kDefaultTangentScale = 1.2;
 
+/**
+ * How the quintic builder chooses the second derivative at interior waypoints.
+ * kC2 (tread's default): minimize the integral of |r'''|^2 over the whole spline, so curvature is
+ * continuous at every waypoint (docs/derivations/quintic_hermite.md, eq. 9-11). kWpilib: zero, as
+ * WPILib's quintic splines from waypoints or control vectors (SplineHelper), and so PathWeaver;
+ * each segment then depends only on its two waypoints; the curvature is 0 at every interior
+ * waypoint and its slope dκ/ds jumps there.
+ */
+enum class QuinticInterior { kC2, kWpilib };
+
 /** Options of the quintic Hermite builder (docs/paths.md, "Quintic Hermite splines"). */
 struct QuinticParams {
   /** Largest arc-length step between samples, meters, finite and > 0. */
@@ -49,6 +59,15 @@ struct QuinticParams {
    * waypoint's heading longer. Each finite and > 0; one per pose.
    */
   std::vector<double> tangent_scales = {};
+  /** Second derivatives at interior waypoints: kC2 (curvature-continuous) or kWpilib (zero). */
+  QuinticInterior interior = QuinticInterior::kC2;
+  /**
+   * WPILib's control-vector form (PathWeaver's tangents), instead of tangent_scales: |dr/du| at
+   * waypoint k in each adjacent segment's own parameter u in [0, 1], meters, the same on both
+   * sides. Empty (default) or one finite value > 0 per pose; only with interior = kWpilib (the
+   * kC2 solve needs one tangent in the chord-length parameter), and not with tangent_scales.
+   */
+  std::vector<double> tangent_lengths = {};
   /** True when the robot drives this path backwards (Path::reversed()). */
   bool reversed = false;
 };

@@ -9,7 +9,8 @@
  * ∫|r'''|² over the whole spline in the chord-length parameter (a tridiagonal solve, eq. 9), which
  * makes the spline C² in that parameter, so curvature is continuous at every waypoint (eq. 11).
  * The ends have zero second derivative. For two poses the result is exactly WPILib's
- * quintic spline.
+ * quintic spline. QuinticInterior::kWpilib sets the interior second derivatives to zero instead,
+ * as WPILib does for any number of waypoints.
  */
 #include <array>
 #include <cmath>
@@ -41,6 +42,19 @@ class QuinticHermiteSpline final : public ParametricCurve {
    */
   static QuinticHermiteSpline through(const std::vector<Pose2>& poses,
                                       const std::vector<double>& tangent_scales = {});
+  /**
+   * The spline through poses with the interior convention and tangents of params (its
+   * tangent_scales, interior and tangent_lengths; spacing, tolerance and reversed are not used).
+   * @code
+   * // WPILib's / PathWeaver's spline: zero second derivatives at interior waypoints.
+   * tread::QuinticParams params;
+   * params.interior = tread::QuinticInterior::kWpilib;
+   * auto spline = tread::QuinticHermiteSpline::through({{0, 0, 0}, {2, 1, 0.5}, {4, 0, 0}}, params);
+   * @endcode
+   * @throws InvalidArgument as through(poses, tangent_scales); also for tangent_lengths of the
+   *         wrong size, not finite and > 0, given with tangent_scales or with interior kC2.
+   */
+  static QuinticHermiteSpline through(const std::vector<Pose2>& poses, const QuinticParams& params);
 
   std::size_t segment_count() const noexcept override;
   /** Position and derivatives with respect to u on segment k (u in [0, 1]). */

@@ -40,6 +40,15 @@ struct TrajectoryState {
   constexpr bool operator==(const TrajectoryState&) const = default;
 };
 
+/** One timed sample of a recorded or optimized trajectory (Trajectory::from_samples). */
+struct TimedSample {
+  double t = 0.0;         ///< seconds
+  Pose2 pose;             ///< robot pose: x, y (m), heading (rad; the robot's, also when backing up)
+  double velocity = 0.0;  ///< forward velocity, m/s (negative when the robot drives backwards)
+
+  constexpr bool operator==(const TimedSample&) const = default;
+};
+
 /**
  * An immutable time-parameterized path.
  *
@@ -71,6 +80,20 @@ class Trajectory {
    * @throws InvalidArgument if parts is empty or a joint does not match.
    */
   static Trajectory join(std::span<const Trajectory> parts);
+
+  /**
+   * A trajectory that passes through timed samples exactly (another planner's output, such as
+   * Choreo's): sample(t_i) gives sample i's position, heading and velocity. Between samples the
+   * robot moves along the chord with the cubic s(τ) that matches both samples' arc length and
+   * speed. Where the velocity changes sign between two samples the robot stops at the linearly
+   * interpolated zero crossing (an inserted state with velocity 0), so every part drives one
+   * way; the parts are joined there. Consecutive samples at the same position hold the robot
+   * still (a turn in place is not kept: the heading follows the path).
+   * @param samples at least 2, finite, t strictly increasing; they must move the robot.
+   * @param track_width m, finite and >= 0: sets left/right wheel speeds of the states.
+   * @throws InvalidArgument naming the sample index and the rule broken.
+   */
+  static Trajectory from_samples(std::span<const TimedSample> samples, double track_width = 0.0);
   /** join({*this, next}). */
   Trajectory then(const Trajectory& next) const;
 

@@ -29,19 +29,19 @@ import pathlib
 import sys
 from typing import Callable, Union
 
-from . import choreo, jerryio, pathplanner, pathweaver, wpilib_json
+from . import choreo, jerryio, pathplanner, pathweaver, refusals, wpilib_json
 from ._common import ImportedRoute, ImportFileError, Samples, bezier_arc_length_at, parse_json
 
 __all__ = ["ImportedRoute", "ImportFileError", "Samples", "bezier_arc_length_at", "detect_format", "load",
-           "read_trajectory", "to_route_json", "import_command", "FORMATS"]
+           "read_trajectory", "load_trajectory", "to_route_json", "import_command", "FORMATS"]
 
 PathLike = Union[str, "os.PathLike[str]"]
 
 FORMATS = {
     "pathplanner": "PathPlanner .path (2025, 2024 version 1.0, 2023, 2022)",
-    "jerryio": "path.jerryio LemLib v0.5 and LemLib Tarball v0.5 (.txt)",
-    "choreo": "Choreo v2025 .traj (differential)",
-    "pathweaver": "WPILib PathWeaver path CSV",
+    "jerryio": "path.jerryio LemLib v0.4 / v0.5, LemLib Tarball v0.5 and path.jerryio v0.1 (.txt)",
+    "choreo": "Choreo .traj versions 1 to 3 (2025, 2026; differential)",
+    "pathweaver": "WPILib PathWeaver path CSV (2020 and later)",
     "wpilib-trajectory": "WPILib trajectory JSON (.wpilib.json): read with read_trajectory()",
 }
 
@@ -53,6 +53,7 @@ def _read(file: PathLike) -> tuple[pathlib.Path, str, str]:
         data = path.read_bytes()
     except OSError as error:
         raise ImportFileError(f"{source}: cannot read: {error.strerror or error}") from None
+    refusals.check_bytes(data, source)
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as error:
@@ -72,10 +73,13 @@ def _stem(path: pathlib.Path) -> str:
 def _detect(text: str, source: str):
     """(format key, parsed JSON or None)."""
     stripped = text.lstrip()
+    if not stripped:
+        refusals.empty(text, source)
     if stripped.startswith(("{", "[")):
         document = parse_json(text, source)
         if wpilib_json.looks_like(document):
             return "wpilib-trajectory", document
+        refusals.check_json(document, source)
         if choreo.looks_like(document):
             return "choreo", document
         if pathplanner.looks_like(document):
@@ -83,6 +87,7 @@ def _detect(text: str, source: str):
         keys = sorted(document)[:8] if isinstance(document, dict) else f"a list of {len(document)}"
         raise ImportFileError(f"{source}: JSON, but not a PathPlanner path ('waypoints'), a Choreo trajectory "
                               f"('trajectory') or a WPILib trajectory (a list of states); found {keys}")
+    refusals.check_text(text, source)
     if pathweaver.looks_like(text):
         return "pathweaver", None
     if jerryio.looks_like(text):
@@ -98,12 +103,13 @@ def detect_format(file: PathLike) -> str:
     return _detect(text, source)[0]
 
 
-def load(file: PathLike, *, field_height: float | None = None, length_unit: str = "m",
-         knot_spacing: float | None = None) -> ImportedRoute:
+def load(file: PathLike, *, field_height: float | None = None, length_unit: str | None = None,
+         knot_spacing: float | None = None, full_speed: float | None = None) -> ImportedRoute:
     """Read a PathPlanner, path.jerryio, Choreo or PathWeaver file as a tread route.
 
     field_height, length_unit: PathWeaver only (see tread.importers.pathweaver.import_pathweaver).
     knot_spacing: Choreo only (see tread.importers.choreo.import_choreo).
+    full_speed: path.jerryio only, m/s at the file's top speed (see tread.importers.jerryio).
     Raises ImportFileError (a ValueError) naming the file and the field for a file of no supported
     format, a malformed one, or a WPILib trajectory JSON (a timed trajectory, not a path: use
     read_trajectory).
@@ -112,11 +118,11 @@ def load(file: PathLike, *, field_height: float | None = None, length_unit: str 
     kind, document = _detect(text, source)
     stem = _stem(path)
     if kind == "pathplanner":
-        return pathplanner.import_pathplanner(document, source, stem)
+        return pathplanner.import_pathplanner(document, source, stem, file=path)
     if kind == "choreo":
         return choreo.import_choreo(document, source, stem, knot_spacing=knot_spacing)
     if kind == "jerryio":
-        return jerryio.import_jerryio(text, source, stem)
+        return jerryio.import_jerryio(text, source, stem, full_speed=full_speed)
     if kind == "pathweaver":
         return pathweaver.import_pathweaver(text, source, stem, file=path, field_height=field_height,
                                             length_unit=length_unit)
@@ -141,6 +147,36 @@ def read_trajectory(file: PathLike) -> Samples:
     raise ImportFileError(f"{source}: a {FORMATS[kind]} holds no timed trajectory; use load()")
 
 
+def load_trajectory(file: PathLike, *, track_width: float | None = None):
+    """A Choreo .traj or a WPILib .wpilib.json as a tread.Trajectory that follows its samples exactly.
+
+    ``sample(t_i)`` gives each stored sample's position, heading and velocity
+    (``tread.Trajectory.from_samples``): the robot follows the other tool's own plan rather than a
+    re-plan from its waypoints. Where the velocity changes sign the trajectory stops at the
+    interpolated zero crossing. track_width (m): sets the states' wheel speeds; default: the
+    file's (Choreo version 3 ``trajectory.config.differentialTrackWidth``), else 0.
+    Raises ImportFileError for another format or an ungenerated trajectory.
+    """
+    from .. import _core
+
+    path, source, text = _read(file)
+    kind, document = _detect(text, source)
+    samples = read_trajectory(file)
+    if kind == "choreo":
+        velocity = samples["v"]
+        heading = samples["heading_unwrapped"]
+        config = (document.get("trajectory") or {}).get("config")
+        if track_width is None and isinstance(config, dict) and isinstance(config.get("differentialTrackWidth"), (int, float)):
+            track_width = float(config["differentialTrackWidth"])
+    else:
+        velocity, heading = samples["velocity"], samples["heading"]
+    try:
+        return _core.Trajectory.from_samples(samples["t"], samples["x"], samples["y"], heading, velocity,
+                                             track_width=track_width or 0.0)
+    except ValueError as error:
+        raise ImportFileError(f"{source}: {error}") from None
+
+
 def to_route_json(result: ImportedRoute) -> str:
     """The tread-route file text of an imported route: JSON, 2-space indent, each point or pose on
     one line, a final newline. Numbers are written with all their digits (they read back exactly)."""
@@ -160,8 +196,8 @@ def _dump(value, indent: str) -> str:
 
 
 def import_command(file: PathLike, out: PathLike | None = None, *, field_height: float | None = None,
-                   length_unit: str = "m", knot_spacing: float | None = None,
-                   warn: Callable[[str], None] | None = None) -> str:
+                   length_unit: str | None = None, knot_spacing: float | None = None,
+                   full_speed: float | None = None, warn: Callable[[str], None] | None = None) -> str:
     """What ``tread import FILE [--out route.json]`` does: convert FILE, return the route JSON text.
 
     With out, the text is also written there atomically (an existing file is replaced only once
@@ -170,7 +206,8 @@ def import_command(file: PathLike, out: PathLike | None = None, *, field_height:
     """
     from ..io import atomic_write_text
 
-    result = load(file, field_height=field_height, length_unit=length_unit, knot_spacing=knot_spacing)
+    result = load(file, field_height=field_height, length_unit=length_unit, knot_spacing=knot_spacing,
+                  full_speed=full_speed)
     report = warn or (lambda message: print(f"warning: {message}", file=sys.stderr))
     for message in result.warnings:
         report(message)

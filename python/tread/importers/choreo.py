@@ -1,9 +1,13 @@
-"""Choreo ``.traj`` files (v2025, JSON; meters, radians, seconds) of a differential drive.
+"""Choreo ``.traj`` files (versions 1 to 3: Choreo 2025 and 2026; JSON; meters, radians,
+seconds) of a differential drive.
 
 The waypoints become ``quintic`` paths; the optimized samples (t, x, y, heading, vl, vr, ...)
 come back as a reference trajectory. Choreo lets a differential robot change direction mid-run
 (the wheel speeds change sign together); a path cannot turn back on itself, so the import splits
-at every such reversal (a cusp) and marks the backward pieces ``reversed``.
+at every sign change of v = (vl + vr) / 2, at its zero interpolated between samples, with zero
+speed on both sides, and marks the backward pieces ``reversed``. Version 3 files store the robot
+config the samples were generated with (``trajectory.config``): its limits become the route's.
+``tread.importers.load_trajectory`` follows the samples themselves (Trajectory.from_samples).
 """
 
 from __future__ import annotations
@@ -19,7 +23,9 @@ _REQUIRED = ("t", "x", "y", "heading", "vl", "vr")
 _OPTIONAL = ("omega", "al", "ar", "fl", "fr")
 _UNITS = {"t": "s", "x": "m", "y": "m", "heading": "rad", "heading_unwrapped": "rad", "vl": "m/s", "vr": "m/s",
           "v": "m/s", "omega": "rad/s", "al": "m/s^2", "ar": "m/s^2", "fl": "N", "fr": "N"}
-_SNAP_FRACTION = 0.1  # a reversal nearer a waypoint than this x its distance to a neighbour is at it
+_SNAP_FRACTION = 0.1  # a waypoint nearer a piece end than this x its other gap is left out
+_MIN_KNOT_GAP = 1e-3  # m: knots nearer than this are merged
+_STILL_DISTANCE = 1e-9  # m: consecutive samples nearer than this do not move
 _KNOWN_VERSIONS = (1, 2, 3)
 
 
@@ -29,7 +35,7 @@ def looks_like(document: Any) -> bool:
 
 
 def read_samples(document: dict[str, Any], source: str, name: str) -> Samples:
-    """The trajectory samples of a Choreo v2025 differential .traj as float64 columns."""
+    """The trajectory samples of a Choreo differential .traj (versions 1 to 3) as float64 columns."""
     fields = Fields(source)
     trajectory = _trajectory(fields, document)
     samples = fields.array(fields.get(trajectory, "samples", "trajectory"), "trajectory.samples", min_items=2)
@@ -53,11 +59,17 @@ def read_samples(document: dict[str, Any], source: str, name: str) -> Samples:
 
 def _trajectory(fields: Fields, document: dict) -> dict:
     if "trajectory" not in document and "samples" in document:
-        fields.fail("(top level)", "a Choreo 2024 trajectory (samples at the top level); open and save it "
-                                   "with Choreo 2025 first")
+        fields.fail("(top level)", "a Choreo 2024 trajectory (.traj with its samples at the top level, no "
+                                   "'version'); tread reads versions 1 to 3: open the project in Choreo 2025 or "
+                                   "later, which upgrades it, save, and import the saved .traj")
     trajectory = fields.get(document, "trajectory", "(top level)")
     if not isinstance(trajectory, dict):
         fields.fail("trajectory", f"must be an object, got {type(trajectory).__name__}")
+    if trajectory.get("samples") == [] or "samples" not in trajectory:
+        fields.fail("trajectory.samples", f"{'empty' if 'samples' in trajectory else 'missing'}: an ungenerated "
+                                          f"{version_label(document.get('version'))} trajectory (Choreo has not "
+                                          "generated it yet); open it in Choreo, press Generate, save, and import "
+                                          "again")
     sample_type = trajectory.get("sampleType")
     if sample_type != "Differential":
         fields.fail("trajectory.sampleType", f"must be \"Differential\" (tread drives differential robots; "
@@ -66,7 +78,7 @@ def _trajectory(fields: Fields, document: dict) -> dict:
 
 
 def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spacing: float | None = None):
-    """Convert a parsed Choreo v2025 differential trajectory; returns an ImportedRoute.
+    """Convert a parsed Choreo differential trajectory (.traj versions 1 to 3); returns an ImportedRoute.
 
     knot_spacing: None (default) puts quintic knots at the waypoints only (and where the robot
     reverses). A distance (m, > 0) also adds the trajectory's own sample poses as knots, about
@@ -79,13 +91,13 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
             fields.fail("knot_spacing", f"must be > 0 m, got {knot_spacing}")
     warnings: list[str] = []
     version = document.get("version")
+    label = version_label(version)
     if version not in _KNOWN_VERSIONS:
-        warnings.append(f"version {version!r} is not one tread knows ({list(_KNOWN_VERSIONS)}); read as v2025")
+        warnings.append(f"version {version!r} is not one tread knows ({list(_KNOWN_VERSIONS)}); read as version 3")
     name = document.get("name") if isinstance(document.get("name"), str) and document.get("name") else stem
     trajectory = _trajectory(fields, document)
     samples = read_samples(document, source, name)
-    t, x, y, v = samples["t"], samples["x"], samples["y"], samples["v"]
-    heading = samples["heading_unwrapped"]
+    t, v = samples["t"], samples["v"]
 
     waypoints, where_wp = _waypoints(fields, document, warnings)
     times = [fields.number(value, ["trajectory", "waypoints", i])
@@ -96,57 +108,47 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
                                             f"got {len(times)}")
     if len(waypoints) < 2:
         fields.fail(where_wp, f"needs at least 2 waypoints, got {len(waypoints)}")
-    waypoint_index = [int(np.argmin(np.abs(t - time))) for time in times]
-
-    direction = np.array(_interval_directions(v) or [])
-    if direction.size == 0:
+    if not np.any(v[:-1] + v[1:]):
         fields.fail("trajectory.samples", "the robot never moves (vl + vr is 0 throughout): a turn in place is not "
                                           "a path")
-    cusps = [i for i in range(1, len(direction)) if direction[i] != direction[i - 1]]
+    states = _states_with_crossings(samples)
+    # Boundaries (indices into states): every direction change, Choreo's splits, interior stops.
+    flips = _direction_flips(states)
+    original = states["sample"]
     splits = [int(s) for s in (trajectory.get("splits") or []) if isinstance(s, (int, float))]
-    stops = [waypoint_index[k] for k in _interior_stop_waypoints(document, len(waypoints))]
-    # Boundaries: sample indices where one path ends and the next begins.
-    boundaries = sorted({0, len(t) - 1, *cusps, *[s for s in splits if 0 < s < len(t) - 1], *stops})
-    # A reversal close to a waypoint (compared with the waypoint's distance to its neighbours)
-    # happens at the waypoint: a quintic knot a few millimetres from another would make the
-    # spline swing wide (its second derivatives scale with the chord lengths).
-    boundaries = sorted({_snap_to_waypoint(b, waypoint_index, x, y) if b not in (0, len(t) - 1) else b
-                         for b in boundaries})
-    paths, reference = [], {name: samples}
+    stop_times = [times[k] for k in _interior_stop_waypoints(document, len(waypoints))]
+    extra = [int(np.nonzero(original == s)[0][0]) for s in splits if 0 < s < len(t) - 1]
+    extra += [int(np.argmin(np.abs(states["t"] - time))) for time in stop_times]
+    last_state = len(states["t"]) - 1
+    boundaries = sorted({0, last_state, *flips, *[b for b in extra if 0 < b < last_state]})
     pieces = list(zip(boundaries[:-1], boundaries[1:]))
     piece_names = [name] if len(pieces) == 1 else [f"{name}_{k + 1}" for k in range(len(pieces))]
-    added = set()
+    flip_set = set(flips)
+    paths, added_knots = [], 0
     for (first, last), piece_name in zip(pieces, piece_names):
-        backwards = float(np.sum(direction[first:last])) < 0
-        knots = [first, *[w for w in waypoint_index if first < w < last], last]
-        if knot_spacing is not None:
-            knots = _with_sample_knots(knots, x, y, knot_spacing)
-        poses = []
-        for index in knots:
-            if index in waypoint_index:
-                k = waypoint_index.index(index)
-                px, py, robot_heading = _waypoint_pose(waypoints[k], x[index], y[index], heading[index])
-            else:
-                px, py, robot_heading = x[index], y[index], heading[index]
-                added.add(index)
-            # A route's quintic headings are the robot's, also on a reversed path (docs/formats.md).
-            poses.append([float(px), float(py), wrap_angle(robot_heading)])
+        direction = _piece_direction(states, first, last)
+        knots, poses, count = _piece_knots(states, first, last, times, waypoints, knot_spacing)
+        added_knots += count
         entry: dict[str, Any] = {"name": piece_name, "builder": "quintic", "waypoints": poses}
-        if backwards:
+        if direction < 0:
             entry["reversed"] = True
         if len(pieces) > 1:
-            entry["description"] = f"samples {first} to {last} (t = {t[first]:.5g} s to {t[last]:.5g} s)"
-        entry["constraints"] = {"start_velocity": abs(float(v[first])), "end_velocity": abs(float(v[last]))}
+            entry["description"] = (f"t = {states['t'][first]:.5g} s to {states['t'][last]:.5g} s of the samples"
+                                    + (", backward" if direction < 0 else ""))
+        # A direction change is a stop: zero speed at both sides of it (the samples cross zero there).
+        entry["constraints"] = {
+            "start_velocity": 0.0 if first in flip_set else abs(float(states["v"][first])),
+            "end_velocity": 0.0 if last in flip_set else abs(float(states["v"][last])),
+        }
         paths.append(entry)
+    inserted = int(np.sum(original < 0))
     if len(pieces) > 1:
-        warnings.append(f"split into {len(pieces)} paths where the robot reverses direction or stops "
-                        f"({len(cusps)} reversal(s) in the samples); backward pieces are reversed")
-    cusp_ends = {i for i in added if i in boundaries}
-    if cusp_ends:
-        warnings.append(f"{len(cusp_ends)} path end(s) added at reversals between waypoints, at the sample where "
-                        "the wheel speeds change sign")
+        warnings.append(f"split into {len(pieces)} paths where the robot changes direction or stops "
+                        f"({len(flips)} direction change(s), {inserted} of them between samples, at the "
+                        "interpolated zero of the velocity); each path ends and starts at zero speed at a "
+                        "direction change, and backward paths are reversed")
     if knot_spacing is not None:
-        warnings.append(f"{len(added - cusp_ends)} knots added at trajectory samples about {knot_spacing:g} m apart "
+        warnings.append(f"{added_knots} knots added at trajectory samples about {knot_spacing:g} m apart "
                         "(knot_spacing), besides the waypoints")
     _constraint_warnings(document, warnings)
     events = document.get("events") or []
@@ -154,18 +156,149 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
         names = [e.get("name") or (e.get("event") or {}).get("name") for e in events if isinstance(e, dict)]
         warnings.append(f"{len(events)} event marker(s) dropped ({', '.join(repr(n) for n in names)}): tread "
                         "routes hold no commands")
-    warnings.append("Choreo's robot limits live in the project (.chor), not in the .traj: no speed limits "
-                    f"carried; the samples reach |v| = {np.max(np.abs(v)):.3g} m/s (see the reference trajectory)")
-    document_out = {
+    limits = _robot_limits(fields, trajectory, warnings)
+    if limits is None:
+        warnings.append(f"{label} keeps the robot's limits in the project (.chor), not in the .traj: no speed "
+                        f"limits carried; the samples reach |v| = {np.max(np.abs(v)):.3g} m/s (follow the samples "
+                        "with tread.importers.load_trajectory, or set limits in the route)")
+    document_out: dict[str, Any] = {
         "format": "tread-route", "version": 1,
-        "description": f"Imported from {file_name(source)} (Choreo v2025 differential) by tread.importers.",
+        "description": f"Imported from {file_name(source)} ({label} differential) by tread.importers.",
         "units": {"length": "m", "angle": "rad"},
         "paths": paths,
     }
-    return finish(document_out, source, "Choreo v2025 differential", warnings, reference,
+    if limits:
+        document_out["constraints"] = limits
+    return finish(document_out, source, f"{label} differential", warnings, {name: samples},
                   {"sample_count": len(t), "duration": float(t[-1] - t[0]),
-                   "pieces": [{"name": n, "first_sample": a, "last_sample": b}
+                   "pieces": [{"name": n, "t_start": float(states["t"][a]), "t_end": float(states["t"][b]),
+                               "first_sample": int(_nearest_original(original, a, +1)),
+                               "last_sample": int(_nearest_original(original, b, -1)),
+                               "reversed": _piece_direction(states, a, b) < 0}
                               for (a, b), n in zip(pieces, piece_names)]})
+
+
+def version_label(version: Any) -> str:
+    """How a .traj version is named in warnings and descriptions."""
+    if version == 1:
+        return "Choreo v2025 (version 1)"
+    if version == 3:
+        return "Choreo 2026 (version 3)"
+    return f"Choreo (version {version!r})"
+
+
+def _states_with_crossings(samples: Samples) -> dict[str, np.ndarray]:
+    """The samples (t, x, y, heading, v) with a state of zero speed inserted wherever v changes
+    sign between two samples, at the linear zero crossing of v (position and heading interpolated
+    alike). ``sample`` holds each state's sample index, -1 for an inserted one."""
+    t, x, y, v = samples["t"], samples["x"], samples["y"], samples["v"]
+    heading = samples["heading_unwrapped"]
+    rows = [(t[0], x[0], y[0], heading[0], v[0], 0)]
+    for i in range(1, len(t)):
+        if v[i - 1] * v[i] < 0:
+            f = v[i - 1] / (v[i - 1] - v[i])
+            rows.append((t[i - 1] + f * (t[i] - t[i - 1]), x[i - 1] + f * (x[i] - x[i - 1]),
+                         y[i - 1] + f * (y[i] - y[i - 1]), heading[i - 1] + f * (heading[i] - heading[i - 1]),
+                         0.0, -1))
+        rows.append((t[i], x[i], y[i], heading[i], v[i], i))
+    columns = np.array(rows, dtype=float).T
+    return {"t": columns[0], "x": columns[1], "y": columns[2], "heading": columns[3], "v": columns[4],
+            "sample": columns[5].astype(int)}
+
+
+def _interval_signs(states: dict[str, np.ndarray]) -> np.ndarray:
+    """+1 / -1 per interval between states, 0 for an interval where the robot does not move."""
+    v = states["v"]
+    signs = np.sign(v[:-1] + v[1:])
+    still = np.hypot(np.diff(states["x"]), np.diff(states["y"])) <= _STILL_DISTANCE
+    signs[still] = 0
+    return signs.astype(int)
+
+
+def _direction_flips(states: dict[str, np.ndarray]) -> list[int]:
+    """State indices where the direction of travel changes (intervals that do not move are skipped)."""
+    flips, current = [], 0
+    for i, sign in enumerate(_interval_signs(states)):
+        if sign == 0:
+            continue
+        if current and sign != current:
+            flips.append(i)  # the state where the new direction starts (its speed is 0)
+        current = sign
+    return flips
+
+
+def _piece_direction(states: dict[str, np.ndarray], first: int, last: int) -> int:
+    signs = _interval_signs(states)[first:last]
+    moving = signs[signs != 0]
+    return int(moving[0]) if moving.size else 1
+
+
+def _nearest_original(original: np.ndarray, index: int, step: int) -> int:
+    while original[index] < 0:
+        index += step
+    return original[index]
+
+
+def _piece_knots(states, first: int, last: int, times, waypoints, knot_spacing):
+    """Quintic poses of one piece: its end states, the waypoints inside it and (knot_spacing) sample poses."""
+    t, x, y, heading = states["t"], states["x"], states["y"], states["heading"]
+    chosen: list[tuple[int, tuple[float, float, float]]] = [(first, (x[first], y[first], heading[first]))]
+    for k, time in enumerate(times):
+        if not t[first] < time < t[last]:
+            continue
+        index = int(np.argmin(np.abs(t - time)))
+        if not first < index < last:
+            continue
+        chosen.append((index, _waypoint_pose(waypoints[k], x[index], y[index], heading[index])))
+    chosen.append((last, (x[last], y[last], heading[last])))
+    # A waypoint very near a piece end (a reversal just beside it) is left out: a quintic knot a few
+    # millimetres from another makes the spline swing wide (its second derivatives scale with the chords).
+    kept = [chosen[0]]
+    for j in range(1, len(chosen) - 1):
+        here = np.array(chosen[j][1][:2])
+        gaps = [np.hypot(*(here - np.array(chosen[j - 1][1][:2]))), np.hypot(*(here - np.array(chosen[j + 1][1][:2])))]
+        ends = [chosen[j - 1][0] == first, chosen[j + 1][0] == last]
+        if any(end and gap < _SNAP_FRACTION * max(gaps) for end, gap in zip(ends, gaps)) or min(gaps) < _MIN_KNOT_GAP:
+            continue
+        kept.append(chosen[j])
+    kept.append(chosen[-1])
+    added = 0
+    if knot_spacing is not None:
+        indices = _with_sample_knots([k for k, _ in kept], x, y, knot_spacing)
+        by_index = dict(kept)
+        added = sum(1 for i in indices if i not in by_index)
+        kept = [(i, by_index.get(i, (x[i], y[i], heading[i]))) for i in indices]
+    # A route's quintic headings are the robot's, also on a reversed path (docs/formats.md).
+    poses = [[float(px), float(py), wrap_angle(float(h))] for _, (px, py, h) in kept]
+    return [k for k, _ in kept], poses, added
+
+
+def _robot_limits(fields: Fields, trajectory: dict, warnings: list[str]) -> dict[str, float] | None:
+    """Route limits from the robot config a version 3 file stores with its samples (trajectory.config).
+
+    Wheel speed limit = vmax (motor rad/s) / gearing x wheel radius; acceleration limit = the
+    lower of 2 tmax gearing / (radius mass) (the torque limit on both sides' wheels) and cof x g.
+    """
+    config = trajectory.get("config")
+    if not isinstance(config, dict):
+        return None
+    at = ["trajectory", "config"]
+    values = {}
+    for key in ("gearing", "radius", "vmax", "tmax", "mass", "differentialTrackWidth"):
+        value = fields.field_number(config, key, at)
+        if value <= 0:
+            fields.fail([*at, key], f"must be > 0, got {value}")
+        values[key] = value
+    wheel_speed = values["vmax"] / values["gearing"] * values["radius"]
+    acceleration = 2.0 * values["tmax"] * values["gearing"] / (values["radius"] * values["mass"])
+    cof = config.get("cof")
+    if isinstance(cof, (int, float)) and not isinstance(cof, bool) and cof > 0:
+        acceleration = min(acceleration, float(cof) * 9.80665)
+    warnings.append(f"robot limits from trajectory.config: wheel speed {wheel_speed:.4g} m/s (vmax / gearing x "
+                    f"radius), acceleration {acceleration:.4g} m/s^2 (torque on both sides, friction), track width "
+                    f"{values['differentialTrackWidth']:.4g} m")
+    return {"max_velocity": wheel_speed, "max_wheel_speed": wheel_speed, "max_acceleration": acceleration,
+            "track_width": values["differentialTrackWidth"]}
 
 
 def _with_sample_knots(knots: list[int], x: np.ndarray, y: np.ndarray, spacing: float) -> list[int]:
@@ -179,30 +312,6 @@ def _with_sample_knots(knots: list[int], x: np.ndarray, y: np.ndarray, spacing: 
             if along[index - a] >= spacing / 2 and along[-1] - along[index - a] >= spacing / 2 and index > result[-1]:
                 result.append(index)
         result.append(b)
-    return result
-
-
-def _snap_to_waypoint(boundary: int, waypoint_index: list[int], x: np.ndarray, y: np.ndarray) -> int:
-    """The waypoint's sample index if the boundary sample lies near that waypoint, else the boundary."""
-    if boundary in waypoint_index:
-        return boundary
-    k = min(range(len(waypoint_index)), key=lambda j: abs(waypoint_index[j] - boundary))
-    w = waypoint_index[k]
-    neighbours = [waypoint_index[j] for j in (k - 1, k + 1) if 0 <= j < len(waypoint_index)]
-    reach = min(math.hypot(x[n] - x[w], y[n] - y[w]) for n in neighbours)
-    return w if math.hypot(x[boundary] - x[w], y[boundary] - y[w]) < _SNAP_FRACTION * reach else boundary
-
-
-def _interval_directions(v: np.ndarray):
-    """+1 / -1 per sample interval: the sign of the mean speed, zeros taking a neighbour's sign."""
-    signs = np.sign(v[:-1] + v[1:])
-    if not np.any(signs):
-        return None
-    last = signs[np.nonzero(signs)[0][0]]
-    result = []
-    for s in signs:
-        last = s if s != 0 else last
-        result.append(int(last))
     return result
 
 

@@ -1,8 +1,10 @@
-"""path.jerryio exports for LemLib (plain text; inches, speeds 0-127) to tread routes.
+"""path.jerryio exports (plain text) to tread routes: LemLib (inches, speeds 0-127) and
+path.jerryio's own format (centimeters, speeds 0-600).
 
-Two layouts are read:
+Three layouts are read:
 
-- **LemLib v0.5** (one path): point lines ``x, y, speed`` (the path sampled every few inches,
+- **LemLib v0.4 / v0.5** (one path; v0.4 is the same layout, also written by LemLib's older
+  Path-Gen without the editor JSON): point lines ``x, y, speed`` (the path sampled every few inches,
   the last one a "ghost point" 20 in past the end), ``endData``, three numbers (max deceleration
   rate, max speed, a multiplier LemLib ignores), then one line per cubic segment
   ``x1, y1, x2, y2, x3, y3, x4, y4`` (inches; a linear segment has both controls at its midpoint),
@@ -10,6 +12,13 @@ Two layouts are read:
 - **LemLib Tarball v0.5** (several paths): a ``#PATH-POINTS-START name`` block of point lines
   closed by ``endData`` per path, then ``#PATH.JERRYIO-DATA``; the segments are only in the JSON
   (in its unit of length ``gc.uol``, centimeters per unit).
+- **path.jerryio v0.1** (``"format": "path.jerryio v0.1.x (cm, rpm)"``): ``#PATH-POINTS-START
+  name`` blocks of point lines ``x, y, speed`` or ``x, y, speed, heading`` in centimeters and
+  speeds 0-600, with no ``endData``; the segments are in the editor JSON as for the Tarball.
+
+The speed graph (the editor's speed keyframes between ``speedLimit.from`` and ``.to``, on the
+file's scale: 0-127 for LemLib, 0-600 for v0.1) becomes velocity zones when the caller says what
+the scale's full value is in m/s (``full_speed``); otherwise it is kept in metadata, as fractions.
 """
 
 from __future__ import annotations
@@ -23,7 +32,10 @@ from ._common import Fields, ImportFileError, Samples, file_name, finish, parse_
 
 MARKER = "#PATH.JERRYIO-DATA"
 BLOCK = "#PATH-POINTS-START"
+V01_PREFIX = "path.jerryio v0.1"
 _INCH_CM = 2.54
+_SCALE_LEMLIB = 127.0
+_SCALE_V01 = 600.0
 _MATCH_TOLERANCE = 1e-3  # in: the text lines are rounded to 3 decimals (error <= 5e-4 in)
 
 
@@ -34,19 +46,31 @@ def looks_like(text: str) -> bool:
     return any(line.strip() == "endData" for line in text.splitlines()[:100000])
 
 
-def import_jerryio(text: str, source: str, stem: str):
-    """Convert a LemLib (v0.5 or Tarball v0.5) export; returns an ImportedRoute."""
+def import_jerryio(text: str, source: str, stem: str, *, full_speed: float | None = None):
+    """Convert a path.jerryio export (LemLib v0.4 / v0.5, LemLib Tarball v0.5, path.jerryio v0.1).
+
+    full_speed: what the file's top speed (127 for LemLib, 600 for path.jerryio v0.1) means, m/s,
+    finite and > 0. With it the speed graph becomes velocity zones and speedLimit.to the route's
+    max_velocity; without it they stay in metadata (warned). Returns an ImportedRoute.
+    """
+    if full_speed is not None:
+        Fields(source).number(full_speed, "full_speed")
+        if full_speed <= 0:
+            raise ImportFileError(f"{source}: full_speed must be > 0 m/s, got {full_speed}")
     body, _, pdj_text = text.partition(MARKER)
     pdj = _read_pdj(pdj_text, source, body.count("\n") + 1) if pdj_text.strip() else None
     lines = body.splitlines()
-    tarball = any(line.startswith(BLOCK) for line in lines) or (
-        pdj is not None and str(pdj.get("format", "")).startswith("LemLib Tarball"))
+    fmt = str(pdj.get("format", "")) if pdj is not None else ""
+    v01 = fmt.startswith(V01_PREFIX) or (not fmt and any(line.startswith(BLOCK) for line in lines)
+                                         and not any(line.strip() == "endData" for line in lines))
+    tarball = v01 or any(line.startswith(BLOCK) for line in lines) or fmt.startswith("LemLib Tarball")
+    scale = _SCALE_V01 if v01 else _SCALE_LEMLIB
     if tarball:
-        exported = _tarball(lines, pdj, source)
-        label = f"path.jerryio {pdj.get('format', 'LemLib Tarball')}" if pdj else "path.jerryio LemLib Tarball"
+        exported = _tarball(lines, pdj, source, v01)
+        label = f"path.jerryio {fmt or ('v0.1' if v01 else 'LemLib Tarball')}"
     else:
         exported = _single(lines, pdj, source, stem)
-        label = f"path.jerryio {pdj.get('format', 'LemLib')}" if pdj else "LemLib path (no path.jerryio data)"
+        label = f"path.jerryio {fmt or 'LemLib'}" if pdj else "LemLib path (v0.4 / v0.5 layout, no path.jerryio data)"
 
     warnings: list[str] = []
     names = unique_names([e["name"] for e in exported])
@@ -61,19 +85,30 @@ def import_jerryio(text: str, source: str, stem: str):
                             "duplicate waypoint)")
         if len(kept) < 4:
             raise ImportFileError(f"{source}: path {entry['name']!r}: every segment has zero length")
-        paths.append({"name": name, "builder": "bezier", "control_points": kept.tolist()})
+        path_entry: dict[str, Any] = {"name": name, "builder": "bezier", "control_points": kept.tolist()}
+        paths.append(path_entry)
         points = entry["points"]
+        unit = "path.jerryio 0-600" if v01 else "LemLib 0-127"
         if len(points):
             reference[name] = Samples(name, "lemlib-points",
                                       {"x": points[:, 0] * 0.0254, "y": points[:, 1] * 0.0254,
                                        "speed": points[:, 2].copy()},
-                                      {"x": "m", "y": "m", "speed": "LemLib 0-127"})
+                                      {"x": "m", "y": "m", "speed": unit})
         path_meta[name] = entry["meta"]
-        if entry["meta"].get("speed_keyframes"):
-            warnings.append(f"{name!r}: {len(entry['meta']['speed_keyframes'])} speed keyframe(s) (0-127 motor "
-                            "scale) kept in metadata, not as velocity limits")
-    warnings.insert(0, "LemLib speeds are on the 0-127 motor scale, not in m/s: kept as metadata and as "
-                       "reference points; the route sets no velocity limits (add them in m/s or in/s)")
+        path_meta[name]["speed_unit"] = unit
+        zones = speed_zones(kept, entry["meta"], dropped)
+        if zones:
+            path_meta[name]["speed_zones"] = zones
+        if full_speed is not None:
+            _speed_constraints(path_entry, zones, entry["meta"], full_speed, scale)
+    scale_text = "0-600 (path.jerryio v0.1, rpm)" if v01 else "0-127 (LemLib motor scale)"
+    if full_speed is None:
+        warnings.insert(0, f"speeds are on the {scale_text}, not in m/s: the speed graph is kept in metadata "
+                           "(speed_zones, as fractions of the top speed) and as reference points; pass full_speed "
+                           f"(m/s at {scale:g}; --full-speed) to make it velocity zones and a max_velocity")
+    else:
+        warnings.insert(0, f"speeds on the {scale_text} read with {scale:g} = {full_speed:g} m/s (full_speed): "
+                           "speedLimit.to is each path's max_velocity and the speed graph its velocity zones")
     if pdj is not None and len(pdj.get("paths") or []) > len(exported):
         warnings.append(f"the path.jerryio data holds {len(pdj['paths'])} paths; the file exports "
                         f"{len(exported)}, and only exported paths were imported")
@@ -83,6 +118,14 @@ def import_jerryio(text: str, source: str, stem: str):
         "units": {"length": "in"},
         "paths": paths,
     }
+    if full_speed is not None:  # the zones and limits are in m/s: state them in in/s, the route's unit
+        for path in paths:
+            for key, value in list(path.get("constraints", {}).items()):
+                if key == "velocity_zones":
+                    for zone in value:
+                        zone["max_velocity"] /= 0.0254
+                else:
+                    path["constraints"][key] = value / 0.0254
     metadata: dict[str, Any] = {"paths": path_meta}
     if pdj is not None:
         gc = pdj.get("gc") or {}
@@ -170,12 +213,15 @@ def _single(lines: list[str], pdj, source: str, stem: str) -> list[dict[str, Any
     return [{"name": name, "controls": controls, "points": points, "meta": meta}]
 
 
-def _tarball(lines: list[str], pdj, source: str) -> list[dict[str, Any]]:
+def _tarball(lines: list[str], pdj, source: str, v01: bool = False) -> list[dict[str, Any]]:
     blocks: list[tuple[int, str, list[tuple[int, str]]]] = []
     current = None
     for i, line in enumerate(lines):
         number = i + 1
         if line.startswith(BLOCK):
+            if current is not None and v01:  # path.jerryio v0.1: a block ends where the next begins
+                blocks.append(current)
+                current = None
             if current is not None:
                 raise ImportFileError(f"{source}: line {number}: {BLOCK} before the previous block's 'endData'")
             current = (number, line[len(BLOCK):].strip(), [])
@@ -188,8 +234,13 @@ def _tarball(lines: list[str], pdj, source: str) -> list[dict[str, Any]]:
             if current is None:
                 raise ImportFileError(f"{source}: line {number}: point outside a {BLOCK} block: {line.strip()!r}")
             current[2].append((number, line))
+    if current is not None and v01:
+        blocks.append(current)
+        current = None
     if current is not None:
-        raise ImportFileError(f"{source}: line {current[0]}: block {current[1]!r} has no 'endData'")
+        raise ImportFileError(f"{source}: line {current[0]}: block {current[1]!r} has no 'endData' (a LemLib "
+                              "Tarball closes each block with it; a path.jerryio v0.1 file says so in its "
+                              f"{MARKER} JSON \"format\")")
     if not blocks:
         raise ImportFileError(f"{source}: no {BLOCK} blocks")
     if pdj is None:
@@ -210,7 +261,11 @@ def _tarball(lines: list[str], pdj, source: str) -> list[dict[str, Any]]:
         index = cursor
         cursor += 1
         controls = _pdj_controls(fields, pdj_paths[index], index, to_inch)
-        points, ghost = _split_points(_point_lines(point_lines, source))
+        if v01:  # centimeters, 3 or 4 numbers a point (the heading last), no ghost point
+            points = _v01_points(point_lines, source)
+            ghost = None
+        else:
+            points, ghost = _split_points(_point_lines(point_lines, source))
         pc = pdj_paths[index].get("pc") or {}
         limit = pc.get("speedLimit") or {}
         meta = {"max_speed": limit.get("to"), "min_speed": limit.get("from"),
@@ -225,6 +280,69 @@ def _tarball(lines: list[str], pdj, source: str) -> list[dict[str, Any]]:
         exported.append({"name": pdj_paths[index].get("name", name), "controls": controls.tolist(),
                          "points": points, "meta": meta})
     return exported
+
+
+def _v01_points(lines: list[tuple[int, str]], source: str) -> np.ndarray:
+    """path.jerryio v0.1 point lines (x, y, speed[, heading]; cm) as rows x, y (in), speed."""
+    rows = []
+    for number, text in lines:
+        count = len([p for p in text.split(",") if p.strip()])
+        layout = "x, y, speed, heading" if count == 4 else "x, y, speed"
+        values = _numbers(text, 4 if count == 4 else 3, source, number, layout)
+        rows.append([values[0] / _INCH_CM, values[1] / _INCH_CM, values[2]])
+    return np.array(rows, dtype=float).reshape(-1, 3)
+
+
+def speed_zones(controls: np.ndarray, meta: dict, dropped_segments: list[int]) -> list[dict[str, float]]:
+    """The speed graph as zones over arc length (inches): between speed keyframes, the keyframe's
+    speed as a fraction of the file's top speed (from + yPos (to - from), over the scale's top).
+
+    A keyframe at xPos in segment j starts at s = knot_s[j] + xPos (knot_s[j+1] - knot_s[j]) (its
+    place among the segment's evenly spaced points); its speed holds until the next keyframe.
+    """
+    keyframes = meta.get("speed_keyframes") or []
+    low, high = meta.get("min_speed"), meta.get("max_speed")
+    if not keyframes or not isinstance(high, (int, float)):
+        return []
+    from .. import _core
+
+    low = float(low) if isinstance(low, (int, float)) else 0.0
+    scale = _SCALE_V01 if str(meta.get("speed_unit", "")).startswith("path.jerryio") else _SCALE_LEMLIB
+    built = _core.Path.bezier(controls * 0.0254)
+    knot_s = np.asarray(built.knot_s) / 0.0254
+    # Segments dropped for zero length shift the indices of those after them.
+    kept_index = {}
+    for j in range(len(knot_s) - 1 + len(dropped_segments)):
+        if j not in dropped_segments:
+            kept_index[j] = len(kept_index)
+    starts = []
+    for frame in keyframes:
+        j = kept_index.get(int(frame.get("segment", 0)))
+        x_pos, y_pos = frame.get("xPos"), frame.get("yPos")
+        if j is None or not isinstance(x_pos, (int, float)) or not isinstance(y_pos, (int, float)):
+            continue
+        s = knot_s[j] + min(max(float(x_pos), 0.0), 1.0) * (knot_s[j + 1] - knot_s[j])
+        starts.append((float(s), (low + min(max(float(y_pos), 0.0), 1.0) * (float(high) - low)) / scale))
+    starts.sort()
+    zones = []
+    for k, (s, fraction) in enumerate(starts):
+        end = starts[k + 1][0] if k + 1 < len(starts) else float(knot_s[-1])
+        if end > s:
+            zones.append({"start": s, "end": end, "fraction": fraction})
+    return zones
+
+
+def _speed_constraints(path: dict, zones: list[dict], meta: dict, full_speed: float, scale: float) -> None:
+    """max_velocity and velocity_zones (m/s, converted to in/s later) of one path from its speeds."""
+    constraints: dict[str, Any] = {}
+    top = meta.get("max_speed")
+    if isinstance(top, (int, float)) and top > 0:
+        constraints["max_velocity"] = float(top) / scale * full_speed
+    if zones:
+        constraints["velocity_zones"] = [{"start": z["start"], "end": z["end"],
+                                          "max_velocity": max(z["fraction"], 1e-3) * full_speed} for z in zones]
+    if constraints:
+        path["constraints"] = constraints
 
 
 def _is_exported(path: Any, name: str) -> bool:

@@ -7,6 +7,9 @@ minified, only ``waypoints`` with ``anchorPoint``). See docs/importers.md for th
 
 from __future__ import annotations
 
+import json
+import math
+import pathlib
 from typing import Any
 
 import numpy as np
@@ -14,6 +17,11 @@ import numpy as np
 from ._common import Fields, ImportFileError, bezier_arc_length_at, file_name, finish
 
 _LATEST = "2025.0"
+_CUSP_REACH = 0.05  # m: a path that turns back by more than _CUSP_TURN within this arc length has a cusp
+_CUSP_TURN = math.radians(135.0)
+# settings.json key -> (route constraint, what it is)
+_DEFAULTS = (("defaultMaxVel", "max_velocity", "m/s"), ("defaultMaxAccel", "max_acceleration", "m/s^2"),
+             ("defaultMaxAngVel", "max_angular_velocity", "deg/s"))
 
 
 def looks_like(document: Any) -> bool:
@@ -35,8 +43,20 @@ def layout(document: dict[str, Any]) -> str:
     return "2025"
 
 
-def import_pathplanner(document: dict[str, Any], source: str, name: str):
-    """Convert a parsed PathPlanner document; returns an ImportedRoute."""
+def find_settings(file: pathlib.Path | None) -> pathlib.Path | None:
+    """The project's settings.json for a .path file: deploy/pathplanner/settings.json, beside the paths folder."""
+    if file is None:
+        return None
+    candidate = file.resolve().parent.parent / "settings.json"
+    return candidate if candidate.is_file() else None
+
+
+def import_pathplanner(document: dict[str, Any], source: str, name: str, *, file: pathlib.Path | None = None):
+    """Convert a parsed PathPlanner document; returns an ImportedRoute.
+
+    file: where the .path was read from; with ``useDefaultConstraints: true`` the project's
+    settings (deploy/pathplanner/settings.json, beside the paths folder) give the limits.
+    """
     fields = Fields(source)
     kind = layout(document)
     warnings: list[str] = []
@@ -76,12 +96,16 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str):
         start, direction = index, (not direction if reversal else direction)
     pieces.append((start, count - 1, direction))
 
-    constraints, zones = _constraints(fields, document, kind, warnings)
+    constraints, zones = _constraints(fields, document, kind, warnings, find_settings(file))
     start_velocity = end_velocity = 0.0
     if kind == "2025" and document.get("idealStartingState") is not None:
         start_velocity = fields.field_number(document["idealStartingState"], "velocity", "idealStartingState")
     if not old and document.get("goalEndState") is not None:
         end_velocity = fields.field_number(document["goalEndState"], "velocity", "goalEndState")
+    start_velocity = _within_limit(start_velocity, "idealStartingState.velocity", "start (waypoint 0)",
+                                   constraints, zones, 0.0, warnings)
+    end_velocity = _within_limit(end_velocity, "goalEndState.velocity", f"end (waypoint {count - 1})",
+                                 constraints, zones, float(count - 1), warnings)
 
     from .. import _core
 
@@ -103,11 +127,12 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str):
             "start_velocity": start_velocity if number == 0 else 0.0,
             "end_velocity": end_velocity if number == len(pieces) - 1 else 0.0,
         }
+        try:
+            built = _core.Path.bezier(np.array(points))
+        except ValueError as error:
+            raise ImportFileError(f"{source}: path {piece_name!r}: {error}") from None
+        _cusp_warnings(built, points, first, piece_name, warnings)
         if zones:
-            try:
-                built = _core.Path.bezier(np.array(points))
-            except ValueError as error:
-                raise ImportFileError(f"{source}: path {piece_name!r}: {error}") from None
             piece_zones = []
             for zone_index, (low, high, max_velocity) in enumerate(zones):
                 low_c, high_c = max(low, first), min(high, last)
@@ -161,33 +186,68 @@ def _flag(fields: Fields, obj: dict, key: str, at: list) -> bool:
     return fields.boolean(value, [*at, key])
 
 
-def _constraints(fields: Fields, document: dict, kind: str, warnings: list[str]):
+def _positive_limits(values: dict[str, float], where: str, warnings: list[str]) -> dict[str, float]:
+    """The limits that are > 0; a zero or negative one would make the route unplannable: dropped, warned."""
+    kept = {}
+    for target, (key, value) in values.items():
+        if value > 0:
+            kept[target] = value
+        else:
+            warnings.append(f"{where}.{key} is {value:g}: a limit must be > 0 (PathPlanner stores 0 as a placeholder); "
+                            f"{target} left unset, set it in the route")
+    return kept
+
+
+def _settings_limits(fields: Fields, settings: pathlib.Path, warnings: list[str]) -> dict[str, float]:
+    """The default limits of a PathPlanner project's settings.json (m/s, m/s^2, deg/s)."""
+    where = str(settings)
+    try:
+        document = json.loads(settings.read_text(encoding="utf-8-sig"))
+    except (OSError, ValueError) as error:
+        raise ImportFileError(f"{where}: cannot read PathPlanner project settings: {error}") from None
+    if not isinstance(document, dict):
+        raise ImportFileError(f"{where}: PathPlanner project settings must be a JSON object")
+    found = {target: (key, Fields(where).number(document[key], key))
+             for key, target, _ in _DEFAULTS if document.get(key) is not None}
+    limits = _positive_limits(found, settings.name, warnings)
+    shown = ", ".join(f"{key} {document[key]:g} {unit}" for key, target, unit in _DEFAULTS if target in limits)
+    warnings.append(f"useDefaultConstraints is true: limits from the project settings {settings.name} "
+                    f"({shown or 'none set'}), as PathPlanner does; the placeholder copy in globalConstraints "
+                    "was not used")
+    return limits
+
+
+def _constraints(fields: Fields, document: dict, kind: str, warnings: list[str], settings: pathlib.Path | None = None):
     """Route-level constraints (m/s, m/s^2, deg/s) and the constraint zones (low, high, max_velocity)."""
     constraints: dict[str, float] = {}
     zones: list[tuple[float, float, float]] = []
     if kind in ("2022", "2023"):
-        for key, target in (("maxVelocity", "max_velocity"), ("maxAcceleration", "max_acceleration")):
-            if document.get(key) is not None:
-                constraints[target] = fields.number(document[key], key)
-        return constraints, zones
+        found = {target: (key, fields.number(document[key], key))
+                 for key, target in (("maxVelocity", "max_velocity"), ("maxAcceleration", "max_acceleration"))
+                 if document.get(key) is not None}
+        return _positive_limits(found, "(top level)", warnings), zones
     glob = document.get("globalConstraints")
-    if glob is None:
-        return constraints, zones
-    if not isinstance(glob, dict):
+    if glob is not None and not isinstance(glob, dict):
         fields.fail("globalConstraints", f"must be an object, got {type(glob).__name__}")
-    if glob.get("unlimited") is True:
+    if document.get("useDefaultConstraints") is True:
+        if settings is not None:
+            constraints = _settings_limits(fields, settings, warnings)
+        else:
+            warnings.append("useDefaultConstraints is true: PathPlanner takes this path's limits from the project "
+                            "settings (deploy/pathplanner/settings.json), which is not beside this file's folder; "
+                            "the stored globalConstraints are placeholders, so no limits were carried: set them in "
+                            "the route, or import the file from its project")
+    elif glob is not None and glob.get("unlimited") is True:
         warnings.append("globalConstraints.unlimited is true: no speed or acceleration limits carried")
-    else:
-        for key, target in (("maxVelocity", "max_velocity"), ("maxAcceleration", "max_acceleration"),
-                            ("maxAngularVelocity", "max_angular_velocity")):
-            constraints[target] = fields.field_number(glob, key, "globalConstraints")
+    elif glob is not None:
+        found = {target: (key, fields.field_number(glob, key, "globalConstraints"))
+                 for key, target in (("maxVelocity", "max_velocity"), ("maxAcceleration", "max_acceleration"),
+                                     ("maxAngularVelocity", "max_angular_velocity"))}
+        constraints = _positive_limits(found, "globalConstraints", warnings)
         extra = [f"{key} {glob[key]}" for key in ("maxAngularAcceleration", "nominalVoltage") if key in glob]
         if extra:
             warnings.append(f"globalConstraints: {', '.join(extra)} not carried (tread has no "
                             "angular-acceleration or voltage limit in a route; set wheel limits instead)")
-    if document.get("useDefaultConstraints") is True:
-        warnings.append("useDefaultConstraints is true: PathPlanner takes this path's limits from the project "
-                        "settings; the copy stored in globalConstraints was used")
     raw_zones = document.get("constraintZones") or []
     for i, zone in enumerate(fields.array(raw_zones, "constraintZones")):
         at = ["constraintZones", i]
@@ -201,6 +261,10 @@ def _constraints(fields: Fields, document: dict, kind: str, warnings: list[str])
             warnings.append(f"{label}: unlimited zone not carried (tread zones only lower the speed limit)")
             continue
         max_velocity = fields.field_number(inner, "maxVelocity", [*at, "constraints"])
+        if max_velocity <= 0:
+            warnings.append(f"{label}: maxVelocity {max_velocity:g} is not > 0 (a placeholder that would make the "
+                            "route unplannable): zone not carried")
+            continue
         if high < low:
             low, high = high, low
             warnings.append(f"{label}: minWaypointRelativePos > maxWaypointRelativePos; swapped")
@@ -213,6 +277,52 @@ def _constraints(fields: Fields, document: dict, kind: str, warnings: list[str])
             warnings.append(f"{label}: only maxVelocity is carried as a velocity zone; {', '.join(differing)} dropped")
         zones.append((low, high, max_velocity))
     return constraints, zones
+
+
+def _within_limit(velocity: float, key: str, place: str, constraints: dict, zones, position: float,
+                  warnings: list[str]) -> float:
+    """velocity, lowered to the path's speed limit at that end (a zone's there, else the global one), warned."""
+    limits = [("the path's maxVelocity", constraints["max_velocity"])] if "max_velocity" in constraints else []
+    limits += [(f"the constraint zone over positions [{low:g}, {high:g}]", v) for low, high, v in zones
+               if low <= position <= high]
+    if velocity < 0:
+        warnings.append(f"{key} {velocity:g} m/s is negative at the {place}: used 0")
+        return 0.0
+    if not limits:
+        return velocity
+    what, limit = min(limits, key=lambda item: item[1])
+    if velocity > limit:
+        warnings.append(f"{key} {velocity:g} m/s at the {place} exceeds {what} ({limit:g} m/s): lowered to "
+                        f"{limit:g} m/s, which the plan can reach")
+        return limit
+    return velocity
+
+
+def _cusp_warnings(built, points, first_waypoint: int, piece_name: str, warnings: list[str]) -> None:
+    """Warn where the path turns back on itself within a few centimetres (a cusp drawn for a swerve robot)."""
+    s, x, y, heading = (np.asarray(a) for a in (built.s, built.x, built.y, built.heading))
+    if len(s) < 3:
+        return
+    turned = np.unwrap(heading)
+    ahead = np.searchsorted(s, s + _CUSP_REACH)
+    ahead = np.minimum(ahead, len(s) - 1)
+    turn = np.abs(turned[ahead] - turned)
+    places = np.nonzero(turn > _CUSP_TURN)[0]
+    if places.size == 0:
+        return
+    # One warning per cusp: the middle of each run of samples that see it.
+    runs = np.split(places, np.nonzero(np.diff(places) > 1)[0] + 1)
+    knot_s = np.asarray(built.knot_s)
+    for run in runs:
+        i = int(run[len(run) // 2])
+        j = int(ahead[i])
+        k = int(np.argmax(np.abs(np.diff(turned[i: j + 1]))) + i) if j > i else i
+        segment = int(min(np.searchsorted(knot_s, s[k], side="right") - 1, len(knot_s) - 2))
+        warnings.append(f"path {piece_name!r} turns back by {math.degrees(turn[i]):.0f} deg within "
+                        f"{_CUSP_REACH * 100:.0f} cm at ({x[k]:.3f}, {y[k]:.3f}) m, s = {s[k]:.3f} m (between waypoints "
+                        f"{first_waypoint + segment} and {first_waypoint + segment + 1}): a cusp a swerve robot can "
+                        "drive but a differential robot cannot follow at speed; split the path there (reversed "
+                        "after it) or smooth the corner")
 
 
 def _dropped(document: dict, kind: str, warnings: list[str]) -> None:

@@ -7,7 +7,11 @@ Facts the conversion rests on (PathWeaver 2021 and later):
   tangents are not mirrored (only y is offset).
 - Each waypoint is a WPILib spline control vector (x, tangent x, 0), (y, tangent y, 0): the
   tangent is the curve's first derivative dr/du in each segment's own parameter u in [0, 1]
-  (the same vector on both sides of a waypoint), and the second derivative is 0.
+  (the same vector on both sides of a waypoint), and the second derivative is 0. The route
+  says so with ``"interior": "wpilib"`` and ``tangent_lengths``, so the path is WPILib's spline.
+- The project file ``pathweaver.json`` (one folder above ``Paths/``) declares ``lengthUnit``
+  (the CSV's unit), ``exportUnit`` (the .wpilib.json's: "Always Meters" or "Same as Project")
+  and ``gameName``, whose field height is the y offset.
 - ``Reversed`` (PathWeaver reads the first waypoint's) makes the robot back along the path: the
   tangents then give the robot's heading, and it travels the opposite way.
 - ``Fixed Theta`` only locks the tangent's angle in the editor.
@@ -24,7 +28,6 @@ from typing import Any
 from ._common import Fields, ImportFileError, file_name, finish, wrap_angle
 
 HEADER = ["X", "Y", "Tangent X", "Tangent Y", "Fixed Theta", "Reversed", "Name"]
-_LENGTH_UNITS = {"m": 1.0, "ft": 0.3048, "in": 0.0254}
 
 
 def looks_like(text: str) -> bool:
@@ -70,6 +73,58 @@ def read_rows(text: str, source: str) -> list[dict[str, Any]]:
     return rows
 
 
+# PathWeaver's project units (pathweaver.json "lengthUnit"), meters per unit.
+PROJECT_UNITS = {"meter": 1.0, "foot": 0.3048, "inch": 0.0254, "centimeter": 0.01, "yard": 0.9144,
+                 "millimeter": 0.001}
+_SHORT_UNITS = {"m": "meter", "ft": "foot", "in": "inch", "cm": "centimeter", "yd": "yard", "mm": "millimeter"}
+# Field heights (m) of PathWeaver's built-in games ("gameName" -> field-size[1] of the game's field file).
+GAME_FIELD_HEIGHTS = {
+    "FIRST Power Up": 27 * 0.3048,
+    "Destination: Deep Space": 27 * 0.3048,
+    "Infinite Recharge": 26.9375 * 0.3048,
+    "Barrel Racing Path": 15 * 0.3048,
+    "Bounce Path": 15 * 0.3048,
+    "Galactic Search A": 15 * 0.3048,
+    "Galactic Search B": 15 * 0.3048,
+    "Slalom Path": 15 * 0.3048,
+    "Rapid React": 27 * 0.3048,
+    "Charged Up": 26.2916 * 0.3048,
+}
+# A curvature jump at an interior waypoint larger than this (1/m) is listed in the warning.
+_SHOWN_JUMPS = 3
+
+
+def find_project(file: pathlib.Path | None) -> pathlib.Path | None:
+    """The pathweaver.json of a path file in <project>/Paths/ (or beside it), if there is one."""
+    if file is None:
+        return None
+    folder = file.resolve().parent
+    for candidate in (folder.parent / "pathweaver.json", folder / "pathweaver.json"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def read_project(file: pathlib.Path) -> dict[str, Any]:
+    """lengthUnit (meters per unit), exportUnit, gameName and the field height (m, None if unknown)."""
+    from ._common import parse_json
+
+    try:
+        document = parse_json(file.read_text(encoding="utf-8-sig"), str(file))
+    except OSError as error:
+        raise ImportFileError(f"{file}: cannot read the PathWeaver project: {error.strerror or error}") from None
+    fields = Fields(str(file))
+    if not isinstance(document, dict):
+        fields.fail("(top level)", "a PathWeaver project must be a JSON object")
+    unit_name = document.get("lengthUnit", "Meter")
+    if not isinstance(unit_name, str) or unit_name.strip().lower().rstrip("s").replace("feet", "foot") not in PROJECT_UNITS:
+        fields.fail("lengthUnit", f"must be one of {sorted(n.title() for n in PROJECT_UNITS)}, got {unit_name!r}")
+    unit = unit_name.strip().lower().rstrip("s").replace("feet", "foot")
+    game = document.get("gameName")
+    return {"file": file, "unit": unit, "to_m": PROJECT_UNITS[unit], "export_unit": document.get("exportUnit"),
+            "game": game, "field_height": GAME_FIELD_HEIGHTS.get(game) if isinstance(game, str) else None}
+
+
 def find_trajectory(file: pathlib.Path) -> pathlib.Path | None:
     """The .wpilib.json PathWeaver exported from this path file, if it sits beside it or in ../output."""
     name = file.stem if file.suffix == ".path" else file.name
@@ -80,115 +135,166 @@ def find_trajectory(file: pathlib.Path) -> pathlib.Path | None:
 
 
 def import_pathweaver(text: str, source: str, stem: str, *, file: pathlib.Path | None = None,
-                      field_height: float | None = None, length_unit: str = "m"):
-    """Convert a PathWeaver CSV; returns an ImportedRoute.
+                      field_height: float | None = None, length_unit: str | None = None):
+    """Convert a PathWeaver CSV (2020 and later); returns an ImportedRoute in meters.
 
-    field_height: added to every y (file units) to reach WPILib field coordinates. None: taken
-    from the matching .wpilib.json (beside the file or in ../output) when there is one, else 0.
-    length_unit: the PathWeaver project's unit ("m", "ft" or "in").
+    The geometry is WPILib's: a quintic through the waypoints with PathWeaver's tangents as
+    control vectors and zero second derivatives (``interior: "wpilib"``, ``tangent_lengths``).
+
+    length_unit: the project's unit ("m", "ft", "in", "cm"; or PathWeaver's "Meter", "Foot",
+    "Inch"). None: the project's pathweaver.json (``<project>/pathweaver.json`` for a file in
+    ``<project>/Paths/``), else meters (warned).
+    field_height: added to every y (meters) to reach WPILib field coordinates. None: the project
+    game's field height, else the offset of the matching .wpilib.json (beside the file or in
+    ../output), else 0 (warned).
     """
-    if length_unit not in _LENGTH_UNITS:
-        raise ImportFileError(f"{source}: length_unit must be one of {sorted(_LENGTH_UNITS)}, got {length_unit!r}")
     rows = read_rows(text, source)
     warnings: list[str] = []
     metadata: dict[str, Any] = {"fixed_theta": [r["fixed_theta"] for r in rows]}
     names = [r["name"] for r in rows]
     if any(names):
         metadata["waypoint_names"] = names
-
-    if field_height is not None:
-        Fields(source).number(field_height, "field_height")
-        offset = float(field_height)
-        metadata["y_offset"] = offset
-    else:
-        offset = 0.0
-        trajectory_file = find_trajectory(file) if file is not None else None
-        inferred = _offset_from_trajectory(trajectory_file, rows, length_unit) if trajectory_file else None
-        if inferred is not None:
-            offset = inferred
-            metadata["y_offset"] = offset
-            metadata["trajectory_file"] = str(trajectory_file)
-            warnings.append(f"y shifted by {offset:+.6g} {length_unit} (the field height) to WPILib field coordinates, "
-                            f"as in {trajectory_file.name}")
-        else:
-            warnings.append("y kept as PathWeaver stores it (measured from the field's top edge, <= 0 on the field); "
-                            "pass field_height (the field's height) for WPILib field coordinates")
+    project = read_project(find_project(file)) if find_project(file) is not None else None
+    to_m, unit_note = _length_scale(source, length_unit, project)
+    if unit_note:
+        warnings.append(unit_note)
+    metadata["length_unit"] = {v: k for k, v in _SHORT_UNITS.items()}.get(_unit_of(to_m), f"{to_m:g} m")
+    if project is not None:
+        metadata["project"] = {"file": str(project["file"]), "lengthUnit": project["unit"],
+                               "exportUnit": project["export_unit"], "gameName": project["game"]}
+    offset = _y_offset(source, field_height, project, file, rows, to_m, warnings, metadata)
 
     reversed_flags = {r["reversed"] for r in rows}
     backwards = rows[0]["reversed"]
     if len(reversed_flags) > 1:
         warnings.append(f"Reversed differs between waypoints; PathWeaver uses the first waypoint's ({backwards}) "
                         "for the whole path, and so does tread")
-
-    scale = _LENGTH_UNITS[length_unit] if length_unit == "ft" else 1.0
-    unit = "in" if length_unit == "in" else "m"
-    points = [(r["x"] * scale, (r["y"] + offset) * scale) for r in rows]
+    points = [(r["x"] * to_m, r["y"] * to_m + offset) for r in rows]
     tangents = []
     for r in rows:
-        tx, ty = r["tangent_x"] * scale, r["tangent_y"] * scale
+        tx, ty = r["tangent_x"] * to_m, r["tangent_y"] * to_m
         if math.hypot(tx, ty) == 0.0:
             raise ImportFileError(f"{source}: line {r['line']}: tangent (0, 0) has no direction")
         tangents.append((tx, ty))
-    chords = [math.dist(a, b) for a, b in zip(points[:-1], points[1:])]
-    for k, chord in enumerate(chords):
-        if chord == 0.0:
+    for k, (a, b) in enumerate(zip(points[:-1], points[1:])):
+        if math.dist(a, b) == 0.0:
             raise ImportFileError(f"{source}: lines {rows[k]['line']} and {rows[k + 1]['line']}: consecutive "
                                   "waypoints are the same point")
     # The tangents give the robot's heading, which is what a route's quintic headings are, also
     # on a reversed path (docs/formats.md): tread then travels the other way, as WPILib does.
     poses = [[p[0], p[1], wrap_angle(math.atan2(t[1], t[0]))] for p, t in zip(points, tangents)]
-    scales = tangent_scales(tangents, chords)
-    entry: dict[str, Any] = {"name": stem, "builder": "quintic", "waypoints": poses, "tangent_scales": scales}
+    lengths = [math.hypot(*t) for t in tangents]
+    entry: dict[str, Any] = {"name": stem, "builder": "quintic", "waypoints": poses, "interior": "wpilib",
+                             "tangent_lengths": lengths}
     if backwards:
         entry["reversed"] = True
     if len(rows) > 2:
-        warnings.append("interior waypoints: PathWeaver's spline has zero second derivative there and one tangent "
-                        "length for both segments; tread's quintic keeps curvature continuous, so the curves differ "
-                        "slightly between waypoints")
+        warnings.append(_curvature_jump_warning(poses, lengths))
     document = {
         "format": "tread-route", "version": 1,
         "description": f"Imported from {file_name(source)} (PathWeaver) by tread.importers.",
-        "units": {"length": unit, "angle": "rad"},
+        "units": {"length": "m", "angle": "rad"},
         "paths": [entry],
     }
     return finish(document, source, "PathWeaver", warnings, metadata=metadata)
 
 
-def tangent_scales(tangents, chords) -> list[float]:
-    """tread tangent scales that give PathWeaver's tangent lengths.
-
-    tread's derivative at waypoint k is scale_k along the heading in the chord-length parameter
-    t, i.e. scale_k x h in the own parameter u of a segment of chord h (eq. 3-4 of
-    docs/derivations/quintic_hermite.md). PathWeaver's dr/du is its tangent T_k on both sides.
-    At the two ends there is one segment, so scale = |T| / h is exact. An interior waypoint
-    joins chords h_{k-1} and h_k, where PathWeaver's |dr/dt| is |T|/h_{k-1} on one side and
-    |T|/h_k on the other; tread needs one value and takes their mean,
-    scale_k = |T_k| (1/h_{k-1} + 1/h_k) / 2.
-    """
-    scales = []
-    last = len(tangents) - 1
-    for k, (tx, ty) in enumerate(tangents):
-        length = math.hypot(tx, ty)
-        if k == 0:
-            scales.append(length / chords[0])
-        elif k == last:
-            scales.append(length / chords[-1])
-        else:
-            scales.append(0.5 * length * (1.0 / chords[k - 1] + 1.0 / chords[k]))
-    return scales
+def _unit_of(to_m: float) -> str:
+    return next((name for name, scale in PROJECT_UNITS.items() if scale == to_m), "")
 
 
-def _offset_from_trajectory(file: pathlib.Path, rows, length_unit: str) -> float | None:
-    """y offset (file units) that moves the CSV's first and last point onto the trajectory's."""
+def _length_scale(source: str, length_unit: str | None, project) -> tuple[float, str]:
+    """(meters per file unit, a note on where the unit came from, or "")."""
+    if length_unit is not None:
+        name = _SHORT_UNITS.get(length_unit, str(length_unit).strip().lower().rstrip("s").replace("feet", "foot"))
+        if name not in PROJECT_UNITS:
+            raise ImportFileError(f"{source}: length_unit must be one of {sorted(_SHORT_UNITS)}, got {length_unit!r}")
+        if project is not None and project["unit"] != name:
+            return PROJECT_UNITS[name], (f"length_unit {length_unit!r} given; the project file "
+                                         f"{project['file'].name} declares {project['unit']!r}: used {length_unit!r}")
+        return PROJECT_UNITS[name], ""
+    if project is not None:
+        plural = {"foot": "feet", "inch": "inches"}.get(project["unit"], project["unit"] + "s")
+        return project["to_m"], (f"lengths in {plural}, as {project['file'].name} declares (lengthUnit); "
+                                 "converted to meters" if project["unit"] != "meter" else "")
+    return 1.0, ("no pathweaver.json beside the Paths folder: assumed the project is in meters (PathWeaver's "
+                 "default); pass length_unit (--length-unit) if it is in feet or inches")
+
+
+def _y_offset(source, field_height, project, file, rows, to_m, warnings, metadata) -> float:
+    """The y offset (m) from PathWeaver's top-edge y to WPILib field coordinates."""
+    if field_height is not None:
+        Fields(source).number(field_height, "field_height")
+        metadata["y_offset"] = float(field_height)
+        return float(field_height)
+    if project is not None and project["field_height"] is not None:
+        metadata["y_offset"] = project["field_height"]
+        warnings.append(f"y shifted by {project['field_height']:+.6g} m, the field height of the project's game "
+                        f"{project['game']!r} ({project['file'].name}), to WPILib field coordinates")
+        return project["field_height"]
+    trajectory_file = find_trajectory(file) if file is not None else None
+    export_to_m = 1.0
+    if project is not None and str(project.get("export_unit") or "").lower().startswith("same"):
+        export_to_m = project["to_m"]
+    inferred = _offset_from_trajectory(trajectory_file, rows, to_m, export_to_m) if trajectory_file else None
+    game_note = (f"the project's game {project['game']!r} has no known field height; " if project is not None
+                 and project.get("game") else "")
+    if inferred is not None:
+        metadata["y_offset"] = inferred
+        metadata["trajectory_file"] = str(trajectory_file)
+        warnings.append(f"{game_note}y shifted by {inferred:+.6g} m (the field height) to WPILib field coordinates, "
+                        f"as in {trajectory_file.name}")
+        return inferred
+    warnings.append(f"{game_note}y kept as PathWeaver stores it (measured from the field's top edge, <= 0 on the "
+                    "field): no pathweaver.json with a known game and no exported .wpilib.json found; pass "
+                    "field_height (m) for WPILib field coordinates")
+    return 0.0
+
+
+def _curvature_jump_warning(poses, lengths) -> str:
+    """The warning on what WPILib's zero interior second derivatives bring: at each interior
+    waypoint the curvature falls to 0 (the second derivative is 0 there) and its slope jumps."""
+    from .. import _core
+
+    spline = _core.QuinticHermiteSpline.through(poses, interior="wpilib", tangent_lengths=lengths)
+    jumps = []
+    for k in range(1, len(poses) - 1):
+        before = _curvature_slope(spline.evaluate(k - 1, 1.0))
+        after = _curvature_slope(spline.evaluate(k, 0.0))
+        jumps.append((abs(after - before), k, before, after))
+    peak = max(abs(_curvature(spline.evaluate(k, u))) for k in range(spline.segment_count)
+               for u in (i / 64 for i in range(65)))
+    jumps.sort(reverse=True)
+    shown = "; ".join(f"waypoint {k}: {before:.3g} to {after:.3g} 1/m^2" for _, k, before, after in jumps[:_SHOWN_JUMPS])
+    return ("interior waypoints: the path follows PathWeaver's (WPILib's) spline, which has zero second derivative "
+            f"there, so at each of the {len(jumps)} interior waypoints the curvature falls to 0 (between them it "
+            f"reaches {peak:.3g} 1/m) and its slope dkappa/ds jumps (largest: {shown}): the robot's turn rate must "
+            "change abruptly there. Set \"interior\": \"c2\" (with tangent_scales) for a curvature-continuous "
+            "path, which differs from the one drawn")
+
+
+def _curvature(d) -> float:
+    """Signed curvature (1/m) from CurveDerivatives (first and second derivative with respect to u)."""
+    x1, y1, x2, y2 = d.d1.x, d.d1.y, d.d2.x, d.d2.y
+    return (x1 * y2 - y1 * x2) / max(math.hypot(x1, y1) ** 3, 1e-300)
+
+
+def _curvature_slope(d) -> float:
+    """dkappa/ds (1/m^2) where the second derivative is 0: cross(r', r3) / |r'|^4, r3 the third derivative."""
+    x1, y1 = d.d1.x, d.d1.y
+    return (x1 * d.d3.y - y1 * d.d3.x) / max(math.hypot(x1, y1) ** 4, 1e-300)
+
+
+def _offset_from_trajectory(file: pathlib.Path, rows, to_m: float, export_to_m: float) -> float | None:
+    """y offset (m) that moves the CSV's first and last point onto the exported trajectory's."""
     from .wpilib_json import read_trajectory_states
 
     try:
         states = read_trajectory_states(file.read_text(), str(file), file.stem)
     except (OSError, ValueError):
         return None
-    to_file = 1.0 / _LENGTH_UNITS[length_unit]
-    x, y = states["x"] * to_file, states["y"] * to_file
-    dy = float(y[0] - rows[0]["y"])
-    close = abs(x[0] - rows[0]["x"]) < 1e-6 and abs(x[-1] - rows[-1]["x"]) < 1e-6 \
-        and abs(y[-1] - rows[-1]["y"] - dy) < 1e-6
+    x, y = states["x"] * export_to_m, states["y"] * export_to_m
+    dy = float(y[0] - rows[0]["y"] * to_m)
+    close = abs(x[0] - rows[0]["x"] * to_m) < 1e-6 and abs(x[-1] - rows[-1]["x"] * to_m) < 1e-6 \
+        and abs(y[-1] - rows[-1]["y"] * to_m - dy) < 1e-6
     return dy if close else None

@@ -10,6 +10,15 @@ namespace tread {
 
 QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& poses,
                                                    const std::vector<double>& tangent_scales) {
+  QuinticParams params;
+  params.tangent_scales = tangent_scales;
+  return through(poses, params);
+}
+
+QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& poses, const QuinticParams& params) {
+  const std::vector<double>& tangent_scales = params.tangent_scales;
+  const std::vector<double>& tangent_lengths = params.tangent_lengths;
+  const bool wpilib = params.interior == QuinticInterior::kWpilib;
   const std::size_t n = poses.size();
   path_detail::require_waypoint_count(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -23,6 +32,17 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
   for (std::size_t k = 0; k < tangent_scales.size(); ++k) {
     require_positive("tangent_scale", tangent_scales[k], k);
   }
+  if (!tangent_lengths.empty()) {
+    if (!wpilib) {
+      throw_invalid_message("tangent_lengths needs interior wpilib (the c2 interior solve takes tangent_scales)");
+    }
+    if (!tangent_scales.empty()) throw_invalid_message("give tangent_scales or tangent_lengths, not both");
+    if (tangent_lengths.size() != n) {
+      throw_invalid_message("tangent_lengths must be empty or have one entry per waypoint (" + std::to_string(n) +
+                            "), got " + std::to_string(tangent_lengths.size()));
+    }
+    for (std::size_t k = 0; k < n; ++k) require_positive("tangent_length", tangent_lengths[k], k);
+  }
   for (std::size_t k = 1; k < n; ++k) {
     path_detail::require_distinct(poses[k - 1].translation(), poses[k].translation(), k);
   }
@@ -31,8 +51,11 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
   const std::size_t segments = n - 1;
   std::vector<Vec2> p(n), v(n);
   std::vector<double> h(segments);
+  const auto scale_of = [&tangent_scales](std::size_t k) {
+    return tangent_scales.empty() ? kDefaultTangentScale : tangent_scales[k];
+  };
   for (std::size_t k = 0; k < n; ++k) {
-    const double scale = tangent_scales.empty() ? kDefaultTangentScale : tangent_scales[k];
+    const double scale = scale_of(k);
     p[k] = poses[k].translation();
     v[k] = Vec2{std::cos(poses[k].heading), std::sin(poses[k].heading)} * scale;
   }
@@ -40,8 +63,8 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
 
   // Interior second derivatives a_1..a_{n-2}: the tridiagonal system of eq. 9, solved by the
   // Thomas algorithm (the matrix is strictly diagonally dominant, eq. 10, so no pivoting).
-  std::vector<Vec2> a(n, Vec2{});  // a_0 = a_{n-1} = 0 (eq. 8)
-  if (n > 2) {
+  std::vector<Vec2> a(n, Vec2{});  // a_0 = a_{n-1} = 0 (eq. 8); every a_k = 0 for kWpilib
+  if (n > 2 && !wpilib) {
     const std::size_t m = n - 2;  // unknowns, row r holds knot k = r + 1
     std::vector<double> diag(m), upper(m);
     std::vector<Vec2> rhs(m);
@@ -73,7 +96,10 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
     // Hermite data with respect to u = t / h on this segment (eq. 4), then monomial coefficients
     // (eq. 5).
     const Vec2 p0 = p[k], p1 = p[k + 1];
-    const Vec2 v0 = v[k] * h[k], v1 = v[k + 1] * h[k];
+    // WPILib's control vectors give |dr/du| directly, the same on both sides of a waypoint.
+    const bool lengths = !tangent_lengths.empty();
+    const Vec2 v0 = lengths ? v[k] * (tangent_lengths[k] / scale_of(k)) : v[k] * h[k];
+    const Vec2 v1 = lengths ? v[k + 1] * (tangent_lengths[k + 1] / scale_of(k + 1)) : v[k + 1] * h[k];
     const Vec2 a0 = a[k] * (h[k] * h[k]), a1 = a[k + 1] * (h[k] * h[k]);
     Coefficients& c = spline.segments_[k];
     c[0] = p0;
@@ -103,7 +129,7 @@ Path QuinticHermiteSpline::to_path(double spacing, bool reversed, double toleran
 
 Path Path::quintic(const std::vector<Pose2>& poses, const QuinticParams& params) {
   require_positive("spacing", params.spacing);
-  return QuinticHermiteSpline::through(poses, params.tangent_scales).to_path(params.spacing, params.reversed, params.tolerance);
+  return QuinticHermiteSpline::through(poses, params).to_path(params.spacing, params.reversed, params.tolerance);
 }
 
 }  // namespace tread
