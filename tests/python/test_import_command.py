@@ -22,7 +22,7 @@ def test_import_command_returns_the_route_json_and_writes_it(tmp_path):
     document = json.loads(text)
     assert document["format"] == "tread-route" and document["version"] == 1
     assert document["paths"][0]["name"] == "Slalom" and document["paths"][0]["reversed"] is True
-    assert seen and seen[0].startswith("y kept as PathWeaver stores it")
+    assert any(w.startswith("y kept as PathWeaver stores it") for w in seen)
     route = load_route(out)  # a normal tread route file now
     assert route.build()["Slalom"].reversed
 
@@ -33,7 +33,8 @@ def test_import_command_without_out_writes_nothing(tmp_path, capsys):
     text = importers.import_command(source)
     assert json.loads(text)["paths"][0]["builder"] == "quintic"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["Slalom"]
-    assert capsys.readouterr().err.startswith("warning: y kept as PathWeaver stores it")
+    err = capsys.readouterr().err
+    assert err.startswith("warning: no pathweaver.json beside the Paths folder") and "warning: y kept as PathWeaver" in err
 
 
 def test_a_failed_import_leaves_the_output_file_as_it_was(tmp_path):

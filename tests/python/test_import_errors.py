@@ -93,7 +93,7 @@ def test_binary_file(tmp_path):
 
 
 def test_json_of_another_kind(tmp_path):
-    file = write(tmp_path, "x.json", {"format": "tread-route"})
+    file = write(tmp_path, "x.json", {"format": "a-spreadsheet"})
     fails(file, "JSON, but not a PathPlanner path ('waypoints'), a Choreo trajectory ('trajectory') or a WPILib "
                 "trajectory (a list of states); found ['format']")
 
@@ -180,8 +180,9 @@ def test_choreo_knot_spacing_is_checked(tmp_path):
 
 def test_choreo_2024_layout_is_named(tmp_path):
     file = write(tmp_path, "x.traj", {"samples": [{"x": 0, "y": 0}]})
-    fails(file, "(top level): a Choreo 2024 trajectory (samples at the top level); open and save it with Choreo "
-                "2025 first")
+    fails(file, "(top level): a Choreo 2024 trajectory (.traj with its samples at the top level, no 'version'); "
+                "tread reads versions 1 to 3: open the project in Choreo 2025 or later, which upgrades it, save, "
+                "and import the saved .traj")
 
 
 # ------------------------------------------------------------------------------------------------

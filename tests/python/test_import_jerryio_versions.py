@@ -71,11 +71,11 @@ def test_a_path_jerryio_v01_file_imports_with_the_tarballs_geometry(tmp_path):
     v01.build()
 
 
-def test_a_v01_block_without_the_editor_json_format_is_named(tmp_path):
-    text = "#PATH-POINTS-START a\n0,0,100\n10,0,100\n#PATH-POINTS-START b\n10,0,100\n20,0,100\n"
+def test_blocks_without_enddata_or_the_editor_json_say_what_is_missing(tmp_path):
     file = tmp_path / "broken.txt"
-    file.write_text(text)
-    with pytest.raises(importers.ImportFileError, match="segments of its paths are only stored there"):
+    file.write_text("#PATH-POINTS-START a\n0,0,100\n10,0,100\n")
+    with pytest.raises(importers.ImportFileError, match=r"line 1: block 'a' has no 'endData' \(a LemLib Tarball "
+                                                        r"closes each block with it; a path.jerryio v0.1 file says so"):
         importers.load(file)
 
 

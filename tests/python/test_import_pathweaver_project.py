@@ -73,7 +73,7 @@ def test_a_pathweaver_import_holds_every_state_of_its_exported_trajectory_within
 def test_the_warning_shows_the_curvature_slope_jumps_at_interior_waypoints():
     result = importers.load(real("frc6391-Barrel1.path"))
     (warning,) = [w for w in result.warnings if w.startswith("interior waypoints:")]
-    assert "at each of the 10 interior waypoints the curvature falls to 0" in warning
+    assert "at each of the 10 interior waypoints the curvature falls to 0 (between waypoints it reaches" in warning
     assert "waypoint " in warning and "1/m^2" in warning and "\"interior\": \"c2\"" in warning
     (path,) = result.build().values()
     # The curvature is 0 at each interior waypoint: WPILib's zero second derivative.

@@ -24,7 +24,7 @@ def _real_folder() -> pathlib.Path:
 
 
 REAL = _real_folder()
-ALL_FILES = sorted(p for p in REAL.glob("*/*") if p.name != "SOURCES.md")
+ALL_FILES = sorted(p for p in REAL.glob("*/*") if p.name != "SOURCES.md" and p.parent.name != "pathplanner-settings")
 TRAJECTORY_FILES = [p for p in ALL_FILES if p.name.endswith(".wpilib.json")]
 PATH_FILES = [p for p in ALL_FILES if p not in TRAJECTORY_FILES]
 
@@ -158,7 +158,10 @@ def test_pathplanner_constraints_and_end_states_are_carried_in_si():
 def test_pathplanner_drops_are_reported_not_silent():
     result = importers.load(REAL / "pathplanner" / "huskie3061-2026-L-Support-Collect-Trench-Depot.path")
     assert any(w.startswith("3 rotationTargets dropped: holonomic rotation") for w in result.warnings)
-    assert any("maxAngularAcceleration 720.0, nominalVoltage 12.0 not carried" in w for w in result.warnings)
+    # useDefaultConstraints: true, and no project settings beside this copy: no limits, said so.
+    assert any("useDefaultConstraints is true" in w and "no limits were carried" in w for w in result.warnings)
+    oval = importers.load(REAL / "pathplanner" / "huskie3061-2025-OvalTestFast1.path")
+    assert any("maxAngularAcceleration 2066.2, nominalVoltage 12.0 not carried" in w for w in oval.warnings)
     result = importers.load(REAL / "pathplanner" / "frc4329-2025-Side-C-DoorDash.path")
     assert any(w.startswith("1 pointTowardsZones dropped") for w in result.warnings)
 
@@ -298,7 +301,8 @@ def test_jerryio_speeds_are_kept_as_metadata():
     frames = automs.metadata["paths"]["RedNegative2"]["speed_keyframes"]
     assert [f["segment"] for f in frames] == [0, 0] and frames[0]["xPos"] == pytest.approx(0.5833333333333334)
     assert automs.metadata["paths"]["RedNegative2"]["max_speed"] == 60
-    assert sum("speed keyframe(s)" in w for w in automs.warnings) == 4
+    assert sum("speed_zones" in m for m in automs.metadata["paths"].values()) == 4
+    assert any("pass full_speed" in w for w in automs.warnings)
 
 
 def test_jerryio_picks_the_exported_path_of_several():
@@ -383,14 +387,14 @@ def test_choreo_paths_stay_near_the_optimized_samples():
     for name in CHOREO:
         result = importers.load(REAL / "choreo" / name)
         worst[name] = distance_to_choreo_samples(result, result.build())
-    assert worst["ddocc-collect1.traj"] < 0.7 and worst["kop-kitbot-kop.traj"] < 0.7, worst
+    assert worst["ddocc-collect1.traj"] < 0.7 and worst["kop-kitbot-kop.traj"] < 0.6, worst
 
 
 # ------------------------------------------------------------------------------------------------
 # PathWeaver and WPILib trajectory JSON
 # ------------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name, bound", [("frc6391-Bounce2", 0.15), ("frc6391-Barrel1", 0.25)])
+@pytest.mark.parametrize("name, bound", [("frc6391-Bounce2", 1e-3), ("frc6391-Barrel1", 1e-3)])
 def test_pathweaver_path_matches_its_wpilib_trajectory(name, bound):
     trajectory = importers.read_trajectory(REAL / "pathweaver" / f"{name}.wpilib.json")
     result = importers.load(REAL / "pathweaver" / f"{name}.path")
@@ -405,10 +409,10 @@ def test_pathweaver_path_matches_its_wpilib_trajectory(name, bound):
     assert math.cos(path.heading[-1] - trajectory["heading"][-1] - flip) == pytest.approx(1.0, abs=1e-12)
     distance = max_distance(path, trajectory["x"], trajectory["y"])
     assert distance < bound, distance
-    # WPILib's curve is longer (its zero second derivatives at interior knots bulge more); the
-    # trajectory's polyline, a lower bound of its length, is 3 % above tread's length.
+    # The same curve (WPILib's spline, interior "wpilib"): the trajectory's polyline, a lower
+    # bound of its length, is within 0.04 % of the path's length.
     polyline = np.sum(np.hypot(np.diff(trajectory["x"]), np.diff(trajectory["y"])))
-    assert path.length == pytest.approx(polyline, rel=0.05)
+    assert polyline <= path.length * (1 + 1e-9) and path.length == pytest.approx(polyline, rel=4e-4)
 
 
 def test_pathweaver_reversed_flag_is_carried():
@@ -450,8 +454,8 @@ def test_choreo_knot_spacing_follows_the_optimized_curve():
         result = importers.load(REAL / "choreo" / name, knot_spacing=0.5)
         built = result.build()
         distance = distance_to_choreo_samples(result, built)
-        # kop: 4 cm is where a reversal 4 samples past a waypoint was moved onto the waypoint.
-        assert distance < 0.07, (name, distance)
+        # 0.021 m (collect1) and 0.032 m (kop): each piece ends at the interpolated zero of the velocity.
+        assert distance < 0.04, (name, distance)
         assert any("knots added at trajectory samples about 0.5 m apart" in w for w in result.warnings)
         start, _ = endpoints(next(iter(built.values())))
         waypoint = json.loads((REAL / "choreo" / name).read_text())["snapshot"]["waypoints"][0]

@@ -46,8 +46,9 @@ def test_two_waypoint_pathweaver_path_is_wpilibs_spline(tmp_path, rows, reversed
     entry = result.raw["paths"][0]
     assert entry["waypoints"][0][2] == pytest.approx(math.atan2(rows[0][3], rows[0][2]), abs=1e-15)  # the robot's
     flip = math.pi if reversed_ else 0.0  # a reversed route travels opposite to its headings
+    assert entry["interior"] == "wpilib"
     spline = tread.QuinticHermiteSpline.through([(x, y, h + flip) for x, y, h in entry["waypoints"]],
-                                                entry["tangent_scales"])
+                                                interior="wpilib", tangent_lengths=entry["tangent_lengths"])
     ours = np.array([[spline.evaluate(0, u).position.x, spline.evaluate(0, u).position.y] for u in U])
     assert np.max(np.hypot(*(ours - curve).T)) < 1e-12
     # The sampled path holds every WPILib point to about its chord error |kappa| ds^2 / 8

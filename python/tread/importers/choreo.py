@@ -242,15 +242,20 @@ def _nearest_original(original: np.ndarray, index: int, step: int) -> int:
 def _piece_knots(states, first: int, last: int, times, waypoints, knot_spacing):
     """Quintic poses of one piece: its end states, the waypoints inside it and (knot_spacing) sample poses."""
     t, x, y, heading = states["t"], states["x"], states["y"], states["heading"]
-    chosen: list[tuple[int, tuple[float, float, float]]] = [(first, (x[first], y[first], heading[first]))]
+    # The sample nearest each waypoint's time (an inserted zero-crossing state is never one).
+    at_waypoint = {}
+    samples = np.nonzero(states["sample"] >= 0)[0]
     for k, time in enumerate(times):
-        if not t[first] < time < t[last]:
-            continue
-        index = int(np.argmin(np.abs(t - time)))
-        if not first < index < last:
-            continue
-        chosen.append((index, _waypoint_pose(waypoints[k], x[index], y[index], heading[index])))
-    chosen.append((last, (x[last], y[last], heading[last])))
+        at_waypoint[int(samples[np.argmin(np.abs(t[samples] - time))])] = k
+
+    def pose(index):
+        k = at_waypoint.get(index)
+        own = (x[index], y[index], heading[index])
+        return own if k is None else _waypoint_pose(waypoints[k], *own)
+
+    chosen = [(first, pose(first))]
+    chosen += [(index, pose(index)) for index in sorted(at_waypoint) if first < index < last]
+    chosen.append((last, pose(last)))
     # A waypoint very near a piece end (a reversal just beside it) is left out: a quintic knot a few
     # millimetres from another makes the spline swing wide (its second derivatives scale with the chords).
     kept = [chosen[0]]

@@ -61,7 +61,7 @@ def import_jerryio(text: str, source: str, stem: str, *, full_speed: float | Non
     pdj = _read_pdj(pdj_text, source, body.count("\n") + 1) if pdj_text.strip() else None
     lines = body.splitlines()
     fmt = str(pdj.get("format", "")) if pdj is not None else ""
-    v01 = fmt.startswith(V01_PREFIX) or (not fmt and any(line.startswith(BLOCK) for line in lines)
+    v01 = fmt.startswith(V01_PREFIX) or (pdj is not None and not fmt and any(line.startswith(BLOCK) for line in lines)
                                          and not any(line.strip() == "endData" for line in lines))
     tarball = v01 or any(line.startswith(BLOCK) for line in lines) or fmt.startswith("LemLib Tarball")
     scale = _SCALE_V01 if v01 else _SCALE_LEMLIB

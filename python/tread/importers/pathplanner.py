@@ -210,6 +210,10 @@ def _settings_limits(fields: Fields, settings: pathlib.Path, warnings: list[str]
     found = {target: (key, Fields(where).number(document[key], key))
              for key, target, _ in _DEFAULTS if document.get(key) is not None}
     limits = _positive_limits(found, settings.name, warnings)
+    extra = [f"{key} {document[key]}" for key in ("defaultMaxAngAccel", "defaultNominalVoltage") if key in document]
+    if extra:
+        warnings.append(f"{settings.name}: {', '.join(extra)} not carried (tread has no angular-acceleration or "
+                        "voltage limit in a route; set wheel limits instead)")
     shown = ", ".join(f"{key} {document[key]:g} {unit}" for key, target, unit in _DEFAULTS if target in limits)
     warnings.append(f"useDefaultConstraints is true: limits from the project settings {settings.name} "
                     f"({shown or 'none set'}), as PathPlanner does; the placeholder copy in globalConstraints "

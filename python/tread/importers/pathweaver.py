@@ -267,7 +267,8 @@ def _curvature_jump_warning(poses, lengths) -> str:
     jumps.sort(reverse=True)
     shown = "; ".join(f"waypoint {k}: {before:.3g} to {after:.3g} 1/m^2" for _, k, before, after in jumps[:_SHOWN_JUMPS])
     return ("interior waypoints: the path follows PathWeaver's (WPILib's) spline, which has zero second derivative "
-            f"there, so at each of the {len(jumps)} interior waypoints the curvature falls to 0 (between them it "
+            f"there, so at {'the' if len(jumps) == 1 else f'each of the {len(jumps)}'} interior "
+            f"waypoint{'' if len(jumps) == 1 else 's'} the curvature falls to 0 (between waypoints it "
             f"reaches {peak:.3g} 1/m) and its slope dkappa/ds jumps (largest: {shown}): the robot's turn rate must "
             "change abruptly there. Set \"interior\": \"c2\" (with tangent_scales) for a curvature-continuous "
             "path, which differs from the one drawn")

@@ -68,9 +68,10 @@ TEST(TrajectoryFromSamples, StopsAtTheInterpolatedSignChangeAndDrivesOneWayEachS
 
 TEST(TrajectoryFromSamples, ErrorsNameTheSample) {
   std::vector<TimedSample> samples = circle_samples();
-  samples[4].t = samples[3].t;
+  samples[3].t = 0.25;
+  samples[4].t = 0.25;
   EXPECT_EQ(message_of([&] { Trajectory::from_samples(samples); }),
-            "samples[4].t must be > the previous sample's t (0.3 s), got 0.3");
+            "samples[4].t must be > the previous sample's t (0.25 s), got 0.25");
   samples = circle_samples();
   samples[2].pose.x = std::nan("");
   EXPECT_NE(message_of([&] { Trajectory::from_samples(samples); }).find("x"), std::string::npos);
