@@ -213,3 +213,25 @@ def test_an_ungenerated_trajectory_says_so(tmp_path):
     with pytest.raises(importers.ImportFileError, match=r"trajectory\.samples: empty: an ungenerated Choreo v2025 "
                                                         r"\(version 1\) trajectory .*press Generate"):
         importers.load(write(tmp_path, document))
+
+
+def test_a_turn_in_place_ends_one_path_and_starts_the_next(tmp_path):
+    def v(t):
+        if t < 1.2:
+            return 1.2 * math.sin(math.pi * t / 1.2)
+        return 0.0 if t < 1.8 else 1.2 * math.sin(math.pi * (t - 1.8) / 1.2)
+
+    rows = integrate(v, lambda t: 1.5 if 1.2 <= t < 1.8 else 0.3, 3.0)
+    result = importers.load(write(tmp_path, traj_document(rows, [0.0, 1.2, 1.8, 3.0])))
+    first, second = result.raw["paths"]
+    assert not first.get("reversed") and not second.get("reversed")
+    assert first["constraints"]["end_velocity"] == 0.0 and second["constraints"]["start_velocity"] == 0.0
+    i_stop, i_go = int(round(1.2 / DT)), int(round(1.8 / DT))
+    assert first["waypoints"][-1][2] == pytest.approx(math.remainder(rows[i_stop, 3], 2 * math.pi), abs=1e-9)
+    assert second["waypoints"][0][2] == pytest.approx(math.remainder(rows[i_go, 3], 2 * math.pi), abs=1e-9)
+    assert any(w.startswith("the robot turns in place by 52 deg") for w in result.warnings), result.warnings
+    result.build()
+    # The samples' trajectory holds the stop (a Trajectory follows a path: the turn itself is not kept).
+    trajectory = importers.load_trajectory(write(tmp_path, traj_document(rows, [0.0, 1.2, 1.8, 3.0]), "again.traj"))
+    assert trajectory.sample(1.5).velocity == 0.0
+    assert trajectory.sample(1.5).pose.x == pytest.approx(rows[i_stop, 1], abs=1e-9)

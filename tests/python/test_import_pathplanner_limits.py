@@ -3,6 +3,7 @@ warnings for cusps and starting speeds above the path's limit."""
 
 import copy
 import json
+import math
 import re
 
 import pytest
@@ -60,6 +61,18 @@ def test_default_constraints_come_from_the_projects_settings(tmp_path):
     assert result.raw["constraints"] == {"max_velocity": 2.5, "max_acceleration": 2.0, "max_angular_velocity": 270.0}
     assert any("limits from the project settings settings.json" in w for w in result.warnings)
     plans(result)
+
+
+def test_a_2024_project_keeps_its_settings_at_the_root(tmp_path):
+    document = copy.deepcopy(PATH_2025)
+    file = project(tmp_path, document, settings=None)
+    (tmp_path / ".pathplanner").mkdir()
+    (tmp_path / ".pathplanner" / "settings.json").write_text(json.dumps(
+        {"robotWidth": 1.0, "robotLength": 0.85, "holonomicMode": False, "pathFolders": [], "autoFolders": [],
+         "defaultMaxVel": 5.0, "defaultMaxAccel": 3.0, "defaultMaxAngVel": 540.0, "defaultMaxAngAccel": 720.0,
+         "maxModuleSpeed": 4.5}, indent=2))
+    result = importers.load(file)
+    assert result.raw["constraints"] == {"max_velocity": 5.0, "max_acceleration": 3.0, "max_angular_velocity": 540.0}
 
 
 def test_default_constraints_without_the_settings_leave_the_limits_unset(tmp_path):
@@ -127,3 +140,18 @@ def test_a_cusp_drawn_for_a_swerve_robot_is_warned_with_its_place(tmp_path):
 def test_an_ordinary_path_has_no_cusp_warning(tmp_path):
     result = importers.load(project(tmp_path, PATH_2025))
     assert not any("turns back" in w for w in result.warnings)
+
+
+def test_a_cusp_at_a_waypoint_becomes_a_reversal(tmp_path):
+    document = copy.deepcopy(PATH_2025)
+    # Both handles of the middle waypoint on the same side: the path arrives along +x and leaves
+    # along -x, as a swerve robot drives it without turning.
+    document["waypoints"] = [waypoint(1.0, 2.0, None, (2.0, 2.0)), waypoint(3.0, 2.0, (2.5, 2.0), (2.5, 2.01)),
+                             waypoint(1.0, 2.6, (2.0, 2.6), None)]
+    result = importers.load(project(tmp_path, document))
+    first, second = result.raw["paths"]
+    assert not first.get("reversed") and second["reversed"] is True
+    assert first["constraints"]["end_velocity"] == 0.0 and second["constraints"]["start_velocity"] == 0.0
+    assert any(w.startswith("waypoint 1 at (3.000, 2.000) m: the path turns back by 179 deg") for w in result.warnings)
+    built = result.build()
+    plans(result)

@@ -26,6 +26,7 @@ _UNITS = {"t": "s", "x": "m", "y": "m", "heading": "rad", "heading_unwrapped": "
 _SNAP_FRACTION = 0.1  # a waypoint nearer a piece end than this x its other gap is left out
 _MIN_KNOT_GAP = 1e-3  # m: knots nearer than this are merged
 _STILL_DISTANCE = 1e-9  # m: consecutive samples nearer than this do not move
+_TURN_IN_PLACE = math.radians(1.0)  # rad: a still run turning more than this ends a path
 _KNOWN_VERSIONS = (1, 2, 3)
 
 
@@ -112,18 +113,24 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
         fields.fail("trajectory.samples", "the robot never moves (vl + vr is 0 throughout): a turn in place is not "
                                           "a path")
     states = _states_with_crossings(samples)
-    # Boundaries (indices into states): every direction change, Choreo's splits, interior stops.
-    flips = _direction_flips(states)
+    # Breaks (end of one piece, start of the next; indices into states): every direction change and
+    # turn in place, Choreo's splits, interior stops.
+    flips, turns = _direction_breaks(states)
     original = states["sample"]
     splits = [int(s) for s in (trajectory.get("splits") or []) if isinstance(s, (int, float))]
     stop_times = [times[k] for k in _interior_stop_waypoints(document, len(waypoints))]
     extra = [int(np.nonzero(original == s)[0][0]) for s in splits if 0 < s < len(t) - 1]
     extra += [int(np.argmin(np.abs(states["t"] - time))) for time in stop_times]
     last_state = len(states["t"]) - 1
-    boundaries = sorted({0, last_state, *flips, *[b for b in extra if 0 < b < last_state]})
-    pieces = list(zip(boundaries[:-1], boundaries[1:]))
+    breaks = sorted({*flips, *turns} | {(b, b) for b in extra if 0 < b < last_state
+                                        and not any(e <= b <= s for e, s in [*flips, *turns])})
+    pieces, start = [], 0
+    for end, next_start in breaks:
+        pieces.append((start, end))
+        start = next_start
+    pieces.append((start, last_state))
     piece_names = [name] if len(pieces) == 1 else [f"{name}_{k + 1}" for k in range(len(pieces))]
-    flip_set = set(flips)
+    flip_set = {i for pair in [*flips, *turns] for i in pair}
     paths, added_knots = [], 0
     for (first, last), piece_name in zip(pieces, piece_names):
         direction = _piece_direction(states, first, last)
@@ -147,6 +154,12 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
                         f"({len(flips)} direction change(s), {inserted} of them between samples, at the "
                         "interpolated zero of the velocity); each path ends and starts at zero speed at a "
                         "direction change, and backward paths are reversed")
+    for end, next_start in turns:
+        turn = math.degrees(states["heading"][next_start] - states["heading"][end])
+        warnings.append(f"the robot turns in place by {turn:.0f} deg at ({states['x'][end]:.3f}, "
+                        f"{states['y'][end]:.3f}) m, t = {states['t'][end]:.4g} s to {states['t'][next_start]:.4g} s: "
+                        "a path cannot hold a turn in place, so one path ends there and the next starts after it "
+                        "(turn between them, e.g. turn_to_heading)")
     if knot_spacing is not None:
         warnings.append(f"{added_knots} knots added at trajectory samples about {knot_spacing:g} m apart "
                         "(knot_spacing), besides the waypoints")
@@ -215,16 +228,31 @@ def _interval_signs(states: dict[str, np.ndarray]) -> np.ndarray:
     return signs.astype(int)
 
 
-def _direction_flips(states: dict[str, np.ndarray]) -> list[int]:
-    """State indices where the direction of travel changes (intervals that do not move are skipped)."""
-    flips, current = [], 0
-    for i, sign in enumerate(_interval_signs(states)):
+def _direction_breaks(states: dict[str, np.ndarray]):
+    """(direction changes, turns in place), each a list of (end of one piece, start of the next).
+
+    A direction change with no still interval between is one state (its speed is 0). Where the
+    robot stands still in between (intervals that do not move), the first piece ends where it
+    stops and the next starts where it moves again; so does a still run in which the heading turns
+    by more than _TURN_IN_PLACE, whatever the directions.
+    """
+    signs = _interval_signs(states)
+    heading = states["heading"]
+    flips, turns = [], []
+    current, stopped_at = 0, None
+    for i, sign in enumerate(signs):
         if sign == 0:
+            if stopped_at is None:
+                stopped_at = i
             continue
-        if current and sign != current:
-            flips.append(i)  # the state where the new direction starts (its speed is 0)
-        current = sign
-    return flips
+        if current:
+            end = i if stopped_at is None else stopped_at
+            if sign != current:
+                flips.append((end, i))
+            elif stopped_at is not None and abs(heading[i] - heading[end]) > _TURN_IN_PLACE:
+                turns.append((end, i))
+        current, stopped_at = sign, None
+    return flips, turns
 
 
 def _piece_direction(states: dict[str, np.ndarray], first: int, last: int) -> int:
@@ -290,13 +318,16 @@ def _robot_limits(fields: Fields, trajectory: dict, warnings: list[str]) -> dict
     at = ["trajectory", "config"]
     values = {}
     for key in ("gearing", "radius", "vmax", "tmax", "mass", "differentialTrackWidth"):
-        value = fields.field_number(config, key, at)
+        raw = fields.get(config, key, at)
+        # Numbers in the samples' config; a project-style {"exp", "val"} expression is read by its value.
+        value = fields.number(raw.get("val") if isinstance(raw, dict) else raw, [*at, key])
         if value <= 0:
             fields.fail([*at, key], f"must be > 0, got {value}")
         values[key] = value
     wheel_speed = values["vmax"] / values["gearing"] * values["radius"]
     acceleration = 2.0 * values["tmax"] * values["gearing"] / (values["radius"] * values["mass"])
     cof = config.get("cof")
+    cof = cof.get("val") if isinstance(cof, dict) else cof
     if isinstance(cof, (int, float)) and not isinstance(cof, bool) and cof > 0:
         acceleration = min(acceleration, float(cof) * 9.80665)
     warnings.append(f"robot limits from trajectory.config: wheel speed {wheel_speed:.4g} m/s (vmax / gearing x "

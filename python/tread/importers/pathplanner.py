@@ -19,6 +19,7 @@ from ._common import Fields, ImportFileError, bezier_arc_length_at, file_name, f
 _LATEST = "2025.0"
 _CUSP_REACH = 0.05  # m: a path that turns back by more than _CUSP_TURN within this arc length has a cusp
 _CUSP_TURN = math.radians(135.0)
+_ANCHOR_CUSP = math.radians(170.0)  # a turn at a waypoint beyond this is a reversal (the builder's limit)
 # settings.json key -> (route constraint, what it is)
 _DEFAULTS = (("defaultMaxVel", "max_velocity", "m/s"), ("defaultMaxAccel", "max_acceleration", "m/s^2"),
              ("defaultMaxAngVel", "max_angular_velocity", "deg/s"))
@@ -44,11 +45,15 @@ def layout(document: dict[str, Any]) -> str:
 
 
 def find_settings(file: pathlib.Path | None) -> pathlib.Path | None:
-    """The project's settings.json for a .path file: deploy/pathplanner/settings.json, beside the paths folder."""
+    """The project's settings for a .path file: deploy/pathplanner/settings.json beside the paths
+    folder (PathPlanner 2025 and later), else .pathplanner/settings.json in a folder above it (the
+    project root, PathPlanner 2024)."""
     if file is None:
         return None
-    candidate = file.resolve().parent.parent / "settings.json"
-    return candidate if candidate.is_file() else None
+    folder = file.resolve().parent
+    candidates = [folder.parent / "settings.json"]
+    candidates += [ancestor / ".pathplanner" / "settings.json" for ancestor in list(folder.parents)[:6]]
+    return next((c for c in candidates if c.is_file()), None)
 
 
 def import_pathplanner(document: dict[str, Any], source: str, name: str, *, file: pathlib.Path | None = None):
@@ -89,6 +94,20 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str, *, file
             stop = _flag(fields, w, "isStopPoint", ["waypoints", i])
             if reversal or stop:
                 breaks.append((i, reversal))
+    # A waypoint where the path turns straight back (a cusp drawn for a swerve robot, which drives
+    # it without turning) is a reversal for a differential robot: the path is split there and the
+    # part after it driven backwards. (The Bezier builder rejects a turn of more than 170 degrees.)
+    flagged = {i for i, _ in breaks}
+    cusp_count = 0
+    for i in range(1, count - 1):
+        turn = _anchor_turn(anchors, prevs, nexts, i)
+        if i not in flagged and turn is not None and turn > _ANCHOR_CUSP:
+            breaks.append((i, True))
+            cusp_count += 1
+            warnings.append(f"waypoint {i} at ({anchors[i][0]:.3f}, {anchors[i][1]:.3f}) m: the path turns back by "
+                            f"{math.degrees(turn):.0f} deg there (a cusp drawn for a swerve robot): split there, "
+                            "the part after it driven backwards, stopping at the cusp")
+    breaks.sort()
     pieces = []  # (first waypoint, last waypoint, reversed)
     start, direction = 0, path_reversed
     for index, reversal in breaks:
@@ -150,8 +169,9 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str, *, file
 
     if breaks:
         reversals = sum(1 for _, r in breaks if r)
-        warnings.append(f"split into {len(pieces)} paths at {len(breaks)} stop point(s) ({reversals} reversal(s)): "
-                        "a Bezier chain cannot turn back, and a stop ends a path at zero speed")
+        places = f"{len(breaks) - cusp_count} stop point(s)" + (f" and {cusp_count} cusp(s)" if cusp_count else "")
+        warnings.append(f"split into {len(pieces)} paths at {places} ({reversals} reversal(s)): a Bezier chain "
+                        "cannot turn back, and a stop ends a path at zero speed")
     _dropped(document, kind, warnings)
 
     document_out: dict[str, Any] = {
@@ -281,6 +301,24 @@ def _constraints(fields: Fields, document: dict, kind: str, warnings: list[str],
             warnings.append(f"{label}: only maxVelocity is carried as a velocity zone; {', '.join(differing)} dropped")
         zones.append((low, high, max_velocity))
     return constraints, zones
+
+
+def _anchor_turn(anchors, prevs, nexts, i: int) -> float | None:
+    """The angle (rad) between the directions the path arrives at and leaves waypoint i, None if undefined."""
+    def direction(a, candidates):
+        for c in candidates:
+            if c is not None and math.hypot(c[0] - a[0], c[1] - a[1]) > 1e-9:
+                return (c[0] - a[0], c[1] - a[1])
+        return None
+
+    back = direction(anchors[i], [prevs[i], nexts[i - 1], anchors[i - 1]])  # points backwards along the path
+    ahead = direction(anchors[i], [nexts[i], prevs[i + 1], anchors[i + 1]])
+    if back is None or ahead is None:
+        return None
+    arriving = (-back[0], -back[1])
+    cross = arriving[0] * ahead[1] - arriving[1] * ahead[0]
+    dot = arriving[0] * ahead[0] + arriving[1] * ahead[1]
+    return abs(math.atan2(cross, dot))
 
 
 def _within_limit(velocity: float, key: str, place: str, constraints: dict, zones, position: float,
