@@ -235,3 +235,16 @@ def test_a_turn_in_place_ends_one_path_and_starts_the_next(tmp_path):
     trajectory = importers.load_trajectory(write(tmp_path, traj_document(rows, [0.0, 1.2, 1.8, 3.0]), "again.traj"))
     assert trajectory.sample(1.5).velocity == 0.0
     assert trajectory.sample(1.5).pose.x == pytest.approx(rows[i_stop, 1], abs=1e-9)
+
+
+def test_speed_noise_at_a_stop_is_not_a_reversal(tmp_path):
+    # At rest at the middle waypoint, the optimizer's speeds jitter around 0 (|v| <= 2e-4 m/s).
+    def v(t):
+        if 1.2 <= t < 1.5:
+            return 2e-4 * math.sin(40 * t)
+        return 1.2 * math.sin(math.pi * (t if t < 1.2 else t - 1.5) / 1.2)
+
+    rows = integrate(v, lambda t: 0.0 if 1.2 <= t < 1.5 else 0.3, 2.7)
+    result = importers.load(write(tmp_path, traj_document(rows, [0.0, 1.2, 2.7])))
+    assert len(result.raw["paths"]) == 1 and not result.raw["paths"][0].get("reversed"), result.warnings
+    result.build()

@@ -146,3 +146,13 @@ def test_without_full_speed_the_speed_graph_is_kept_as_fractions():
 def test_full_speed_is_checked(tmp_path):
     with pytest.raises(importers.ImportFileError, match="full_speed must be > 0 m/s, got -1"):
         importers.load(real("75409A-MoveLittle.txt"), full_speed=-1)
+
+
+def test_the_command_line_passes_full_speed(tmp_path, capsys):
+    from tread.cli import main
+
+    out = tmp_path / "automs.json"
+    assert main(["import", str(real("75409A-Automs.tarball.txt")), "--out", str(out), "--full-speed", "1.8"]) == 0
+    document = json.loads(out.read_text())
+    assert any("velocity_zones" in p.get("constraints", {}) for p in document["paths"])
+    assert "read with 127 = 1.8 m/s" in capsys.readouterr().err

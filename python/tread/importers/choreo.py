@@ -26,6 +26,7 @@ _UNITS = {"t": "s", "x": "m", "y": "m", "heading": "rad", "heading_unwrapped": "
 _SNAP_FRACTION = 0.1  # a waypoint nearer a piece end than this x its other gap is left out
 _MIN_KNOT_GAP = 1e-3  # m: knots nearer than this are merged
 _STILL_DISTANCE = 1e-9  # m: consecutive samples nearer than this do not move
+_MIN_PIECE = 1e-3  # m: a run of one direction shorter than this is speed noise at a stop
 _TURN_IN_PLACE = math.radians(1.0)  # rad: a still run turning more than this ends a path
 _KNOWN_VERSIONS = (1, 2, 3)
 
@@ -134,7 +135,7 @@ def import_choreo(document: dict[str, Any], source: str, stem: str, *, knot_spac
     paths, added_knots = [], 0
     for (first, last), piece_name in zip(pieces, piece_names):
         direction = _piece_direction(states, first, last)
-        knots, poses, count = _piece_knots(states, first, last, times, waypoints, knot_spacing)
+        poses, count = _piece_knots(states, first, last, times, waypoints, knot_spacing)
         added_knots += count
         entry: dict[str, Any] = {"name": piece_name, "builder": "quintic", "waypoints": poses}
         if direction < 0:
@@ -220,12 +221,21 @@ def _states_with_crossings(samples: Samples) -> dict[str, np.ndarray]:
 
 
 def _interval_signs(states: dict[str, np.ndarray]) -> np.ndarray:
-    """+1 / -1 per interval between states, 0 for an interval where the robot does not move."""
+    """+1 / -1 per interval between states, 0 where the robot does not move. A run of one sign
+    that travels less than _MIN_PIECE (speed noise at a stop) counts as not moving."""
     v = states["v"]
-    signs = np.sign(v[:-1] + v[1:])
-    still = np.hypot(np.diff(states["x"]), np.diff(states["y"])) <= _STILL_DISTANCE
-    signs[still] = 0
-    return signs.astype(int)
+    chords = np.hypot(np.diff(states["x"]), np.diff(states["y"]))
+    signs = np.sign(v[:-1] + v[1:]).astype(int)
+    signs[chords <= _STILL_DISTANCE] = 0
+    start = 0
+    while start < len(signs):
+        end = start
+        while end + 1 < len(signs) and signs[end + 1] == signs[start]:
+            end += 1
+        if signs[start] != 0 and np.sum(chords[start: end + 1]) < _MIN_PIECE:
+            signs[start: end + 1] = 0
+        start = end + 1
+    return signs
 
 
 def _direction_breaks(states: dict[str, np.ndarray]):
@@ -268,7 +278,8 @@ def _nearest_original(original: np.ndarray, index: int, step: int) -> int:
 
 
 def _piece_knots(states, first: int, last: int, times, waypoints, knot_spacing):
-    """Quintic poses of one piece: its end states, the waypoints inside it and (knot_spacing) sample poses."""
+    """(quintic poses, knots added at samples) of one piece: its end states, the waypoints inside it and
+    (knot_spacing) sample poses."""
     t, x, y, heading = states["t"], states["x"], states["y"], states["heading"]
     # The sample nearest each waypoint's time (an inserted zero-crossing state is never one).
     at_waypoint = {}
@@ -303,7 +314,7 @@ def _piece_knots(states, first: int, last: int, times, waypoints, knot_spacing):
         kept = [(i, by_index.get(i, (x[i], y[i], heading[i]))) for i in indices]
     # A route's quintic headings are the robot's, also on a reversed path (docs/formats.md).
     poses = [[float(px), float(py), wrap_angle(float(h))] for _, (px, py, h) in kept]
-    return [k for k, _ in kept], poses, added
+    return poses, added
 
 
 def _robot_limits(fields: Fields, trajectory: dict, warnings: list[str]) -> dict[str, float] | None:
