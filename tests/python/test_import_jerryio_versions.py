@@ -156,3 +156,45 @@ def test_the_command_line_passes_full_speed(tmp_path, capsys):
     document = json.loads(out.read_text())
     assert any("velocity_zones" in p.get("constraints", {}) for p in document["paths"])
     assert "read with 127 = 1.8 m/s" in capsys.readouterr().err
+
+
+def lemlib_v1_bytes(tarball_text):
+    """The real Tarball's paths written as a binary LemLib v1.0 file (path.jerryio's layout):
+    points in half millimetres and mm/s, speeds in m/s in the editor JSON."""
+    import struct
+
+    pdj = editor_json(tarball_text)
+    pdj["format"] = "LemLib v1.0"
+    body = bytearray()
+    exported = [p for p in pdj["paths"] if p["segments"]]
+    body += struct.pack("<H", len(exported))
+    for path in exported:
+        limit = path["pc"]["speedLimit"]
+        limit["from"], limit["to"] = 0.3, 1.5
+        body += path["name"].encode() + b"\x00" + b"\x00"
+        ends = [(c["x"] * 25.4, c["y"] * 25.4) for s in path["segments"] for c in (s["controls"][0], s["controls"][-1])]
+        body += struct.pack("<H", len(ends))
+        for k, (x, y) in enumerate(ends):
+            flags = 0x01 if k == 0 else 0
+            body += struct.pack("<Bhhh", flags, round(x * 2), round(y * 2), 1500)
+            if flags:
+                body += struct.pack("<H", 15708)
+    size = 5 + len(body)  # the u8 metadata size and the u32 body size, then the body
+    return struct.pack("<BI", 4, size) + bytes(body) + MARKER.encode() + b"\x00" + json.dumps(pdj).encode()
+
+
+def test_a_binary_lemlib_v1_file_imports_with_the_tarballs_geometry_and_its_speeds(tmp_path):
+    file = tmp_path / "Automs.v1.txt"
+    file.write_bytes(lemlib_v1_bytes(real("75409A-Automs.tarball.txt").read_text()))
+    result = importers.load(file)
+    reference = importers.load(real("75409A-Automs.tarball.txt"))
+    assert result.format == "path.jerryio LemLib v1.0"
+    for ours, theirs in zip(controls(result), controls(reference)):
+        assert np.max(np.abs(ours - theirs)) < 1e-9
+    first = result.raw["paths"][0]
+    assert first["constraints"]["max_velocity"] * 0.0254 == pytest.approx(1.5)
+    assert result.reference[first["name"]]["speed"][0] == pytest.approx(1.5)
+    assert result.reference[first["name"]]["x"][0] == pytest.approx(reference.raw["paths"][0]["control_points"][0][0]
+                                                                    * 0.0254, abs=1e-3)
+    assert importers.detect_format(file) == "jerryio"
+    result.build()

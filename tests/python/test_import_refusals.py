@@ -53,6 +53,16 @@ def test_a_choreo_project_says_to_import_its_traj_files(tmp_path):
     assert "Import the project's .traj files" in message
 
 
+def test_a_choreo_2024_project_says_how_to_upgrade(tmp_path):
+    chor = {"version": "v0.3", "robotConfiguration": {"mass": 45.0, "rotationalInertia": 6.0, "wheelbase": 0.6},
+            "paths": {"Amp Side": {"waypoints": [], "trajectory": [], "constraints": []},
+                      "Center": {"waypoints": [], "trajectory": [], "constraints": []}},
+            "splitTrajectoriesAtStopPoints": False, "usesObstacles": False}
+    message = refuse(tmp_path, "2024.chor", chor)
+    assert "a Choreo 2024 project (.chor, version 'v0.3') with 2 path(s) ('Amp Side', 'Center')" in message
+    assert "Open it in Choreo 2025 or later, which writes one .traj per path" in message
+
+
 def test_a_choreo_2024_trajectory_says_how_to_upgrade(tmp_path):
     message = refuse(tmp_path, "old.traj", {"samples": [{"x": 0, "y": 0, "heading": 0, "timestamp": 0}]})
     assert "a Choreo 2024 trajectory" in message and "open the project in Choreo 2025 or later" in message

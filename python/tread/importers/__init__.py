@@ -39,20 +39,23 @@ PathLike = Union[str, "os.PathLike[str]"]
 
 FORMATS = {
     "pathplanner": "PathPlanner .path (2025, 2024 version 1.0, 2023, 2022)",
-    "jerryio": "path.jerryio LemLib v0.4 / v0.5, LemLib Tarball v0.5 and path.jerryio v0.1 (.txt)",
+    "jerryio": "path.jerryio LemLib v0.4 / v0.5, LemLib Tarball v0.5, path.jerryio v0.1 (.txt) and LemLib v1.0 (binary)",
     "choreo": "Choreo .traj versions 1 to 3 (2025, 2026; differential)",
     "pathweaver": "WPILib PathWeaver path CSV (2020 and later)",
     "wpilib-trajectory": "WPILib trajectory JSON (.wpilib.json): read with read_trajectory()",
 }
 
 
-def _read(file: PathLike) -> tuple[pathlib.Path, str, str]:
+def _read(file: PathLike) -> tuple[pathlib.Path, str, str | bytes]:
+    """(path, source name, text); the bytes instead of the text for a binary LemLib v1.0 file."""
     path = pathlib.Path(file)
     source = str(file)
     try:
         data = path.read_bytes()
     except OSError as error:
         raise ImportFileError(f"{source}: cannot read: {error.strerror or error}") from None
+    if jerryio.is_lemlib_v1(data):
+        return path, source, data
     refusals.check_bytes(data, source)
     try:
         text = data.decode("utf-8-sig")
@@ -72,6 +75,8 @@ def _stem(path: pathlib.Path) -> str:
 
 def _detect(text: str, source: str):
     """(format key, parsed JSON or None)."""
+    if isinstance(text, bytes):
+        return "jerryio", None
     stripped = text.lstrip()
     if not stripped:
         refusals.empty(text, source)
@@ -122,6 +127,8 @@ def load(file: PathLike, *, field_height: float | None = None, length_unit: str 
     if kind == "choreo":
         return choreo.import_choreo(document, source, stem, knot_spacing=knot_spacing)
     if kind == "jerryio":
+        if isinstance(text, bytes):
+            return jerryio.import_lemlib_v1(text, source, stem, full_speed=full_speed)
         return jerryio.import_jerryio(text, source, stem, full_speed=full_speed)
     if kind == "pathweaver":
         return pathweaver.import_pathweaver(text, source, stem, file=path, field_height=field_height,

@@ -413,3 +413,106 @@ def _drop_zero_length(controls: np.ndarray):
         else:
             dropped.append(j)
     return np.array(kept), dropped
+
+
+# ----------------------------------------------------------------------------------------------
+# LemLib v1.0 (path.jerryio "LemLib v1.0"): a binary file. Layout (little-endian): u8 metadata
+# size m, then m bytes whose first 4 are u32 the body size (from the file's start); u16 path count;
+# per path a NUL-terminated name, i8 metadata size + that many bytes, u16 point count, and per
+# point i8 flags, i16 x and y (half millimetres), i16 speed (mm/s), then u16 heading (1e-4 rad) if
+# flag 0x01, i16 lookahead (half mm) if 0x02, an i16 per further flag bit. After the body:
+# "#PATH.JERRYIO-DATA" NUL and the editor JSON, which holds the segments.
+# ----------------------------------------------------------------------------------------------
+
+V1_SIGNATURE = MARKER.encode() + b"\x00"
+
+
+def is_lemlib_v1(data: bytes) -> bool:
+    """True for a binary LemLib v1.0 path file (the editor signature after a binary body)."""
+    if len(data) < 8 or V1_SIGNATURE not in data:
+        return False
+    body = int.from_bytes(data[1:5], "little") if data[0] >= 4 else -1
+    return 0 < body <= len(data) - len(V1_SIGNATURE) and data[body: body + len(V1_SIGNATURE)] == V1_SIGNATURE
+
+
+def _v1_points(data: bytes, source: str) -> list[tuple[str, np.ndarray]]:
+    """(name, rows x, y (in), speed (m/s)) per path of the binary body."""
+    offset = 1 + data[0]
+
+    def take(size: int, signed: bool = True) -> int:
+        nonlocal offset
+        if offset + size > len(data):
+            raise ImportFileError(f"{source}: LemLib v1.0 body ends early at byte {offset}")
+        value = int.from_bytes(data[offset: offset + size], "little", signed=signed)
+        offset += size
+        return value
+
+    paths = []
+    for _ in range(take(2, signed=False)):
+        end = data.index(b"\x00", offset)
+        name = data[offset:end].decode("utf-8", "replace")
+        offset = end + 1
+        metadata_size = take(1, signed=False)
+        offset += metadata_size
+        rows = []
+        for _ in range(take(2, signed=False)):
+            flags = take(1, signed=False)
+            x, y, speed = take(2) / 2.0, take(2) / 2.0, take(2) / 1000.0
+            extra = bin(flags & 0xFF).count("1")
+            offset += 2 * extra
+            rows.append((x / 25.4, y / 25.4, speed))
+        paths.append((name, np.array(rows, dtype=float).reshape(-1, 3)))
+    return paths
+
+
+def import_lemlib_v1(data: bytes, source: str, stem: str, *, full_speed: float | None = None):
+    """Convert a binary LemLib v1.0 file: the segments from its editor JSON (as a Tarball's), the
+    binary points (mm, m/s) as reference points. Its speeds are in m/s already: each path's top
+    speed (speedLimit.to) becomes its max_velocity and the speed graph its velocity zones."""
+    body = int.from_bytes(data[1:5], "little")
+    json_text = data[body + len(V1_SIGNATURE):].decode("utf-8", "replace")
+    pdj = _read_pdj(json_text, source, 1)
+    fields = Fields(f"{source}: {MARKER}")
+    to_inch = _to_inch(fields, pdj.get("gc") or {})
+    binary = dict(_v1_points(data, source))
+    paths, reference, path_meta, warnings = [], {}, {}, []
+    pdj_paths = [p for p in fields.array(fields.get(pdj, "paths", "(top level)"), "paths")
+                 if isinstance(p, dict) and p.get("segments")]
+    if not pdj_paths:
+        raise ImportFileError(f"{source}: LemLib v1.0 file: the {MARKER} JSON holds no path with segments")
+    names = unique_names([str(p.get("name") or "path") for p in pdj_paths])
+    for index, (path, name) in enumerate(zip(pdj_paths, names)):
+        controls = _pdj_controls(fields, path, index, to_inch)
+        kept, dropped = _drop_zero_length(controls)
+        entry: dict[str, Any] = {"name": name, "builder": "bezier", "control_points": kept.tolist()}
+        pc = path.get("pc") or {}
+        limit = pc.get("speedLimit") or {}
+        meta = {"max_speed": limit.get("to"), "min_speed": limit.get("from"), "speed_unit": "m/s",
+                "speed_keyframes": _keyframes(path)}
+        zones = speed_zones(kept, {**meta, "speed_unit": "LemLib 0-127"}, dropped)
+        # speed_zones gives fractions of 127; these speeds are in m/s: scale back.
+        constraints: dict[str, Any] = {}
+        if isinstance(meta["max_speed"], (int, float)) and meta["max_speed"] > 0:
+            constraints["max_velocity"] = float(meta["max_speed"]) / 0.0254
+        if zones:
+            constraints["velocity_zones"] = [{"start": z["start"], "end": z["end"],
+                                              "max_velocity": max(z["fraction"] * _SCALE_LEMLIB, 1e-3) / 0.0254}
+                                             for z in zones]
+        if constraints:
+            entry["constraints"] = constraints
+        paths.append(entry)
+        path_meta[name] = meta
+        points = binary.get(str(path.get("name")))
+        if points is not None and len(points):
+            reference[name] = Samples(name, "lemlib-points", {"x": points[:, 0] * 0.0254, "y": points[:, 1] * 0.0254,
+                                                              "speed": points[:, 2].copy()},
+                                      {"x": "m", "y": "m", "speed": "m/s"})
+    if full_speed is not None:
+        warnings.append("full_speed not used: LemLib v1.0 speeds are in m/s already")
+    warnings.append("LemLib v1.0: speeds in m/s; speedLimit.to is each path's max_velocity and the speed graph "
+                    "its velocity zones")
+    document = {"format": "tread-route", "version": 1,
+                "description": f"Imported from {file_name(source)} (LemLib v1.0) by tread.importers.",
+                "units": {"length": "in"}, "paths": paths}
+    metadata: dict[str, Any] = {"paths": path_meta, "app_version": pdj.get("appVersion")}
+    return finish(document, source, f"path.jerryio {pdj.get('format', 'LemLib v1.0')}", warnings, reference, metadata)

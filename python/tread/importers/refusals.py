@@ -56,6 +56,12 @@ def check_json(document: Any, source: str) -> None:
         raise ImportFileError(f"{source}: a Choreo project (.chor, version {version!r}, {document.get('type')!r} "
                               "drive): the robot config and variables, not a trajectory. Import the project's .traj "
                               "files (in the same folder), one per trajectory")
+    if "robotConfiguration" in document and isinstance(document.get("paths"), dict):
+        names = sorted(document["paths"])
+        raise ImportFileError(f"{source}: a Choreo 2024 project (.chor, version {version!r}) with {len(names)} path(s) "
+                              f"({', '.join(repr(n) for n in names[:6])}{', ...' if len(names) > 6 else ''}): tread "
+                              "reads Choreo 2025 and later trajectories. Open it in Choreo 2025 or later, which writes "
+                              "one .traj per path beside the project, and import those")
     if any(k in document for k in ("defaultMaxVel", "holonomicMode", "robotWidth")) and "waypoints" not in document:
         raise ImportFileError(f"{source}: PathPlanner project settings (settings.json): robot and default limits, "
                               "not a path. Import the .path files in the paths folder beside it; the importer reads "
