@@ -176,3 +176,24 @@ def test_interior_wpilib_is_wpilibs_spline_from_waypoints():
     # tread's default keeps curvature continuous instead: a different curve.
     c2 = tread.QuinticHermiteSpline.through(poses)
     assert abs(c2.evaluate(0, 0.5).position.y - ours.evaluate(0, 0.5).position.y) > 1e-3
+
+
+@pytest.mark.parametrize("name, project", [("frc6391-Barrel1", "frc6391-BarrelRacingPath"),
+                                           ("frc6391-Bounce2", "frc6391-BouncePath")])
+def test_the_real_project_files_place_the_paths_on_their_field(tmp_path, name, project):
+    """The team's own pathweaver.json beside the Paths folder: the game's field height is the y offset
+    the exported trajectory has, with no .wpilib.json needed."""
+    folder = tmp_path / "PathWeaver"
+    (folder / "Paths").mkdir(parents=True)
+    from conftest import REAL
+
+    (folder / "pathweaver.json").write_bytes((REAL / "pathweaver-projects" / f"{project}.pathweaver.json").read_bytes())
+    file = folder / "Paths" / name.split("-", 1)[1]
+    file.write_bytes(real(f"{name}.path").read_bytes())
+    result = importers.load(file)
+    assert result.metadata["y_offset"] == pytest.approx(15 * FT, abs=1e-12)
+    assert result.metadata["project"]["gameName"] in ("Barrel Racing Path", "Bounce Path")
+    assert not any("assumed" in w for w in result.warnings)
+    (path,) = result.build().values()
+    trajectory = importers.read_trajectory(real(f"{name}.wpilib.json"))
+    assert max_distance(path, zip(trajectory["x"], trajectory["y"])) < 1e-3

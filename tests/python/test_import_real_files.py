@@ -24,7 +24,7 @@ def _real_folder() -> pathlib.Path:
 
 
 REAL = _real_folder()
-ALL_FILES = sorted(p for p in REAL.glob("*/*") if p.name != "SOURCES.md" and p.parent.name != "pathplanner-settings")
+ALL_FILES = sorted(p for p in REAL.glob("*/*") if p.name != "SOURCES.md" and p.parent.name not in ("pathplanner-settings", "pathweaver-projects"))
 TRAJECTORY_FILES = [p for p in ALL_FILES if p.name.endswith(".wpilib.json")]
 PATH_FILES = [p for p in ALL_FILES if p not in TRAJECTORY_FILES]
 
