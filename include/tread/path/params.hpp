@@ -37,7 +37,8 @@ inline constexpr double kDefaultTangentScale = 1.2;
  * How the quintic builder chooses the second derivative at interior waypoints.
  * kC2 (tread's default): minimize the integral of |r'''|^2 over the whole spline, so curvature is
  * continuous at every waypoint (docs/derivations/quintic_hermite.md, eq. 9-11). kWpilib: zero, as
- * WPILib's quintic splines from waypoints or control vectors (SplineHelper), and so PathWeaver;
+ * WPILib's SplineHelper builds quintic splines from waypoints or control vectors (before any
+ * optimizeCurvature step) and PathWeaver exports them;
  * each segment then depends only on its two waypoints; the curvature is 0 at every interior
  * waypoint and its slope dκ/ds jumps there.
  */
