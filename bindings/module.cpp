@@ -29,4 +29,5 @@ NB_MODULE(_core, m) {
   bind_follow(m);
   bind_sim(m);
   bind_sim_model(m);
+  bind_tracking(m);
 }

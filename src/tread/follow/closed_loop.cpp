@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tread/error.hpp"
+#include "tread/follow/tracking_loop.hpp"
 
 namespace tread {
 namespace {
@@ -34,8 +35,7 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
   out.reserve(ticks);
   // The truth's closest point, searched forward from where the follower is (so a run continued
   // in chunks, as tread.simulate does, does not start the search over).
-  const Path& path = follower.path();
-  std::size_t truth_index = follower.last().pursuit.closest_index;
+  TruePathError truth_error(follower.path(), follower.last().pursuit.closest_index);
   const double radius = sim.params().wheel_radius;
   SensorReadings sensors = sim.step(0.0, 0.0, 0.0).sensors;
   double done_for = 0.0;
@@ -46,9 +46,7 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
         sim.step(sample.telemetry.left_voltage, sample.telemetry.right_voltage, dt);
     sensors = step.sensors;
     sample.truth = step.state;
-    const ClosestPoint truth = path.closest_forward(step.state.pose.translation(), truth_index, 0.5, 0.3);
-    truth_index = truth.index;
-    sample.true_cross_track_error = truth.cross_track_error;
+    sample.true_cross_track_error = truth_error.update(step.state.pose.translation());
     out.push_back(sample);
     if (follower.done()) {
       done_for += dt;

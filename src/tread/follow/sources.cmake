@@ -1,5 +1,6 @@
 # Sources of the follow layer.
 target_sources(tread PRIVATE
   src/tread/follow/telemetry.cpp
+  src/tread/follow/tracking_loop.cpp
   src/tread/follow/follower.cpp
   src/tread/follow/closed_loop.cpp)

@@ -1,0 +1,195 @@
+#include "tread/follow/tracking_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tread/error.hpp"
+
+namespace tread {
+namespace {
+
+// The config as the Follower normalizes it: every track width filled in, the wheel loops limited
+// to the battery.
+FollowerConfig normalized(const FollowerConfig& config) {
+  config.validate();
+  FollowerConfig c = config;
+  c.pursuit.track_width = c.track_width;
+  c.odometry.track_width = c.track_width;
+  c.feedforward.track_width = c.track_width;
+  c.wheel_pid_config.output_min = std::max(c.wheel_pid_config.output_min, -c.battery_voltage);
+  c.wheel_pid_config.output_max = std::min(c.wheel_pid_config.output_max, c.battery_voltage);
+  if (!(c.wheel_pid_config.output_max > c.wheel_pid_config.output_min)) {
+    throw_invalid("wheel_pid_config.output_max",
+                  "> output_min within ±battery_voltage (" + format_number(c.wheel_pid_config.output_min) + ")",
+                  c.wheel_pid_config.output_max);
+  }
+  return c;
+}
+
+const FollowerReadings& checked(const FollowerReadings& r) {
+  require_finite("initial_readings.left_distance", r.left_distance);
+  require_finite("initial_readings.right_distance", r.right_distance);
+  if (r.heading) require_finite("initial_readings.heading", *r.heading);
+  return r;
+}
+
+const Pose2& checked(const Pose2& pose) {
+  require_finite("initial_pose.x", pose.x);
+  require_finite("initial_pose.y", pose.y);
+  require_finite("initial_pose.heading", pose.heading);
+  return pose;
+}
+
+double finite_or(std::optional<double> value, double fallback) noexcept {
+  return value && std::isfinite(*value) ? *value : fallback;
+}
+
+double finite_or_zero(double value) noexcept { return std::isfinite(value) ? value : 0.0; }
+
+}  // namespace
+
+TrackingLoop::TrackingLoop(const FollowerConfig& config, const Pose2& initial_pose,
+                           const FollowerReadings& initial_readings)
+    : config_(normalized(config)),
+      odometry_(config_.odometry, Pose2::make(checked(initial_pose).x, initial_pose.y, initial_pose.heading),
+                checked(initial_readings).left_distance, initial_readings.right_distance,
+                initial_readings.heading),
+      kinematics_(config_.track_width),
+      feedforward_(config_.feedforward),
+      left_pid_(config_.wheel_pid, config_.wheel_pid_config),
+      right_pid_(config_.wheel_pid, config_.wheel_pid_config),
+      last_left_(initial_readings.left_distance),
+      last_right_(initial_readings.right_distance) {
+  last_.odometry = odometry_.output();
+}
+
+const TrackingRecord& TrackingLoop::update(ChassisTracker& tracker, const FollowerReadings& readings,
+                                           double dt) noexcept {
+  TrackingRecord rec;
+  rec.dt = dt;
+  rec.time = time_;
+  rec.odometry = odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
+  const bool good_dt = std::isfinite(dt) && dt > 0.0;
+  if (rec.odometry.accepted()) {
+    // Wheel speeds from the encoders (filtered), over the time since the last good reading.
+    const double span = pending_dt_ + dt;
+    const double alpha = span / (config_.wheel_velocity_time_constant + span);
+    left_speed_ += alpha * ((readings.left_distance - last_left_) / span - left_speed_);
+    right_speed_ += alpha * ((readings.right_distance - last_right_) / span - right_speed_);
+    last_left_ = readings.left_distance;
+    last_right_ = readings.right_distance;
+    pending_dt_ = 0.0;
+  } else if (good_dt) {
+    pending_dt_ += dt;
+  }
+  rec.left_measured_velocity = finite_or(readings.left_velocity, left_speed_);
+  rec.right_measured_velocity = finite_or(readings.right_velocity, right_speed_);
+  rec.sensor_lost = last_.sensor_lost || rec.odometry.consecutive_rejections > config_.max_rejected_readings;
+  if (!good_dt) {  // nothing to integrate over: hold the last command
+    rec.left_voltage = last_.left_voltage;
+    rec.right_voltage = last_.right_voltage;
+    rec.done = last_.done;
+    last_ = rec;
+    return last_;
+  }
+
+  rec.done = last_.done || rec.sensor_lost;
+  if (!rec.done) {
+    const ChassisCommand cmd = tracker.update(
+        {.pose = rec.odometry.pose, .time = time_, .dt = dt, .measured_speed = rec.odometry.velocity_robot.x});
+    rec.done = cmd.done;
+    rec.v = finite_or_zero(cmd.v);
+    rec.omega = finite_or_zero(cmd.omega);
+    rec.acceleration = finite_or_zero(cmd.acceleration.value_or((rec.v - last_v_) / dt));
+    rec.angular_acceleration = finite_or_zero(cmd.angular_acceleration.value_or((rec.omega - last_omega_) / dt));
+  }
+  time_ += dt;
+  double left = 0.0;
+  double right = 0.0;
+  if (rec.done) {
+    left_pid_.reset();
+    right_pid_.reset();
+    rec.v = rec.omega = rec.acceleration = rec.angular_acceleration = 0.0;
+  } else {
+    const WheelSpeeds wheels = DifferentialKinematics::desaturate(kinematics_.to_wheel_speeds(rec.v, rec.omega),
+                                                                  config_.pursuit.max_wheel_speed);
+    const double half = config_.track_width / 2.0;
+    rec.left_target_velocity = wheels.left;
+    rec.right_target_velocity = wheels.right;
+    rec.left_target_acceleration = rec.acceleration - rec.angular_acceleration * half;
+    rec.right_target_acceleration = rec.acceleration + rec.angular_acceleration * half;
+    const WheelVoltages ff = feedforward_.calculate_wheels(wheels.left, wheels.right, rec.left_target_acceleration,
+                                                           rec.right_target_acceleration);
+    rec.left_feedforward = ff.left;
+    rec.right_feedforward = ff.right;
+    left = left_pid_.update(wheels.left, rec.left_measured_velocity, dt, {.feedforward = ff.left});
+    right = right_pid_.update(wheels.right, rec.right_measured_velocity, dt, {.feedforward = ff.right});
+  }
+  last_v_ = rec.v;
+  last_omega_ = rec.omega;
+  // Never a NaN, never more than the battery.
+  const double limit = config_.battery_voltage;
+  const auto safe = [&](double volts) noexcept {
+    if (!std::isfinite(volts)) {
+      rec.voltage_limited = true;
+      return 0.0;
+    }
+    if (std::abs(volts) > limit) rec.voltage_limited = true;
+    return std::clamp(volts, -limit, limit);
+  };
+  rec.left_voltage = safe(left);
+  rec.right_voltage = safe(right);
+  last_ = rec;
+  return last_;
+}
+
+double TruePathError::update(Vec2 point) noexcept {
+  const ClosestPoint closest = path_->closest_forward(point, index_, 0.5, 0.3);
+  index_ = closest.index;
+  return closest.cross_track_error;
+}
+
+std::vector<TrackingSample> run_tracking_loop(ChassisTracker& tracker, const Path& path, DrivetrainSim& sim,
+                                              const FollowerConfig& config, double dt, double max_time,
+                                              const ClosedLoopOptions& options) {
+  require_positive("dt", dt);
+  require_positive("max_time", max_time);
+  require_non_negative("settle_after_done", options.settle_after_done);
+  require_non_negative("rest_speed", options.rest_speed);
+  const auto to_readings = [&](const SensorReadings& s) {
+    FollowerReadings r{.left_distance = s.left_distance, .right_distance = s.right_distance};
+    if (options.use_imu) r.heading = s.heading;
+    if (options.use_wheel_velocity) {
+      r.left_velocity = s.left_velocity;
+      r.right_velocity = s.right_velocity;
+    }
+    return r;
+  };
+  SensorReadings sensors = sim.step(0.0, 0.0, 0.0).sensors;
+  TrackingLoop loop(config, sim.pose(), to_readings(sensors));
+  const auto ticks = static_cast<std::size_t>(std::ceil(max_time / dt - 1e-9));
+  std::vector<TrackingSample> out;
+  out.reserve(ticks);
+  TruePathError truth_error(path);
+  const double radius = sim.params().wheel_radius;
+  double done_for = 0.0;
+  for (std::size_t k = 0; k < ticks; ++k) {
+    TrackingSample sample;
+    sample.record = loop.update(tracker, to_readings(sensors), dt);
+    const SimStepResult step = sim.step(sample.record.left_voltage, sample.record.right_voltage, dt);
+    sensors = step.sensors;
+    sample.truth = step.state;
+    sample.true_cross_track_error = truth_error.update(step.state.pose.translation());
+    out.push_back(sample);
+    if (loop.done()) {
+      done_for += dt;
+      const double wheel_speed = radius * std::max(std::abs(step.state.left_wheel_angular_velocity),
+                                                   std::abs(step.state.right_wheel_angular_velocity));
+      if (wheel_speed <= options.rest_speed || done_for >= options.settle_after_done) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace tread
