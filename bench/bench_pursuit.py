@@ -8,8 +8,11 @@ search cost against path length.
    dt 0.005 s, the 8 reference paths, one tread trajectory per path for every controller; with
    the robot on the path at the start and with the scenarios' initial offsets. Rows: tread's
    default pursuit (feedforward steering, temporal timing, time_lead = the lag), the same with
-   spatial timing, classic adaptive pure pursuit, classic fixed 0.5 m pure pursuit, and WPILib's
-   LTVUnicycleController (robotpy-wpimath) in the same process.
+   spatial timing, classic adaptive pure pursuit, classic fixed 0.5 m pure pursuit, tread's LTV
+   and Ramsete (C++, to WPILib's equations) and WPILib's LTVUnicycleController and
+   RamseteController (robotpy-wpimath) in the same process. Every controller is told the lag
+   (tread's pursuit as time_lead, the others as a speed feedforward sampled that much later than
+   the reference pose), and then none is: the two tables compare equal information.
 2. tread's Follower on tread.DrivetrainSim (FRC kit-of-parts preset, exact model feedforward,
    wheel kp 2 V/(m/s), dt 0.01 s, IMU heading) through run_closed_loop, from the initial offsets.
 3. Closest-point segments projected per tick (PursuitOutput.visited_segments) on straight paths of
@@ -95,19 +98,52 @@ def tread_pursuit(**fields):
     return make
 
 
-def wpilib_ltv(path, trajectory, track_width, tracking):
-    from wpimath.controller import LTVUnicycleController
-    from wpimath.geometry import Pose2d, Rotation2d
+def _wheels(v, omega, track_width):
+    return v - omega * track_width / 2, v + omega * track_width / 2
 
-    ltv = LTVUnicycleController(tracking["dt"])
 
-    def command(t, drive):
-        ref = trajectory.sample(t)
-        s = ltv.calculate(Pose2d(drive.x, drive.y, Rotation2d(drive.heading)),
-                          Pose2d(ref.x, ref.y, Rotation2d(ref.heading)), ref.velocity, ref.angular_velocity)
-        return s.vx - s.omega * track_width / 2, s.vx + s.omega * track_width / 2, t >= trajectory.duration
+def wpilib_peer(kind, lead):
+    """WPILib's LTVUnicycleController or RamseteController (robotpy-wpimath): the reference pose at
+    t and the speed feedforward at t + lead (the same lead tread's pursuit is given)."""
 
-    return command
+    def make(path, trajectory, track_width, tracking):
+        import warnings
+
+        from wpimath.controller import LTVUnicycleController, RamseteController
+        from wpimath.geometry import Pose2d, Rotation2d
+
+        if kind == "ltv":
+            controller = LTVUnicycleController(tracking["dt"])
+        else:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", DeprecationWarning)
+                controller = RamseteController(2.0, 0.7)
+
+        def command(t, drive):
+            ref, ff = trajectory.sample(t), trajectory.sample(t + lead)
+            s = controller.calculate(Pose2d(drive.x, drive.y, Rotation2d(drive.heading)),
+                                     Pose2d(ref.x, ref.y, Rotation2d(ref.heading)), ff.velocity, ff.angular_velocity)
+            return (*_wheels(s.vx, s.omega, track_width), t >= trajectory.duration)
+
+        return command
+
+    return make
+
+
+def tread_reference(kind, lead):
+    """tread's LtvUnicycle or Ramsete (C++, WPILib's equations) in a ReferenceTracker with the lead."""
+
+    def make(path, trajectory, track_width, tracking):
+        law = tread.LtvUnicycle(tread.LtvUnicycleConfig(dt=tracking["dt"])) if kind == "ltv" else tread.Ramsete()
+        tracker = tread.ReferenceTracker(path, trajectory, law, time_lead=lead)
+
+        def command(t, drive):
+            c = tracker.update((drive.x, drive.y, drive.heading), t, dt=tracking["dt"])
+            return (*_wheels(c.v, c.omega, track_width), c.done)
+
+        return command
+
+    return make
 
 
 def follower_run(case, use_offset, tracking, **pursuit_fields):
@@ -149,27 +185,35 @@ def main(argv):
     if quick:
         cases = cases[:4]
     lag = tracking["wheel_time_constant"]
-    variants = [
-        ("tread feedforward pursuit, temporal (default, time_lead = lag)", tread_pursuit(time_lead=lag)),
-        ("tread feedforward pursuit, spatial", tread_pursuit(time_lead=lag, timing="spatial")),
-        ("tread classic adaptive pure pursuit", tread_pursuit(time_lead=lag, steering="pure")),
-        ("tread classic fixed 0.5 m pure pursuit", tread_pursuit(
-            time_lead=lag, steering="pure", lookahead=tread.LookaheadConfig(distance=0.5, min_distance=0.5,
-                                                                            max_distance=0.5))),
-    ]
     print("## Pursuit tracking\n")
     print(f"Paths: {', '.join(c['id'] for c in cases)}. Means over the paths; finish is the worst "
-          "(done time - trajectory duration). `python bench/bench_pursuit.py`\n")
+          "(done time - trajectory duration). Every controller gets the same information: either all "
+          f"are told the drive's lag ({lag} s: tread's pursuit as its time_lead, LTV and Ramsete as a "
+          "speed feedforward sampled that much later than the reference pose) or none is. "
+          "`python bench/bench_pursuit.py`\n")
     for use_offset in (False, True):
         title = "scenarios' initial offsets" if use_offset else "robot on the path at the start"
-        print(f"### Kinematic drive, 0.05 s wheel lag, dt 0.005 s; {title}\n")
-        print("| controller | RMS cross-track (cm) | max (cm) | final error (cm) | finish (s) | RMS / LTV |")
-        print("|---|---|---|---|---|---|")
-        ltv = [kinematic_run(c, tracking, wpilib_ltv, use_offset) for c in cases]
-        ltv_row, ltv_rms = row("WPILib LTVUnicycleController", ltv)
-        for name, make in variants:
-            print(row(name, [kinematic_run(c, tracking, make, use_offset) for c in cases], ltv_rms)[0])
-        print(ltv_row + "\n")
+        for lead in (lag, 0.0):
+            told = f"lead {lead} s for every controller" if lead else "no lead for any controller"
+            print(f"### Kinematic drive, {lag} s wheel lag, dt {tracking['dt']} s; {title}; {told}\n")
+            print("| controller | RMS cross-track (cm) | max (cm) | final error (cm) | finish (s) | RMS / LTV |")
+            print("|---|---|---|---|---|---|")
+            ltv = [kinematic_run(c, tracking, wpilib_peer("ltv", lead), use_offset) for c in cases]
+            ltv_row, ltv_rms = row("WPILib LTVUnicycleController (robotpy-wpimath)", ltv)
+            variants = [
+                ("tread feedforward pursuit, temporal (default)", tread_pursuit(time_lead=lead)),
+                ("tread feedforward pursuit, spatial", tread_pursuit(time_lead=lead, timing="spatial")),
+                ("tread classic adaptive pure pursuit", tread_pursuit(time_lead=lead, steering="pure")),
+                ("tread classic fixed 0.5 m pure pursuit", tread_pursuit(
+                    time_lead=lead, steering="pure",
+                    lookahead=tread.LookaheadConfig(distance=0.5, min_distance=0.5, max_distance=0.5))),
+                ("tread LtvUnicycle (C++, WPILib's equations)", tread_reference("ltv", lead)),
+                ("tread Ramsete (C++, b 2, zeta 0.7)", tread_reference("ramsete", lead)),
+                ("WPILib RamseteController (b 2, zeta 0.7)", wpilib_peer("ramsete", lead)),
+            ]
+            for name, make in variants:
+                print(row(name, [kinematic_run(c, tracking, make, use_offset) for c in cases], ltv_rms)[0])
+            print(ltv_row + "\n")
     print("### tread Follower on DrivetrainSim (FRC kitbot, model feedforward, kp 2, dt 0.01 s)\n")
     print("| pursuit | offsets | RMS cross-track (cm) | max (cm) | final error (cm) | finish (s) |")
     print("|---|---|---|---|---|---|")

@@ -8,11 +8,16 @@
     result.telemetry["true_x"]                    # numpy arrays, one entry per controller tick
 
 With controller=None, tread's Follower runs the whole tick in C++ (odometry, adaptive pure
-pursuit, per-wheel PID on the model feedforward). Any other controller is a callable
-``controller(t, pose_estimate, reference_state) -> (v, omega)`` or ``(v, omega, done)``: it gets
-the same robot, the same sensors, the same odometry and the same wheel-level control as tread's
-follower (per-wheel velocity PID with the same gains on the same feedforward), so a comparison
-measures the path follower alone.
+pursuit, per-wheel PID on the model feedforward). Any other controller runs in the same wheel
+loop, also in C++ (tread.run_tracking_loop: the Follower's odometry, wheel PIDF on the same
+feedforward, the same battery clamp, and the same true-path error metric), so a comparison
+measures the path follower alone:
+
+- a tread.ChassisTracker: tread.PursuitTracker(tread.PurePursuit(...)), or
+  tread.ReferenceTracker(path, trajectory, tread.LtvUnicycle(...) | tread.Ramsete(), time_lead=...);
+- a callable ``controller(t, pose_estimate, reference_state)`` returning a tread.ChassisCommand,
+  ``(v, omega)`` or ``(v, omega, done)``, called back from the C++ loop every tick. Without an
+  acceleration in the command, the wheel feedforward uses the change of the command over dt.
 """
 
 from __future__ import annotations
@@ -34,8 +39,9 @@ COMMON_COLUMNS = ("time", "true_x", "true_y", "true_heading", "x", "y", "heading
 
 @dataclasses.dataclass
 class SimResult:
-    """telemetry: dict of float64 numpy arrays, one entry per controller tick (see COMMON_COLUMNS;
-    tread's follower adds every TelemetryRecord field). summary: the tracking figures."""
+    """telemetry: dict of numpy arrays, one entry per controller tick (see COMMON_COLUMNS; tread's
+    follower adds every TelemetryRecord field, other controllers run_tracking_loop's columns).
+    summary: the tracking figures."""
 
     telemetry: dict[str, np.ndarray]
     summary: dict[str, float]
@@ -86,7 +92,8 @@ def simulate(plan, robot: Robot | None = None, controller: Callable | None = Non
              settle_time: float = 3.0, progress: Callable[[float], None] | None = None) -> SimResult:
     """Simulate following plan (a tread.Trajectory, or a tread.Path with constraints) with robot.
 
-    controller: None for tread's Follower, else a chassis-speed controller (see the module doc).
+    controller: None for tread's Follower, else a tread.ChassisTracker or a callable (see the
+    module doc).
     path: the geometry the cross-track error is measured against (default: the plan's path).
     initial_pose: where the robot really starts (default: the trajectory's start).
     max_time: stop after this long (default: duration + settle_time). progress(fraction) is
@@ -105,7 +112,7 @@ def simulate(plan, robot: Robot | None = None, controller: Callable | None = Non
     limit = max_time if max_time is not None else trajectory.duration + settle_time
     if controller is None:
         return _simulate_follower(path, trajectory, robot, dt, initial_pose, limit, progress)
-    return _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, limit, progress)
+    return _simulate_tracker(path, trajectory, controller, robot, dt, initial_pose, limit, progress)
 
 
 def _simulate_follower(path, trajectory, robot, dt, initial_pose, max_time, progress) -> SimResult:
@@ -136,47 +143,13 @@ def _simulate_follower(path, trajectory, robot, dt, initial_pose, max_time, prog
     return SimResult(telemetry, summarize(telemetry, trajectory, finish), path, trajectory)
 
 
-def _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, max_time, progress,
-                      stop_speed: float = 0.01) -> SimResult:
-    kinematics = _core.DifferentialKinematics(robot.track_width)
-    ff = _core.DifferentialFeedforward(**robot.feedforward_gains())
-    pids = [_core.Pid(kp=robot.wheel_kp, ki=robot.wheel_ki, kd=robot.wheel_kd) for _ in range(2)]
-    pose0, sim, readings = _start(robot, trajectory, initial_pose)
-    odometry = _core.EncoderOdometry(robot.track_width, pose=pose0, left_distance=readings.left_distance,
-                                     right_distance=readings.right_distance,
-                                     heading=readings.heading if robot.use_imu else None)
-    rows = []
-    t = 0.0
-    prev_v = prev_omega = 0.0
-    finish = None
-    ticks = int(math.ceil(max_time / dt))
-    for tick in range(ticks):
-        pose = odometry.update(readings.left_distance, readings.right_distance,
-                               readings.heading if robot.use_imu else None, dt=dt)
-        command = controller(t, pose, trajectory.sample(t))
-        v, omega = float(command[0]), float(command[1])
-        done = bool(command[2]) if len(command) > 2 else t >= trajectory.duration
-        a, alpha = (v - prev_v) / dt, (omega - prev_omega) / dt
-        prev_v, prev_omega = v, omega
-        wheels = kinematics.to_wheel_speeds(v, omega)
-        volts = ff.calculate(v, omega, a, alpha)
-        left = volts.left + pids[0].update(wheels.left, readings.left_velocity, dt)
-        right = volts.right + pids[1].update(wheels.right, readings.right_velocity, dt)
-        step = sim.step(left, right, dt)
-        truth = step.state.pose
-        readings = step.sensors
-        t += dt
-        cte = path.closest(truth.x, truth.y).cross_track_error
-        rows.append((t, truth.x, truth.y, truth.heading, pose.x, pose.y, pose.heading, v, omega, wheels.left,
-                     wheels.right, readings.left_velocity, readings.right_velocity, step.left_voltage,
-                     step.right_voltage, cte))
-        if progress and tick % 100 == 0:
-            progress(tick / ticks)
-        if done and max(abs(readings.left_velocity), abs(readings.right_velocity)) < stop_speed:
-            finish = t  # done and at rest
-            break
-    table = np.array(rows, dtype=np.float64)
-    telemetry = {name: np.ascontiguousarray(table[:, i]) for i, name in enumerate(COMMON_COLUMNS)}
+def _simulate_tracker(path, trajectory, controller, robot, dt, initial_pose, max_time, progress) -> SimResult:
+    pose, sim, _ = _start(robot, trajectory, initial_pose)
+    telemetry = _core.run_tracking_loop(controller, path, sim, follower_config(robot), dt, max_time,
+                                        trajectory=trajectory, use_imu=robot.use_imu)
+    telemetry["time"] = telemetry["sim_time"]
+    done = np.flatnonzero(telemetry["done"])
+    finish = float(telemetry["time"][done[0]]) if len(done) else None
     if progress:
         progress(1.0)
     return SimResult(telemetry, summarize(telemetry, trajectory, finish), path, trajectory)
