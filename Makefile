@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 JOBS ?= 2
 CMAKE_GEN := -G Ninja
 
-.PHONY: all demo test test-cpp test-asan test-python install embedded bench dev dev-test clean system
+.PHONY: all demo test test-cpp test-asan test-python install embedded bench bench-cpp dev dev-test clean system
 
 all: test
 
@@ -49,6 +49,10 @@ demo: install
 
 bench: install
 	$(PY) bench/run.py
+
+# C++ against C++ (WPILib's libwpimath.so, Ruckig from source): also part of make bench.
+bench-cpp: $(VENV)/.stamp
+	$(PY) bench/bench_cpp_peers.py
 
 # Cross-compile the core for the VEX V5 CPU and print its size.
 embedded:
