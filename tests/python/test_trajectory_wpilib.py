@@ -1,6 +1,7 @@
 """tread's trajectories on the reference paths, against the exact optimum and against WPILib's
 TrajectoryGenerator: total time vs the time-optimal bound for both, worst constraint violation at
-1 ms for both, measured on each library's true spline geometry (bench/trajectory_reference.py)."""
+1 ms for both, measured on each library's true spline geometry (bench/trajectory_reference.py).
+Only tread's figures are asserted; WPILib's are printed here and reported by bench/bench_trajectory.py."""
 
 import pathlib
 import sys
@@ -62,14 +63,3 @@ def test_tread_never_exceeds_a_limit_on_the_true_geometry(measurements):
         assert row["tread"]["worst"] < 1e-6, (name, row["tread"])
         assert row["tread"]["worst_reported"] < 1e-6, (name, row["tread"])
 
-
-def test_wpilib_is_near_optimal_but_exceeds_its_limits(measurements):
-    # The peer's own figures, measured the same way: close to its optimum in total time...
-    for name, row in measurements.items():
-        assert 0.995 < row["wpilib_ratio"] < 1.005, name
-    # ...but over its limits between states and on the true curve (curvature jumps at waypoints).
-    worst_true = max(row["wpilib"]["worst"] for row in measurements.values())
-    worst_reported = max(row["wpilib"]["worst_reported"] for row in measurements.values())
-    assert worst_reported > 1e-3
-    assert worst_true > 1e-2
-    assert max(row["tread"]["worst"] for row in measurements.values()) < worst_true * 1e-3
