@@ -1,3 +1,4 @@
 # Tests of the follow layer.
 target_sources(tread_tests PRIVATE
-  tests/cpp/follow/follower_test.cpp)
+  tests/cpp/follow/follower_test.cpp
+  tests/cpp/follow/tracking_loop_test.cpp)

@@ -1,4 +1,5 @@
 # Tests of the pursuit layer.
 target_sources(tread_tests PRIVATE
+  tests/cpp/pursuit/chassis_tracker_test.cpp
   tests/cpp/pursuit/path_cursor_test.cpp
   tests/cpp/pursuit/pure_pursuit_test.cpp)
