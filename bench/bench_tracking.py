@@ -2,14 +2,19 @@
 
     .venv/bin/python bench/bench_tracking.py [--quick]
 
-1. The 8 reference paths of tests/data/scenarios.json, each started from the scenarios'
-   initial offset, on tread.DrivetrainSim (FRC kitbot preset at the scenarios' 0.6 m track
-   width, exact model feedforward, per-wheel velocity PID kp 2 V/(m/s), encoder odometry with
-   IMU heading, controller period 5 ms). One tread trajectory per path is the reference for
-   every controller. Every controller gets the same wheel-level control (tread.simulate); the
-   tread Follower row runs the same pipeline in C++. Figures: RMS and max true cross-track error,
-   final position and heading error, finish time (done and at rest) minus the trajectory's
-   duration.
+1. The 8 reference paths of tests/data/scenarios.json, with and without the scenarios' initial
+   offsets, on tread.DrivetrainSim (FRC kitbot preset at the scenarios' 0.6 m track width, exact
+   model feedforward, per-wheel velocity PID kp 2 V/(m/s), encoder odometry with IMU heading,
+   controller period 5 ms). One tread trajectory per path is the reference for every controller.
+   Every controller runs in the same C++ wheel loop (tread.run_tracking_loop through
+   tread.simulate: the Follower's odometry, wheel PIDF and battery clamp) and is measured the same
+   way (the true pose's distance to the path, one search for all); the tread Follower row is the
+   Follower itself (the same loop with its own pursuit). tread's LTV and Ramsete are C++ to
+   WPILib's equations; WPILib's rows are robotpy-wpimath called back from the loop. Every
+   controller gets the same information: the trajectory's acceleration feedforward, and the
+   same lead (none here: the feedforward is the drive's exact model, tread's default time_lead is 0).
+   Figures: RMS and max true cross-track error, final position and heading error, finish time
+   (done) minus the trajectory's duration.
 2. The follower's cost per tick against path length (100 to 100,000 samples) beside one
    full-scan closest-point search (Path.closest) per tick, and closed-loop ticks per second.
 """
@@ -35,28 +40,25 @@ sys.path.insert(0, str(HERE.parent / "tests"))
 from data_dir import scenarios as reference_scenarios  # noqa: E402
 
 
-def pursuit_controller(path, trajectory, robot, dt, **fields):
-    """tread's PurePursuit as a chassis-speed controller (for the shared wheel-level loop)."""
+def pursuit_tracker(path, trajectory, robot, lead, **fields):
+    """tread's PurePursuit as a ChassisTracker (for the shared wheel loop)."""
     fields.setdefault("max_wheel_speed", robot.max_wheel_speed())
-    config = tread.PurePursuitConfig(track_width=robot.track_width, **fields)
-    pursuit = tread.PurePursuit(path, trajectory, config)
-
-    def command(t, pose, ref):
-        out = pursuit.update(pose, dt)
-        return out.v, out.omega, out.done
-
-    return command
+    config = tread.PurePursuitConfig(track_width=robot.track_width, time_lead=lead, **fields)
+    return tread.PursuitTracker(tread.PurePursuit(path, trajectory, config))
 
 
-def controllers(path, trajectory, robot, dt):
+def controllers(path, trajectory, robot, dt, lead):
     fixed = tread.LookaheadConfig(distance=0.5, speed_gain=0.0, min_distance=0.5, max_distance=0.5)
+    ltv = tread.LtvUnicycle(tread.LtvUnicycleConfig(dt=dt))
     return [
-        ("tread Follower (adaptive pure pursuit, C++ pipeline)", None),
-        ("tread adaptive pure pursuit", pursuit_controller(path, trajectory, robot, dt)),
+        ("tread Follower (adaptive pure pursuit)", None),
+        ("tread adaptive pure pursuit (PursuitTracker)", pursuit_tracker(path, trajectory, robot, lead)),
         ("tread classic fixed-lookahead pure pursuit (0.5 m)",
-         pursuit_controller(path, trajectory, robot, dt, steering="pure", lookahead=fixed)),
-        ("WPILib RamseteController (b 2, zeta 0.7)", peers.ramsete(2.0, 0.7)),
-        ("WPILib LTVUnicycleController", peers.ltv_unicycle(dt)),
+         pursuit_tracker(path, trajectory, robot, lead, steering="pure", lookahead=fixed)),
+        ("tread LtvUnicycle (C++, WPILib's equations)", tread.ReferenceTracker(path, trajectory, ltv, time_lead=lead)),
+        ("WPILib LTVUnicycleController (Python callback)", peers.ltv_unicycle(path, trajectory, dt, lead)),
+        ("tread Ramsete (C++, b 2, zeta 0.7)", tread.ReferenceTracker(path, trajectory, tread.Ramsete(), time_lead=lead)),
+        ("WPILib RamseteController (Python callback)", peers.ramsete(path, trajectory, lead)),
     ]
 
 
@@ -72,15 +74,16 @@ def tracking_table(scenarios, quick: bool, use_offsets: bool = True) -> str:
         start = trajectory.start_state.pose
         off = tracking["initial_offsets"][case["id"]] if use_offsets else (0.0, 0.0, 0.0)
         initial = tread.Pose2(start.x + off[0], start.y + off[1], start.heading + off[2])
-        for name, controller in controllers(path, trajectory, robot, dt):
+        for name, controller in controllers(path, trajectory, robot, dt, lead=0.0):
             r = tread.simulate(trajectory, robot, controller, dt, path=path, initial_pose=initial,
                                settle_time=tracking["settle_time_max"])
             results.setdefault(name, []).append(r.summary)
             per_path.append((case["id"], name, r.summary))
     start_text = "scenarios' initial offsets" if use_offsets else "robot on the path at the start"
-    lines = [f"## Path tracking in tread's simulator ({start_text}), same wheel-level control for everyone\n",
+    lines = [f"## Path tracking in tread's simulator ({start_text}), one C++ wheel loop for everyone\n",
              f"FRC kitbot preset, track width {tracking['track_width']} m, model feedforward, wheel kp "
-             f"{robot.wheel_kp} V/(m/s), dt {dt} s, {start_text}; means over "
+             f"{robot.wheel_kp} V/(m/s), dt {dt} s, {start_text}; every controller in the same C++ loop "
+             "with the same acceleration feedforward and no lead, the same true-path metric; means over "
              f"{len(per_path) // len(results)} paths (finish: worst). `python bench/bench_tracking.py`\n",
              "| controller | RMS cross-track (cm) | max cross-track (cm) | final position (cm) | "
              "final heading (deg) | finish - duration (s) |", "|---|---|---|---|---|---|"]
