@@ -75,7 +75,7 @@ def tracking_table(scenarios, quick: bool, use_offsets: bool = True) -> str:
         off = tracking["initial_offsets"][case["id"]] if use_offsets else (0.0, 0.0, 0.0)
         initial = tread.Pose2(start.x + off[0], start.y + off[1], start.heading + off[2])
         for name, controller in controllers(path, trajectory, robot, dt, lead=0.0):
-            r = tread.simulate(trajectory, robot, controller, dt, path=path, initial_pose=initial,
+            r = tread.simulate(trajectory, robot, controller, dt=dt, path=path, initial_pose=initial,
                                settle_time=tracking["settle_time_max"])
             results.setdefault(name, []).append(r.summary)
             per_path.append((case["id"], name, r.summary))

@@ -145,7 +145,7 @@ def _simulate_follower(path, trajectory, robot, dt, initial_pose, max_time, prog
 
 def _simulate_tracker(path, trajectory, controller, robot, dt, initial_pose, max_time, progress) -> SimResult:
     pose, sim, _ = _start(robot, trajectory, initial_pose)
-    telemetry = _core.run_tracking_loop(controller, path, sim, follower_config(robot), dt, max_time,
+    telemetry = _core.run_tracking_loop(controller, path, sim, follower_config(robot), dt=dt, max_time=max_time,
                                         trajectory=trajectory, use_imu=robot.use_imu)
     telemetry["time"] = telemetry["sim_time"]
     done = np.flatnonzero(telemetry["done"])

@@ -107,7 +107,7 @@ def test_every_tick_of_the_loop_commands_what_wpilibs_ltv_commands_for_that_pose
     sim, config = sim_and_config(trajectory)
     law = tread.LtvUnicycle(tread.LtvUnicycleConfig(dt=dt))
     tracker = tread.ReferenceTracker(path, trajectory, law, time_lead=lead)
-    out = tread.run_tracking_loop(tracker, path, sim, config, dt, trajectory.duration + 2.0)
+    out = tread.run_tracking_loop(tracker, path, sim, config, dt=dt, max_time=trajectory.duration + 2.0)
     theirs = LTVUnicycleController(dt)
     running = np.flatnonzero(~out["done"])
     assert len(running) > 100
@@ -131,7 +131,7 @@ def test_a_python_callable_runs_in_the_identical_loop(plan):
         return tread.ReferenceTracker(path, trajectory, tread.Ramsete(), time_lead=0.02)
 
     sim, config = sim_and_config(trajectory)
-    direct = tread.run_tracking_loop(make(), path, sim, config, dt, trajectory.duration + 2.0)
+    direct = tread.run_tracking_loop(make(), path, sim, config, dt=dt, max_time=trajectory.duration + 2.0)
     inner = make()
     seen = []
 
@@ -140,7 +140,7 @@ def test_a_python_callable_runs_in_the_identical_loop(plan):
         return inner.update(pose, t, dt=dt)
 
     sim, config = sim_and_config(trajectory)
-    called = tread.run_tracking_loop(controller, path, sim, config, dt, trajectory.duration + 2.0,
+    called = tread.run_tracking_loop(controller, path, sim, config, dt=dt, max_time=trajectory.duration + 2.0,
                                      trajectory=trajectory)
     assert set(direct) == set(called)
     for key in direct:
@@ -152,7 +152,7 @@ def test_a_callable_may_return_v_and_omega_and_its_errors_propagate(plan):
     path, trajectory = plan
     sim, config = sim_and_config(trajectory, offset=(0, 0, 0))
     out = tread.run_tracking_loop(lambda t, pose, ref: (ref.velocity, ref.angular_velocity), path, sim, config,
-                                  0.01, trajectory.duration + 1.0, trajectory=trajectory)
+                                  dt=0.01, max_time=trajectory.duration + 1.0, trajectory=trajectory)
     # Done at the trajectory's end; the acceleration feedforward is the command's change per tick.
     first_done = int(np.flatnonzero(out["done"])[0])
     assert out["time"][first_done] == pytest.approx(trajectory.duration, abs=0.011)
@@ -165,19 +165,20 @@ def test_a_callable_may_return_v_and_omega_and_its_errors_propagate(plan):
 
     sim, config = sim_and_config(trajectory)
     with pytest.raises(RuntimeError, match="controller failed"):
-        tread.run_tracking_loop(broken, path, sim, config, 0.01, 2.0, trajectory=trajectory)
+        tread.run_tracking_loop(broken, path, sim, config, dt=0.01, max_time=2.0, trajectory=trajectory)
     sim, config = sim_and_config(trajectory)
     with pytest.raises(TypeError, match="returns a ChassisCommand"):
-        tread.run_tracking_loop(lambda t, pose, ref: (1.0,), path, sim, config, 0.01, 2.0, trajectory=trajectory)
+        tread.run_tracking_loop(lambda t, pose, ref: (1.0,), path, sim, config, dt=0.01, max_time=2.0,
+                                trajectory=trajectory)
     with pytest.raises(TypeError, match="tracker must be"):
-        tread.run_tracking_loop(3, path, sim, config, 0.01, 2.0)
+        tread.run_tracking_loop(3, path, sim, config, dt=0.01, max_time=2.0)
 
 
 def test_simulate_runs_peers_in_the_same_loop_as_trackers(plan):
     path, trajectory = plan
     robot = tread.Robot.frc_kitbot(track_width=0.6)
     tracker = tread.ReferenceTracker(path, trajectory, tread.LtvUnicycle(tread.LtvUnicycleConfig(dt=0.01)))
-    ours = tread.simulate(trajectory, robot, tracker, 0.01, path=path)
+    ours = tread.simulate(trajectory, robot, tracker, dt=0.01, path=path)
     ltv = LTVUnicycleController(0.01)
 
     def wpilib(t, pose, ref):
@@ -185,7 +186,7 @@ def test_simulate_runs_peers_in_the_same_loop_as_trackers(plan):
                           ref.velocity, ref.angular_velocity)
         return s.vx, s.omega
 
-    theirs = tread.simulate(trajectory, robot, wpilib, 0.01, path=path)
+    theirs = tread.simulate(trajectory, robot, wpilib, dt=0.01, path=path)
     # The same law, with and without the planned acceleration feedforward: both track to a few mm.
     for result in (ours, theirs):
         assert result.summary["rms_cross_track_error"] < 0.01
