@@ -12,6 +12,7 @@
 #include "tread/control/feedforward.hpp"
 #include "tread/control/pid.hpp"
 #include "tread/follow/telemetry.hpp"
+#include "tread/follow/wheel_drive.hpp"
 #include "tread/odometry/encoder_odometry.hpp"
 #include "tread/path/path.hpp"
 #include "tread/pursuit/pure_pursuit.hpp"
@@ -71,6 +72,11 @@ struct FollowerConfig {
 
   /** Checks every field. @throws InvalidArgument naming the first bad field. */
   void validate() const;
+  /**
+   * The config as the wheel loop uses it: validated, every track width filled in, the wheel
+   * loops' output limits within ±battery_voltage. @throws InvalidArgument naming the field.
+   */
+  FollowerConfig normalized() const;
 };
 
 /** One tick of sensor readings. */
@@ -169,9 +175,7 @@ class Follower {
   FollowerConfig config_;
   PurePursuit pursuit_;
   EncoderOdometry odometry_;
-  DifferentialFeedforward feedforward_;
-  Pid left_pid_;
-  Pid right_pid_;
+  WheelDrive wheels_;
   TelemetryBuffer telemetry_;
   TelemetryRecord last_;
   double last_left_ = 0.0;    // m, last accepted encoder readings

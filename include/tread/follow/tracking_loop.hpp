@@ -15,6 +15,7 @@
 #include "tread/control/pid.hpp"
 #include "tread/follow/closed_loop.hpp"
 #include "tread/follow/follower.hpp"
+#include "tread/follow/wheel_drive.hpp"
 #include "tread/kinematics/differential_kinematics.hpp"
 #include "tread/odometry/encoder_odometry.hpp"
 #include "tread/path/path.hpp"
@@ -90,9 +91,7 @@ class TrackingLoop {
   FollowerConfig config_;
   EncoderOdometry odometry_;
   DifferentialKinematics kinematics_;
-  DifferentialFeedforward feedforward_;
-  Pid left_pid_;
-  Pid right_pid_;
+  WheelDrive wheels_;
   TrackingRecord last_;
   double time_ = 0.0;
   double last_left_ = 0.0;   // m, last accepted encoder readings

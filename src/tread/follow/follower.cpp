@@ -69,6 +69,8 @@ double finite_or(std::optional<double> value, double fallback) noexcept {
 
 }  // namespace
 
+FollowerConfig FollowerConfig::normalized() const { return tread::normalized(*this); }
+
 void FollowerConfig::validate() const {
   require_positive("track_width", track_width);
   PurePursuitConfig p = pursuit;
@@ -106,9 +108,7 @@ Follower::Follower(Path path, Trajectory trajectory, const FollowerConfig& confi
       odometry_((validate_readings(initial_readings), config_.odometry),
                 validated_pose(initial_pose, pursuit_.trajectory()), initial_readings.left_distance,
                 initial_readings.right_distance, initial_readings.heading),
-      feedforward_(config_.feedforward),
-      left_pid_(config_.wheel_pid, config_.wheel_pid_config),
-      right_pid_(config_.wheel_pid, config_.wheel_pid_config),
+      wheels_(config_.feedforward, config_.wheel_pid, config_.wheel_pid_config, config_.battery_voltage),
       telemetry_(config_.telemetry_capacity),
       last_left_(initial_readings.left_distance),
       last_right_(initial_readings.right_distance) {
@@ -150,34 +150,17 @@ const TelemetryRecord& Follower::update(const FollowerReadings& readings, double
 
   rec.pursuit = pursuit_.update(rec.odometry.pose, dt, rec.odometry.velocity_robot.x);
   const PursuitOutput& p = rec.pursuit;
-  double left = 0.0;
-  double right = 0.0;
-  if (p.done) {
-    left_pid_.reset();
-    right_pid_.reset();
-  } else {
-    const WheelVoltages ff = feedforward_.calculate_wheels(p.left_velocity, p.right_velocity,
-                                                           p.left_acceleration, p.right_acceleration);
-    rec.left_feedforward = ff.left;
-    rec.right_feedforward = ff.right;
-    left = left_pid_.update(p.left_velocity, rec.left_measured_velocity, dt, {.feedforward = ff.left});
-    right = right_pid_.update(p.right_velocity, rec.right_measured_velocity, dt,
-                              {.feedforward = ff.right});
-    rec.left_pid = left_pid_.terms();
-    rec.right_pid = right_pid_.terms();
-  }
-  // Never a NaN, never more than the battery.
-  const double limit = config_.battery_voltage;
-  const auto safe = [&](double volts) noexcept {
-    if (!std::isfinite(volts)) {
-      rec.voltage_limited = true;
-      return 0.0;
-    }
-    if (std::abs(volts) > limit) rec.voltage_limited = true;
-    return std::clamp(volts, -limit, limit);
-  };
-  rec.left_voltage = safe(left);
-  rec.right_voltage = safe(right);
+  const WheelDriveOutput w =
+      p.done ? wheels_.stop()
+             : wheels_.update(p.left_velocity, p.right_velocity, p.left_acceleration, p.right_acceleration,
+                              rec.left_measured_velocity, rec.right_measured_velocity, dt);
+  rec.left_feedforward = w.feedforward.left;
+  rec.right_feedforward = w.feedforward.right;
+  rec.left_pid = w.left_pid;
+  rec.right_pid = w.right_pid;
+  rec.left_voltage = w.left_voltage;
+  rec.right_voltage = w.right_voltage;
+  rec.voltage_limited = w.voltage_limited;
   last_ = rec;
   telemetry_.push(rec);
   return last_;

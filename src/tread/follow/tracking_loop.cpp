@@ -9,24 +9,6 @@
 namespace tread {
 namespace {
 
-// The config as the Follower normalizes it: every track width filled in, the wheel loops limited
-// to the battery.
-FollowerConfig normalized(const FollowerConfig& config) {
-  config.validate();
-  FollowerConfig c = config;
-  c.pursuit.track_width = c.track_width;
-  c.odometry.track_width = c.track_width;
-  c.feedforward.track_width = c.track_width;
-  c.wheel_pid_config.output_min = std::max(c.wheel_pid_config.output_min, -c.battery_voltage);
-  c.wheel_pid_config.output_max = std::min(c.wheel_pid_config.output_max, c.battery_voltage);
-  if (!(c.wheel_pid_config.output_max > c.wheel_pid_config.output_min)) {
-    throw_invalid("wheel_pid_config.output_max",
-                  "> output_min within ±battery_voltage (" + format_number(c.wheel_pid_config.output_min) + ")",
-                  c.wheel_pid_config.output_max);
-  }
-  return c;
-}
-
 const FollowerReadings& checked(const FollowerReadings& r) {
   require_finite("initial_readings.left_distance", r.left_distance);
   require_finite("initial_readings.right_distance", r.right_distance);
@@ -51,14 +33,12 @@ double finite_or_zero(double value) noexcept { return std::isfinite(value) ? val
 
 TrackingLoop::TrackingLoop(const FollowerConfig& config, const Pose2& initial_pose,
                            const FollowerReadings& initial_readings)
-    : config_(normalized(config)),
+    : config_(config.normalized()),
       odometry_(config_.odometry, Pose2::make(checked(initial_pose).x, initial_pose.y, initial_pose.heading),
                 checked(initial_readings).left_distance, initial_readings.right_distance,
                 initial_readings.heading),
       kinematics_(config_.track_width),
-      feedforward_(config_.feedforward),
-      left_pid_(config_.wheel_pid, config_.wheel_pid_config),
-      right_pid_(config_.wheel_pid, config_.wheel_pid_config),
+      wheels_(config_.feedforward, config_.wheel_pid, config_.wheel_pid_config, config_.battery_voltage),
       last_left_(initial_readings.left_distance),
       last_right_(initial_readings.right_distance) {
   last_.odometry = odometry_.output();
@@ -105,11 +85,9 @@ const TrackingRecord& TrackingLoop::update(ChassisTracker& tracker, const Follow
     rec.angular_acceleration = finite_or_zero(cmd.angular_acceleration.value_or((rec.omega - last_omega_) / dt));
   }
   time_ += dt;
-  double left = 0.0;
-  double right = 0.0;
+  WheelDriveOutput w;
   if (rec.done) {
-    left_pid_.reset();
-    right_pid_.reset();
+    w = wheels_.stop();
     rec.v = rec.omega = rec.acceleration = rec.angular_acceleration = 0.0;
   } else {
     const WheelSpeeds wheels = DifferentialKinematics::desaturate(kinematics_.to_wheel_speeds(rec.v, rec.omega),
@@ -119,27 +97,16 @@ const TrackingRecord& TrackingLoop::update(ChassisTracker& tracker, const Follow
     rec.right_target_velocity = wheels.right;
     rec.left_target_acceleration = rec.acceleration - rec.angular_acceleration * half;
     rec.right_target_acceleration = rec.acceleration + rec.angular_acceleration * half;
-    const WheelVoltages ff = feedforward_.calculate_wheels(wheels.left, wheels.right, rec.left_target_acceleration,
-                                                           rec.right_target_acceleration);
-    rec.left_feedforward = ff.left;
-    rec.right_feedforward = ff.right;
-    left = left_pid_.update(wheels.left, rec.left_measured_velocity, dt, {.feedforward = ff.left});
-    right = right_pid_.update(wheels.right, rec.right_measured_velocity, dt, {.feedforward = ff.right});
+    w = wheels_.update(wheels.left, wheels.right, rec.left_target_acceleration, rec.right_target_acceleration,
+                       rec.left_measured_velocity, rec.right_measured_velocity, dt);
   }
   last_v_ = rec.v;
   last_omega_ = rec.omega;
-  // Never a NaN, never more than the battery.
-  const double limit = config_.battery_voltage;
-  const auto safe = [&](double volts) noexcept {
-    if (!std::isfinite(volts)) {
-      rec.voltage_limited = true;
-      return 0.0;
-    }
-    if (std::abs(volts) > limit) rec.voltage_limited = true;
-    return std::clamp(volts, -limit, limit);
-  };
-  rec.left_voltage = safe(left);
-  rec.right_voltage = safe(right);
+  rec.left_feedforward = w.feedforward.left;
+  rec.right_feedforward = w.feedforward.right;
+  rec.left_voltage = w.left_voltage;
+  rec.right_voltage = w.right_voltage;
+  rec.voltage_limited = w.voltage_limited;
   last_ = rec;
   return last_;
 }
