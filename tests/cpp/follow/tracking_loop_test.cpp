@@ -188,3 +188,22 @@ TEST(TrackingLoop, RejectsBadSettingsNamingTheField) {
   EXPECT_EQ(tread::testing::message_of([&] { run_tracking_loop(t, s_curve(), sim, robot_config(), 0.0, 1.0); }),
             "dt must be finite and > 0, got 0");
 }
+
+TEST(WheelDrive, AddsThePidToTheFeedforwardClampsToTheBatteryAndNeverReturnsANan) {
+  const DifferentialFeedforwardConfig ff{.ks = 0.5, .kv_linear = 2.0, .ka_linear = 0.3, .kv_angular = 2.0,
+                                         .ka_angular = 0.3, .track_width = 0.6};
+  WheelDrive wheels(ff, {.kp = 2.0}, {}, 12.0);
+  const WheelDriveOutput out = wheels.update(1.0, 1.0, 0.0, 0.0, 0.8, 0.8, kDt);
+  EXPECT_DOUBLE_EQ(out.feedforward.left, 0.5 + 2.0);
+  EXPECT_DOUBLE_EQ(out.left_voltage, 0.5 + 2.0 + 2.0 * 0.2);
+  EXPECT_FALSE(out.voltage_limited);
+  const WheelDriveOutput high = wheels.update(10.0, -10.0, 0.0, 0.0, 0.0, 0.0, kDt);
+  EXPECT_EQ(high.left_voltage, 12.0);
+  EXPECT_EQ(high.right_voltage, -12.0);
+  EXPECT_TRUE(high.voltage_limited);
+  const WheelDriveOutput nan = wheels.update(std::nan(""), 1.0, 0.0, 0.0, 0.0, 0.0, kDt);
+  EXPECT_TRUE(std::isfinite(nan.left_voltage));
+  const WheelDriveOutput stopped = wheels.stop();
+  EXPECT_EQ(stopped.left_voltage, 0.0);
+  EXPECT_EQ(stopped.right_voltage, 0.0);
+}
