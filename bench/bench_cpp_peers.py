@@ -18,9 +18,11 @@ and runs it on the problems of tests/data/scenarios.json, every library in the s
   - PID: 1,000 updates, tread Pid::update against frc::PIDController::Calculate, per call;
   - S-curve: tread SCurveProfile construction against ruckig::Ruckig<1>::calculate with every
     input set, per problem.
-Per problem each call is timed as the best of 3 batches; the table gives the median (and the worst)
-over the problems or batches and the ratio peer / tread of the medians (and of the worst cases):
-above 1 means tread is faster. The other benchmarks' Python-call figures time the bindings; these
+Batches of tread and of the peer alternate, so a disturbance on a shared machine is as likely to
+hit either. Per problem the best of alternated batches of each (9 for profiles, 15 for
+trajectories; the least disturbed); odometry and PID: 21 rounds of best-of-3, per tick. The table gives the
+median (and the worst) over the problems or rounds and the ratio peer / tread of the medians (and
+of the worst cases): above 1 means tread is faster. The other benchmarks' Python-call figures time the bindings; these
 time the libraries.
 """
 

@@ -10,6 +10,8 @@
 //     max_centripetal_acceleration track_width max_wheel_speed
 //   trapezoid M, then per problem: start_pos start_vel goal_pos goal_vel max_velocity max_acceleration t_query
 //   scurve L, then per problem: p0 v0 a0 pf vf af max_velocity max_acceleration max_jerk
+// Profiles and trajectories: per problem, the best of alternated batches of each library (9 for
+// profiles, 15 for trajectories). Odometry and PID: 21 alternated rounds of best-of-3.
 // Output: one line per benchmark,
 //   row NAME TREAD_MEDIAN_S TREAD_WORST_S PEER_MEDIAN_S PEER_WORST_S COUNT MAX_RESULT_DIFFERENCE
 // (seconds per call; medians and worst over the problems or batches).
@@ -20,6 +22,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <frc/controller/PIDController.h>
@@ -56,6 +59,19 @@ double per_call(F&& f, int repeats) {
     best = std::min(best, elapsed.count() / repeats);
   }
   return best;
+}
+
+// Best per-call times of f and g, batches alternated (f, g, f, g ...) so that a disturbance on
+// the shared machine is as likely to hit either; each gets `rounds` x 3 batches.
+template <class F, class G>
+std::pair<double, double> interleaved(F&& f, G&& g, int repeats, int rounds = 3) {
+  double a = 1e300;
+  double b = 1e300;
+  for (int r = 0; r < rounds; ++r) {
+    a = std::min(a, per_call(f, repeats));
+    b = std::min(b, per_call(g, repeats));
+  }
+  return {a, b};
 }
 
 double median(std::vector<double> v) {
@@ -101,13 +117,9 @@ void bench_trajectories(const std::vector<PathCase>& cases, int scale) {
     };
     const auto run_wpilib = [&] { return frc::TrajectoryGenerator::GenerateTrajectory(waypoints, config).TotalTime().value(); };
     difference = std::max(difference, std::abs(run_tread() - run_wpilib()));
-    std::vector<double> t1, t2;
-    for (int round = 0; round < 5; ++round) {  // interleaved, so load changes hit both alike
-      t1.push_back(per_call(run_tread, 2 * scale));
-      t2.push_back(per_call(run_wpilib, 2 * scale));
-    }
-    ours.push_back(median(t1));
-    theirs.push_back(median(t2));
+    const auto [a, b] = interleaved(run_tread, run_wpilib, 2 * scale, 5);
+    ours.push_back(a);
+    theirs.push_back(b);
   }
   report("trajectory", ours, theirs, difference);
 }
@@ -134,8 +146,9 @@ void bench_trapezoids(const std::vector<TrapezoidCase>& cases, int scale) {
           .position.value();
     };
     difference = std::max(difference, std::abs(run_tread() - run_wpilib()));
-    ours.push_back(per_call(run_tread, 200 * scale));
-    theirs.push_back(per_call(run_wpilib, 200 * scale));
+    const auto [a, b] = interleaved(run_tread, run_wpilib, 100 * scale);
+    ours.push_back(a);
+    theirs.push_back(b);
   }
   report("trapezoid", ours, theirs, difference);
 }
@@ -253,8 +266,9 @@ void bench_scurves(const std::vector<SCurveCase>& cases, int scale) {
       return trajectory.get_duration();
     };
     difference = std::max(difference, std::abs(run_tread() - run_ruckig()));
-    ours.push_back(per_call(run_tread, 100 * scale));
-    theirs.push_back(per_call(run_ruckig, 100 * scale));
+    const auto [a, b] = interleaved(run_tread, run_ruckig, 50 * scale);
+    ours.push_back(a);
+    theirs.push_back(b);
   }
   report("scurve", ours, theirs, difference);
 }
