@@ -123,6 +123,7 @@ nb::dict tracking_arrays(const std::vector<TrackingSample>& samples) {
   using Flag = bool (*)(const TrackingSample&);
   const std::pair<const char*, Flag> flags[] = {
       {"voltage_limited", [](const TrackingSample& s) { return s.record.voltage_limited; }},
+      {"wheel_velocity_rejected", [](const TrackingSample& s) { return s.record.wheel_velocity_rejected; }},
       {"sensor_lost", [](const TrackingSample& s) { return s.record.sensor_lost; }},
       {"done", [](const TrackingSample& s) { return s.record.done; }},
   };

@@ -44,6 +44,8 @@ struct TrackingRecord {
   double left_voltage = 0.0;       ///< V, clamped, never NaN
   double right_voltage = 0.0;      ///< V
   bool voltage_limited = false;    ///< a voltage was clamped or was not finite (then 0 V)
+  /** A wheel-speed reading was not finite or beyond max_wheel_speed_reading: the encoders' speed was used. */
+  bool wheel_velocity_rejected = false;
   bool sensor_lost = false;        ///< odometry rejected more than max_rejected_readings in a row
   bool done = false;               ///< the tracker is done (or the sensors were lost): 0 V
 };
@@ -79,7 +81,8 @@ class TrackingLoop {
 
   /**
    * One tick. @param tracker asked for this tick's command (not once done).
-   * @param dt s since the last tick (finite and > 0, else the tick is rejected: voltages held).
+   * @param dt s since the last tick, within [kMinDt, kMaxDt] (tick.hpp), else the tick is
+   *        rejected: the odometry flags invalid_dt and the voltages are held.
    */
   const TrackingRecord& update(ChassisTracker& tracker, const FollowerReadings& readings, double dt) noexcept;
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "tread/error.hpp"
+#include "tread/tick.hpp"
 
 namespace tread {
 namespace {
@@ -21,10 +22,6 @@ const Pose2& checked(const Pose2& pose) {
   require_finite("initial_pose.y", pose.y);
   require_finite("initial_pose.heading", pose.heading);
   return pose;
-}
-
-double finite_or(std::optional<double> value, double fallback) noexcept {
-  return value && std::isfinite(*value) ? *value : fallback;
 }
 
 double finite_or_zero(double value) noexcept { return std::isfinite(value) ? value : 0.0; }
@@ -50,7 +47,7 @@ const TrackingRecord& TrackingLoop::update(ChassisTracker& tracker, const Follow
   rec.dt = dt;
   rec.time = time_;
   rec.odometry = odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
-  const bool good_dt = std::isfinite(dt) && dt > 0.0;
+  const bool good_dt = valid_dt(dt);
   if (rec.odometry.accepted()) {
     // Wheel speeds from the encoders (filtered), over the time since the last good reading.
     const double span = pending_dt_ + dt;
@@ -63,8 +60,15 @@ const TrackingRecord& TrackingLoop::update(ChassisTracker& tracker, const Follow
   } else if (good_dt) {
     pending_dt_ += dt;
   }
-  rec.left_measured_velocity = finite_or(readings.left_velocity, left_speed_);
-  rec.right_measured_velocity = finite_or(readings.right_velocity, right_speed_);
+  // A smart motor's speed is used when it is plausible; else the encoders' speed, flagged.
+  const auto wheel_speed = [&](std::optional<double> reading, double from_encoders) noexcept {
+    if (!reading) return from_encoders;
+    if (std::abs(*reading) <= config_.max_wheel_speed_reading) return *reading;  // false for NaN
+    rec.wheel_velocity_rejected = true;
+    return from_encoders;
+  };
+  rec.left_measured_velocity = wheel_speed(readings.left_velocity, left_speed_);
+  rec.right_measured_velocity = wheel_speed(readings.right_velocity, right_speed_);
   rec.sensor_lost = last_.sensor_lost || rec.odometry.consecutive_rejections > config_.max_rejected_readings;
   if (!good_dt) {  // nothing to integrate over: hold the last command
     rec.left_voltage = last_.left_voltage;
@@ -120,7 +124,8 @@ double TruePathError::update(Vec2 point) noexcept {
 std::vector<TrackingSample> run_tracking_loop(ChassisTracker& tracker, const Path& path, DrivetrainSim& sim,
                                               const FollowerConfig& config, double dt, double max_time,
                                               const ClosedLoopOptions& options) {
-  require_positive("dt", dt);
+  // Every tick of a dt outside tick.hpp's range would be rejected (as run_closed_loop says).
+  if (!valid_dt(dt)) throw_invalid("dt", "within [1e-6, 1] s (kMinDt, kMaxDt)", dt);
   require_positive("max_time", max_time);
   require_non_negative("settle_after_done", options.settle_after_done);
   require_non_negative("rest_speed", options.rest_speed);

@@ -186,7 +186,7 @@ TEST(TrackingLoop, RejectsBadSettingsNamingTheField) {
   ConstantTracker t({});
   DrivetrainSim sim(kRobot);
   EXPECT_EQ(tread::testing::message_of([&] { run_tracking_loop(t, s_curve(), sim, robot_config(), 0.0, 1.0); }),
-            "dt must be finite and > 0, got 0");
+            "dt must be within [1e-6, 1] s (kMinDt, kMaxDt), got 0");
 }
 
 TEST(WheelDrive, AddsThePidToTheFeedforwardClampsToTheBatteryAndNeverReturnsANan) {
