@@ -2,3 +2,4 @@
 target_sources(tread_tests PRIVATE
   tests/cpp/pursuit/path_cursor_test.cpp
   tests/cpp/pursuit/pure_pursuit_test.cpp)
+target_sources(tread_tests PRIVATE tests/cpp/pursuit/recovery_test.cpp)
