@@ -120,7 +120,7 @@ void bind_pursuit(nb::module_& m) {
       .def_ro("distance_to_goal", &PursuitOutput::distance_to_goal, "m")
       .def_ro("visited_segments", &PursuitOutput::visited_segments,
               "segments the closest-point search projected on this tick")
-      .def_ro("global_search", &PursuitOutput::global_search, "the whole path was searched this tick")
+      .def_ro("recovery_search", &PursuitOutput::recovery_search, "off the path: the bounded recovery window was searched this tick")
       .def_ro("limited", &PursuitOutput::limited, "a speed limit cut the speed this tick")
       .def_ro("input_rejected", &PursuitOutput::input_rejected, "the pose or dt was unusable")
       .def_ro("state", &PursuitOutput::state)

@@ -174,7 +174,7 @@ def test_closest_point_search_visits_the_same_segments_on_paths_of_100_to_100000
         counts = []
         for _ in range(40):
             out = pursuit.update(pose, 0.01)
-            assert not out.global_search
+            assert not out.recovery_search
             counts.append(out.visited_segments)
             pose = drive(pose, out, 0.01)
         worst[n] = max(counts)

@@ -6,6 +6,7 @@
  * lookahead point moving forward along the path at a per-tick cost independent of its length.
  */
 #include <cstddef>
+#include <limits>
 
 #include "tread/geometry/pose2.hpp"
 #include "tread/geometry/vec2.hpp"
@@ -53,27 +54,36 @@ struct LookaheadPoint {
 
 /** The closest point found by a PathCursor, and what finding it cost. */
 struct CursorClosest {
-  ClosestPoint closest;             ///< the nearest point (see Path::closest_forward)
+  ClosestPoint closest;             ///< the progress point (see PathCursor::closest)
   /**
-   * Path segments projected on this tick (the windowed search, plus size() - 1 after a global
-   * search): the measure of the per-tick cost.
+   * Path segments projected on this tick (the forward window, plus the recovery window on a
+   * recovery tick): the measure of the per-tick cost.
    */
   std::size_t visited_segments = 0;
-  /** The window lost the robot (farther than recovery_distance) and the whole path was searched. */
-  bool global_search = false;
+  /**
+   * The forward window found nothing within recovery_distance, so the recovery window around
+   * the progress was searched too (bounded: never the whole path).
+   */
+  bool recovery_search = false;
 };
 
 /**
- * The monotone state of a pursuit along its path: the segment index of the last closest point
- * and the arc length of the last lookahead point, neither of which moves backwards (the seed
- * paper's monotone arc-length assumption), except that a global search after the robot was
- * pushed off the path restarts both where it is now.
+ * The progress of a pursuit along its path: the point of the path the robot has driven to, and
+ * the arc length of the last lookahead point, which never moves backwards.
+ *
+ * The progress moves forward only over path the robot could have driven in one step: a point
+ * s meters along the path must satisfy s - s_p <= kMaxPathPerChord |P(s) - P(s_p)|, the path
+ * between it and the progress point P(s_p) nearly straight (docs/pursuit.md eq. 8). A route
+ * that comes back near itself (a hairpin, a figure-eight's crossing, an out-and-back on one
+ * line) has much more path between its two passes than their distance, so the progress never
+ * jumps to the later pass, however near the robot is to it; it gets there by driving.
  *
  * Per tick: closest() projects the robot on at most search_window / spacing + 1 segments ahead
- * of the last closest point (Path::closest_forward); lookahead() intersects the lookahead circle
- * with at most 3 L / spacing + 2 segments ahead of the closest point (the bounded
- * Path::circle_intersection). Neither cost grows with the path's length; only the recovery
- * search, which the robot triggers by leaving the path, does.
+ * of the progress (the monotone arc-length assumption of pure pursuit), and, when none of them
+ * is within recovery_distance (the robot was pushed off the path), also on the segments within
+ * recovery_window of the progress either way, where it may also move back. lookahead()
+ * intersects the lookahead circle with at most 3 L / spacing + 2 segments ahead of the closest
+ * point (the bounded Path::circle_intersection). No cost grows with the path's length.
  *
  * The cursor does not hold the path: every call takes it, and must be given the same one.
  * @code
@@ -86,16 +96,30 @@ struct CursorClosest {
 class PathCursor {
  public:
   /**
-   * @param search_window meters of path searched ahead of the last closest point, finite and > 0.
-   * @param recovery_distance a windowed closest point farther than this (m, > 0, inf: never)
-   *        triggers a search of the whole path.
-   * @throws InvalidArgument "search_window must be finite and > 0, got 0",
-   *         "recovery_distance must be > 0 (inf: never search globally), got 0".
+   * Most path per meter of chord that the progress may move forward over in one tick (eq. 8):
+   * 1.25 accepts a stretch that turns up to about 125° between its ends (a circular arc of
+   * angle φ is φ / (2 sin(φ/2)) times its chord) and rejects a U-turn (π/2 = 1.57 times) or any
+   * loop.
    */
-  PathCursor(double search_window, double recovery_distance);
+  static constexpr double kMaxPathPerChord = 1.25;
 
   /**
-   * The closest point of path to position, searched forward from the last one.
+   * @param search_window meters of path searched ahead of the progress per tick, finite and > 0.
+   * @param recovery_distance when the forward window has no point this near (m, > 0; inf:
+   *        never), the recovery window is searched too.
+   * @param recovery_window meters of path searched either side of the progress on a recovery
+   *        tick, finite and > 0.
+   * @throws InvalidArgument "search_window must be finite and > 0, got 0",
+   *         "recovery_distance must be > 0 (inf: never search the recovery window), got 0",
+   *         "recovery_window must be finite and > 0, got 0".
+   */
+  PathCursor(double search_window, double recovery_distance, double recovery_window = 1.0);
+
+  /**
+   * The new progress: the nearest point of path to position among those the progress may move
+   * to (eq. 8), in the forward window, or in the recovery window when the forward window has
+   * none within recovery_distance. Its distance is the robot's distance from where it should be
+   * on the route (never from another leg of it).
    * @param position m; a non-finite position returns the last closest segment's start unchanged
    *        (distance NaN) without moving the cursor.
    */
@@ -114,17 +138,32 @@ class PathCursor {
   /** Back to the start of the path. */
   void reset() noexcept;
 
-  /** Segment index of the last closest point. */
+  /** Segment index of the progress. */
   std::size_t index() const noexcept { return index_; }
+  /** Arc length of the progress, m. */
+  double progress() const noexcept { return progress_s_; }
   /** Arc length of the last lookahead point, m (negative before the first). */
   double lookahead_s() const noexcept { return lookahead_s_; }
   double search_window() const noexcept { return search_window_; }       ///< m
   double recovery_distance() const noexcept { return recovery_distance_; }  ///< m
+  double recovery_window() const noexcept { return recovery_window_; }  ///< m
 
  private:
+  struct Candidate {
+    std::size_t index = 0;  // segment
+    double squared = std::numeric_limits<double>::infinity();  // squared distance, m²
+  };
+  // The nearest point on segments [first, last] the progress may move to (eq. 8).
+  Candidate nearest_reachable(const Path& path, Vec2 position, std::size_t first,
+                              std::size_t last) const noexcept;
+
   double search_window_;
   double recovery_distance_;
+  double recovery_window_;
   std::size_t index_ = 0;
+  double progress_s_ = 0.0;
+  Vec2 progress_point_;   // P(progress_s_)
+  bool started_ = false;  // progress_point_ is set (the first closest() sets it to the start)
   double lookahead_s_ = -1.0;
   std::size_t lookahead_hint_ = 0;  // segment of the last lookahead search, to start the next from
 };

@@ -113,11 +113,22 @@ struct PurePursuitConfig {
    */
   double along_track_gain = 6.0;
 
-  /** Meters of path searched per tick ahead of the last closest point, finite and > 0. */
+  /** Meters of path searched per tick ahead of the progress (the closest point), finite and > 0. */
   double search_window = 0.5;
-  /** A windowed closest point farther than this triggers a whole-path search, m, > 0 (inf: never). */
+  /**
+   * When the forward window has no point this near (m, > 0; inf: never), the robot was pushed
+   * off the path: the recovery window is searched too (docs/pursuit.md, "Progress").
+   */
   double recovery_distance = 0.3;
-  /** |cross-track error| beyond this stops the motion with PursuitFault::off_path, m, > 0 (inf: never). */
+  /**
+   * Meters of path searched either side of the progress on a recovery tick, finite and > 0. The
+   * progress moves only over path the robot could have driven (eq. 8), never to another leg.
+   */
+  double recovery_window = 1.0;
+  /**
+   * The robot farther than this from its progress point (where it should be on the route, never
+   * another leg of it) stops the motion with PursuitFault::off_path, m, > 0 (inf: never).
+   */
   double max_deviation = 1.0;
   /** Ticks in a row with a rejected input before PursuitFault::invalid_input, >= 1. */
   std::uint32_t max_rejected_ticks = 10;
@@ -209,7 +220,7 @@ struct PursuitOutput {
   double heading_error = 0.0;
   double distance_to_goal = 0.0;      ///< straight-line distance to the goal, m
   std::size_t visited_segments = 0;   ///< segments the closest-point search projected on this tick
-  bool global_search = false;         ///< the window lost the robot; the whole path was searched
+  bool recovery_search = false;         ///< off the path: the bounded recovery window was searched
   bool limited = false;               ///< a speed limit or the rate limit cut the speed this tick
   bool input_rejected = false;        ///< the pose or dt was not usable; the last command is held
   PursuitState state = PursuitState::following;

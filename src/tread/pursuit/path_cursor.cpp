@@ -53,12 +53,46 @@ PathSample extended_sample(const Path& path, double s, std::size_t& hint) noexce
   return path.sample_at_distance(std::isnan(s) ? 0.0 : s, hint);
 }
 
-PathCursor::PathCursor(double search_window, double recovery_distance)
-    : search_window_(search_window), recovery_distance_(recovery_distance) {
+PathCursor::PathCursor(double search_window, double recovery_distance, double recovery_window)
+    : search_window_(search_window),
+      recovery_distance_(recovery_distance),
+      recovery_window_(recovery_window) {
   require_positive("search_window", search_window);
   if (!(recovery_distance > 0.0)) {
-    throw_invalid("recovery_distance", "> 0 (inf: never search globally)", recovery_distance);
+    throw_invalid("recovery_distance", "> 0 (inf: never search the recovery window)",
+                  recovery_distance);
   }
+  require_positive("recovery_window", recovery_window);
+}
+
+PathCursor::Candidate PathCursor::nearest_reachable(const Path& path, Vec2 position,
+                                                    std::size_t first, std::size_t last) const noexcept {
+  // docs/pursuit.md, "Progress" (eq. 8): a point P(s) ahead of the progress P(s_p) is a
+  // candidate only if the path between them is nearly straight, s - s_p <= k |P(s) - P(s_p)|:
+  // the robot can have driven it in one step. A route that comes back near itself has far more
+  // path between its two passes than the chord. Points behind the progress always are
+  // candidates: going back re-drives path, it never skips it.
+  const auto xs = path.x();
+  const auto ys = path.y();
+  const auto arc = path.s();
+  Candidate best{first, std::numeric_limits<double>::infinity()};
+  for (std::size_t i = first; i <= last; ++i) {
+    const Vec2 a{xs[i], ys[i]};
+    const Vec2 d = Vec2{xs[i + 1], ys[i + 1]} - a;
+    const double length_squared = d.squared_norm();
+    double t = length_squared > 0.0 ? (position - a).dot(d) / length_squared : 0.0;
+    if (!(t > 0.0)) t = 0.0;
+    if (t > 1.0) t = 1.0;
+    const Vec2 foot = a + d * t;
+    const double squared = (position - foot).squared_norm();
+    if (!(squared < best.squared)) continue;
+    const double s = arc[i] + t * (arc[i + 1] - arc[i]);
+    if (s > progress_s_ && s - progress_s_ > kMaxPathPerChord * distance(foot, progress_point_)) {
+      continue;
+    }
+    best = {i, squared};
+  }
+  return best;
 }
 
 CursorClosest PathCursor::closest(const Path& path, Vec2 position) noexcept {
@@ -70,24 +104,38 @@ CursorClosest PathCursor::closest(const Path& path, Vec2 position) noexcept {
     out.closest.cross_track_error = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
+  if (!started_) {
+    progress_point_ = path.sample(0).point();
+    started_ = true;
+  }
+  const auto arc = path.s();
   const std::size_t last = path.size() - 2;
   const std::size_t first = std::min(index_, last);
-  out.closest = path.closest_forward(position, first, search_window_,
-                                     std::numeric_limits<double>::infinity());
-  // The segments closest_forward projects on: first, then each next one whose start lies within
-  // the window (Path::closest_forward's contract).
-  const auto arc = path.s();
-  const double limit = arc[first] + search_window_;
-  const auto begin = arc.begin() + static_cast<std::ptrdiff_t>(first) + 1;
-  const auto stop = arc.begin() + static_cast<std::ptrdiff_t>(last) + 1;
-  out.visited_segments = 1 + static_cast<std::size_t>(std::lower_bound(begin, stop, limit) - begin);
-  if (out.closest.distance > recovery_distance_) {
-    out.closest = path.closest(position);
-    out.visited_segments += path.size() - 1;
-    out.global_search = true;
-    lookahead_s_ = -1.0;  // restart the lookahead where the robot is now
+  // The forward window: the segments that start within search_window of the progress's segment.
+  std::size_t end = first;
+  while (end < last && arc[end + 1] < arc[first] + search_window_) ++end;
+  out.visited_segments = end - first + 1;
+  Candidate best = nearest_reachable(path, position, first, end);
+  if (std::sqrt(best.squared) > recovery_distance_) {
+    // Off the path: the bounded recovery window, both ways around the progress (eq. 8 still
+    // applies ahead of it). Never the whole path: the nearest point of the whole path may be
+    // another leg of the route, one the robot has not driven to yet.
+    std::size_t begin = first;
+    while (begin > 0 && arc[begin] > progress_s_ - recovery_window_) --begin;
+    std::size_t stop = first;
+    while (stop < last && arc[stop + 1] < progress_s_ + recovery_window_) ++stop;
+    const Candidate wide = nearest_reachable(path, position, begin, stop);
+    out.visited_segments += stop - begin + 1;
+    out.recovery_search = true;
+    if (wide.squared < best.squared) best = wide;
   }
+  // The ClosestPoint of the chosen segment (one segment: a zero window).
+  out.closest = path.closest_forward(position, best.index, 0.0,
+                                     std::numeric_limits<double>::infinity());
+  if (out.closest.sample.s < progress_s_) lookahead_s_ = -1.0;  // restart the lookahead here
   index_ = out.closest.index;
+  progress_s_ = out.closest.sample.s;
+  progress_point_ = out.closest.sample.point();
   return out;
 }
 
@@ -138,6 +186,8 @@ LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double rad
 
 void PathCursor::reset() noexcept {
   index_ = 0;
+  progress_s_ = 0.0;
+  started_ = false;
   lookahead_s_ = -1.0;
   lookahead_hint_ = 0;
 }

@@ -47,8 +47,10 @@ void PurePursuitConfig::validate(std::string_view prefix) const {
   require_non_negative(p + "along_track_gain", along_track_gain);
   require_positive(p + "search_window", search_window);
   if (!(recovery_distance > 0.0)) {
-    throw_invalid(p + "recovery_distance", "> 0 (inf: never search globally)", recovery_distance);
+    throw_invalid(p + "recovery_distance", "> 0 (inf: never search the recovery window)",
+                  recovery_distance);
   }
+  require_positive(p + "recovery_window", recovery_window);
   if (!(max_deviation > 0.0)) throw_invalid(p + "max_deviation", "> 0 (inf: never)", max_deviation);
   if (max_rejected_ticks < 1) {
     throw_invalid(p + "max_rejected_ticks", ">= 1", static_cast<double>(max_rejected_ticks));
@@ -83,7 +85,7 @@ PurePursuit::PurePursuit(Path path, Trajectory trajectory, const PurePursuitConf
       trajectory_(std::move(trajectory)),
       config_(validated(config)),
       kinematics_(config_.track_width),
-      cursor_(config_.search_window, config_.recovery_distance),
+      cursor_(config_.search_window, config_.recovery_distance, config_.recovery_window),
       speed_limiter_(config_.max_velocity_rate),
       position_exit_(1.0, config_.settle_time),
       heading_exit_(config_.heading_tolerance, config_.settle_time),
@@ -176,7 +178,7 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   out.closest = closest;
   out.closest_index = found.closest.index;
   out.visited_segments = found.visited_segments;
-  out.global_search = found.global_search;
+  out.recovery_search = found.recovery_search;
   out.cross_track_error = found.closest.cross_track_error;
   out.heading_error = angle_difference(closest.heading, robot.heading);
   out.distance_to_goal = distance(goal_.translation(), position);
@@ -259,10 +261,14 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   out.lookahead_s = target.s;
   out.lookahead_source = target.source;
   const PathSample ahead = extended_sample(path_, closest.s + speed_for_lookahead * lead, ahead_hint_);
-  const double reference_curvature = following ? ahead.curvature : 0.0;
+  // Off the path (farther than recovery_distance from its progress point) the robot steers back
+  // to the path by pursuit alone: the planned curvature belongs to the path, not to the way back
+  // to it (docs/pursuit.md, "Progress").
+  const bool off_path = !(std::abs(out.cross_track_error) <= config_.recovery_distance);
+  const double reference_curvature = following && !off_path ? ahead.curvature : 0.0;
   const double pursuit_curvature = arc_curvature(robot, target.point);
   double kappa = pursuit_curvature;
-  if (config_.steering == SteeringLaw::feedforward) {
+  if (config_.steering == SteeringLaw::feedforward && !off_path) {
     kappa = reference_curvature + pursuit_curvature - arc_curvature(closest.pose(), target.point);
   }
 
@@ -337,7 +343,10 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   out.limited = std::abs(v_applied) < std::abs(wanted) - 1e-12;
   if (following) {
     a = out.limited ? (v_applied - last_speed_) / dt : planned_acceleration;
-    alpha = a * reference_curvature + v_applied * v_applied * ahead.dcurvature;
+    // The planned curvature's rate only while on the path (off it, the plan's curvature is not
+    // fed forward either, and its rate would command an angular acceleration the arc lacks).
+    const double reference_dcurvature = off_path ? 0.0 : ahead.dcurvature;
+    alpha = a * reference_curvature + v_applied * v_applied * reference_dcurvature;
   } else if (!turn_in_place) {
     // The settle law's own deceleration, so that wheel loops with a kA feedforward follow it.
     a = (v_applied - last_speed_) / dt;

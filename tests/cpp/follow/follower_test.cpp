@@ -362,7 +362,7 @@ TEST(FollowerFaults, RecoversWhenPushedAndStopsWhenPushedTooFar) {
     });
     if (shove < 1.0) {
       bool searched = false;
-      for (const TelemetryRecord& r : rig.records) searched = searched || r.pursuit.global_search;
+      for (const TelemetryRecord& r : rig.records) searched = searched || r.pursuit.recovery_search;
       EXPECT_TRUE(searched);
       EXPECT_EQ(rig.follower.exit_reason(), ExitReason::error_within_tolerance);
       EXPECT_LT(rig.final_error(), 0.01);

@@ -10,6 +10,7 @@
 
 #include "allocation_counter.hpp"
 #include "pursuit_test_support.hpp"
+#include "route_coverage.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/pursuit/lookahead.hpp"
 
@@ -116,7 +117,11 @@ TEST(PathCursor, RejectsBadSettingsWithTheirMessages) {
   EXPECT_EQ(message_of([] { PathCursor(kInf, 0.3); }),
             "search_window must be finite and > 0, got inf");
   EXPECT_EQ(message_of([] { PathCursor(0.5, kNan); }),
-            "recovery_distance must be > 0 (inf: never search globally), got nan");
+            "recovery_distance must be > 0 (inf: never search the recovery window), got nan");
+  EXPECT_EQ(message_of([] { PathCursor(0.5, 0.3, 0.0); }),
+            "recovery_window must be finite and > 0, got 0");
+  EXPECT_EQ(message_of([] { PathCursor(0.5, 0.3, kInf); }),
+            "recovery_window must be finite and > 0, got inf");
   EXPECT_EQ(message_of([] { PathCursor(0.5, kInf); }), "no exception");
 }
 
@@ -126,39 +131,93 @@ TEST(PathCursor, FindsTheClosestPointAndItsSide) {
   const auto c = cursor.closest(path, {0.2, 0.04});
   EXPECT_NEAR(c.closest.sample.s, 0.2, 1e-12);
   EXPECT_NEAR(c.closest.cross_track_error, 0.04, 1e-12);
-  EXPECT_FALSE(c.global_search);
+  EXPECT_FALSE(c.recovery_search);
   const auto right = cursor.closest(path, {0.3, -0.02});
   EXPECT_NEAR(right.closest.cross_track_error, -0.02, 1e-12);
 }
 
-TEST(PathCursor, ClosestPointNeverMovesBackwards) {
+TEST(PathCursor, ClosestPointNeverMovesBackwardsOnThePath) {
   const Path path = straight(5.0, 1001);
-  PathCursor cursor{0.5, 0.3};
+  PathCursor cursor{0.5, 0.3, 2.5};
   const auto ahead = cursor.closest(path, {2.0, 0.0});
-  // The window from 0 covers only 0.5 m, so the robot at 2 m is found by the global search.
-  EXPECT_TRUE(ahead.global_search);
+  // The window from 0 covers only 0.5 m, so the robot at 2 m is found in the recovery window
+  // (a straight path: its arc length equals the robot's way to it, eq. 8).
+  EXPECT_TRUE(ahead.recovery_search);
   EXPECT_NEAR(ahead.closest.sample.s, 2.0, 1e-12);
   const auto back = cursor.closest(path, {1.9, 0.0});
-  EXPECT_FALSE(back.global_search);
+  EXPECT_FALSE(back.recovery_search);
   EXPECT_GE(back.closest.sample.s, 2.0 - 0.005);  // at most the start of the segment held
   EXPECT_GE(back.closest.index, ahead.closest.index);
+  EXPECT_DOUBLE_EQ(cursor.progress(), back.closest.sample.s);
 }
 
-TEST(PathCursor, RecoversWithAGlobalSearchWhenPushedOffThePath) {
+TEST(PathCursor, PushedOffThePathItSearchesTheBoundedRecoveryWindow) {
   const Path path = straight(5.0, 1001);
   PathCursor cursor{0.5, 0.3};
   for (double x = 0.0; x < 3.0; x += 0.02) cursor.closest(path, {x, 0.0});
-  // Pushed back 1 m and 0.4 m sideways: farther than recovery_distance from the window.
+  // Pushed back 1 m and 0.4 m sideways: nothing within recovery_distance in either window, so
+  // the progress moves back to the nearest point the recovery window holds.
   const auto pushed = cursor.closest(path, {2.0, 0.4});
-  EXPECT_TRUE(pushed.global_search);
+  EXPECT_TRUE(pushed.recovery_search);
   EXPECT_NEAR(pushed.closest.sample.s, 2.0, 1e-12);
-  // The window (100 or 101 segments of 5 mm in 0.5 m, by rounding) plus the whole path.
-  EXPECT_GE(pushed.visited_segments, 100u + path.size() - 1);
-  EXPECT_LE(pushed.visited_segments, 101u + path.size() - 1);
+  EXPECT_NEAR(pushed.closest.cross_track_error, 0.4, 1e-12);
+  // The forward window (100 or 101 segments of 5 mm) plus 1 m either side (400 or 401): never
+  // the whole path.
+  EXPECT_GE(pushed.visited_segments, 100u + 400u);
+  EXPECT_LE(pushed.visited_segments, 101u + 401u);
   // And follows the path forward from there.
   const auto next = cursor.closest(path, {2.1, 0.3});
-  EXPECT_FALSE(next.global_search);
+  EXPECT_FALSE(next.recovery_search);
   EXPECT_NEAR(next.closest.sample.s, 2.1, 1e-12);
+}
+
+TEST(PathCursor, NeverJumpsToAnotherLegHoweverNearItIs) {
+  // A hairpin: legs 0.5 m apart. Beside the first leg at 1.25 m, 0.31 m toward the return leg
+  // (0.19 m from it): the progress stays on the first leg, and its distance is the 0.31 m.
+  const Path path = tread::pursuit_test::hairpin();
+  PathCursor cursor{0.5, 0.3};
+  for (double x = 0.0; x <= 1.25; x += 0.01) cursor.closest(path, {x, 0.0});
+  const auto shoved = cursor.closest(path, {1.25, 0.31});
+  EXPECT_TRUE(shoved.recovery_search);
+  EXPECT_NEAR(shoved.closest.sample.s, 1.25, 1e-9);
+  EXPECT_NEAR(shoved.closest.cross_track_error, 0.31, 1e-9);
+  // Even standing on the return leg (distance 0 there) the progress does not move to it.
+  for (int k = 0; k < 50; ++k) {
+    const auto on_return = cursor.closest(path, {1.25, 0.5});
+    EXPECT_LE(on_return.closest.sample.s, 1.25 + 1e-9);
+    EXPECT_NEAR(on_return.closest.distance, 0.5, 1e-9);
+  }
+  // Driving the first leg on (the robot back on it) moves the progress on, and through the turn.
+  for (double x = 1.25; x <= 3.0; x += 0.01) cursor.closest(path, {x, 0.0});
+  for (double phi = 0.0; phi <= tread::kPi; phi += 0.01) {
+    cursor.closest(path, {3.0 + 0.25 * std::sin(phi), 0.25 - 0.25 * std::cos(phi)});
+  }
+  EXPECT_NEAR(cursor.progress(), 3.0 + 0.25 * tread::kPi, 0.01);
+}
+
+TEST(PathCursor, FollowsACornerThatTheRobotCuts) {
+  // A right-angle polyline corner at (1, 0); the robot passes 5 cm inside it: the progress
+  // goes round the corner, a step at a time (from (0.95, 0) to (1, y) the path is 0.05 + y,
+  // the chord sqrt(0.05² + y²): within 1.25 times it once y > 0.08 m, eq. 8: the robot is then at most 0.09 m from it).
+  tread::PathSamples p;
+  for (int i = 0; i <= 200; ++i) {
+    const double s = 0.01 * i;
+    p.s.push_back(s);
+    p.x.push_back(std::min(s, 1.0));
+    p.y.push_back(std::max(0.0, s - 1.0));
+    p.heading.push_back(s < 1.0 ? 0.0 : tread::kPi / 2);
+    p.curvature.push_back(0.0);
+    p.dcurvature.push_back(0.0);
+  }
+  const Path path = Path::from_samples(p);
+  PathCursor cursor{0.5, 0.3};
+  for (double x = 0.0; x <= 0.95; x += 0.01) cursor.closest(path, {x, 0.0});
+  for (double y = 0.0; y <= 0.5; y += 0.01) {
+    const auto c = cursor.closest(path, {0.95, y});
+    EXPECT_FALSE(c.recovery_search);
+    EXPECT_LE(c.closest.distance, 0.0901);
+  }
+  EXPECT_NEAR(cursor.progress(), 1.5, 0.011);
 }
 
 TEST(PathCursor, NonFinitePositionLeavesTheCursorWhereItWas) {
@@ -183,7 +242,7 @@ TEST(PathCursor, VisitedSegmentsDoNotGrowWithPathLength) {
     const double travel = std::min(length, 0.5);
     for (double x = 0.0; x <= travel; x += 0.02) {
       const auto c = cursor.closest(path, {x, 0.05});
-      ASSERT_FALSE(c.global_search);
+      ASSERT_FALSE(c.recovery_search);
       worst = std::max(worst, c.visited_segments);
     }
     EXPECT_LE(worst, 101u) << n;

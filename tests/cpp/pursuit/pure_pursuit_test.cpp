@@ -93,7 +93,9 @@ TEST(PurePursuitConfig, RejectsBadFieldsWithTheirNames) {
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.search_window = kInf; }),
             "search_window must be finite and > 0, got inf");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.recovery_distance = 0.0; }),
-            "recovery_distance must be > 0 (inf: never search globally), got 0");
+            "recovery_distance must be > 0 (inf: never search the recovery window), got 0");
+  EXPECT_EQ(bad([](PurePursuitConfig& c) { c.recovery_window = -1.0; }),
+            "recovery_window must be finite and > 0, got -1");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_deviation = kNan; }),
             "max_deviation must be > 0 (inf: never), got nan");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_rejected_ticks = 0; }),
@@ -164,6 +166,9 @@ TEST(PurePursuit, OnACircleBothLawsCommandItsCurvature) {
   for (const SteeringLaw law : {SteeringLaw::pure, SteeringLaw::feedforward}) {
     PurePursuitConfig c = config();
     c.steering = law;
+    // The robot is put 2.4 m along at once: a quarter circle is nearly straight (1.11 times its
+    // chord, eq. 8), so the progress may move there, if the recovery window reaches it.
+    c.recovery_window = 3.0;
     PurePursuit pursuit(path, plan, c);
     pursuit.update({0.0, 0.0, 0.0}, kDt);
     // A robot on the circle, tangent to it, a quarter of the way round.
@@ -411,7 +416,7 @@ TEST(PurePursuit, RecoversWhenPushedWithinTheMaximumDeviation) {
   bool searched = false;
   for (int k = 0; k < 3000 && !pursuit.done(); ++k) {
     const PursuitOutput out = pursuit.update(pose, kDt);
-    searched = searched || out.global_search;
+    searched = searched || out.recovery_search;
     pose = drive(pose, out, kDt);
     if (k == 100) pose = Pose2::make(pose.x - 0.3, pose.y + 0.4, pose.heading);  // shoved
   }
@@ -502,7 +507,9 @@ TEST(PurePursuit, TimesOutWhenTheRobotNeverArrives) {
 TEST(PurePursuit, ARobotStoppedBesideTheGoalFinishesAsStopped) {
   const Path path = tread::pursuit_test::straight(2.0, 401);
   const Trajectory plan = Trajectory::generate(path, kLimits);
-  PurePursuit pursuit(path, plan, config());
+  PurePursuitConfig c = config();
+  c.recovery_window = 2.5;  // the robot is put 2 m along a straight path at once
+  PurePursuit pursuit(path, plan, c);
   PursuitOutput out;
   int ticks = 0;
   // Beside the goal, 3 cm to the left (beyond lateral_tolerance), not moving.
@@ -526,7 +533,7 @@ TEST(PurePursuit, ClosestPointSearchCostDoesNotGrowWithPathLength) {
     std::size_t most = 0;
     for (int k = 0; k < 40; ++k) {
       const PursuitOutput out = pursuit.update(pose, kDt);
-      ASSERT_FALSE(out.global_search);
+      ASSERT_FALSE(out.recovery_search);
       most = std::max(most, out.visited_segments);
       pose = drive(pose, out, kDt);
     }

@@ -158,8 +158,15 @@ void expect_whole_route_or_fault(const Path& path, const Outcome& o, double shov
     EXPECT_EQ(o.fault, PursuitFault::off_path) << describe(o);
     return;
   }
-  ASSERT_EQ(o.exit_reason, ExitReason::error_within_tolerance) << describe(o);
+  // Done without a fault: the whole route was passed near. A robot shoved sideways during its
+  // final approach may stop beside the goal (speed_below_threshold: a drive cannot close a
+  // lateral offset standing still), never short of it along the route.
   EXPECT_EQ(first_unvisited(path, o.log, pass), -1.0) << describe(o);
+  if (o.exit_reason == ExitReason::speed_below_threshold) {
+    EXPECT_LT(o.final_error, pass) << describe(o);
+    return;
+  }
+  ASSERT_EQ(o.exit_reason, ExitReason::error_within_tolerance) << describe(o);
   EXPECT_LT(o.final_error, 0.03) << describe(o);
 }
 
