@@ -48,6 +48,7 @@ demo: install
 	$(VENV)/bin/tread demo
 
 bench: install
+	@tools/ensure-system bench
 	$(PY) bench/run.py
 
 # Cross-compile the core for the VEX V5 CPU and print its size.

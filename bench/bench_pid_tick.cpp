@@ -1,7 +1,5 @@
 // Per-tick cost of tread::Pid::update in C++ (no Python): best of 7 runs of 200000 ticks.
-// Not part of the CMake build; compile it against a built library:
-//   g++ -std=c++20 -O2 -Iinclude bench/bench_pid_tick.cpp build/dev/libtread.a -o build/bench_pid_tick
-//   build/bench_pid_tick
+// Built and run by bench/bench_ticks.py (make bench), through bench/ticks/CMakeLists.txt.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -1,0 +1,16 @@
+# The C++ per-tick benchmarks (bench/bench_*_tick.cpp), built against the library from this
+# checkout by bench/bench_ticks.py (make bench). Separate from any other C++ benchmark project.
+cmake_minimum_required(VERSION 3.20)
+project(tread_tick_bench LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(TREAD_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+set(TREAD_BUILD_PYTHON OFF CACHE BOOL "" FORCE)
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. tread)
+foreach(name bench_follower_tick bench_pid_tick)
+  add_executable(tick_${name} ${CMAKE_CURRENT_SOURCE_DIR}/../${name}.cpp)
+  target_link_libraries(tick_${name} PRIVATE tread::tread)
+endforeach()
