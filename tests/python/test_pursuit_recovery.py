@@ -29,7 +29,7 @@ def test_a_hairpin_shoved_toward_its_return_leg_drives_the_u_turn():
         max_velocity=1.0, max_acceleration=2.0, max_centripetal_acceleration=2.0,
         track_width=0.5, max_wheel_speed=2.0))
     pursuit = tread.PurePursuit(path, plan, tread.PurePursuitConfig(track_width=0.5))
-    pose = plan.start_state().pose
+    pose = plan.start_state.pose
     progress, nearest_tip = [], math.inf
     for tick in range(int((plan.duration + 4.0) / 0.01)):
         if tick == 150:  # t = 1.5 s, 1.25 m along the first leg: 0.31 m to the left
