@@ -198,6 +198,29 @@ TEST(PursuitRecovery, HairpinShovedFromATenthToEightTenthsOfAMeterNeverSkips) {
   }
 }
 
+TEST(PursuitRecovery, HairpinWithSpatialTimingOrClassicPursuitNeverSkips) {
+  const Path path = tread::pursuit_test::hairpin();
+  for (const bool spatial : {true, false}) {
+    PurePursuitConfig config{.track_width = 0.5};
+    if (spatial) {
+      // Spatial timing never catches up: every delay adds to the finish time (docs/pursuit.md,
+      // "Timing"), so a robot shoved 0.8 m needs more than the default 2 s after the plan.
+      config.timing = tread::PursuitTiming::spatial;
+      config.settle_timeout = 5.0;
+    } else {
+      config.steering = tread::SteeringLaw::pure;
+    }
+    for (const double shove : {0.2, 0.31, 0.5, 0.8}) {
+      for (const double time : {1.5, 3.0, 4.5}) {
+        SCOPED_TRACE((spatial ? "spatial, shove " : "classic, shove ") + std::to_string(shove) +
+                     " m at " + std::to_string(time) + " s");
+        expect_whole_route_or_fault(path, run_pursuit(path, {time, shove}, config), shove);
+        expect_whole_route_or_fault(path, run_pursuit(path, {time, -shove}, config), shove);
+      }
+    }
+  }
+}
+
 TEST(PursuitRecovery, FigureEightShovedAtItsCrossingNeverSkipsALoop) {
   const Path path = tread::pursuit_test::figure_eight();
   const Trajectory plan = Trajectory::generate(path, kLimits);
