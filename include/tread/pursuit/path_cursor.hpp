@@ -102,6 +102,12 @@ class PathCursor {
    * loop.
    */
   static constexpr double kMaxPathPerChord = 1.25;
+  /**
+   * The same bound for the lookahead point (eq. 9): 1.5 accepts a crossing up to about 165°
+   * round a turn from the progress (a lookahead circle wider than a tight turn crosses it far
+   * round) and rejects one on a later pass of the route, which has turned at least 180° (π/2).
+   */
+  static constexpr double kMaxLookaheadPathPerChord = 1.5;
 
   /**
    * @param search_window meters of path searched ahead of the progress per tick, finite and > 0.
@@ -127,8 +133,9 @@ class PathCursor {
 
   /**
    * The lookahead point: the first crossing, at arc length >= max(closest_s, last lookahead s),
-   * of the circle (position, radius) with the path or its extension past the end; without a
-   * crossing, the point radius along the path from closest_s; never behind the last one.
+   * of the circle (position, radius) with the path or its extension past the end, if the path
+   * from closest_s to it turns less than a U-turn (eq. 9); otherwise the point
+   * radius along the path from closest_s; never behind the last one.
    * @param position circle center, m (the robot).
    * @param radius lookahead distance, m, > 0.
    * @param closest_s arc length of this tick's closest point, m.
@@ -153,6 +160,8 @@ class PathCursor {
     std::size_t index = 0;  // segment
     double squared = std::numeric_limits<double>::infinity();  // squared distance, m²
   };
+  // Whether a lookahead point is within eq. 8 of the path's point at closest_s.
+  bool reachable_from(const Path& path, double closest_s, const LookaheadPoint& point) const noexcept;
   // The nearest point on segments [first, last] the progress may move to (eq. 8).
   Candidate nearest_reachable(const Path& path, Vec2 position, std::size_t first,
                               std::size_t last) const noexcept;

@@ -67,11 +67,12 @@ PathCursor::PathCursor(double search_window, double recovery_distance, double re
 
 PathCursor::Candidate PathCursor::nearest_reachable(const Path& path, Vec2 position,
                                                     std::size_t first, std::size_t last) const noexcept {
-  // docs/pursuit.md, "Progress" (eq. 8): a point P(s) ahead of the progress P(s_p) is a
-  // candidate only if the path between them is nearly straight, s - s_p <= k |P(s) - P(s_p)|:
-  // the robot can have driven it in one step. A route that comes back near itself has far more
-  // path between its two passes than the chord. Points behind the progress always are
-  // candidates: going back re-drives path, it never skips it.
+  // docs/pursuit.md, "Progress" (eq. 8): a point P(s) is a candidate only if the path between
+  // it and the progress P(s_p) is nearly straight, |s - s_p| <= k |P(s) - P(s_p)|: the robot
+  // can have driven (or been pushed along) it in one step. A route that comes back near itself
+  // has far more path between its two passes than their distance, so the progress neither
+  // jumps ahead to a later pass nor back to an earlier one (which would make the robot drive
+  // that part again).
   const auto xs = path.x();
   const auto ys = path.y();
   const auto arc = path.s();
@@ -87,9 +88,7 @@ PathCursor::Candidate PathCursor::nearest_reachable(const Path& path, Vec2 posit
     const double squared = (position - foot).squared_norm();
     if (!(squared < best.squared)) continue;
     const double s = arc[i] + t * (arc[i + 1] - arc[i]);
-    if (s > progress_s_ && s - progress_s_ > kMaxPathPerChord * distance(foot, progress_point_)) {
-      continue;
-    }
+    if (std::abs(s - progress_s_) > kMaxPathPerChord * distance(foot, progress_point_)) continue;
     best = {i, squared};
   }
   return best;
@@ -132,11 +131,23 @@ CursorClosest PathCursor::closest(const Path& path, Vec2 position) noexcept {
   // The ClosestPoint of the chosen segment (one segment: a zero window).
   out.closest = path.closest_forward(position, best.index, 0.0,
                                      std::numeric_limits<double>::infinity());
-  if (out.closest.sample.s < progress_s_) lookahead_s_ = -1.0;  // restart the lookahead here
+  // Re-acquired behind the window (the robot was pushed back): the lookahead restarts there.
+  if (out.recovery_search && out.closest.index < first) lookahead_s_ = -1.0;
   index_ = out.closest.index;
   progress_s_ = out.closest.sample.s;
   progress_point_ = out.closest.sample.point();
   return out;
+}
+
+bool PathCursor::reachable_from(const Path& path, double closest_s,
+                                const LookaheadPoint& point) const noexcept {
+  // The lookahead point obeys eq. 8 too, with a looser bound (on the path, the crossing is a
+  // lookahead distance from the robot however tight the turn): a circle crossing on a later pass
+  // of the route (the return leg of a hairpin narrower than 3 L, say) is much farther along the
+  // path than it is from the progress point, and would steer the robot across the part between.
+  const Vec2 from = started_ && closest_s == progress_s_ ? progress_point_
+                                                         : path.sample_at_distance(closest_s).point();
+  return point.s - closest_s <= kMaxLookaheadPathPerChord * distance(point.point, from);
 }
 
 LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double radius,
@@ -153,6 +164,7 @@ LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double rad
       found = LookaheadPoint{hit->point(), hit->s, hit->heading, LookaheadSource::intersection};
     }
   }
+  if (found && !reachable_from(path, closest_s, *found)) found.reset();
   if (usable && !found && min_s + 3.0 * radius >= length) {
     // The extension E + t u (t >= 0) past the end: the exit crossing |E + t u - c| = r.
     const PathSample end = path.sample(path.size() - 1);
@@ -168,8 +180,10 @@ LookaheadPoint PathCursor::lookahead(const Path& path, Vec2 position, double rad
       }
     }
   }
+  if (found && !reachable_from(path, closest_s, *found)) found.reset();
   if (!found) {
-    // No crossing ahead: aim one lookahead along the path, never behind the last point.
+    // No crossing ahead (or only one across a bend the robot has not driven, eq. 8): aim one
+    // lookahead along the path, never behind the last point.
     const double step = usable ? radius : 0.0;
     double s = closest_s + step;
     LookaheadSource source = LookaheadSource::along_path;

@@ -150,9 +150,13 @@ Outcome run_follower(const Path& path, Shove shove) {
 // Drove the whole route (finished within tolerance, every sample passed near) or stopped with
 // off_path; and, either way, the progress never ran ahead of the driven part of the path.
 void expect_whole_route_or_fault(const Path& path, const Outcome& o, double shove) {
-  // A robot recovering from a shove of d m drives back diagonally: the path beside it is passed
-  // at up to about d. The parts a skip leaves out are meters away (the U-turn, the loop).
-  const double pass = std::max(0.4, std::abs(shove) + 0.1);
+  // A robot recovering from a shove of d m drives back diagonally, and may overshoot on a bend:
+  // the path beside it is passed at up to about d, or the robot's largest distance from the
+  // nearest point of the path (which is small beside another leg: a robot that drives the
+  // return leg instead of the U-turn never comes within 1.6 m of the U-turn). The parts a skip
+  // leaves out are meters away (the U-turn, the loop).
+  const double pass = std::max({0.4, std::abs(shove) + 0.1,
+                                tread::pursuit_test::largest_excursion(path, o.log) + 0.05});
   EXPECT_EQ(first_skip(path, o.log, pass, 0.05), "") << describe(o);
   if (o.state == PursuitState::fault) {
     EXPECT_EQ(o.fault, PursuitFault::off_path) << describe(o);
@@ -194,6 +198,27 @@ TEST(PursuitRecovery, HairpinShovedFromATenthToEightTenthsOfAMeterNeverSkips) {
       SCOPED_TRACE("shove " + std::to_string(shove) + " m at " + std::to_string(time) + " s");
       expect_whole_route_or_fault(path, run_pursuit(path, {time, shove}), shove);
       expect_whole_route_or_fault(path, run_pursuit(path, {time, -shove}), shove);
+    }
+  }
+}
+
+TEST(PursuitRecovery, NarrowHairpinWithinTheSearchWindowIsNotCut) {
+  // Legs 0.2 m apart: near the end of the first leg the return leg lies inside the 0.5 m
+  // forward window itself (3.36 m of path from 2.95 m), so even an ordinary windowed tick must
+  // not move the progress across; shoves from 0.05 m, within recovery_distance.
+  const Path path = tread::pursuit_test::hairpin(0.1);
+  const Trajectory plan = Trajectory::generate(path, kLimits);
+  const double end_of_leg = plan.time_at_distance(2.9);
+  for (const double shove : {0.05, 0.08, 0.11, 0.14, 0.2, 0.3}) {
+    for (const double time : {end_of_leg - 0.2, end_of_leg, end_of_leg + 0.05}) {
+      SCOPED_TRACE("shove " + std::to_string(shove) + " m at " + std::to_string(time) + " s");
+      const Outcome o = run_pursuit(path, {time, shove});
+      expect_whole_route_or_fault(path, o, shove);
+      if (o.state == PursuitState::fault) continue;
+      // The U-turn (its tip at x = 3.1) was driven, not cut across between the legs (x <= 3).
+      double farthest = -1e9;
+      for (const Vec2& p : o.log.robot) farthest = std::max(farthest, p.x);
+      EXPECT_GT(farthest, 3.07) << describe(o);
     }
   }
 }

@@ -83,8 +83,10 @@ class RouteBuilder {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/** 3 m out along +x, a left U-turn of radius 0.25 m, 3 m back (the legs are 0.5 m apart). */
-inline Path hairpin() { return RouteBuilder({0, 0, 0}).straight(3.0).turn(0.25, kPi).straight(3.0).path(); }
+/** 3 m out along +x, a left U-turn of radius 0.25 m, 3 m back (the legs are 2 radius apart). */
+inline Path hairpin(double radius = 0.25) {
+  return RouteBuilder({0, 0, 0}).straight(3.0).turn(radius, kPi).straight(3.0).path();
+}
 
 /**
  * A figure-eight of two 270° loops of radius r joined by two diagonals that cross at the origin
@@ -174,6 +176,19 @@ inline std::string first_skip(const Path& path, const RouteLog& log, double pass
     }
   }
   return {};
+}
+
+/** The robot's largest distance from the path's nearest sample over the run, m. */
+inline double largest_excursion(const Path& path, const RouteLog& log) {
+  const auto xs = path.x();
+  const auto ys = path.y();
+  double largest = 0.0;
+  for (const Vec2& p : log.robot) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < path.size(); ++i) nearest = std::min(nearest, std::hypot(p.x - xs[i], p.y - ys[i]));
+    largest = std::max(largest, nearest);
+  }
+  return largest;
 }
 
 /** The arc length of the first sample the robot never came within pass_distance of (-1: none). */
