@@ -116,9 +116,9 @@ CursorClosest PathCursor::closest(const Path& path, Vec2 position) noexcept {
   out.visited_segments = end - first + 1;
   Candidate best = nearest_reachable(path, position, first, end);
   if (std::sqrt(best.squared) > recovery_distance_) {
-    // Off the path: the bounded recovery window, both ways around the progress (eq. 8 still
-    // applies ahead of it). Never the whole path: the nearest point of the whole path may be
-    // another leg of the route, one the robot has not driven to yet.
+    // Off the path: the bounded recovery window, both ways around the progress (eq. 8 applies
+    // there too). Never the whole path: the nearest point of the whole path may be another leg
+    // of the route, one the robot has not driven to yet (or has driven already).
     std::size_t begin = first;
     while (begin > 0 && arc[begin] > progress_s_ - recovery_window_) --begin;
     std::size_t stop = first;
