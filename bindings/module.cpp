@@ -39,4 +39,5 @@ NB_MODULE(_core, m) {
   bind_follow(m);
   bind_sim(m);
   bind_sim_model(m);
+  bind_tracking(m);
 }
