@@ -50,6 +50,7 @@ demo: install
 	$(VENV)/bin/tread demo
 
 bench: install
+	@tools/ensure-system bench
 	$(PY) bench/run.py
 
 # C++ against C++ (WPILib's libwpimath.so, Ruckig from source): also part of make bench.
