@@ -1,17 +1,30 @@
 """The ``tread`` command: plan, plot and simulate routes from route files.
 
 Data goes to files or stdout, diagnostics to stderr. Exit status: 0 on success, 1 on bad input
-(``error: ...``), 2 on usage errors. ``--debug`` shows tracebacks.
+(one ``error: ...`` line naming the file and the field), 2 on usage errors. ``--debug`` shows
+tracebacks. A command writes its files together at the end (tread.io.Outputs): a failed command
+changes no file. Its work is bounded (the limits below and tread.route's; docs/formats.md).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import pathlib
 import re
 import sys
 
 from . import __version__
+
+DT_RANGE = (1e-4, 1.0)
+"""The range of --dt (plan: the files' sample period; sim: the controller period), s."""
+MAX_SAMPLES = 1_000_000
+"""Most samples in one trajectory file (plan) or ticks in one simulation (sim): duration / dt."""
+KNOT_SPACING_RANGE = (1e-3, 1e3)
+"""The range of import --knot-spacing, m."""
+FIELD_HEIGHT_RANGE = (1e-3, 1e3)
+"""The range of import --field-height, m."""
+_SETTLE_TIME = 3.0  # s simulated after the trajectory's end (tread.simulate's default)
 
 
 class CommandError(Exception):
@@ -26,10 +39,24 @@ def _note(message: str) -> None:
     print(message, file=sys.stderr)
 
 
+def _check_range(option: str, value: float | None, bounds: tuple[float, float], unit: str) -> None:
+    """CommandError unless value is None or finite and within bounds (inclusive)."""
+    lo, hi = bounds
+    if value is not None and not (math.isfinite(value) and lo <= value <= hi):
+        raise CommandError(f"{option} must be finite and in [{lo:g}, {hi:g}] {unit}, got {value:g}")
+
+
+def _check_count(where: str, duration: float, dt: float, what: str) -> None:
+    """CommandError if duration / dt exceeds MAX_SAMPLES (checked before the work is done)."""
+    count = duration / dt
+    if not count <= MAX_SAMPLES:
+        raise CommandError(f"{where}: {duration:.6g} s at --dt {dt:g} s is {count:.6g} {what}; at most "
+                           f"{MAX_SAMPLES} (use a larger --dt)")
+
+
 def _write_route_paths(route_file: pathlib.Path, out: pathlib.Path, fmt: str, only: str | None,
-                       plot: bool) -> list[pathlib.Path]:
-    """Build every path of a route file; write samples (and a plot). Returns the files written."""
-    from .io import atomic_save_figure, atomic_write_text
+                       plot: bool, outputs) -> list[pathlib.Path]:
+    """Build every path of a route file; stage samples (and a plot) in outputs. Returns the files."""
     from .path_export import path_to_csv, path_to_json
     from .route import load_route
 
@@ -41,21 +68,20 @@ def _write_route_paths(route_file: pathlib.Path, out: pathlib.Path, fmt: str, on
     for name, path in built.items():
         target = out / f"{stem}.{_safe_name(name)}.{fmt}"
         text = path_to_csv(path) if fmt == "csv" else path_to_json(path, name)
-        written.append(atomic_write_text(target, text))
+        written.append(outputs.write_text(target, text))
     if plot:
         from . import plot as plots
 
         unit = route.raw.get("units", {}).get("length", "m")
         fig = plots.plot_paths(built, title=f"{route_file.name}: paths colored by curvature", length_unit=unit)
-        written.append(atomic_save_figure(fig, out / f"{stem}.paths.png", dpi=110))
+        written.append(outputs.save_figure(fig, out / f"{stem}.paths.png", dpi=110))
         plots.close(fig)
     return written
 
 
 def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: list[str], only: str | None,
-                       dt: float, plot: bool) -> tuple[list[pathlib.Path], dict]:
-    """Plan every path of a route file; write trajectory files and a plot per path."""
-    from .io import atomic_save_figure, atomic_write_text
+                       dt: float, plot: bool, outputs) -> tuple[list[pathlib.Path], dict]:
+    """Plan every path of a route file; stage trajectory files and a plot per path in outputs."""
     from .route import load_route
     from .trajectory_export import to_csv, to_json, to_wpilib_json
 
@@ -66,6 +92,7 @@ def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: lis
     for spec in specs:  # plan everything before writing anything
         path = spec.build()
         planned[spec.name] = (path, spec.plan(path, track_width))
+        _check_count(spec.where, planned[spec.name][1].duration, dt, "samples")
     writers = {"csv": (".csv", lambda tr: to_csv(tr, dt)), "json": (".json", lambda tr: to_json(tr, dt)),
                "wpilib": (".wpilib.json", lambda tr: to_wpilib_json(tr, dt))}
     stem = _safe_name(route_file.stem)
@@ -74,7 +101,7 @@ def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: lis
         base = f"{stem}.{_safe_name(name)}"
         for fmt in formats:
             suffix, write = writers[fmt]
-            written.append(atomic_write_text(out / f"{base}.trajectory{suffix}", write(trajectory)))
+            written.append(outputs.write_text(out / f"{base}.trajectory{suffix}", write(trajectory)))
         if plot:
             import numpy as np
 
@@ -83,15 +110,20 @@ def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: lis
             samples = trajectory.sample_many(np.linspace(0.0, trajectory.duration, 800))
             fig = plots.plot_trajectory(samples, title=f"{route_file.name}: {name} "
                                         f"({trajectory.duration:.3f} s, {path.length:.3f} m)")
-            written.append(atomic_save_figure(fig, out / f"{base}.trajectory.png", dpi=100))
+            written.append(outputs.save_figure(fig, out / f"{base}.trajectory.png", dpi=100))
             plots.close(fig)
     return written, planned
 
 
 def _cmd_plan(args) -> int:
+    from .io import Outputs
+
+    _check_range("--dt", args.dt, DT_RANGE, "s")
     formats = args.format or ["csv", "json", "wpilib"]
-    written, planned = _write_route_plans(pathlib.Path(args.route), pathlib.Path(args.out), formats,
-                                          args.path, args.dt, not args.no_plot)
+    with Outputs() as outputs:
+        _, planned = _write_route_plans(pathlib.Path(args.route), pathlib.Path(args.out), formats,
+                                        args.path, args.dt, not args.no_plot, outputs)
+        written = outputs.commit()
     for name, (path, trajectory) in planned.items():
         _note(f"{name}: {path.length:.3f} m in {trajectory.duration:.3f} s")
     for file in written:
@@ -126,9 +158,8 @@ def _figures(summary: dict) -> str:
 
 
 def _simulate_route(route_file: pathlib.Path, out: pathlib.Path, only: str | None, dt: float,
-                    plot: bool) -> tuple[list[pathlib.Path], dict]:
-    """Plan and simulate every path of a route with its robot; write telemetry CSVs and plots."""
-    from .io import atomic_save_figure, atomic_write_text
+                    plot: bool, outputs) -> tuple[list[pathlib.Path], dict]:
+    """Plan and simulate every path of a route with its robot; stage telemetry CSVs and plots."""
     from .route import load_route
     from .simulate import simulate, telemetry_to_csv
 
@@ -139,36 +170,46 @@ def _simulate_route(route_file: pathlib.Path, out: pathlib.Path, only: str | Non
     for spec in specs:  # plan everything before simulating or writing anything
         path = spec.build()
         planned.append((spec, path, spec.plan(path, robot.track_width)))
+        _check_count(spec.where, planned[-1][2].duration + _SETTLE_TIME, dt, "ticks")
     stem = _safe_name(route_file.stem)
     written, summaries = [], {}
     for spec, path, trajectory in planned:
-        progress = _Progress(f"{route_file.stem}: {spec.name}")
-        result = simulate(trajectory, robot, None, dt, path=path, progress=progress)
+        progress = _Progress(f"{route_file.stem}: {spec.name}"[:60])
+        result = simulate(trajectory, robot, None, dt, path=path, progress=progress, settle_time=_SETTLE_TIME)
         progress.finish(_figures(result.summary))
         summaries[spec.name] = result.summary
         base = out / f"{stem}.{_safe_name(spec.name)}"
-        written.append(atomic_write_text(f"{base}.telemetry.csv", telemetry_to_csv(result.telemetry)))
+        written.append(outputs.write_text(f"{base}.telemetry.csv", telemetry_to_csv(result.telemetry)))
         if plot:
             from . import plot as plots
 
             fig = plots.plot_simulation(path, result.telemetry, title=f"{route_file.name}: {spec.name}: "
                                         f"RMS cross-track {100 * result.summary['rms_cross_track_error']:.2f} cm")
-            written.append(atomic_save_figure(fig, f"{base}.sim.png", dpi=100))
+            written.append(outputs.save_figure(fig, f"{base}.sim.png", dpi=100))
             plots.close(fig)
     return written, summaries
 
 
 def _cmd_sim(args) -> int:
-    written, _ = _simulate_route(pathlib.Path(args.route), pathlib.Path(args.out), args.path, args.dt,
-                                 not args.no_plot)
+    from .io import Outputs
+
+    _check_range("--dt", args.dt, DT_RANGE, "s")
+    with Outputs() as outputs:
+        _simulate_route(pathlib.Path(args.route), pathlib.Path(args.out), args.path, args.dt,
+                        not args.no_plot, outputs)
+        written = outputs.commit()
     for file in written:
         print(file)
     return 0
 
 
 def _cmd_path(args) -> int:
-    written = _write_route_paths(pathlib.Path(args.route), pathlib.Path(args.out), args.format,
-                                 args.path, not args.no_plot)
+    from .io import Outputs
+
+    with Outputs() as outputs:
+        _write_route_paths(pathlib.Path(args.route), pathlib.Path(args.out), args.format, args.path,
+                           not args.no_plot, outputs)
+        written = outputs.commit()
     for file in written:
         print(file)
     return 0
@@ -176,15 +217,18 @@ def _cmd_path(args) -> int:
 
 def _cmd_demo(args) -> int:
     """The whole chain on the built-in routes: paths, plans, simulations, plots, figures."""
+    from .io import Outputs
     from .route import builtin_routes
 
     out = pathlib.Path(args.out)
     rows = []
-    for name, file in builtin_routes().items():
-        _write_route_paths(file, out, "csv", None, True)
-        _write_route_plans(file, out, ["csv"], None, 0.01, True)
-        _, summaries = _simulate_route(file, out, None, 0.01, True)
-        rows += [(name, path, s) for path, s in summaries.items()]
+    with Outputs() as outputs:
+        for name, file in builtin_routes().items():
+            _write_route_paths(file, out, "csv", None, True, outputs)
+            _write_route_plans(file, out, ["csv"], None, 0.01, True, outputs)
+            _, summaries = _simulate_route(file, out, None, 0.01, True, outputs)
+            rows += [(name, path, s) for path, s in summaries.items()]
+        outputs.commit()
     print("| route | path | plan (s) | finish (s) | RMS cross-track (cm) | max (cm) | final (cm) |")
     print("|---|---|---|---|---|---|---|")
     for route, path, s in rows:
@@ -198,6 +242,8 @@ def _cmd_demo(args) -> int:
 def _cmd_import(args) -> int:
     from .importers import import_command
 
+    _check_range("--knot-spacing", args.knot_spacing, KNOT_SPACING_RANGE, "m")
+    _check_range("--field-height", args.field_height, FIELD_HEIGHT_RANGE, "m")
     text = import_command(args.file, args.out, field_height=args.field_height,
                           length_unit=args.length_unit, knot_spacing=args.knot_spacing)
     if args.out:
@@ -235,7 +281,7 @@ def _parser() -> argparse.ArgumentParser:
     plan.add_argument("--out", default="tread-out", help="output folder (default: tread-out)")
     plan.add_argument("--format", action="append", choices=("csv", "json", "wpilib"),
                       help="trajectory file format; repeat for several (default: all three)")
-    plan.add_argument("--dt", type=float, default=0.01, help="sample period of the files, s (default 0.01)")
+    plan.add_argument("--dt", type=float, default=0.01, help="sample period of the files, s, 1e-4 to 1 (default 0.01)")
     plan.add_argument("--path", help="only the path with this name")
     plan.add_argument("--no-plot", action="store_true", help="skip the PNGs")
     plan.set_defaults(run=_cmd_plan)
@@ -243,7 +289,7 @@ def _parser() -> argparse.ArgumentParser:
     sim = commands.add_parser("sim", help="plan and simulate a route file with its robot; write telemetry and plots")
     sim.add_argument("route", help="route file with constraints (and optionally a robot section)")
     sim.add_argument("--out", default="tread-out", help="output folder (default: tread-out)")
-    sim.add_argument("--dt", type=float, default=0.01, help="controller period, s (default 0.01)")
+    sim.add_argument("--dt", type=float, default=0.01, help="controller period, s, 1e-4 to 1 (default 0.01)")
     sim.add_argument("--path", help="only the path with this name")
     sim.add_argument("--no-plot", action="store_true", help="skip the PNGs")
     sim.set_defaults(run=_cmd_sim)
@@ -256,9 +302,10 @@ def _parser() -> argparse.ArgumentParser:
                               "to a route file")
     imp.add_argument("file", help="the other tool's path file (format detected from its content)")
     imp.add_argument("--out", help="route file to write (atomically); default: stdout")
-    imp.add_argument("--field-height", type=float, help="PathWeaver: field height (m) to flip y by")
+    imp.add_argument("--field-height", type=float, help="PathWeaver: field height (m, 0.001 to 1000) to flip y by")
     imp.add_argument("--length-unit", choices=("m", "ft", "in"), default="m", help="PathWeaver: its length unit")
-    imp.add_argument("--knot-spacing", type=float, help="Choreo: add trajectory samples as knots every this many m")
+    imp.add_argument("--knot-spacing", type=float, help="Choreo: add trajectory samples as knots every this many m "
+                     "(0.001 to 1000)")
     imp.set_defaults(run=_cmd_import)
 
     schema = commands.add_parser("schema", help="print the route file JSON Schema")
@@ -278,12 +325,28 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return args.run(args)
-    except (ValueError, KeyError, CommandError, OSError) as error:
+    except Exception as error:  # noqa: BLE001 -- every failure is one line unless --debug
         if args.debug:
             raise
-        message = error.args[0] if isinstance(error, KeyError) and error.args else error
-        print(f"error: {message}", file=sys.stderr)
+        print(f"error: {_describe_error(error, args)}", file=sys.stderr)
         return 1
+
+
+def _describe_error(error: Exception, args) -> str:
+    """One line for an error: the message of an expected one (it names the file and field), or
+    the kind of an unexpected one with the input it came from."""
+    from .route import _one_line
+
+    if isinstance(error, (ValueError, KeyError, CommandError)):
+        message = str(error.args[0]) if isinstance(error, KeyError) and error.args else str(error)
+    elif isinstance(error, OSError):
+        name = error.filename if error.filename is not None else ""
+        message = f"{name}: {error.strerror or error}" if name else str(error)
+    else:
+        source = getattr(args, "route", None) or getattr(args, "file", None) or f"tread {args.command}"
+        kind = "out of memory" if isinstance(error, MemoryError) else type(error).__name__
+        message = f"{source}: {kind}: {error} (an internal error; --debug shows the traceback)"
+    return _one_line(message, 500)
 
 
 if __name__ == "__main__":

@@ -18,11 +18,35 @@ FORMAT = "tread-route"
 VERSION = 1
 _SCHEMA_FILE = pathlib.Path(__file__).with_name("schemas") / "route.schema.json"
 _LENGTH_TO_M = {"m": 1.0, "in": 0.0254}
+
+# Limits on a route file (docs/formats.md, "Limits"). Each is checked in one pass over the input
+# before anything costlier (the schema, the builders) runs, so a file over a limit fails at once.
+MAX_FILE_BYTES = 8 * 2**20
+"""Largest route or robot file read, bytes (8 MiB)."""
+MAX_DEPTH = 32
+"""Deepest nesting of JSON arrays and objects (a route file needs 5)."""
+MAX_PATHS = 1000
+"""Most paths in one route file."""
+MAX_POINTS = 10_000
+"""Most waypoints, control points or points in one path."""
+MAX_TOTAL_POINTS = 100_000
+"""Most waypoints, control points and points in one file, all paths together."""
+_POINT_FIELDS = ("waypoints", "control_points", "points")
+_MAX_INTEGER_DIGITS = 19  # longer integers are read as floats (inf beyond a double's range)
 _ANGLE_TO_RAD = {"rad": 1.0, "deg": math.pi / 180.0}
 
 
 class RouteError(ValueError):
     """A route file that cannot be read, validated or built. The message names where."""
+
+
+def short(value: Any, limit: int = 60) -> str:
+    """repr(value), cut to about limit characters (saying how long it was) for an error message."""
+    text = repr(value)
+    if len(text) <= limit:
+        return text
+    size = f"{len(value)} characters" if isinstance(value, str) else f"{len(text)} characters as text"
+    return f"{text[:limit]}... ({size})"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -89,22 +113,28 @@ class Route:
         return self.robot().track_width if self.robot_config is not None else None
 
     def robot(self):
-        """The route's tread.Robot (the FRC kitbot preset when the file has no robot section)."""
+        """The route's tread.Robot (the FRC kitbot preset when the file has no robot section).
+        Raises RouteError naming the file and the field, also for a wheel_pid, feedforward or
+        follower value the follower's configuration rejects."""
         from .robot import Robot, robot_from_config
 
         if self.robot_config is None:
             return Robot.frc_kitbot()
+        where = f"{self.source}: robot"
         try:
-            return robot_from_config(self.robot_config, *self.robot_units, where=f"{self.source}: robot")
-        except ValueError as error:
-            raise RouteError(str(error)) from None
+            robot = robot_from_config(self.robot_config, *self.robot_units, where=where)
+        except (ValueError, TypeError, RuntimeError) as error:
+            raise RouteError(_one_line(str(error))) from None
+        _check_follower_config(robot, where)
+        return robot
 
     def path(self, name: str) -> PathSpec:
         """The path called name. Raises KeyError listing the names there are."""
         for spec in self.paths:
             if spec.name == name:
                 return spec
-        raise KeyError(f"no path named {name!r} in {self.source}; paths: {[p.name for p in self.paths]}")
+        names = short([p.name for p in self.paths], 200)
+        raise KeyError(f"{self.source}: no path named {short(name)}; paths: {names}")
 
     def build(self) -> "dict[str, _core.Path]":
         """Build every path, by name, in file order."""
@@ -114,6 +144,31 @@ class Route:
 def schema() -> dict[str, Any]:
     """The route file's JSON Schema."""
     return json.loads(_SCHEMA_FILE.read_text())
+
+
+def _one_line(text: str, limit: int = 400) -> str:
+    """text on one line, its middle cut beyond limit characters."""
+    text = " ".join(text.split())
+    if len(text) > limit:
+        text = f"{text[: limit // 2]} ... ({len(text) - limit} characters cut) ... {text[-limit // 2:]}"
+    return text
+
+
+def _check_follower_config(robot, where: str) -> None:
+    """Build the robot's follower configuration once, so a bad gain or follower override is
+    reported here with the file and section instead of when a simulation starts."""
+    from .simulate import follower_config
+
+    try:
+        follower_config(dataclasses.replace(robot, follower={})).validate()  # wheel_pid, feedforward
+    except (ValueError, TypeError, RuntimeError) as error:
+        raise RouteError(f"{where}: {_one_line(str(error))}") from None
+    for key, value in robot.follower.items():  # then each override alone, to name it
+        try:
+            follower_config(dataclasses.replace(robot, follower={key: value})).validate()
+        except (ValueError, TypeError, RuntimeError) as error:
+            raise RouteError(f"{where}.follower.{_one_line(str(key), 60)}: {short(value)} is not accepted: "
+                             f"{_one_line(str(error), 200)}") from None
 
 
 def _field(path_parts) -> str:
@@ -139,15 +194,53 @@ def _describe(errors, source: str) -> str:
     if error.validator == "additionalProperties" and error.schema.get("additionalProperties") is False:
         allowed = sorted(error.schema.get("properties", {}))
         unknown = sorted(set(error.instance) - set(allowed))
-        message = f"unknown field(s) {unknown}; allowed: {allowed}"
+        message = f"unknown field(s) {short(unknown, 200)}; allowed: {allowed}"
     else:
         message = error.message
-    return f"{source}: {_field(error.absolute_path)}: {message}"
+        echoed = repr(error.instance)
+        if len(echoed) > 80:  # jsonschema repeats the value: cut it
+            message = message.replace(echoed, short(error.instance))
+    return f"{source}: {_one_line(_field(error.absolute_path), 200)}: {_one_line(message)}"
+
+
+def _check_limits(document: Any, source: str) -> None:
+    """The size limits of a route document (MAX_PATHS, MAX_POINTS, MAX_TOTAL_POINTS), checked in
+    one pass before the schema, so an oversized file fails at once with the limit named."""
+    paths = document.get("paths") if isinstance(document, dict) else None
+    if not isinstance(paths, list):
+        return
+    if len(paths) > MAX_PATHS:
+        raise RouteError(f"{source}: paths: {len(paths)} paths; a route file holds at most {MAX_PATHS}")
+    total = 0
+    for index, raw in enumerate(paths):
+        for key in _POINT_FIELDS:
+            points = raw.get(key) if isinstance(raw, dict) else None
+            if isinstance(points, list):
+                if len(points) > MAX_POINTS:
+                    raise RouteError(f"{source}: paths[{index}].{key}: {len(points)} points; a path holds at "
+                                     f"most {MAX_POINTS}")
+                total += len(points)
+    if total > MAX_TOTAL_POINTS:
+        raise RouteError(f"{source}: paths: {total} points in all; a route file holds at most {MAX_TOTAL_POINTS}")
+
+
+def _too_deep(document: Any, limit: int) -> bool:
+    """True if arrays and objects nest deeper than limit (iterative: no recursion to run out of)."""
+    stack = [(document, 1)]
+    while stack:
+        value, depth = stack.pop()
+        if depth > limit:
+            return True
+        children = value.values() if isinstance(value, dict) else value
+        stack.extend((child, depth + 1) for child in children if isinstance(child, (dict, list)))
+    return False
 
 
 def _validate(document: Any, source: str, document_schema: dict[str, Any] | None = None) -> None:
     import jsonschema
 
+    if isinstance(document, (dict, list)) and _too_deep(document, MAX_DEPTH):
+        raise RouteError(f"{source}: arrays and objects nested deeper than {MAX_DEPTH} levels")
     validator = jsonschema.Draft202012Validator(document_schema or schema())
     errors = list(validator.iter_errors(document))
     if errors:
@@ -176,7 +269,10 @@ def _constraints_to_si(raw: dict[str, Any], to_m: float, to_rad: float) -> dict[
 
 
 def parse_route(document: Any, source: str = "<route>") -> Route:
-    """Validate a route document (already parsed JSON) and convert it to SI units."""
+    """Validate a route document (already parsed JSON) and convert it to SI units. Raises
+    RouteError naming the field, also for a document over the limits (MAX_PATHS, MAX_POINTS,
+    MAX_TOTAL_POINTS, MAX_DEPTH)."""
+    _check_limits(document, source)
     _validate(document, source)
     units = document.get("units", {})
     to_m = _LENGTH_TO_M[units.get("length", "m")]
@@ -185,9 +281,9 @@ def parse_route(document: Any, source: str = "<route>") -> Route:
     specs = []
     names = set()
     for index, raw in enumerate(document["paths"]):
-        where = f"{source}: paths[{index}] ({raw['name']!r})"
+        where = f"{source}: paths[{index}] ({short(raw['name'])})"
         if raw["name"] in names:
-            raise RouteError(f"{where}.name: duplicate path name {raw['name']!r}")
+            raise RouteError(f"{where}.name: duplicate path name {short(raw['name'])}")
         names.add(raw["name"])
         data: dict[str, Any] = {}
         if "spacing" in raw:
@@ -245,27 +341,49 @@ def _read_robot_file(name: str, source: str) -> tuple[dict[str, Any], tuple[floa
     base = pathlib.Path(source).parent if source != "<route>" else pathlib.Path.cwd()
     file = base / name
     try:
-        document = json.loads(file.read_text())
+        document = read_json(file)
     except OSError as error:
-        raise RouteError(f"{source}: robot: cannot read robot file {file}: {error.strerror or error}") from None
-    except json.JSONDecodeError as error:
-        raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
+        raise RouteError(f"{source}: robot: cannot read robot file {short(str(file), 200)}: "
+                         f"{error.strerror or error}") from None
     _validate(document, str(file), robot_file_schema())
     units = document.get("units", {})
     return document["robot"], (_LENGTH_TO_M[units.get("length", "m")], _ANGLE_TO_RAD[units.get("angle", "rad")])
+
+
+def _parse_int(text: str):
+    # An integer too long for a 64-bit value is read as a float (inf beyond a double's range,
+    # which the finiteness checks then name), never as a huge int that overflows later.
+    return int(text) if len(text.lstrip("-")) <= _MAX_INTEGER_DIGITS else float(text)
+
+
+def read_json(file: str | pathlib.Path) -> Any:
+    """Parse a JSON file of at most MAX_FILE_BYTES of UTF-8. Raises OSError when it cannot be
+    read, RouteError naming the file (and the line and column) for anything else."""
+    file = pathlib.Path(file)
+    with open(file, "rb") as handle:
+        data = handle.read(MAX_FILE_BYTES + 1)
+    if len(data) > MAX_FILE_BYTES:
+        raise RouteError(f"{file}: larger than {MAX_FILE_BYTES} bytes (the limit for a route or robot file)")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise RouteError(f"{file}: not UTF-8 text (byte {error.start} is 0x{data[error.start]:02x}); "
+                         "route files are UTF-8 JSON") from None
+    try:
+        return json.loads(text, parse_int=_parse_int)
+    except json.JSONDecodeError as error:
+        raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
+    except RecursionError:
+        raise RouteError(f"{file}: invalid JSON: arrays and objects nested deeper than {MAX_DEPTH} levels") from None
 
 
 def load_route(file: str | pathlib.Path) -> Route:
     """Read, validate and convert a route file. Raises RouteError with the file and field."""
     file = pathlib.Path(file)
     try:
-        text = file.read_text()
+        document = read_json(file)
     except OSError as error:
-        raise RouteError(f"{file}: cannot read: {error.strerror or error}") from None
-    try:
-        document = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
+        raise RouteError(f"{short(str(file), 200)}: cannot read: {error.strerror or error}") from None
     return parse_route(document, str(file))
 
 
