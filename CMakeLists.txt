@@ -6,6 +6,7 @@ project(tread VERSION 0.1.0 LANGUAGES CXX)
 option(TREAD_BUILD_TESTS "Build the GoogleTest suite" OFF)
 option(TREAD_BUILD_PYTHON "Build the nanobind module tread._core" OFF)
 option(TREAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TREAD_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang; see make fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -83,6 +84,10 @@ if(TREAD_BUILD_PYTHON)
       COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/python/tread ${dev_pkg}
       DEPENDS _core)
   endif()
+endif()
+
+if(TREAD_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(CMAKE_CROSSCOMPILING)

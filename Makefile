@@ -6,7 +6,8 @@ PY := $(VENV)/bin/python
 JOBS ?= 2
 CMAKE_GEN := -G Ninja
 
-.PHONY: all demo test test-cpp test-asan test-python install embedded bench dev dev-test clean system
+.PHONY: all demo test test-cpp test-asan test-python install embedded bench dev dev-test clean system \
+	fuzz fuzz-short fuzz-build
 
 all: test
 
@@ -41,8 +42,33 @@ install: $(VENV)/.stamp
 test-python: install
 	$(PY) -m pytest -q tests/python
 
+# --- Fuzzing (docs/reliability.md) ---------------------------------------------------------------
+# libFuzzer harnesses in fuzz/ (clang, -fsanitize=fuzzer,address,undefined) and the Hypothesis
+# fuzz tests in tests/python/test_fuzz_*.py. `make test` runs a short deterministic pass of both
+# (fixed seeds and run counts); `make fuzz` the long one: FUZZ_SECONDS per harness, FUZZ_EXAMPLES
+# Hypothesis examples per test.
+FUZZ_SECONDS ?= 600
+FUZZ_EXAMPLES ?= 20000
+FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
+  -Wno-error=unused-const-variable
+
+build/fuzz/build.ninja: CMakeLists.txt fuzz/CMakeLists.txt
+	@tools/ensure-system fuzz
+	cmake -S . -B build/fuzz $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" -DTREAD_BUILD_FUZZERS=ON
+
+fuzz-build: build/fuzz/build.ninja
+	cmake --build build/fuzz -j $(JOBS)
+
+fuzz-short: fuzz-build
+	fuzz/run short
+
+fuzz: fuzz-build install
+	fuzz/run long $(FUZZ_SECONDS)
+	TREAD_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) nice -n 10 $(PY) -m pytest -q tests/python -k fuzz -p no:cacheprovider
+
 # --- Main entry points -------------------------------------------------------------------------
-test: test-cpp test-asan test-python
+test: test-cpp test-asan test-python fuzz-short
 
 demo: install
 	$(VENV)/bin/tread demo
