@@ -82,7 +82,7 @@ def test_json_nested_2000_deep_is_an_error_not_a_recursion_error(tmp_path):
 
 def test_a_wrong_type_in_the_follower_section_names_the_field(tmp_path):
     # was: TypeError from the bindings with a traceback
-    robot = {"follower": {"lookahead_distance": "far"}}
+    robot = {"follower": {"along_track_gain": "far"}}
     text = route_text([QUINTIC], constraints=LIMITS, robot=robot)
     status, _, err = tread("sim", str(write(tmp_path, text)), "--out", str(tmp_path / "out"), "--no-plot")
     assert_one_line_error(status, err, "r.json", "robot", "follower")

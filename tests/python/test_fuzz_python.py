@@ -103,7 +103,7 @@ BASE_ROUTE = {
     "format": "tread-route", "version": 1, "units": {"length": "m", "angle": "rad"},
     "constraints": {"max_velocity": 2.0, "max_acceleration": 2.0, "track_width": 0.5, "max_wheel_speed": 2.5},
     "robot": {"preset": "frc_kitbot", "drivetrain": {"mass": 50.0}, "wheel_pid": {"kp": 2.0},
-              "follower": {"lookahead_distance": 0.3}},
+              "follower": {"along_track_gain": 5.0}},
     "paths": [{"name": "a", "builder": "quintic", "waypoints": [[0, 0, 0], [2, 1, 0]]},
               {"name": "b", "builder": "bezier", "control_points": [[0, 0], [1, 0], [1, 1], [2, 1]]},
               {"name": "c", "builder": "smoothed", "points": [[0, 0], [1, 0], [2, 1]], "spacing": 0.2}],
