@@ -49,6 +49,7 @@ test-python: install
 # Hypothesis examples per test.
 FUZZ_SECONDS ?= 600
 FUZZ_EXAMPLES ?= 20000
+# (clang warns of an unused constant in the core that gcc does not: a warning there, not an error)
 FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
   -Wno-error=unused-const-variable
 
@@ -63,9 +64,11 @@ fuzz-build: build/fuzz/build.ninja
 fuzz-short: fuzz-build
 	fuzz/run short
 
+# Both campaigns run even when the first one has findings; the target fails if either had any.
 fuzz: fuzz-build install
-	fuzz/run long $(FUZZ_SECONDS)
-	TREAD_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) nice -n 10 $(PY) -m pytest -q tests/python -k fuzz -p no:cacheprovider
+	status=0; fuzz/run long $(FUZZ_SECONDS) || status=1; \
+	TREAD_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) nice -n 10 $(PY) -m pytest -q -p no:cacheprovider \
+	  tests/python/test_fuzz_python.py || status=1; exit $$status
 
 # --- Main entry points -------------------------------------------------------------------------
 test: test-cpp test-asan test-python fuzz-short

@@ -78,9 +78,16 @@ void fuzz_sim(Numbers& in) {
   if (in.flag()) sensors.encoder_ticks_per_revolution = in.mostly(100.0, 4096.0);
   if (in.flag()) sensors.imu_heading_noise = in.mostly(0.0, 0.01);
   std::optional<DrivetrainSim> sim;
-  if (!fuzz::plans([&] { sim.emplace(params, sensors, Pose2{in.finite(), in.finite(), in.finite()}); })) return;
+  const Pose2 start{in.finite(), in.finite(), in.finite()};
+  fuzz::note("mass", params.mass), fuzz::note("wheel_radius", params.wheel_radius);
+  fuzz::note("track_width", params.track_width), fuzz::note("ticks_per_rev", sensors.encoder_ticks_per_revolution);
+  fuzz::note("imu_heading_noise", sensors.imu_heading_noise), fuzz::note("start.x", start.x);
+  fuzz::note("start.y", start.y), fuzz::note("start.heading", start.heading);
+  if (!fuzz::plans([&] { sim.emplace(params, sensors, start); })) return;
   for (int k = 0; k < 64 && !in.empty(); ++k) {
-    const SimStepResult r = sim->step(in.any(), in.any(), in.flag() ? 0.01 : in.mostly(1e-4, 0.1));
+    const double left = in.any(), right = in.any(), dt = in.flag() ? 0.01 : in.mostly(1e-4, 0.1);
+    fuzz::note("step: left", left), fuzz::note("right", right), fuzz::note("dt", dt);
+    const SimStepResult r = sim->step(left, right, dt);
     const DrivetrainState& s = r.state;
     if (!fuzz::all_finite({s.pose.x, s.pose.y, s.pose.heading, s.velocity, s.angular_velocity, r.left_voltage,
                            r.right_voltage, r.sensors.left_distance, r.sensors.right_distance, r.sensors.heading})) {

@@ -151,7 +151,7 @@ REAL_FILES = sorted(p for p in REAL.rglob("*") if p.is_file() and p.suffix in ("
 def mutated_file(draw):
     file = draw(st.sampled_from(REAL_FILES))
     data = file.read_bytes()
-    if file.suffix in (".path", ".traj") and draw(st.booleans()):
+    if data.lstrip().startswith(b"{") and draw(st.booleans()):  # JSON formats: mutate a field
         return file.name, json.dumps(draw(mutated(json.loads(data)))).encode()
     start = draw(st.integers(0, max(0, len(data) - 1)))
     length = draw(st.integers(0, 64))
