@@ -337,15 +337,18 @@ def _describe_error(error: Exception, args) -> str:
     the kind of an unexpected one with the input it came from."""
     from .route import _one_line
 
+    source = getattr(args, "route", None) or getattr(args, "file", None)
     if isinstance(error, (ValueError, KeyError, CommandError)):
         message = str(error.args[0]) if isinstance(error, KeyError) and error.args else str(error)
+        if source and str(source) not in message and not message.startswith("--"):
+            message = f"{source}: {message}"  # a message from deeper down that does not say where
     elif isinstance(error, OSError):
         name = error.filename if error.filename is not None else ""
         message = f"{name}: {error.strerror or error}" if name else str(error)
     else:
-        source = getattr(args, "route", None) or getattr(args, "file", None) or f"tread {args.command}"
         kind = "out of memory" if isinstance(error, MemoryError) else type(error).__name__
-        message = f"{source}: {kind}: {error} (an internal error; --debug shows the traceback)"
+        message = (f"{source or 'tread ' + args.command}: {kind}: {error} (an internal error; --debug shows "
+                   "the traceback)")
     return _one_line(message, 500)
 
 

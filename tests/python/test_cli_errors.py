@@ -238,3 +238,22 @@ def test_outputs_follow_the_umask_and_keep_an_existing_mode(tmp_path):
     assert kept.read_text() != "old"
     assert (kept.stat().st_mode & 0o777) == 0o640
     assert ((out / "r.paths.png").stat().st_mode & 0o777) == 0o644
+
+
+@pytest.mark.parametrize("kind", [AttributeError, IndexError, TypeError, RecursionError, MemoryError, ValueError])
+def test_any_failure_is_one_line_naming_the_file(tmp_path, monkeypatch, capsys, kind):
+    """A failure from deep inside (a bug, a binding's TypeError, a bare ValueError) is still one
+    line that names the input file, exit 1; --debug shows its traceback."""
+    from tread import route as route_module
+    from tread.cli import main
+
+    def broken(self):
+        raise kind("boom")
+
+    monkeypatch.setattr(route_module.PathSpec, "build", broken)
+    file = write(tmp_path, route_text([QUINTIC]))
+    status = main(["path", str(file), "--out", str(tmp_path / "out")])
+    assert_one_line_error(status, capsys.readouterr().err, "r.json", "boom")
+    with pytest.raises(kind):
+        main(["--debug", "path", str(file), "--out", str(tmp_path / "out")])
+    assert not (tmp_path / "out").exists()
