@@ -159,7 +159,7 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
   std::vector<double> splits = zone_splits(c, length);
   if (hold_start > 0.0) splits.push_back(hold_start);
   if (hold_end > 0.0) splits.push_back(length - hold_end);
-  std::sort(splits.begin(), splits.end());
+  sort_unique_splits(splits);
 
   Attempt out{build_grid(path, splits, c, kFineGridSpacing), {}};
   const Grid& g = out.grid;

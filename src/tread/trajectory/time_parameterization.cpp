@@ -345,6 +345,13 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing) n
 
 }  // namespace
 
+void sort_unique_splits(std::vector<double>& splits) {
+  std::sort(splits.begin(), splits.end());
+  // Zones often share a boundary: two nodes at one arc length would make a zero-length segment.
+  const auto last = std::unique(splits.begin(), splits.end(), [](double a, double b) { return b - a <= kSnap; });
+  splits.erase(last, splits.end());
+}
+
 std::vector<double> zone_splits(const Constraints& c, double length) {
   std::vector<double> splits;
   for (const VelocityZone& zone : c.velocity_zones) {
@@ -352,7 +359,7 @@ std::vector<double> zone_splits(const Constraints& c, double length) {
       if (s > 0.0 && s < length) splits.push_back(s);
     }
   }
-  std::sort(splits.begin(), splits.end());
+  sort_unique_splits(splits);
   return splits;
 }
 

@@ -39,8 +39,12 @@ inline constexpr std::size_t kMaxGridNodes = 1'000'000;
 /** Longest grid segment in the modes that keep a fine grid (jerk limit, wheel acceleration), m. */
 inline constexpr double kFineGridSpacing = 0.005;
 
-/** Velocity zone boundaries inside (0, length), sorted: the grid gets a node at each (eq. 14). */
+/** Velocity zone boundaries inside (0, length), sorted, none within 1e-9 m of another: the grid
+ * gets a node at each (eq. 14). */
 std::vector<double> zone_splits(const Constraints& c, double length);
+
+/** Sort split points and drop each one within 1e-9 m of the one before it (one grid node each). */
+void sort_unique_splits(std::vector<double>& splits);
 
 /**
  * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted, each
