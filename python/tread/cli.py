@@ -18,7 +18,7 @@ from . import __version__
 
 DT_RANGE = (1e-4, 1.0)
 """The range of --dt (plan: the files' sample period; sim: the controller period), s."""
-MAX_SAMPLES = 1_000_000
+MAX_SAMPLES = 200_000
 """Most samples in one trajectory file (plan) or ticks in one simulation (sim): duration / dt."""
 KNOT_SPACING_RANGE = (1e-3, 1e3)
 """The range of import --knot-spacing, m."""

@@ -257,3 +257,14 @@ def test_any_failure_is_one_line_naming_the_file(tmp_path, monkeypatch, capsys, 
     with pytest.raises(kind):
         main(["--debug", "path", str(file), "--out", str(tmp_path / "out")])
     assert not (tmp_path / "out").exists()
+
+
+def test_a_plan_over_the_sample_limit_fails_before_sampling(tmp_path):
+    """A long path at a fine --dt: the sample count is checked before any file is made."""
+    from tread.cli import MAX_SAMPLES
+
+    waypoints = [[0, 0, 0], [500, 0, 0]]  # 500 m at 2 m/s: about 250 s
+    route = write(tmp_path, route_text([dict(QUINTIC, waypoints=waypoints)], constraints=LIMITS))
+    status, _, err = tread("plan", str(route), "--out", str(tmp_path / "out"), "--dt", "0.001", timeout=60)
+    line = assert_one_line_error(status, err, "r.json", "paths[0]", "--dt", str(MAX_SAMPLES))
+    assert "samples" in line and not (tmp_path / "out").exists()
