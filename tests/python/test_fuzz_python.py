@@ -14,16 +14,25 @@ from __future__ import annotations
 
 import json
 import os
+import tempfile
 
 import pytest
 from conftest import REAL
 from fuzz_worker import Worker
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
+from hypothesis.configuration import set_hypothesis_home_dir
+
+# Hypothesis keeps caches in .hypothesis/ under the working folder: keep them out of the repository.
+set_hypothesis_home_dir(os.path.join(tempfile.gettempdir(), "tread-hypothesis"))
 
 EXAMPLES = int(os.environ.get("TREAD_FUZZ_EXAMPLES", "40"))
+# The short pass (make test) reports the first failing example as found, so a finding costs
+# seconds, not minutes of shrinking through crashing children; the long pass shrinks it.
+LONG = "TREAD_FUZZ_EXAMPLES" in os.environ
 FUZZ = settings(max_examples=EXAMPLES, derandomize=True, database=None, deadline=None,
-                suppress_health_check=list(HealthCheck), print_blob=True)
+                suppress_health_check=list(HealthCheck), print_blob=True,
+                phases=list(Phase) if LONG else [Phase.explicit, Phase.reuse, Phase.generate])
 
 BINDING_ERRORS = {"ValueError", "TypeError"}
 
