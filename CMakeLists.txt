@@ -18,6 +18,7 @@ option(TREAD_DEV_WARNINGS "Compiler-specific warnings as errors for tread's own 
        ${tread_dev_warnings_default})
 option(TREAD_INSTALL "Generate install rules for the C++ library (find_package(tread))"
        ${PROJECT_IS_TOP_LEVEL})
+option(TREAD_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang; see make fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -108,6 +109,10 @@ if(TREAD_BUILD_PYTHON)
       COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/python/tread ${dev_pkg}
       DEPENDS _core)
   endif()
+endif()
+
+if(TREAD_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(CMAKE_CROSSCOMPILING)
