@@ -36,7 +36,7 @@ target_link_libraries(tread PRIVATE tread_warnings)
 set_target_properties(tread PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Explicit source lists, one file per layer so each layer owns its list.
-set(TREAD_LAYERS geometry path profile trajectory control kinematics odometry pursuit follow sim)
+set(TREAD_LAYERS geometry path profile trajectory control kinematics odometry pursuit follow chassis sim)
 foreach(layer IN LISTS TREAD_LAYERS)
   include(src/tread/${layer}/sources.cmake)
 endforeach()

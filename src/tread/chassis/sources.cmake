@@ -1,0 +1,3 @@
+# Sources of the chassis layer (the routine layer's robot state and driver control).
+target_sources(tread PRIVATE
+  src/tread/chassis/driver_control.cpp)
