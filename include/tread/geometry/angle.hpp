@@ -43,4 +43,21 @@ constexpr double in_to_m(double inches) noexcept { return inches * 0.0254; }
 /** Meters to inches. */
 constexpr double m_to_in(double meters) noexcept { return meters / 0.0254; }
 
+/**
+ * Compass degrees, as LemLib, EZ-Template and the V5 IMU give a heading (0 = +y, clockwise
+ * positive), to tread's heading (radians counter-clockwise from +x, in (-π, π]): 90 - degrees,
+ * wrapped, in radians. Any number of whole turns is accepted; non-finite input gives NaN.
+ * @code
+ * tread::compass_deg_to_rad(0.0);    // π/2 (facing +y)
+ * tread::compass_deg_to_rad(90.0);   // 0   (facing +x)
+ * tread::compass_deg_to_rad(270.0);  // π   (facing -x)
+ * @endcode
+ */
+double compass_deg_to_rad(double compass_degrees) noexcept;
+/**
+ * tread's heading (radians, counter-clockwise from +x) to compass degrees in [0, 360)
+ * (0 = +y, clockwise positive); the inverse of compass_deg_to_rad(). Non-finite input gives NaN.
+ */
+double rad_to_compass_deg(double heading) noexcept;
+
 }  // namespace tread

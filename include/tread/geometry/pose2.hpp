@@ -1,5 +1,6 @@
 #pragma once
 /** @file Rigid motions of the plane: Pose2 (SE(2) element) and Twist2 (its tangent). */
+#include "tread/geometry/field.hpp"
 #include "tread/geometry/vec2.hpp"
 
 namespace tread {
@@ -51,6 +52,19 @@ struct Pose2 {
   Pose2 exp(const Twist2& twist) const noexcept;
   /** The twist that takes this pose to end: exp(log(end)) == end. */
   Twist2 log(const Pose2& end) const noexcept;
+
+  /**
+   * This pose on the other alliance's side of a mirrored field: reflected about the centre line
+   * x = field.length / 2, (length - x, y, π - heading) (tread/geometry/field.hpp).
+   * @throws InvalidArgument for a field size that is not finite and > 0.
+   */
+  Pose2 mirrored(const FieldSize& field) const;
+  /**
+   * This pose on the other alliance's side of a rotationally symmetric field: rotated 180° about
+   * the centre point, (length - x, width - y, heading + π) (tread/geometry/field.hpp).
+   * @throws InvalidArgument for a field size that is not finite and > 0.
+   */
+  Pose2 flipped(const FieldSize& field) const;
 };
 
 /**
@@ -62,5 +76,29 @@ Pose2 exp(const Twist2& twist) noexcept;
 
 /** SE(2) logarithm: the twist whose exp() is pose (docs/derivations/se2.md, eq. 4). */
 Twist2 log(const Pose2& pose) noexcept;
+
+/**
+ * A pose as LemLib and EZ-Template write it: position in inches on the same field axes as tread,
+ * heading in compass degrees (0 = +y, clockwise positive, in [0, 360)).
+ */
+struct CompassPose {
+  double x = 0.0;        ///< inches
+  double y = 0.0;        ///< inches
+  double heading = 0.0;  ///< compass degrees in [0, 360)
+  constexpr bool operator==(const CompassPose&) const = default;
+};
+
+/**
+ * A LemLib-style pose (inches, compass degrees) as a Pose2 (meters, radians counter-clockwise
+ * from +x): in_to_m() on x and y, compass_deg_to_rad() on the heading.
+ * @code
+ * tread::Pose2 start = tread::pose_from_compass(-60.0, -36.0, 90.0);  // LemLib's setPose(-60, -36, 90)
+ * // start == {-1.524, -0.9144, 0}
+ * @endcode
+ */
+Pose2 pose_from_compass(double x_in, double y_in, double compass_degrees) noexcept;
+
+/** The inverse of pose_from_compass(): a Pose2 in inches and compass degrees in [0, 360). */
+CompassPose to_compass_pose(const Pose2& pose) noexcept;
 
 }  // namespace tread

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "tread/geometry/field.hpp"
 #include "tread/geometry/pose2.hpp"
 #include "tread/geometry/vec2.hpp"
 #include "tread/path/params.hpp"
@@ -159,6 +160,22 @@ class Path {
   double curvature_tolerance() const noexcept;
   /** The same geometry with the reversed flag set to value. */
   Path with_reversed(bool value) const;
+
+  /**
+   * This path on the other alliance's side of a mirrored field: every sample reflected about the
+   * centre line x = field.length / 2 (tread/geometry/field.hpp): x -> length - x, heading ->
+   * π - heading, curvature and dcurvature change sign; s, the knots and the reversed flag are
+   * kept, so the result is exactly as long and as smooth. mirrored(f).mirrored(f) is this path.
+   * @throws InvalidArgument for a field size that is not finite and > 0.
+   */
+  Path mirrored(const FieldSize& field) const;
+  /**
+   * This path on the other alliance's side of a rotationally symmetric field: every sample
+   * rotated 180° about the field's centre point: (x, y) -> (length - x, width - y), heading ->
+   * heading + π; curvature, dcurvature, s, the knots and the reversed flag are kept.
+   * @throws InvalidArgument for a field size that is not finite and > 0.
+   */
+  Path flipped(const FieldSize& field) const;
 
   std::span<const double> s() const noexcept;
   std::span<const double> x() const noexcept;

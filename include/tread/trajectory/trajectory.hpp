@@ -74,6 +74,22 @@ class Trajectory {
   /** join({*this, next}). */
   Trajectory then(const Trajectory& next) const;
 
+  /**
+   * This trajectory on the other alliance's side of a mirrored field (Path::mirrored): the
+   * geometry reflected about the centre line x = field.length / 2, the timing kept exactly. At
+   * every t the state's pose is the mirrored pose; t, s, velocity, acceleration and jerk are the
+   * same; curvature and angular velocity change sign, and the left and right wheels swap.
+   * @throws InvalidArgument for a field size that is not finite and > 0.
+   */
+  Trajectory mirrored(const FieldSize& field) const;
+  /**
+   * This trajectory on the other alliance's side of a rotationally symmetric field
+   * (Path::flipped): the geometry rotated 180° about the field's centre point, the timing kept
+   * exactly. At every t the pose is the flipped pose and every other field of the state is the same.
+   * @throws InvalidArgument for a field size that is not finite and > 0.
+   */
+  Trajectory flipped(const FieldSize& field) const;
+
   /** Total time, seconds. */
   double duration() const noexcept { return duration_; }
   /** Total arc length, meters. */

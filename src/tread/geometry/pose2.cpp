@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tread/detail/field_map.hpp"
+#include "tread/error.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
@@ -65,6 +67,29 @@ Twist2 log(const Pose2& pose) noexcept {
   const double c = one_minus_cos_over_theta(theta);
   const double det = s * s + c * c;
   return Twist2{(s * pose.x + c * pose.y) / det, (-c * pose.x + s * pose.y) / det, theta};
+}
+
+void FieldSize::validate() const {
+  require_positive("field.length", length);
+  require_positive("field.width", width);
+}
+
+Pose2 Pose2::mirrored(const FieldSize& field) const {
+  const detail::FieldMap map(detail::FieldMap::Kind::mirror, field);
+  return {map.x(x), map.y(y), map.heading(heading)};
+}
+
+Pose2 Pose2::flipped(const FieldSize& field) const {
+  const detail::FieldMap map(detail::FieldMap::Kind::flip, field);
+  return {map.x(x), map.y(y), map.heading(heading)};
+}
+
+Pose2 pose_from_compass(double x_in, double y_in, double compass_degrees) noexcept {
+  return {in_to_m(x_in), in_to_m(y_in), compass_deg_to_rad(compass_degrees)};
+}
+
+CompassPose to_compass_pose(const Pose2& pose) noexcept {
+  return {m_to_in(pose.x), m_to_in(pose.y), rad_to_compass_deg(pose.heading)};
 }
 
 }  // namespace tread

@@ -3,4 +3,5 @@ target_sources(tread PRIVATE
   src/tread/trajectory/constraints.cpp
   src/tread/trajectory/time_parameterization.cpp
   src/tread/trajectory/jerk_limited.cpp
-  src/tread/trajectory/trajectory.cpp)
+  src/tread/trajectory/trajectory.cpp
+  src/tread/trajectory/symmetry.cpp)

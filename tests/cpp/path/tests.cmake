@@ -3,4 +3,5 @@ target_sources(tread_tests PRIVATE
   tests/cpp/path/path_test.cpp
   tests/cpp/path/path_query_test.cpp
   tests/cpp/path/quintic_hermite_test.cpp
-  tests/cpp/path/smoothing_test.cpp)
+  tests/cpp/path/smoothing_test.cpp
+  tests/cpp/path/symmetry_test.cpp)

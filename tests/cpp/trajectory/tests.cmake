@@ -3,4 +3,5 @@ target_sources(tread_tests PRIVATE
   tests/cpp/trajectory/trajectory_test.cpp
   tests/cpp/trajectory/trajectory_sweep_test.cpp
   tests/cpp/trajectory/trajectory_errors_test.cpp
-  tests/cpp/trajectory/trajectory_reference_test.cpp)
+  tests/cpp/trajectory/trajectory_reference_test.cpp
+  tests/cpp/trajectory/symmetry_test.cpp)
