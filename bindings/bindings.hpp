@@ -14,4 +14,6 @@ void bind_pursuit(nanobind::module_& m);
 void bind_follow(nanobind::module_& m);
 void bind_sim(nanobind::module_& m);
 void bind_sim_model(nanobind::module_& m);
+void bind_symmetry(nanobind::module_& m);
+void bind_chassis(nanobind::module_& m);
 }  // namespace tread::bindings

@@ -80,6 +80,29 @@ void bind_geometry(nb::module_& m) {
   m.def("rad_to_deg", &rad_to_deg, "radians"_a, "Radians to degrees.");
   m.def("in_to_m", &in_to_m, "inches"_a, "Inches to meters (1 in = 0.0254 m exactly).");
   m.def("m_to_in", &m_to_in, "meters"_a, "Meters to inches.");
+
+  // ---- Compass degrees (LemLib, EZ-Template, the V5 IMU) -----------------------------------
+  m.def("compass_deg_to_rad", &compass_deg_to_rad, "compass_degrees"_a,
+        "Compass degrees (0 = +y, clockwise, as LemLib and the V5 IMU) to tread's heading:\n"
+        "radians counter-clockwise from +x in (-pi, pi]. 0 -> pi/2, 90 -> 0, 180 -> -pi/2, 270 -> pi.");
+  m.def("rad_to_compass_deg", &rad_to_compass_deg, "heading"_a,
+        "tread's heading (rad, CCW from +x) to compass degrees in [0, 360) (0 = +y, clockwise).");
+  nb::class_<CompassPose>(m, "CompassPose",
+                          "A pose as LemLib writes it: x, y in inches, heading in compass degrees.")
+      .def(nb::init<double, double, double>(), "x"_a = 0.0, "y"_a = 0.0, "heading"_a = 0.0)
+      .def_rw("x", &CompassPose::x, "inches")
+      .def_rw("y", &CompassPose::y, "inches")
+      .def_rw("heading", &CompassPose::heading, "compass degrees in [0, 360)")
+      .def(nb::self == nb::self)
+      .def("__iter__", [](const CompassPose& p) { return nb::iter(nb::make_tuple(p.x, p.y, p.heading)); })
+      .def("__repr__", [](const CompassPose& p) {
+        return "CompassPose(x=" + format_number(p.x) + ", y=" + format_number(p.y) +
+               ", heading=" + format_number(p.heading) + ")";
+      });
+  m.def("pose_from_compass", &pose_from_compass, "x_in"_a, "y_in"_a, "compass_degrees"_a,
+        "A LemLib-style pose (inches, compass degrees) as a Pose2 (meters, radians CCW from +x).");
+  m.def("to_compass_pose", &to_compass_pose, "pose"_a,
+        "A Pose2 as a CompassPose (inches, compass degrees in [0, 360)).");
 }
 
 }  // namespace tread::bindings

@@ -39,4 +39,6 @@ NB_MODULE(_core, m) {
   bind_follow(m);
   bind_sim(m);
   bind_sim_model(m);
+  bind_symmetry(m);
+  bind_chassis(m);
 }

@@ -15,8 +15,8 @@ void map_samples(PathSamples& samples, const FieldMap& map) noexcept {
     samples.x[i] = map.x(samples.x[i]);
     samples.y[i] = map.y(samples.y[i]);
     samples.heading[i] = map.heading(samples.heading[i]);
-    samples.curvature[i] *= sign;
-    samples.dcurvature[i] *= sign;
+    samples.curvature[i] = sign * samples.curvature[i] + 0.0;  // + 0.0: a straight stays +0, not -0
+    samples.dcurvature[i] = sign * samples.dcurvature[i] + 0.0;
   }
 }
 

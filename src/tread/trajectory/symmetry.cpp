@@ -17,9 +17,9 @@ void map_grid(std::vector<Trajectory::GridPoint>& grid, const FieldMap& map) noe
     point.x = map.x(point.x);
     point.y = map.y(point.y);
     point.heading = map.heading(point.heading);
-    point.curvature *= sign;
-    point.dheading *= sign;
-    point.dcurvature *= sign;
+    point.curvature = sign * point.curvature + 0.0;  // + 0.0: a straight stays +0, not -0
+    point.dheading = sign * point.dheading + 0.0;
+    point.dcurvature = sign * point.dcurvature + 0.0;
   }
 }
 
