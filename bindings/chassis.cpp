@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "pursuit_support.hpp"  // enum_from: an enum from its value or its name
 #include "tread/chassis/driver_control.hpp"
 #include "tread/error.hpp"
 
@@ -22,6 +23,13 @@ const char* shape_name(CurveShape shape) {
     case CurveShape::exponential: return "exponential";
   }
   return "unknown";
+}
+
+CurveShape shape_from(nb::handle value) {
+  return enum_from<CurveShape>(value, "shape",
+                               {{"linear", CurveShape::linear},
+                                {"power", CurveShape::power},
+                                {"exponential", CurveShape::exponential}});
 }
 
 std::string repr_curve(const InputCurve& c) {
@@ -44,6 +52,14 @@ void bind_curves(nb::module_& m) {
       "or .lemlib; DriverControl validates it.\n\n"
       ">>> squared = tread.InputCurve.power(2.0, deadband=0.05)\n"
       ">>> ported = tread.InputCurve.lemlib(3, 10, 1.019)   # LemLib's ExpoDriveCurve numbers")
+      .def("__init__",
+           [](InputCurve* self, nb::handle shape, double deadband, double min_output, double exponent,
+              double gain) {
+             new (self) InputCurve{shape_from(shape), deadband, min_output, exponent, gain};
+           },
+           "shape"_a = "linear", "deadband"_a = 0.0, "min_output"_a = 0.0, "exponent"_a = 2.0,
+           "gain"_a = 1.0,
+           "The C++ aggregate's fields by name; shape is a CurveShape or its name.")
       .def_static("linear", &InputCurve::linear, "deadband"_a = 0.0, "min_output"_a = 0.0,
                   "The stick rescaled past deadband (fractions of full stick, [0, 1)).")
       .def_static("power", &InputCurve::power, "exponent"_a, "deadband"_a = 0.0, "min_output"_a = 0.0,

@@ -49,6 +49,16 @@ def test_power_curve_and_deadband():
     assert driver.turn.shape == tread.CurveShape.power
 
 
+def test_curve_from_fields_equals_the_factory():
+    assert tread.InputCurve("power", deadband=0.1, exponent=3.0) == tread.InputCurve.power(3.0, 0.1)
+    assert tread.InputCurve(tread.CurveShape.exponential, gain=4.0) == tread.InputCurve.exponential(4.0)
+    assert tread.InputCurve() == tread.InputCurve.linear()
+    with pytest.raises(ValueError, match=r"^shape must be one of 'linear', 'power', 'exponential', got 'cubic'$"):
+        tread.InputCurve("cubic")
+    with pytest.raises((TypeError, ValueError), match="shape"):
+        tread.InputCurve(3)
+
+
 def test_bad_inputs_are_flagged_never_nan():
     driver = tread.DriverControl()
     command = driver.arcade(float("nan"), 0.5)
