@@ -15,4 +15,6 @@ void bind_follow(nanobind::module_& m);
 void bind_sim(nanobind::module_& m);
 void bind_sim_model(nanobind::module_& m);
 void bind_tracking(nanobind::module_& m);
+void bind_symmetry(nanobind::module_& m);
+void bind_chassis(nanobind::module_& m);
 }  // namespace tread::bindings

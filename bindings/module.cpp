@@ -40,4 +40,6 @@ NB_MODULE(_core, m) {
   bind_sim(m);
   bind_sim_model(m);
   bind_tracking(m);
+  bind_symmetry(m);
+  bind_chassis(m);
 }

@@ -5,4 +5,5 @@ target_sources(tread_tests PRIVATE
   tests/cpp/trajectory/trajectory_errors_test.cpp
   tests/cpp/trajectory/trajectory_reference_test.cpp
   tests/cpp/trajectory/from_samples_test.cpp
-  tests/cpp/trajectory/trajectory_zone_boundaries_test.cpp)
+  tests/cpp/trajectory/trajectory_zone_boundaries_test.cpp
+  tests/cpp/trajectory/symmetry_test.cpp)
