@@ -6,6 +6,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -31,6 +32,25 @@ using ReadOnlyArray = nb::ndarray<nb::numpy, const double, nb::ndim<1>>;
 ReadOnlyArray view(std::span<const double> values, nb::handle owner) {
   const size_t shape[1] = {values.size()};
   return ReadOnlyArray(values.data(), 1, shape, owner);
+}
+
+using SegmentArray = nb::ndarray<nb::numpy, const double, nb::ndim<3>>;
+
+/** Each segment's N points as a read-only (segments, N, 2) float64 array (a copy). */
+template <std::size_t N, class Curve, class Get>
+SegmentArray segment_points(const Curve& curve, Get get) {
+  const std::size_t segments = curve.segment_count();
+  auto* data = new double[segments * N * 2 + 1];
+  for (std::size_t k = 0; k < segments; ++k) {
+    const std::array<Vec2, N>& points = get(curve, k);
+    for (std::size_t j = 0; j < N; ++j) {
+      data[(k * N + j) * 2] = points[j].x;
+      data[(k * N + j) * 2 + 1] = points[j].y;
+    }
+  }
+  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  const size_t shape[3] = {segments, N, 2};
+  return SegmentArray(data, 3, shape, owner);
 }
 
 std::string describe(nb::handle item) { return nb::cast<std::string>(nb::repr(item)); }
@@ -278,6 +298,16 @@ void bind_path(nb::module_& m) {
            "r and its u-derivatives on a segment at u in [0, 1].")
       .def("knot_second_derivative", &QuinticHermiteSpline::knot_second_derivative, "k"_a,
            "Second derivative at waypoint k in the chord-length parameter, 1/m.")
+      .def_prop_ro(
+          "coefficients",
+          [](const QuinticHermiteSpline& s) {
+            return segment_points<6>(s, [](const QuinticHermiteSpline& c, std::size_t k) -> const auto& {
+              return c.coefficients(k);
+            });
+          },
+          nb::rv_policy::automatic,
+          "Read-only (segments, 6, 2) float64 array: c[k, j] is the coefficient of u^j of segment k, "
+          "r(u) = sum_j c[k, j] u^j for u in [0, 1], m.")
       .def("to_path", &QuinticHermiteSpline::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
            "tolerance"_a = kDefaultPathTolerance);
 
@@ -287,6 +317,15 @@ void bind_path(nb::module_& m) {
       .def_static("from_waypoints", &CubicBezierChain::from_waypoints, "waypoints"_a)
       .def_prop_ro("segment_count", &CubicBezierChain::segment_count)
       .def("evaluate", &CubicBezierChain::evaluate, "segment"_a, "u"_a)
+      .def_prop_ro(
+          "control_points",
+          [](const CubicBezierChain& chain) {
+            return segment_points<4>(chain, [](const CubicBezierChain& c, std::size_t k) -> const auto& {
+              return c.segment(k);
+            });
+          },
+          nb::rv_policy::automatic,
+          "Read-only (segments, 4, 2) float64 array: the control points P0..P3 of each segment, m.")
       .def("to_path", &CubicBezierChain::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
            "tolerance"_a = kDefaultPathTolerance);
 

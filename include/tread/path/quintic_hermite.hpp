@@ -52,6 +52,12 @@ class QuinticHermiteSpline final : public ParametricCurve {
   Vec2 knot_second_derivative(std::size_t k) const noexcept;
 
   /**
+   * The monomial coefficients c_0..c_5 of segment k (k < segment_count()): r(u) = Σ c_j u^j for
+   * u in [0, 1], meters. Read-only; the exact curve, for checks independent of the Path's samples.
+   */
+  const std::array<Vec2, 6>& coefficients(std::size_t k) const noexcept { return segments_[k]; }
+
+  /**
    * Samples the spline adaptively (curve_to_path()): steps of at most spacing meters of arc
    * length, the polyline within tolerance meters of the curve.
    * @throws InvalidArgument if spacing is not finite and > 0, or tolerance not finite and >= 1e-9.

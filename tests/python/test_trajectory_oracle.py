@@ -1,0 +1,222 @@
+"""Trajectory guarantees checked by an oracle that is not tread.
+
+The C++ sweeps measure the limits with the trajectory's own interpolated curvature, and their
+optimum runs on tread's own path interpolation. Here the true curve comes from the builder's
+polynomial coefficients alone (QuinticHermiteSpline.coefficients, CubicBezierChain.control_points),
+evaluated in numpy (tests/python/oracle_geometry.py): over seeded random quintic and Bezier paths
+of 2-8 waypoints with tight and loose limits of every kind, every limit holds at 1 ms samples
+within 1e-9 relative on the true geometry, and a jerk-free trajectory's duration is within 0.1 %
+of an independent forward-backward optimum on a 1 mm arc-length grid of the true curve.
+
+TREAD_ORACLE_SWEEP=<count> runs another number of cases (default 2000).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+import tread
+from oracle_geometry import TrueCurve, bezier_coefficients, limits_excess, optimal_durations
+
+COUNT = int(os.environ.get("TREAD_ORACLE_SWEEP", "2000"))
+EXCESS = 1e-9
+OPTIMALITY = 1e-3
+
+
+def random_poses(rng: np.random.Generator, count: int) -> list[tuple[float, float, float]]:
+    poses = [(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-math.pi, math.pi))]
+    direction = poses[0][2]
+    for _ in range(count - 1):
+        direction += rng.uniform(-1.6, 1.6)
+        step = rng.uniform(0.4, 3.0)
+        x, y, _ = poses[-1]
+        poses.append((x + step * math.cos(direction), y + step * math.sin(direction), 0.0))
+    # Headings near the direction of travel through each waypoint (up to ~57 degrees off).
+    out = []
+    for k, (x, y, h) in enumerate(poses):
+        if k == 0:
+            heading = h
+        else:
+            px, py, _ = poses[k - 1]
+            heading = math.atan2(y - py, x - px) + rng.uniform(-1.0, 1.0)
+        out.append((x, y, heading))
+    return out
+
+
+def random_curve(rng: np.random.Generator):
+    """A (spline or chain, TrueCurve, kind) of 2-8 waypoints; G1 Bezier joints (collinear handles)."""
+    count = int(rng.integers(2, 9))
+    while True:
+        poses = random_poses(rng, count)
+        try:
+            if rng.uniform() < 0.5:
+                spline = tread.QuinticHermiteSpline.through(poses)
+                return spline, TrueCurve(spline.coefficients), "quintic"
+            points = []
+            for k, (x, y, h) in enumerate(poses):
+                tangent = np.array([math.cos(h), math.sin(h)])
+                anchor = np.array([x, y])
+                if k > 0:
+                    chord = math.dist(poses[k - 1][:2], (x, y))
+                    points.append(anchor - tangent * chord * rng.uniform(0.15, 0.5))
+                points.append(anchor)
+                if k + 1 < count:
+                    chord = math.dist(poses[k + 1][:2], (x, y))
+                    points.append(anchor + tangent * chord * rng.uniform(0.15, 0.5))
+            chain = tread.CubicBezierChain.from_points(points)
+            return chain, TrueCurve(bezier_coefficients(chain.control_points)), "bezier"
+        except ValueError:
+            continue  # a cusp or a reversal: draw again
+
+
+def random_constraints(rng: np.random.Generator, length: float, jerk: bool) -> tread.Constraints:
+    """Tight (limits that bind in every bend) or loose (limits that rarely bind) limits of every kind."""
+    tight = rng.uniform() < 0.5
+    u = rng.uniform
+    kw: dict = {"max_velocity": u(0.5, 4.0), "max_acceleration": u(0.5, 4.0)}
+    if u() < 0.5:
+        kw["max_deceleration"] = u(0.5, 5.0)
+    if u() < 0.8:
+        kw["max_centripetal_acceleration"] = u(0.3, 3.0) if tight else u(3.0, 30.0)
+    if u() < 0.4:
+        kw["max_angular_velocity"] = u(0.5, 3.0) if tight else u(3.0, 20.0)
+    if u() < 0.7:
+        kw["track_width"] = u(0.2, 0.8)
+        kw["max_wheel_speed"] = kw["max_velocity"] * (u(0.7, 1.2) if tight else u(1.2, 3.0))
+    if u() < 0.3:
+        kw["track_width"] = kw.get("track_width", u(0.2, 0.8))
+        kw["max_wheel_acceleration"] = u(1.0, 6.0) if tight else u(6.0, 50.0)
+    if jerk:
+        kw["max_jerk"] = u(2.0, 30.0) if tight else u(30.0, 200.0)
+    if u() < 0.3:
+        start = u(0.0, length * 0.8)
+        kw["velocity_zones"] = [(start, start + u(0.05, length * 0.5), u(0.2, 2.0))]
+    if u() < 0.3:
+        kw["start_velocity"] = u(0.0, 0.4)
+    if u() < 0.3:
+        kw["end_velocity"] = u(0.0, 0.4)
+    kw["reversed"] = bool(u() < 0.15)
+    return tread.Constraints(**kw)
+
+
+def generate(path: tread.Path, c: tread.Constraints) -> tuple[tread.Trajectory, tread.Constraints]:
+    """The trajectory, from rest when the requested start or end speed is infeasible."""
+    try:
+        return tread.Trajectory.generate(path, c), c
+    except ValueError as error:
+        assert str(error).startswith(("start_velocity", "end_velocity")), str(error)
+        c.start_velocity = 0.0
+        c.end_velocity = 0.0
+        return tread.Trajectory.generate(path, c), c
+
+
+def sample_times(duration: float) -> np.ndarray:
+    return np.append(np.arange(0.0, duration, 1e-3), duration)
+
+
+def test_true_curve_matches_the_builders_evaluation():
+    # The oracle's coefficients describe the same curve as the builder (checked once, so that the
+    # sweep below measures tread's trajectory against the builder's curve, not a different one).
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        curve_object, curve, _ = random_curve(rng)
+        for k in range(curve_object.segment_count):
+            for u in (0.0, 0.3, 1.0):
+                d = curve_object.evaluate(k, u)
+                p = TrueCurve._poly(curve.c, np.array([k]), np.array([u]))[0]
+                assert math.dist((d.position.x, d.position.y), p) < 1e-12
+        path = curve_object.to_path()
+        assert abs(path.length - curve.length) < 1e-9 * curve.length
+        g = curve.geometry(np.asarray(path.s))
+        assert np.max(np.hypot(g["x"] - path.x, g["y"] - path.y)) < 1e-9
+
+
+def test_coefficient_arrays_are_read_only_float64():
+    spline = tread.QuinticHermiteSpline.through([(0, 0, 0), (2, 1, 0.5), (4, 0, 0)])
+    c = spline.coefficients
+    assert c.shape == (2, 6, 2) and c.dtype == np.float64
+    with pytest.raises(ValueError):
+        c[0, 0, 0] = 1.0
+    np.testing.assert_allclose(c[0, 0], [0, 0], atol=1e-15)
+    np.testing.assert_allclose(c[-1].sum(axis=0), [4, 0], atol=1e-12)  # r(1) of the last segment
+    chain = tread.CubicBezierChain.from_points([(0, 0), (1, 0), (2, 1), (3, 1)])
+    p = chain.control_points
+    assert p.shape == (1, 4, 2) and p.dtype == np.float64
+    np.testing.assert_array_equal(p[0], [[0, 0], [1, 0], [2, 1], [3, 1]])
+    with pytest.raises(ValueError):
+        p[0, 0, 0] = 1.0
+
+
+def test_the_oracle_is_exact_on_a_parabola():
+    # Analytic case for the oracle itself: y = x², x in [0, 1], as a cubic Bezier, has length
+    # sqrt(5)/2 + asinh(2)/4, curvature 2 / (1 + 4x²)^1.5 and dκ/ds = -24x / (1 + 4x²)^3.
+    curve = TrueCurve(bezier_coefficients([[[0, 0], [1 / 3, 0], [2 / 3, 1 / 3], [1, 1]]]))
+    assert abs(curve.length - (math.sqrt(5) / 2 + math.asinh(2) / 4)) < 1e-13
+    s = np.linspace(0, curve.length, 1001)
+    g = curve.geometry(s)
+    x = g["x"]
+    np.testing.assert_allclose(g["y"], x * x, atol=1e-14)
+    # The arc length from 0 to x, in closed form, is s.
+    exact_s = (x * np.sqrt(1 + 4 * x * x)) / 2 + np.arcsinh(2 * x) / 4
+    np.testing.assert_allclose(exact_s, s, atol=1e-12)
+    np.testing.assert_allclose(g["curvature"], 2 / (1 + 4 * x * x) ** 1.5, rtol=1e-12)
+    np.testing.assert_allclose(g["dcurvature"], -24 * x / (1 + 4 * x * x) ** 3, atol=1e-11)
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    """Every case of the sweep: its curve, constraints, trajectory and the excess of each limit."""
+    rng = np.random.default_rng(20261217)
+    cases = []
+    for index in range(COUNT):
+        curve_object, curve, kind = random_curve(rng)
+        path = curve_object.to_path()
+        c = random_constraints(rng, path.length, jerk=rng.uniform() < 0.25)
+        trajectory, c = generate(path, c)
+        samples = trajectory.sample_many(sample_times(trajectory.duration))
+        geometry = curve.geometry(samples["s"])
+        sign = -1.0 if c.reversed else 1.0
+        excess = limits_excess(samples, geometry, c, sign)
+        position = float(np.max(np.hypot(samples["x"] - geometry["x"], samples["y"] - geometry["y"])))
+        cases.append({"index": index, "kind": kind, "curve": curve, "c": c, "trajectory": trajectory,
+                      "excess": excess, "position": position})
+    return cases
+
+
+def test_no_limit_is_exceeded_on_the_true_geometry(sweep):
+    assert len(sweep) == COUNT
+    worst = {}
+    failures = []
+    for case in sweep:
+        for name, value in case["excess"].items():
+            if value > worst.get(name, (-math.inf,))[0]:
+                worst[name] = (value, case["index"])
+            if value > EXCESS:
+                failures.append(f"case {case['index']} ({case['kind']}) {name} +{value:.3g}: {case['c']!r}")
+        # The robot is on the true curve within the builder's position tolerance (0.5 mm).
+        assert case["position"] < 5.5e-4, (case["index"], case["position"])
+    print("\nworst relative excess per limit on the true geometry:",
+          {name: f"{value:.2e} (case {i})" for name, (value, i) in sorted(worst.items())})
+    assert not failures, "\n".join(failures[:20])
+    # Every limit kind was exercised, and bound somewhere.
+    for name in ("velocity", "acceleration", "deceleration", "centripetal", "angular", "wheel_speed",
+                 "wheel_acceleration", "jerk", "zone0"):
+        assert name in worst, name
+        assert worst[name][0] > -1e-3, (name, worst[name])
+
+
+def test_duration_is_within_a_tenth_of_a_percent_of_the_true_optimum(sweep):
+    jerk_free = [case for case in sweep if not math.isfinite(case["c"].max_jerk)]
+    assert len(jerk_free) > COUNT // 2
+    optimum = optimal_durations([(case["curve"], case["c"]) for case in jerk_free])
+    ratios = np.array([case["trajectory"].duration for case in jerk_free]) / np.array(optimum)
+    worst = int(np.argmax(np.abs(ratios - 1)))
+    print(f"\nduration / true optimum over {len(jerk_free)} jerk-free cases: "
+          f"[{ratios.min():.6f}, {ratios.max():.6f}], median {np.median(ratios):.6f}")
+    bad = [f"case {case['index']} ({case['kind']}) ratio {r:.6f}: {case['c']!r}"
+           for case, r in zip(jerk_free, ratios) if abs(r - 1) > OPTIMALITY]
+    assert not bad, f"{len(bad)} cases, worst {ratios[worst]:.6f}:\n" + "\n".join(bad[:20])
