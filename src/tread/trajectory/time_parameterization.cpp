@@ -20,6 +20,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFeasibilityTolerance = 1e-12;
 // Split points closer than this to an existing sample are snapped to it, meters.
 constexpr double kSnap = 1e-9;
+// The builder's curvature error e vanishes with its slope at both ends of a path step (the
+// samples carry the curve's exact κ and dκ/ds), so over a short step it is the bump
+// e = κ''''/24 s²(Δs - s)², whose height the builder keeps below its goal (half of `model`) and
+// whose slope is at most 3.08 / Δs times that height: 2 model / Δs bounds it (eq. 11b).
+constexpr double kSlopeFactor = 2.0;
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
 
@@ -171,11 +176,12 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
   const Constraints& c = *in.constraints;
   const double half = c.track_width / 2.0;
   const double dk = (g.curvature(j + 1) - g.curvature(j)) / ds;
-  // The path's cubic curvature leaves the chord by g.margin[j] and its slope by g.dmargin[j]
-  // (eq. 11): |a| margin w/2 = |u1 - u0| margin w / (4 ds), taken with both signs of u1 - u0, and
-  // u dmargin w/2 <= (u0 + u1) dmargin w/2 cover both (eq. 12a). At u0 = u1 = 0 every row holds.
+  // The curve's curvature is within g.wmargin[j] of the chord on either side and its slope within
+  // g.dmargin[j] of the chord slope (eq. 11b): |a| wmargin w/2 = |u1 - u0| wmargin w / (4 ds),
+  // taken with both signs of u1 - u0, and u dmargin w/2 <= (u0 + u1) dmargin w/2 cover both
+  // (eq. 12a). At u0 = u1 = 0 every row holds.
   const double spread = g.dmargin[j] * half;
-  const double lift = g.margin[j] * half / (2.0 * ds);
+  const double lift = g.wmargin[j] * half / (2.0 * ds);
   const double limit = c.max_wheel_acceleration;
   for (const double side : {-1.0, 1.0}) {
     for (int e = 0; e < 2; ++e) {
@@ -348,6 +354,8 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing) n
 std::vector<double> zone_splits(const Constraints& c, double length) {
   std::vector<double> splits;
   for (const VelocityZone& zone : c.velocity_zones) {
+    // A zone at or above max_velocity never binds: no nodes for it, so that it changes nothing.
+    if (!(zone.max_velocity < c.max_velocity)) continue;
     for (const double s : {zone.start_distance, zone.end_distance}) {
       if (s > 0.0 && s < length) splits.push_back(s);
     }
@@ -390,6 +398,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   Grid g;
   g.points.reserve(total);
   g.margin.reserve(total);
+  g.wmargin.reserve(total);
   g.dmargin.reserve(total);
   std::size_t k = 0;
   {
@@ -413,9 +422,14 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       const double ka = g.points.back().curvature;
       const double kb = p.curvature;
       const double moved = forced + forced_prev;
-      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved +
-                         model * (1.0 + std::max(std::abs(ka), std::abs(kb))));
-      g.dmargin.push_back(d * std::max(std::abs(k2_prev), std::abs(k2)) + moved / d);
+      const double builder = model * (1.0 + std::max(std::abs(ka), std::abs(kb)));
+      const double bend = std::max(std::abs(k2_prev), std::abs(k2));
+      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder);
+      // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
+      g.wmargin.push_back(d * d / 8.0 * bend + moved + builder);
+      // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
+      // whose slope error on a path step of length piece.ds is at most kSlopeFactor model / ds.
+      g.dmargin.push_back(d * bend + moved / d + kSlopeFactor * builder / piece.ds);
       g.points.push_back(p);
       f_prev = f;
       k2_prev = k2;

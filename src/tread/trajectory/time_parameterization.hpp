@@ -14,8 +14,9 @@ namespace tread::detail {
 /** The arc-length grid the parameterization runs on: the path's samples plus inserted nodes. */
 struct Grid {
   std::vector<Trajectory::GridPoint> points;  // the path's interpolation at each node
-  std::vector<double> margin;   // per segment: |κ - chord of the node values| bound, 1/m (eq. 11)
-  std::vector<double> dmargin;  // per segment: |dκ/ds - chord slope| bound, 1/m² (eq. 11)
+  std::vector<double> margin;   // per segment: how far |κ| may rise above the chord of its node values, 1/m (eq. 11)
+  std::vector<double> wmargin;  // per segment: |κ - chord of the node values| bound (both sides), 1/m (eq. 11b)
+  std::vector<double> dmargin;  // per segment: |dκ/ds - chord slope| bound, 1/m² (eq. 11b)
   std::size_t size() const noexcept { return points.size(); }
   double s(std::size_t i) const noexcept { return points[i].s; }
   double curvature(std::size_t i) const noexcept { return points[i].curvature; }
@@ -114,5 +115,13 @@ struct TrajectoryBuilder {
   static Trajectory single(std::vector<Trajectory::GridPoint> grid,
                            std::vector<Trajectory::Segment> segments, bool reversed,
                            double track_width, double jerk_free_duration);
+  /** The grid of a one-part trajectory. */
+  static std::span<const Trajectory::GridPoint> grid(const Trajectory& t) noexcept {
+    return t.parts_.front().grid;
+  }
+  /** The pieces of a one-part trajectory (the last is the terminal entry). */
+  static std::span<const Trajectory::Segment> segments(const Trajectory& t) noexcept {
+    return t.parts_.front().segments;
+  }
 };
 }  // namespace tread

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,12 +29,47 @@ void validate_against_path(const Constraints& c, const Path& path) {
   }
 }
 
+// u = v² of a one-part trajectory at the sorted arc lengths of `at`: linear in s on each of its
+// constant-acceleration pieces (eq. 4).
+std::vector<double> speed_squared_at(const Trajectory& t, std::span<const Trajectory::GridPoint> at) {
+  const std::span<const Trajectory::Segment> pieces = TrajectoryBuilder::segments(t);
+  std::vector<double> out(at.size());
+  std::size_t q = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    while (q + 2 < pieces.size() && pieces[q + 1].s <= at[i].s) ++q;
+    const Trajectory::Segment& p = pieces[q];
+    out[i] = std::max(p.v * p.v + 2.0 * p.a * (at[i].s - p.s), 0.0);
+  }
+  return out;
+}
+
 Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool reversed) {
-  const std::vector<double> splits = detail::zone_splits(c, path.length());
+  std::vector<double> splits = detail::zone_splits(c, path.length());
+  const bool wheel_acceleration = std::isfinite(c.max_wheel_acceleration);
   // With wheel acceleration rows a segment's constant acceleration must serve both of its ends,
   // so that mode keeps a fine grid; otherwise the grid is as coarse as the limits allow (eq. 14a).
-  const double spacing = std::isfinite(c.max_wheel_acceleration) ? detail::kFineGridSpacing
-                                                                  : std::numeric_limits<double>::infinity();
+  // The fine grid is closer to the optimum, so that an extra limit never shortens the motion the
+  // fine mode is capped by the coarse mode's plan without that limit, on a grid that holds every
+  // node of it (eq. 14b).
+  std::optional<Trajectory> ceiling;
+  if (wheel_acceleration) {
+    Constraints without = c;
+    without.max_wheel_acceleration = Constraints::kNoLimit;
+    try {
+      ceiling = generate_jerk_free(path, without, reversed);
+    } catch (const InvalidArgument&) {
+      // Infeasible without the limit: the solve below names the constraint.
+    }
+    if (ceiling) {
+      const std::span<const Trajectory::GridPoint> nodes = TrajectoryBuilder::grid(*ceiling);
+      for (std::size_t i = 1; i + 1 < nodes.size(); ++i) splits.push_back(nodes[i].s);
+      std::sort(splits.begin(), splits.end());
+      splits.erase(std::unique(splits.begin(), splits.end(),
+                               [](double a, double b) { return b - a <= 1e-9; }),
+                   splits.end());
+    }
+  }
+  const double spacing = wheel_acceleration ? detail::kFineGridSpacing : std::numeric_limits<double>::infinity();
   detail::Grid grid = detail::build_grid(path, splits, c, spacing);
   const detail::SegmentBounds bounds = detail::segment_bounds(grid, c);
   const std::size_t n = grid.size();
@@ -45,7 +82,12 @@ Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool rever
   in.node_bound[0] = bounds.start[0];
   for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(bounds.end[i - 1], bounds.start[i]);
   in.node_bound[n - 1] = bounds.end[n - 2];
-  in.wheel_acceleration_rows = std::isfinite(c.max_wheel_acceleration);
+  if (ceiling) {
+    const std::vector<double> cap = speed_squared_at(*ceiling, grid.points);
+    // (Not at the ends: their speeds are the requested ones.)
+    for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(in.node_bound[i], cap[i]);
+  }
+  in.wheel_acceleration_rows = wheel_acceleration;
   const detail::Plan plan = detail::solve(in);
   return detail::make_trajectory(std::move(grid), plan, c, reversed,
                                  in.wheel_acceleration_rows ? nullptr : &bounds, &in.node_bound);
