@@ -2,7 +2,8 @@
 spline or a cubic Bezier chain, from its polynomial coefficients alone, in numpy.
 
 Given a chain of polynomial segments r_k(u) = sum_j c_kj u^j (u in [0, 1]), TrueCurve gives the
-arc length (8-point Gauss-Legendre on 256 sub-intervals per segment), the inverse map from arc
+arc length (8-point Gauss-Legendre on 256 sub-intervals per segment, halved where the rule and
+its halves disagree by more than 1e-15 relative), the inverse map from arc
 length to (segment, u) (Newton on the quadrature), and at any arc length the position, curvature
 kappa = (r' x r'') / |r'|^3 and d kappa / ds. limits_excess() measures every limit of a
 tread.Constraints on 1 ms samples of a trajectory against that true geometry, and
@@ -36,7 +37,8 @@ def bezier_coefficients(control_points: np.ndarray) -> np.ndarray:
 class TrueCurve:
     """A chain of planar polynomial segments, coefficients (n, degree + 1, 2) in u in [0, 1]."""
 
-    INTERVALS = 256  # quadrature sub-intervals per segment
+    INTERVALS = 256  # initial quadrature sub-intervals per segment
+    LEVELS = 16      # halvings where an interval's 8-point rule disagrees with its halves'
 
     def __init__(self, coefficients: np.ndarray):
         c = np.asarray(coefficients, dtype=float)
@@ -47,20 +49,43 @@ class TrueCurve:
         self.d2 = self.d1[:, 1:] * j[1:-1, None]
         self.d3 = self.d2[:, 1:] * j[1:-2, None]
         n = c.shape[0]
+        # Intervals (segment, u0, u1), halved where the 8-point rule of the whole and the sum of
+        # its halves differ by more than 1e-15 relative (near a slow spot of the parameterization).
         k = self.INTERVALS
-        edges = np.linspace(0.0, 1.0, k + 1)
-        u = edges[:-1, None] + (1.0 / k) * _GL_X[None, :]  # (k, 8)
-        seg = np.repeat(np.arange(n), k * 8)
-        speed = self.speed(seg, np.tile(u.ravel(), n)).reshape(n, k, 8)
-        pieces = (speed * _GL_W).sum(axis=2) / k  # (n, k)
-        self.segment_length = pieces.sum(axis=1)
+        seg = np.repeat(np.arange(n), k)
+        lo = np.tile(np.linspace(0.0, 1.0, k + 1)[:-1], n)
+        hi = np.tile(np.linspace(0.0, 1.0, k + 1)[1:], n)
+        for _ in range(self.LEVELS):
+            mid = 0.5 * (lo + hi)
+            whole = self._gl8(seg, lo, hi)
+            halves = self._gl8(seg, lo, mid) + self._gl8(seg, mid, hi)
+            split = np.abs(whole - halves) > 1e-15 * np.maximum(np.abs(halves), 1e-300)
+            if not split.any():
+                break
+            keep = ~split
+            seg = np.concatenate([seg[keep], seg[split], seg[split]])
+            lo, hi = np.concatenate([lo[keep], lo[split], mid[split]]), np.concatenate([hi[keep], mid[split], hi[split]])
+            order = np.lexsort((lo, seg))
+            seg, lo, hi = seg[order], lo[order], hi[order]
+        pieces = self._gl8(seg, lo, hi)
+        self.segment_length = np.bincount(seg, weights=pieces, minlength=n)
         self.segment_start = np.concatenate([[0.0], np.cumsum(self.segment_length)])
         self.length = float(self.segment_start[-1])
-        # The table of (s, segment, u) at every sub-interval boundary, increasing in s.
-        cum = np.concatenate([np.zeros((n, 1)), np.cumsum(pieces, axis=1)], axis=1)[:, :-1]
-        self.table_s = (self.segment_start[:-1, None] + cum).ravel()
-        self.table_seg = np.repeat(np.arange(n), k)
-        self.table_u = np.tile(edges[:-1], n)
+        # The table of (s, segment, u, u_next) at every interval start, increasing in s.
+        within = np.cumsum(pieces) - pieces
+        starts = np.concatenate([[0.0], np.cumsum(np.bincount(seg, weights=pieces, minlength=n))])[:-1]
+        first = np.searchsorted(seg, np.arange(n))
+        self.table_s = self.segment_start[seg] + (within - within[first][seg])
+        del starts
+        self.table_seg = seg
+        self.table_u = lo
+        self.table_u1 = hi
+
+    def _gl8(self, seg: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        h = hi - lo
+        nodes = lo[:, None] + h[:, None] * _GL_X[None, :]
+        sp = self.speed(np.repeat(seg, 8), nodes.ravel()).reshape(-1, 8)
+        return h * (sp @ _GL_W)
 
     @staticmethod
     def _poly(coef: np.ndarray, seg: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -87,16 +112,16 @@ class TrueCurve:
 
     def locate(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(segment, u) at arc lengths s (clamped to [0, length]): the cubic Hermite of u(s) on the
-        table's interval (du/ds = 1/|r'| at its ends, within ~1e-10 of u), then one Newton step
-        on the 5-point quadrature of the arc length from the interval's start (error squared)."""
+        table's interval (du/ds = 1/|r'| at its ends), then two Newton steps on the 8-point
+        quadrature of the arc length from the interval's start."""
         s = np.clip(np.asarray(s, dtype=float), 0.0, self.length)
         i = np.clip(np.searchsorted(self.table_s, s, side="right") - 1, 0, self.table_s.size - 1)
         seg = self.table_seg[i]
         u0 = self.table_u[i]
         s0 = self.table_s[i]
-        u1 = u0 + 1.0 / self.INTERVALS
-        s1 = np.where(i + 1 < self.table_s.size, self.table_s[np.minimum(i + 1, self.table_s.size - 1)], self.length)
-        s1 = np.where(self.table_seg[np.minimum(i + 1, self.table_s.size - 1)] == seg, s1,
+        u1 = self.table_u1[i]
+        nxt = np.minimum(i + 1, self.table_s.size - 1)
+        s1 = np.where((i + 1 < self.table_s.size) & (self.table_seg[nxt] == seg), self.table_s[nxt],
                       self.segment_start[seg + 1])
         d = np.maximum(s1 - s0, 1e-300)
         f = (s - s0) / d
@@ -105,11 +130,9 @@ class TrueCurve:
         f2, f3 = f * f, f * f * f
         u = u0 * (2 * f3 - 3 * f2 + 1) + m0 * (f3 - 2 * f2 + f) + u1 * (-2 * f3 + 3 * f2) + m1 * (f3 - f2)
         u = np.clip(u, 0.0, 1.0)
-        h = u - u0
-        nodes = u0[:, None] + h[:, None] * _GL5_X[None, :]
-        sp = self.speed(np.repeat(seg, 5), nodes.ravel()).reshape(-1, 5)
-        err = s0 + h * (sp @ _GL5_W) - s
-        u = np.clip(u - err / self.speed(seg, u), 0.0, 1.0)
+        for _ in range(2):
+            err = s0 + self._gl8(seg, u0, u) - s
+            u = np.clip(u - err / self.speed(seg, u), 0.0, 1.0)
         return seg, u
 
     def geometry(self, s: np.ndarray) -> dict[str, np.ndarray]:

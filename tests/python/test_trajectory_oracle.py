@@ -21,86 +21,11 @@ import pytest
 
 import tread
 from oracle_geometry import TrueCurve, bezier_coefficients, limits_excess, optimal_durations
+from random_paths import random_constraints, random_curve
 
 COUNT = int(os.environ.get("TREAD_ORACLE_SWEEP", "2000"))
 EXCESS = 1e-9
 OPTIMALITY = 1e-3
-
-
-def random_poses(rng: np.random.Generator, count: int) -> list[tuple[float, float, float]]:
-    poses = [(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-math.pi, math.pi))]
-    direction = poses[0][2]
-    for _ in range(count - 1):
-        direction += rng.uniform(-1.6, 1.6)
-        step = rng.uniform(0.4, 3.0)
-        x, y, _ = poses[-1]
-        poses.append((x + step * math.cos(direction), y + step * math.sin(direction), 0.0))
-    # Headings near the direction of travel through each waypoint (up to ~57 degrees off).
-    out = []
-    for k, (x, y, h) in enumerate(poses):
-        if k == 0:
-            heading = h
-        else:
-            px, py, _ = poses[k - 1]
-            heading = math.atan2(y - py, x - px) + rng.uniform(-1.0, 1.0)
-        out.append((x, y, heading))
-    return out
-
-
-def random_curve(rng: np.random.Generator):
-    """A (spline or chain, TrueCurve, kind) of 2-8 waypoints; G1 Bezier joints (collinear handles)."""
-    count = int(rng.integers(2, 9))
-    while True:
-        poses = random_poses(rng, count)
-        try:
-            if rng.uniform() < 0.5:
-                spline = tread.QuinticHermiteSpline.through(poses)
-                return spline, TrueCurve(spline.coefficients), "quintic"
-            points = []
-            for k, (x, y, h) in enumerate(poses):
-                tangent = np.array([math.cos(h), math.sin(h)])
-                anchor = np.array([x, y])
-                if k > 0:
-                    chord = math.dist(poses[k - 1][:2], (x, y))
-                    points.append(anchor - tangent * chord * rng.uniform(0.15, 0.5))
-                points.append(anchor)
-                if k + 1 < count:
-                    chord = math.dist(poses[k + 1][:2], (x, y))
-                    points.append(anchor + tangent * chord * rng.uniform(0.15, 0.5))
-            chain = tread.CubicBezierChain.from_points(points)
-            return chain, TrueCurve(bezier_coefficients(chain.control_points)), "bezier"
-        except ValueError:
-            continue  # a cusp or a reversal: draw again
-
-
-def random_constraints(rng: np.random.Generator, length: float, jerk: bool) -> tread.Constraints:
-    """Tight (limits that bind in every bend) or loose (limits that rarely bind) limits of every kind."""
-    tight = rng.uniform() < 0.5
-    u = rng.uniform
-    kw: dict = {"max_velocity": u(0.5, 4.0), "max_acceleration": u(0.5, 4.0)}
-    if u() < 0.5:
-        kw["max_deceleration"] = u(0.5, 5.0)
-    if u() < 0.8:
-        kw["max_centripetal_acceleration"] = u(0.3, 3.0) if tight else u(3.0, 30.0)
-    if u() < 0.4:
-        kw["max_angular_velocity"] = u(0.5, 3.0) if tight else u(3.0, 20.0)
-    if u() < 0.7:
-        kw["track_width"] = u(0.2, 0.8)
-        kw["max_wheel_speed"] = kw["max_velocity"] * (u(0.7, 1.2) if tight else u(1.2, 3.0))
-    if u() < 0.3:
-        kw["track_width"] = kw.get("track_width", u(0.2, 0.8))
-        kw["max_wheel_acceleration"] = u(1.0, 6.0) if tight else u(6.0, 50.0)
-    if jerk:
-        kw["max_jerk"] = u(2.0, 30.0) if tight else u(30.0, 200.0)
-    if u() < 0.3:
-        start = u(0.0, length * 0.8)
-        kw["velocity_zones"] = [(start, start + u(0.05, length * 0.5), u(0.2, 2.0))]
-    if u() < 0.3:
-        kw["start_velocity"] = u(0.0, 0.4)
-    if u() < 0.3:
-        kw["end_velocity"] = u(0.0, 0.4)
-    kw["reversed"] = bool(u() < 0.15)
-    return tread.Constraints(**kw)
 
 
 def generate(path: tread.Path, c: tread.Constraints) -> tuple[tread.Trajectory, tread.Constraints]:

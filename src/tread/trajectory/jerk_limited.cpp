@@ -1,9 +1,11 @@
 // Jerk-limited trajectories: a moving average in time of a jerk-free plan solved under widened
 // limits. Equation numbers refer to docs/derivations/time_parameterization.md (eq. 15-20).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -138,12 +140,33 @@ double largest_step(const PlanCurve& curve, double width) {
   return worst;
 }
 
+// The window, in the earlier plan's seconds, of a plan measured with that plan's times (eq. 22).
+constexpr double kRefinedWindow = 1.0;
+
 struct Attempt {
   Grid grid;
   Plan plan;
+  std::vector<double> box;   // the constant speed² bound of each segment (eq. 15, 17)
+  std::vector<double> rate;  // |dκ/ds| w/2 per segment (with a wheel acceleration limit)
+  std::size_t exempt_first = 0;  // segments at the start left out of the widening (eq. 21)
+  std::size_t exempt_last = 0;   // likewise at the end
 };
 
-Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
+// Which rest ends of a part may leave their near-stop segments out of the widening (eq. 21).
+struct RestEnds {
+  bool start = false;
+  bool end = false;
+  double stop_speed = 0.0;  // m/s: a segment whose bound is below it is a near-stop
+  double creep = 0.5;       // share of its bound at which the plan crosses a near-stop's segments
+};
+
+// The creep shares tried in turn before a part is planned without rest ends (eq. 21).
+constexpr std::array<double, 3> kCreeps{0.5, 0.25, 0.1};
+
+// window_times: node times of an earlier plan on the same grid to measure the window with
+// (eq. 22), else the envelope's (eq. 16).
+Attempt plan_widened(const Path& path, const Constraints& c, double tau, RestEnds rest,
+                     const std::vector<double>* window_times = nullptr) {
   const double length = path.length();
   const double v0 = c.start_velocity;
   const double v1 = c.end_velocity;
@@ -161,7 +184,7 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
   if (hold_end > 0.0) splits.push_back(length - hold_end);
   std::sort(splits.begin(), splits.end());
 
-  Attempt out{build_grid(path, splits, c, kFineGridSpacing), {}};
+  Attempt out{build_grid(path, splits, c, kFineGridSpacing), {}, {}, {}, 0, 0};
   const Grid& g = out.grid;
   const std::size_t n = g.size();
   const std::size_t segments = n - 1;
@@ -180,8 +203,24 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
       if (rate[j] > 0.0) box[j] = std::min(box[j], c.max_wheel_acceleration / (2.0 * rate[j]));
     }
   }
+  // A part that starts (ends) at rest where the path nearly stops the robot: the window there is
+  // at rest for half its width, so the average creeps over those segments (eq. 21) and they need
+  // not slow their neighbours; make_part() checks that they hold.
+  const double stop2 = rest.stop_speed * rest.stop_speed;
+  std::size_t exempt_first = 0;
+  std::size_t exempt_last = 0;
+  if (rest.start && v0 == 0.0) {
+    while (exempt_first < segments && box[exempt_first] < stop2) ++exempt_first;
+  }
+  if (rest.end && v1 == 0.0) {
+    while (exempt_last + exempt_first < segments && box[segments - 1 - exempt_last] < stop2) ++exempt_last;
+  }
+  const std::vector<double> own_box = box;
+  const double u_max = c.max_velocity * c.max_velocity;
+  for (std::size_t j = 0; j < exempt_first; ++j) box[j] = u_max;
+  for (std::size_t j = segments - exempt_last; j < segments; ++j) box[j] = u_max;
   double box_max = std::max(v0 * v0, v1 * v1);
-  for (double b : box) box_max = std::max(box_max, b);
+  for (double b : box) box_max = std::max(box_max, std::isfinite(b) ? b : 0.0);
   const double reachable = v0 * v0 + 2.0 * c.max_acceleration * length;
   const double v_cap = std::sqrt(std::max({std::min(box_max, reachable), v0 * v0, v1 * v1}));
   const double delta = v_cap * tau / 2.0;  // eq. 16
@@ -190,8 +229,12 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
   for (std::size_t i = 1; i + 1 < n; ++i) box_nodes[i] = std::min(box[i - 1], box[i]);
   box_nodes[n - 1] = box[segments - 1];
   const std::vector<double> times =
-      envelope_times(g, std::move(box_nodes), c.max_acceleration, c.deceleration(), v0, v1);
-  const std::vector<double> widened = widened_min(g, box, delta, times, tau);
+      window_times != nullptr && window_times->size() == n
+          ? *window_times
+          : envelope_times(g, std::move(box_nodes), c.max_acceleration, c.deceleration(), v0, v1);
+  // An earlier plan is slower than the one it bounds: its times get a wider window (eq. 22).
+  const double window = window_times != nullptr ? kRefinedWindow * tau : tau;
+  const std::vector<double> widened = widened_min(g, box, delta, times, window);
 
   SolveInput in;
   in.grid = &g;
@@ -201,6 +244,15 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
   in.node_bound[0] = widened[0];
   for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(widened[i - 1], widened[i]);
   in.node_bound[n - 1] = widened[segments - 1];
+  // The exempt segments keep their own bound in the plan, at rest.creep of the speed, so that the
+  // average, whose window reaches ahead, stays below it (only their neighbours are spared it).
+  for (std::size_t j = 0; j < segments; ++j) {
+    if (j < exempt_first || j >= segments - exempt_last) {
+      const double creep = rest.creep * rest.creep * own_box[j];
+      in.node_bound[j] = std::min(in.node_bound[j], creep);
+      in.node_bound[j + 1] = std::min(in.node_bound[j + 1], creep);
+    }
+  }
   in.hold.assign(n, LimitKind::none);
   constexpr double kSnap = 1e-9;
   for (std::size_t i = 0; i < n; ++i) {
@@ -219,15 +271,229 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
     std::vector<double> decel(segments);
     for (std::size_t j = 0; j < segments; ++j) {
       const double kmax = std::max(std::abs(g.curvature(j)), std::abs(g.curvature(j + 1))) + g.margin[j];
-      const double spare = (c.max_wheel_acceleration - widened[j] * rate[j]) / (1.0 + kmax * half);
+      const bool exempt = j < exempt_first || j >= segments - exempt_last;
+      const double speed2 = exempt ? own_box[j] : widened[j];
+      const double spare = (c.max_wheel_acceleration - speed2 * rate[j]) / (1.0 + kmax * half);
       accel[j] = std::min(c.max_acceleration, spare);
       decel[j] = std::min(c.deceleration(), spare);
     }
-    in.accel = widened_min(g, accel, delta, times, tau);
-    in.decel = widened_min(g, decel, delta, times, tau);
+    in.accel = widened_min(g, accel, delta, times, window);
+    in.decel = widened_min(g, decel, delta, times, window);
   }
   in.with_times = true;
   out.plan = solve(in);
+  out.box = own_box;
+  out.rate = std::move(rate);
+  out.exempt_first = exempt_first;
+  out.exempt_last = exempt_last;
+  return out;
+}
+
+// How much slower the motion must run for every velocity limit to hold on grid segments
+// [first, last) (eq. 21, 22): 1 when they hold. On each piece of motion inside a segment, the
+// speed's exact maximum (v is quadratic in time on a piece) against the segment's bound, and with
+// a wheel acceleration limit |a| (1 + |κ| w/2) + v² |κ'| w/2 against max_wheel_acceleration;
+// running λ times slower divides speeds by λ and accelerations by λ².
+double needed_dilation(const Attempt& at, const std::vector<Trajectory::Segment>& pieces, const Constraints& c,
+                       std::size_t first, std::size_t last) {
+  const Grid& g = at.grid;
+  const std::size_t segments = g.size() - 1;
+  const bool wheel = std::isfinite(c.max_wheel_acceleration);
+  const double half = c.track_width / 2.0;
+  double worst = 1.0;
+  std::size_t start = 0;  // first piece that can reach the segment (both advance with s)
+  for (std::size_t j = first; j < std::min(last, segments); ++j) {
+    const double s0 = g.s(j);
+    const double s1 = g.s(j + 1);
+    const double kmax = std::max(std::abs(g.curvature(j)), std::abs(g.curvature(j + 1))) + g.margin[j];
+    while (start + 2 < pieces.size() && pieces[start + 1].s < s0) ++start;
+    for (std::size_t q = start; q + 1 < pieces.size() && pieces[q].s <= s1; ++q) {
+      const Trajectory::Segment& p = pieces[q];
+      if (pieces[q + 1].s < s0) continue;
+      // The times within the piece where it enters and leaves the segment (s increases with
+      // time: bisection), then the speed's maximum over them, at an end or at the vertex.
+      const double dt = pieces[q + 1].t - p.t;
+      const auto s_at = [&p](double tau) { return p.s + tau * (p.v + tau * (p.a / 2.0 + tau * p.j / 6.0)); };
+      const auto time_of = [&](double target) {
+        double lo = 0.0;
+        double hi = dt;
+        if (!(s_at(lo) < target)) return std::pair{lo, lo};
+        if (!(s_at(hi) > target)) return std::pair{hi, hi};
+        for (int it = 0; it < 60; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (s_at(mid) < target ? lo : hi) = mid;
+        }
+        return std::pair{lo, hi};
+      };
+      const double enter = time_of(s0).first;
+      const double leave = time_of(s1).second;
+      const auto v_at = [&p](double tau) { return p.v + tau * (p.a + tau * p.j / 2.0); };
+      double vmax = std::max(v_at(enter), v_at(leave));
+      if (p.j != 0.0) {
+        const double vertex = -p.a / p.j;
+        if (vertex > enter && vertex < leave) vmax = std::max(vmax, v_at(vertex));
+      }
+      if (vmax > 0.0) worst = std::max(worst, at.box[j] > 0.0 ? vmax / std::sqrt(at.box[j]) : kInf);
+      if (wheel) {
+        const double amax = std::max(std::abs(p.a + p.j * enter), std::abs(p.a + p.j * leave));
+        const double need = amax * (1.0 + kmax * half) + vmax * vmax * at.rate[j];
+        worst = std::max(worst, std::sqrt(need / c.max_wheel_acceleration));
+      }
+      if (!std::isfinite(worst) || std::isnan(worst)) return kInf;
+    }
+  }
+  return worst;
+}
+
+bool exempt_segments_hold(const Attempt& at, const std::vector<Trajectory::Segment>& pieces,
+                          const Constraints& c) {
+  const std::size_t segments = at.grid.size() - 1;
+  return needed_dilation(at, pieces, c, 0, at.exempt_first) <= 1.0 &&
+         needed_dilation(at, pieces, c, segments - at.exempt_last, segments) <= 1.0;
+}
+
+// The same motion lam times slower: speeds / lam, accelerations / lam², jerk / lam³.
+void dilate(std::vector<Trajectory::Segment>& pieces, double lam) {
+  for (Trajectory::Segment& p : pieces) {
+    p.t *= lam;
+    p.v /= lam;
+    p.a /= lam * lam;
+    p.j /= lam * lam * lam;
+  }
+}
+
+double moving_average(const Path& path, const Constraints& c, RestEnds rest, Attempt& attempt,
+                      std::vector<Trajectory::Segment>& segments);
+void average(const Attempt& attempt, const Constraints& c, double tau,
+             std::vector<Trajectory::Segment>& segments);
+
+// How many times the window is measured again with the plan's own times (eq. 22).
+constexpr int kRefinements = 3;
+
+// A near-stop is a speed bound below this share of the speed one jerk ramp gains (eq. 21).
+constexpr double kStopShare = 0.1;
+
+// The speed below which a bound is a near-stop (eq. 21), m/s: kStopShare of max(a) min(a) / J.
+double stop_speed(const Constraints& c) {
+  const double a = std::min(c.max_acceleration, c.deceleration());
+  return kStopShare * a * std::max(c.max_acceleration, c.deceleration()) / c.max_jerk;
+}
+
+// The moving average of one part (eq. 15-21); with rest ends that may creep, checked on those
+// segments and else planned again without (the creep is then a crawl, eq. 16).
+Trajectory make_part(const Path& path, const Constraints& c, bool reversed, RestEnds rest) {
+  // The creep at half speed first; when it does not hold, the slower creeps and no rest ends,
+  // the fastest that holds (without rest ends every limit holds by construction).
+  std::vector<Trajectory::Segment> best;
+  Grid best_grid;
+  std::vector<Trajectory::Segment> segments;
+  Attempt attempt;
+  const bool any = rest.start || rest.end;
+  for (std::size_t pass = any ? 0 : kCreeps.size(); pass <= kCreeps.size(); ++pass) {
+    RestEnds ends = rest;
+    if (pass == kCreeps.size()) {
+      ends = {};
+    } else {
+      ends.creep = kCreeps[pass];
+    }
+    segments.clear();
+    moving_average(path, c, ends, attempt, segments);
+    const bool exempt = attempt.exempt_first + attempt.exempt_last > 0;
+    if (exempt && !exempt_segments_hold(attempt, segments, c)) continue;
+    if (best.empty() || segments.back().t < best.back().t) {
+      best = std::move(segments);
+      best_grid = std::move(attempt.grid);
+      segments = {};
+    }
+    if (pass == 0 || !exempt) break;
+  }
+  return TrajectoryBuilder::single(std::move(best_grid.points), std::move(best), reversed, c.track_width, 0.0);
+}
+
+// The path's samples where the motion nearly stops (eq. 21): the smallest speed bound of each run
+// of interior samples whose pointwise bound (the velocity limits of eq. 2 at the sample's
+// curvature, and with a wheel acceleration limit half of it over the curvature's slope on either
+// side, eq. 17) is below stop_speed. Pointwise, so a sample the grid's chords would bound lower
+// is at worst not split at; the parts are checked as ever.
+std::vector<std::size_t> near_stops(const Path& path, const Constraints& c, double speed) {
+  const std::span<const double> s = path.s();
+  const std::span<const double> k = path.curvature();
+  const std::size_t n = s.size();
+  const double half = c.track_width / 2.0;
+  const bool wheel = std::isfinite(c.max_wheel_acceleration) && half > 0.0;
+  const auto bound = [&](std::size_t i) {
+    const double kappa = std::abs(k[i]);
+    double u = c.max_velocity * c.max_velocity;
+    if (kappa > 0.0) {
+      u = std::min(u, c.max_centripetal_acceleration / kappa);
+      u = std::min(u, std::pow(c.max_angular_velocity / kappa, 2));
+    }
+    u = std::min(u, std::pow(c.max_wheel_speed / (1.0 + kappa * half), 2));
+    for (const VelocityZone& z : c.velocity_zones) {
+      if (s[i] >= z.start_distance && s[i] <= z.end_distance) u = std::min(u, z.max_velocity * z.max_velocity);
+    }
+    if (wheel) {
+      for (const std::size_t j : {i - 1, i}) {
+        const double rate = std::abs(k[j + 1] - k[j]) / (s[j + 1] - s[j]) * half;
+        if (rate > 0.0) u = std::min(u, c.max_wheel_acceleration / (2.0 * rate));
+      }
+    }
+    return u;
+  };
+  std::vector<std::size_t> out;
+  const double limit = speed * speed;
+  std::size_t best = 0;
+  double best_u = kInf;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double u = bound(i);
+    if (u < limit && u < best_u) {
+      best = i;
+      best_u = u;
+    }
+    if ((!(u < limit) || i + 2 == n) && best_u < kInf) {
+      out.push_back(best);
+      best_u = kInf;
+    }
+  }
+  return out;
+}
+
+// The samples from..to of path as a path of its own (s from 0).
+Path sub_path(const Path& path, std::size_t from, std::size_t to) {
+  PathSamples out;
+  const double s0 = path.s()[from];
+  const auto copy = [&](std::span<const double> in, std::vector<double>& v, double offset) {
+    v.assign(in.begin() + static_cast<std::ptrdiff_t>(from), in.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+    for (double& x : v) x -= offset;
+  };
+  copy(path.s(), out.s, s0);
+  out.s.front() = 0.0;
+  copy(path.x(), out.x, 0.0);
+  copy(path.y(), out.y, 0.0);
+  copy(path.heading(), out.heading, 0.0);
+  copy(path.curvature(), out.curvature, 0.0);
+  copy(path.dcurvature(), out.dcurvature, 0.0);
+  const double length = out.s.back();
+  std::vector<double> knots;
+  for (const double knot : path.knot_s()) {
+    if (knot >= s0 && knot - s0 <= length) knots.push_back(knot - s0);
+  }
+  return Path::from_samples(std::move(out), std::move(knots), path.reversed(), path.curvature_tolerance());
+}
+
+// The constraints of the part between samples from and to: rest at a split, zones moved with it.
+Constraints part_constraints(const Path& path, const Constraints& c, std::size_t from, std::size_t to) {
+  Constraints out = c;
+  const double s0 = path.s()[from];
+  const double length = path.s()[to] - s0;
+  if (from > 0) out.start_velocity = 0.0;
+  if (to + 1 < path.size()) out.end_velocity = 0.0;
+  out.velocity_zones.clear();
+  for (const VelocityZone& z : c.velocity_zones) {
+    if (z.end_distance - s0 > 0.0 && z.start_distance - s0 < length) {
+      out.velocity_zones.push_back({std::max(z.start_distance - s0, 0.0), z.end_distance - s0, z.max_velocity});
+    }
+  }
   return out;
 }
 
@@ -235,20 +501,72 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau) {
 
 Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool reversed,
                              double jerk_free_duration) {
+  const std::vector<std::size_t> stops = near_stops(path, c, stop_speed(c));
+  if (!stops.empty()) {
+    try {
+      std::vector<Trajectory> parts;
+      std::size_t from = 0;
+      for (std::size_t k = 0; k <= stops.size(); ++k) {
+        const std::size_t to = k < stops.size() ? stops[k] : path.size() - 1;
+        Constraints part = part_constraints(path, c, from, to);
+        parts.push_back(make_part(sub_path(path, from, to), part, reversed,
+                                  {.start = from > 0, .end = k < stops.size(), .stop_speed = stop_speed(c)}));
+        from = to;
+      }
+      Trajectory out = Trajectory::join(parts);
+      TrajectoryBuilder::set_jerk_free_duration(out, jerk_free_duration);
+      return out;
+    } catch (const InvalidArgument&) {
+      // A part too short for its start or end hold (eq. 20): one part over the whole path.
+    }
+  }
+  Trajectory out = make_part(path, c, reversed, {});
+  TrajectoryBuilder::set_jerk_free_duration(out, jerk_free_duration);
+  return out;
+}
+
+namespace {
+
+double moving_average(const Path& path, const Constraints& c, RestEnds rest, Attempt& attempt,
+                      std::vector<Trajectory::Segment>& segments) {
   const double jerk = c.max_jerk;
   const double accel = c.max_acceleration;
   const double decel = c.deceleration();
   const double tau_cap = (accel + decel) / jerk;  // always enough (eq. 19)
   double tau = std::max(accel, decel) / jerk;
-  Attempt attempt;
   for (int iteration = 0;; ++iteration) {
-    attempt = plan_widened(path, c, tau);
+    attempt = plan_widened(path, c, tau, rest);
     const PlanCurve curve(attempt.grid, attempt.plan);
     const double step = largest_step(curve, tau);
     if (step <= jerk * tau * (1.0 + 1e-12) || tau >= tau_cap) break;
     tau = iteration >= 3 ? tau_cap : std::min(tau_cap, step / jerk);
   }
+  average(attempt, c, tau, segments);
+  // Windows measured with the plan's own times instead of the envelope's (eq. 22): kept while the
+  // result is faster, its jerk within the limit and every velocity limit holds on every segment.
+  for (int refinement = 0; refinement < kRefinements; ++refinement) {
+    Attempt next = plan_widened(path, c, tau, rest, &attempt.plan.t);
+    if (next.grid.size() != attempt.grid.size()) break;
+    const PlanCurve curve(next.grid, next.plan);
+    if (!(largest_step(curve, tau) <= jerk * tau)) break;
+    std::vector<Trajectory::Segment> candidate;
+    average(next, c, tau, candidate);
+    // Where the faster plan leaves a limit, the motion from rest to rest runs slower by the
+    // needed factor (every limit scales down with it, eq. 22); with a start or end speed only a
+    // motion that holds as it is can be kept.
+    const double lam = needed_dilation(next, candidate, c, 0, next.grid.size() - 1);
+    const bool rest_to_rest = c.start_velocity == 0.0 && c.end_velocity == 0.0;
+    if (!(lam <= 1.0 || (rest_to_rest && lam < kInf))) break;
+    if (!(candidate.back().t * lam < segments.back().t * (1.0 - 1e-6))) break;
+    if (lam > 1.0) dilate(candidate, lam * (1.0 + 1e-12));
+    attempt = std::move(next);
+    segments = std::move(candidate);
+  }
+  return tau;
+}
 
+void average(const Attempt& attempt, const Constraints& c, double tau,
+             std::vector<Trajectory::Segment>& segments) {
   // The moving average of the plan over a window tau (eq. 18): breakpoints at t_k ± tau/2.
   const Grid& g = attempt.grid;
   const Plan& plan = attempt.plan;
@@ -273,7 +591,6 @@ Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool revers
   }
   points.push_back(t_end);
 
-  std::vector<Trajectory::Segment> segments;
   segments.reserve(points.size());
   PlanCurve::Cursor behind;
   PlanCurve::Cursor ahead;
@@ -300,9 +617,8 @@ Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool revers
     segments.push_back({b - t_start, s, v, a, j, grid_index});
   }
   segments.push_back({t_end - t_start, length, v1, 0.0, 0.0, g.size() - 1});
-  Grid grid = std::move(attempt.grid);
-  return TrajectoryBuilder::single(std::move(grid.points), std::move(segments), reversed,
-                                   c.track_width, jerk_free_duration);
 }
+
+}  // namespace
 
 }  // namespace tread::detail

@@ -25,6 +25,12 @@ constexpr double kSnap = 1e-9;
 // e = κ''''/24 s²(Δs - s)², whose height the builder keeps below its goal (half of `model`) and
 // whose slope is at most 3.08 / Δs times that height: 2 model / Δs bounds it (eq. 11b).
 constexpr double kSlopeFactor = 2.0;
+// How many times the builder's curvature goal the trajectory keeps in reserve (eq. 11): the goal
+// is checked at each step's middle only, and inside a tight spike (|κ| ~ 1e4 1/m next to a
+// near-cusp) the independent oracle of tests/python/test_trajectory_oracle.py measured 5x it.
+constexpr double kBuilderReserve = 8.0;
+// The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
+constexpr double kJointStepMax = 1e-3;
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
 
@@ -367,7 +373,9 @@ std::vector<double> zone_splits(const Constraints& c, double length) {
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing) {
   const PathArrays arrays(path);
   const auto ps = arrays.s;
-  const double model = 2.0 * path.curvature_tolerance();  // eq. 11: the builder's curve
+  const double model = kBuilderReserve * path.curvature_tolerance();  // eq. 11: the builder's curve
+  const std::span<const double> knots = path.knot_s();
+  std::size_t next_knot = 1;
   const std::size_t n = path.size();
   // Each path segment's interpolation and how many pieces it gets, first, so the grid's storage
   // is reserved once (it can be large).
@@ -407,6 +415,13 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const PathPiece& piece = segments[i];
+    // A joint step (a short step from an interior waypoint, where the builder confines a kink or
+    // a curvature jump): the curve there is the next segment's, whose curvature the cubic from
+    // the previous segment's end does not follow, so both curvatures count on it (eq. 11c).
+    while (next_knot + 1 < knots.size() && knots[next_knot] < ps[i] - kSnap) ++next_knot;
+    const bool joint = next_knot + 1 < knots.size() && std::abs(knots[next_knot] - ps[i]) <= kSnap &&
+                       piece.ds <= kJointStepMax;
+    const double jump = joint ? std::abs(piece.k1 - piece.k0) : 0.0;
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
     const std::size_t pieces = counts[i];
@@ -424,9 +439,9 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       const double moved = forced + forced_prev;
       const double builder = model * (1.0 + std::max(std::abs(ka), std::abs(kb)));
       const double bend = std::max(std::abs(k2_prev), std::abs(k2));
-      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder);
+      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder + jump);
       // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
-      g.wmargin.push_back(d * d / 8.0 * bend + moved + builder);
+      g.wmargin.push_back(d * d / 8.0 * bend + moved + builder + jump);
       // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
       // whose slope error on a path step of length piece.ds is at most kSlopeFactor model / ds.
       g.dmargin.push_back(d * bend + moved / d + kSlopeFactor * builder / piece.ds);

@@ -115,6 +115,8 @@ struct TrajectoryBuilder {
   static Trajectory single(std::vector<Trajectory::GridPoint> grid,
                            std::vector<Trajectory::Segment> segments, bool reversed,
                            double track_width, double jerk_free_duration);
+  /** Sets what Trajectory::jerk_free_duration() reports. */
+  static void set_jerk_free_duration(Trajectory& t, double duration) noexcept { t.jerk_free_duration_ = duration; }
   /** The grid of a one-part trajectory. */
   static std::span<const Trajectory::GridPoint> grid(const Trajectory& t) noexcept {
     return t.parts_.front().grid;

@@ -55,3 +55,24 @@ TEST(TrajectoryReference, ScenarioPathsAreExactAndWithinATenthOfAPercentOfTheOpt
                 trajectory.duration(), ratio, smooth.duration(), smooth.duration() / trajectory.duration());
   }
 }
+
+TEST(TrajectoryReference, ALimitThatNeverBindsDoesNotShortenAnyReferencePath) {
+  // Reproduced (issue 9): max_wheel_acceleration = 1e6 switched to the finer grid of that mode and
+  // shortened every reference path (tight_slalom 8.4929 -> 8.4896 s). The extra limit, and a
+  // velocity zone at max_velocity, may only slow the robot down.
+  const json::Value scenarios = json::read_file(std::string(TREAD_DATA_DIR) + "/scenarios.json");
+  for (const json::Value& scenario : scenarios["paths"].array) {
+    const std::string id = scenario["id"].string;
+    std::vector<tread::Pose2> poses;
+    for (const json::Value& p : scenario["poses"].array) poses.push_back({p[0].number, p[1].number, p[2].number});
+    const tread::Path path = tread::Path::quintic(poses);
+    const tread::Constraints c = constraints_of(scenario["constraints"]);
+    const double base = tread::Trajectory::generate(path, c).duration();
+    tread::Constraints wheel = c;
+    wheel.max_wheel_acceleration = 1e6;
+    EXPECT_GE(tread::Trajectory::generate(path, wheel).duration(), base * (1.0 - 1e-12)) << id;
+    tread::Constraints zone = c;
+    zone.velocity_zones.push_back({0.3 * path.length(), 0.6 * path.length(), c.max_velocity});
+    EXPECT_GE(tread::Trajectory::generate(path, zone).duration(), base * (1.0 - 1e-12)) << id;
+  }
+}

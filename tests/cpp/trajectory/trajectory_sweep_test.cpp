@@ -149,7 +149,9 @@ TEST(TrajectorySweep, RandomPathsRespectEveryLimitAndAreOptimal) {
 
 TEST(TrajectorySweep, WheelAccelerationHoldsAtEverySample) {
   std::mt19937_64 rng(77);
-  const int count = sweep_count(150) / 3;
+  // 2,000 cases by default: at 2,000 the old grid switch shortened 9 of them (issue 9), so the
+  // "an extra limit only slows the robot" check below must see that many to catch it.
+  const int count = std::getenv("TREAD_TRAJECTORY_SWEEP") != nullptr ? sweep_count(150) / 3 : 2000;
   for (int i = 0; i < count; ++i) {
     const Path path = random_path(rng);
     Constraints c = random_constraints(rng, path.length(), true);
@@ -164,7 +166,7 @@ TEST(TrajectorySweep, WheelAccelerationHoldsAtEverySample) {
     // The extra limit can only slow the robot down.
     Constraints without = c;
     without.max_wheel_acceleration = Constraints::kNoLimit;
-    EXPECT_GE(trajectory.duration(), Trajectory::generate(path, without).duration() * (1 - 1e-9)) << label;
+    EXPECT_GE(trajectory.duration(), Trajectory::generate(path, without).duration() * (1 - 1e-12)) << label;
   }
 }
 
