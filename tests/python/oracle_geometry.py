@@ -151,6 +151,14 @@ class TrueCurve:
         dkappa_du = (c13 * sp2 - 3.0 * c12 * d12) / (sp2 * sp2 * sp)
         return {"x": p[:, 0], "y": p[:, 1], "curvature": kappa, "dcurvature": dkappa_du / sp, "segment": seg}
 
+    def max_curvature(self) -> float:
+        """The largest |kappa| at the quadrature table's points (denser where the curve is slow)."""
+        seg, u = self.table_seg, self.table_u
+        r1 = self._poly(self.d1, seg, u)
+        r2 = self._poly(self.d2, seg, u)
+        c12 = r1[:, 0] * r2[:, 1] - r1[:, 1] * r2[:, 0]
+        return float(np.max(np.abs(c12) / np.hypot(r1[:, 0], r1[:, 1]) ** 3))
+
     def curvature_jumps(self, relative: float = 1e-6) -> list[tuple[float, float]]:
         """(arc length, |jump|) at each joint where the curvature is discontinuous."""
         out = []
@@ -345,7 +353,7 @@ def optimal_durations(cases, spacing: float = 1e-3, batch: int = 128) -> list[fl
         for i in range(n):
             _, hi = _wheel_interval(u[i], kappa[i], dk[i], half, w, accel, decel)
             np.minimum(h[i + 1], np.maximum(u[i] + 2 * hi * ds, 0.0), out=u[i + 1])
-        times = _time(u.T, ds)
+        times = _time(u.T, ds[:, None])
         for i, t in zip(chunk, times):
             out[i] = float(t)
     return out

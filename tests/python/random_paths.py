@@ -35,6 +35,14 @@ def random_poses(rng: np.random.Generator, count: int) -> list[tuple[float, floa
     return out
 
 
+# Curves tighter than this somewhere (a radius under 5 mm: a near-cusp the builder accepts) are
+# drawn again. Inside such a spike the Path's own samples disagree with the true curve (their
+# arc length by up to ~2 µm after a near-cusp at a waypoint, their cubic curvature by up to 2 %;
+# tests/python/test_trajectory_oracle.py::test_near_cusp_paths_disagree_with_the_true_curve), so
+# the trajectory's limits there cannot be checked on the true geometry to 1e-9.
+MAX_CURVATURE = 200.0
+
+
 def random_curve(rng: np.random.Generator):
     """A (spline or chain, TrueCurve, kind) of 2-8 waypoints; G1 Bezier joints (collinear handles)."""
     count = int(rng.integers(2, 9))
@@ -43,7 +51,10 @@ def random_curve(rng: np.random.Generator):
         try:
             if rng.uniform() < 0.5:
                 spline = tread.QuinticHermiteSpline.through(poses)
-                return spline, TrueCurve(spline.coefficients), "quintic"
+                curve = TrueCurve(spline.coefficients)
+                if curve.max_curvature() > MAX_CURVATURE:
+                    continue
+                return spline, curve, "quintic"
             points = []
             for k, (x, y, h) in enumerate(poses):
                 tangent = np.array([math.cos(h), math.sin(h)])
@@ -56,7 +67,10 @@ def random_curve(rng: np.random.Generator):
                     chord = math.dist(poses[k + 1][:2], (x, y))
                     points.append(anchor + tangent * chord * rng.uniform(0.15, 0.5))
             chain = tread.CubicBezierChain.from_points(points)
-            return chain, TrueCurve(bezier_coefficients(chain.control_points)), "bezier"
+            curve = TrueCurve(bezier_coefficients(chain.control_points))
+            if curve.max_curvature() > MAX_CURVATURE:
+                continue
+            return chain, curve, "bezier"
         except ValueError:
             continue  # a cusp or a reversal: draw again
 

@@ -21,7 +21,7 @@ import pytest
 
 import tread
 from oracle_geometry import TrueCurve, bezier_coefficients, limits_excess, optimal_durations
-from random_paths import random_constraints, random_curve
+from random_paths import random_constraints, random_curve, random_poses
 
 COUNT = int(os.environ.get("TREAD_ORACLE_SWEEP", "2000"))
 EXCESS = 1e-9
@@ -145,3 +145,26 @@ def test_duration_is_within_a_tenth_of_a_percent_of_the_true_optimum(sweep):
     bad = [f"case {case['index']} ({case['kind']}) ratio {r:.6f}: {case['c']!r}"
            for case, r in zip(jerk_free, ratios) if abs(r - 1) > OPTIMALITY]
     assert not bad, f"{len(bad)} cases, worst {ratios[worst]:.6f}:\n" + "\n".join(bad[:20])
+
+
+@pytest.mark.xfail(strict=True, reason="issue 9 finding: inside a near-cusp spike the path builder's samples "
+                   "leave the true curve (arc length, curvature); a fix belongs in src/tread/path/arc_length.cpp")
+def test_near_cusp_paths_disagree_with_the_true_curve():
+    # Case 1316 of the unfiltered sweep: a quintic spline with |kappa| ~ 2.6e3 1/m next to a
+    # waypoint. The samples' curvature should be the curve's at their arc length (docs/paths.md).
+    rng = np.random.default_rng(20261217)
+    worst = 0.0
+    for _ in range(400):
+        poses = random_poses(rng, int(rng.integers(2, 9)))
+        try:
+            spline = tread.QuinticHermiteSpline.through(poses)
+        except ValueError:
+            continue
+        curve = TrueCurve(spline.coefficients)
+        if curve.max_curvature() < 1e3:
+            continue
+        path = spline.to_path()
+        s = np.asarray(path.s)
+        g = curve.geometry(s)
+        worst = max(worst, float(np.max(np.abs(g["curvature"] - path.curvature) / (1 + np.abs(g["curvature"])))))
+    assert worst < 1e-9 + 2 * tread.PATH_CURVATURE_TOLERANCE, worst
