@@ -501,26 +501,27 @@ Constraints part_constraints(const Path& path, const Constraints& c, std::size_t
 
 Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool reversed,
                              double jerk_free_duration) {
-  const std::vector<std::size_t> stops = near_stops(path, c, stop_speed(c));
+  Trajectory out = make_part(path, c, reversed, {});
+  // From rest to rest, the path split at its near-stops (eq. 21), when that is faster.
+  const std::vector<std::size_t> stops =
+      c.start_velocity == 0.0 && c.end_velocity == 0.0 ? near_stops(path, c, stop_speed(c)) : std::vector<std::size_t>{};
   if (!stops.empty()) {
     try {
       std::vector<Trajectory> parts;
       std::size_t from = 0;
       for (std::size_t k = 0; k <= stops.size(); ++k) {
         const std::size_t to = k < stops.size() ? stops[k] : path.size() - 1;
-        Constraints part = part_constraints(path, c, from, to);
+        const Constraints part = part_constraints(path, c, from, to);
         parts.push_back(make_part(sub_path(path, from, to), part, reversed,
                                   {.start = from > 0, .end = k < stops.size(), .stop_speed = stop_speed(c)}));
         from = to;
       }
-      Trajectory out = Trajectory::join(parts);
-      TrajectoryBuilder::set_jerk_free_duration(out, jerk_free_duration);
-      return out;
+      Trajectory split = Trajectory::join(parts);
+      if (split.duration() < out.duration()) out = std::move(split);
     } catch (const InvalidArgument&) {
-      // A part too short for its start or end hold (eq. 20): one part over the whole path.
+      // A part too short for its limits: the whole path as one part.
     }
   }
-  Trajectory out = make_part(path, c, reversed, {});
   TrajectoryBuilder::set_jerk_free_duration(out, jerk_free_duration);
   return out;
 }

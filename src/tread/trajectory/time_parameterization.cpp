@@ -26,9 +26,9 @@ constexpr double kSnap = 1e-9;
 // whose slope is at most 3.08 / Δs times that height: 2 model / Δs bounds it (eq. 11b).
 constexpr double kSlopeFactor = 2.0;
 // How many times the builder's curvature goal the trajectory keeps in reserve (eq. 11): the goal
-// is checked at each step's middle only, and inside a tight spike (|κ| ~ 1e4 1/m next to a
-// near-cusp) the independent oracle of tests/python/test_trajectory_oracle.py measured 5x it.
-constexpr double kBuilderReserve = 8.0;
+// is checked at each step's middle only. (Inside a near-cusp spike, radius < 5 mm, the samples
+// themselves leave the true curve, which no reserve here can cover: an open path-builder finding.)
+constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
 
@@ -68,8 +68,10 @@ Chord chord(double c, double h0, double h1, int p) noexcept {
 
 // |κ| at both ends of a segment, inflated by the curvature margin (eq. 11); when κ changes sign
 // inside the segment |κ| is not linear, so both ends take the maximum.
-std::pair<double, double> abs_curvature(double k0, double k1, double margin) noexcept {
-  if (k0 * k1 < 0.0) {
+// A joint step (eq. 11c) takes the larger end at both ends too: the curve there has the far
+// end's curvature from its very start.
+std::pair<double, double> abs_curvature(double k0, double k1, double margin, bool joint) noexcept {
+  if (k0 * k1 < 0.0 || joint) {
     const double m = std::max(std::abs(k0), std::abs(k1)) + margin;
     return {m, m};
   }
@@ -92,7 +94,7 @@ struct SegmentLimits {
 // Every velocity limit of segment j (diagnostics recompute this; the hot loop inlines the min).
 SegmentLimits limits_of_segment(const Grid& g, const Constraints& c, std::size_t j) {
   SegmentLimits out;
-  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);
+  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);
   out.max_velocity = {c.max_velocity * c.max_velocity, c.max_velocity * c.max_velocity};
   out.centripetal = chord(c.max_centripetal_acceleration, h0, h1, 1);
   out.angular = chord(c.max_angular_velocity * c.max_angular_velocity, h0, h1, 2);
@@ -406,6 +408,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   Grid g;
   g.points.reserve(total);
   g.margin.reserve(total);
+  g.joint.reserve(total);
   g.wmargin.reserve(total);
   g.dmargin.reserve(total);
   std::size_t k = 0;
@@ -439,7 +442,8 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       const double moved = forced + forced_prev;
       const double builder = model * (1.0 + std::max(std::abs(ka), std::abs(kb)));
       const double bend = std::max(std::abs(k2_prev), std::abs(k2));
-      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder + jump);
+      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder);
+      g.joint.push_back(joint ? 1 : 0);
       // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
       g.wmargin.push_back(d * d / 8.0 * bend + moved + builder + jump);
       // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
@@ -505,7 +509,7 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   const double half = c.track_width / 2.0;
   // The same chords as limits_of_segment(), without its zones and names (eq. 10, 10a).
   for (std::size_t j = 0; j < segments; ++j) {
-    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);  // eq. 11
+    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);  // eq. 11
     Chord bound{u_max, u_max};
     for (const Chord& limit : {chord(lateral, h0, h1, 1), chord(omega2, h0, h1, 2),
                                chord(wheel2, 1.0 + h0 * half, 1.0 + h1 * half, 2)}) {

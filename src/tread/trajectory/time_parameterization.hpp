@@ -15,6 +15,7 @@ namespace tread::detail {
 struct Grid {
   std::vector<Trajectory::GridPoint> points;  // the path's interpolation at each node
   std::vector<double> margin;   // per segment: how far |κ| may rise above the chord of its node values, 1/m (eq. 11)
+  std::vector<unsigned char> joint;  // per segment: a joint step, whose curve has the far end's κ (eq. 11c)
   std::vector<double> wmargin;  // per segment: |κ - chord of the node values| bound (both sides), 1/m (eq. 11b)
   std::vector<double> dmargin;  // per segment: |dκ/ds - chord slope| bound, 1/m² (eq. 11b)
   std::size_t size() const noexcept { return points.size(); }
