@@ -497,14 +497,40 @@ Constraints part_constraints(const Path& path, const Constraints& c, std::size_t
   return out;
 }
 
+// Whether each piece of a one-part motion ends where the next begins (position, speed and
+// acceleration, to rounding): a check on the parts of a split (eq. 21) before they are used.
+bool is_continuous(const Trajectory& t) {
+  const std::span<const Trajectory::Segment> pieces = TrajectoryBuilder::segments(t);
+  double scale_s = 1.0;
+  double scale_v = 1.0;
+  double scale_a = 1.0;
+  for (const Trajectory::Segment& p : pieces) {
+    scale_s = std::max(scale_s, p.s);
+    scale_v = std::max(scale_v, std::abs(p.v));
+    scale_a = std::max(scale_a, std::abs(p.a));
+  }
+  for (std::size_t q = 0; q + 1 < pieces.size(); ++q) {
+    const Trajectory::Segment& p = pieces[q];
+    const Trajectory::Segment& next = pieces[q + 1];
+    const double dt = next.t - p.t;
+    const double s = p.s + dt * (p.v + dt * (p.a / 2.0 + dt * p.j / 6.0));
+    const double v = p.v + dt * (p.a + dt * p.j / 2.0);
+    const double a = p.a + dt * p.j;
+    if (!(std::abs(s - next.s) <= 1e-9 * scale_s && std::abs(v - next.v) <= 1e-9 * scale_v &&
+          (q + 2 == pieces.size() || std::abs(a - next.a) <= 1e-6 * scale_a))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool reversed,
                              double jerk_free_duration) {
   Trajectory out = make_part(path, c, reversed, {});
-  // From rest to rest, the path split at its near-stops (eq. 21), when that is faster.
-  const std::vector<std::size_t> stops =
-      c.start_velocity == 0.0 && c.end_velocity == 0.0 ? near_stops(path, c, stop_speed(c)) : std::vector<std::size_t>{};
+  // The path split at its near-stops (eq. 21), when that is faster and every part is continuous.
+  const std::vector<std::size_t> stops = near_stops(path, c, stop_speed(c));
   if (!stops.empty()) {
     try {
       std::vector<Trajectory> parts;
@@ -516,8 +542,10 @@ Trajectory make_jerk_limited(const Path& path, const Constraints& c, bool revers
                                   {.start = from > 0, .end = k < stops.size(), .stop_speed = stop_speed(c)}));
         from = to;
       }
+      bool continuous = true;
+      for (const Trajectory& part : parts) continuous = continuous && is_continuous(part);
       Trajectory split = Trajectory::join(parts);
-      if (split.duration() < out.duration()) out = std::move(split);
+      if (continuous && split.duration() < out.duration()) out = std::move(split);
     } catch (const InvalidArgument&) {
       // A part too short for its limits: the whole path as one part.
     }
