@@ -698,7 +698,11 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
   // Appends the constant-acceleration piece from (s0, u0) to (s1, u1) starting at time t (eq. 4).
   const auto append = [&](double s0, double v0, double s1, double v1, std::size_t j) {
     const double dt = 2.0 * (s1 - s0) / (v0 + v1);
-    segments.push_back({t, s0, v0, (v1 - v0) / dt, 0.0, j});
+    // On a very short segment (a 1 µm joint step) the rounding of u = v² at the nodes is a
+    // noticeable share of its change: keep the acceleration within its limits to the last bit
+    // (the piece then ends within ~1e-15 m/s of v1).
+    const double a = std::clamp((v1 - v0) / dt, -decel, accel);
+    segments.push_back({t, s0, v0, a, 0.0, j});
     t += dt;
   };
   for (std::size_t j = 0; j + 1 < n; ++j) {
