@@ -20,6 +20,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFeasibilityTolerance = 1e-12;
 // Split points closer than this to an existing sample are snapped to it, meters.
 constexpr double kSnap = 1e-9;
+// The builder's curvature error e vanishes with its slope at both ends of a path step (the
+// samples carry the curve's exact κ and dκ/ds), so over a short step it is the bump
+// e = κ''''/24 s²(Δs - s)², whose height the builder keeps below its goal (half of `model`) and
+// whose slope is at most 3.08 / Δs times that height: 2 model / Δs bounds it (eq. 11b).
+constexpr double kSlopeFactor = 2.0;
+// How many times the builder's curvature goal the trajectory keeps in reserve (eq. 11): the goal
+// is checked at each step's middle only. (Inside a near-cusp spike, radius < 5 mm, the samples
+// themselves leave the true curve, which no reserve here can cover: an open path-builder finding.)
+constexpr double kBuilderReserve = 2.0;
+// The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
+constexpr double kJointStepMax = 1e-3;
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
 
@@ -57,8 +68,10 @@ Chord chord(double c, double h0, double h1, int p) noexcept {
 
 // |κ| at both ends of a segment, inflated by the curvature margin (eq. 11); when κ changes sign
 // inside the segment |κ| is not linear, so both ends take the maximum.
-std::pair<double, double> abs_curvature(double k0, double k1, double margin) noexcept {
-  if (k0 * k1 < 0.0) {
+// A joint step (eq. 11c) takes the larger end at both ends too: the curve there has the far
+// end's curvature from its very start.
+std::pair<double, double> abs_curvature(double k0, double k1, double margin, bool joint) noexcept {
+  if (k0 * k1 < 0.0 || joint) {
     const double m = std::max(std::abs(k0), std::abs(k1)) + margin;
     return {m, m};
   }
@@ -81,7 +94,7 @@ struct SegmentLimits {
 // Every velocity limit of segment j (diagnostics recompute this; the hot loop inlines the min).
 SegmentLimits limits_of_segment(const Grid& g, const Constraints& c, std::size_t j) {
   SegmentLimits out;
-  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);
+  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);
   out.max_velocity = {c.max_velocity * c.max_velocity, c.max_velocity * c.max_velocity};
   out.centripetal = chord(c.max_centripetal_acceleration, h0, h1, 1);
   out.angular = chord(c.max_angular_velocity * c.max_angular_velocity, h0, h1, 2);
@@ -171,11 +184,12 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
   const Constraints& c = *in.constraints;
   const double half = c.track_width / 2.0;
   const double dk = (g.curvature(j + 1) - g.curvature(j)) / ds;
-  // The path's cubic curvature leaves the chord by g.margin[j] and its slope by g.dmargin[j]
-  // (eq. 11): |a| margin w/2 = |u1 - u0| margin w / (4 ds), taken with both signs of u1 - u0, and
-  // u dmargin w/2 <= (u0 + u1) dmargin w/2 cover both (eq. 12a). At u0 = u1 = 0 every row holds.
+  // The curve's curvature is within g.wmargin[j] of the chord on either side and its slope within
+  // g.dmargin[j] of the chord slope (eq. 11b): |a| wmargin w/2 = |u1 - u0| wmargin w / (4 ds),
+  // taken with both signs of u1 - u0, and u dmargin w/2 <= (u0 + u1) dmargin w/2 cover both
+  // (eq. 12a). At u0 = u1 = 0 every row holds.
   const double spread = g.dmargin[j] * half;
-  const double lift = g.margin[j] * half / (2.0 * ds);
+  const double lift = g.wmargin[j] * half / (2.0 * ds);
   const double limit = c.max_wheel_acceleration;
   for (const double side : {-1.0, 1.0}) {
     for (int e = 0; e < 2; ++e) {
@@ -355,6 +369,8 @@ void sort_unique_splits(std::vector<double>& splits) {
 std::vector<double> zone_splits(const Constraints& c, double length) {
   std::vector<double> splits;
   for (const VelocityZone& zone : c.velocity_zones) {
+    // A zone at or above max_velocity never binds: no nodes for it, so that it changes nothing.
+    if (!(zone.max_velocity < c.max_velocity)) continue;
     for (const double s : {zone.start_distance, zone.end_distance}) {
       if (s > 0.0 && s < length) splits.push_back(s);
     }
@@ -366,7 +382,9 @@ std::vector<double> zone_splits(const Constraints& c, double length) {
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing) {
   const PathArrays arrays(path);
   const auto ps = arrays.s;
-  const double model = 2.0 * path.curvature_tolerance();  // eq. 11: the builder's curve
+  const double model = kBuilderReserve * path.curvature_tolerance();  // eq. 11: the builder's curve
+  const std::span<const double> knots = path.knot_s();
+  std::size_t next_knot = 1;
   const std::size_t n = path.size();
   // Each path segment's interpolation and how many pieces it gets, first, so the grid's storage
   // is reserved once (it can be large).
@@ -397,6 +415,8 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   Grid g;
   g.points.reserve(total);
   g.margin.reserve(total);
+  g.joint.reserve(total);
+  g.wmargin.reserve(total);
   g.dmargin.reserve(total);
   std::size_t k = 0;
   {
@@ -405,6 +425,13 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const PathPiece& piece = segments[i];
+    // A joint step (a short step from an interior waypoint, where the builder confines a kink or
+    // a curvature jump): the curve there is the next segment's, whose curvature the cubic from
+    // the previous segment's end does not follow, so both curvatures count on it (eq. 11c).
+    while (next_knot + 1 < knots.size() && knots[next_knot] < ps[i] - kSnap) ++next_knot;
+    const bool joint = next_knot + 1 < knots.size() && std::abs(knots[next_knot] - ps[i]) <= kSnap &&
+                       piece.ds <= kJointStepMax;
+    const double jump = joint ? std::abs(piece.k1 - piece.k0) : 0.0;
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
     const std::size_t pieces = counts[i];
@@ -420,9 +447,15 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       const double ka = g.points.back().curvature;
       const double kb = p.curvature;
       const double moved = forced + forced_prev;
-      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved +
-                         model * (1.0 + std::max(std::abs(ka), std::abs(kb))));
-      g.dmargin.push_back(d * std::max(std::abs(k2_prev), std::abs(k2)) + moved / d);
+      const double builder = model * (1.0 + std::max(std::abs(ka), std::abs(kb)));
+      const double bend = std::max(std::abs(k2_prev), std::abs(k2));
+      g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder);
+      g.joint.push_back(joint ? 1 : 0);
+      // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
+      g.wmargin.push_back(d * d / 8.0 * bend + moved + builder + jump);
+      // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
+      // whose slope error on a path step of length piece.ds is at most kSlopeFactor model / ds.
+      g.dmargin.push_back(d * bend + moved / d + kSlopeFactor * builder / piece.ds);
       g.points.push_back(p);
       f_prev = f;
       k2_prev = k2;
@@ -483,7 +516,7 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   const double half = c.track_width / 2.0;
   // The same chords as limits_of_segment(), without its zones and names (eq. 10, 10a).
   for (std::size_t j = 0; j < segments; ++j) {
-    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j]);  // eq. 11
+    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);  // eq. 11
     Chord bound{u_max, u_max};
     for (const Chord& limit : {chord(lateral, h0, h1, 1), chord(omega2, h0, h1, 2),
                                chord(wheel2, 1.0 + h0 * half, 1.0 + h1 * half, 2)}) {
@@ -672,7 +705,11 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
   // Appends the constant-acceleration piece from (s0, u0) to (s1, u1) starting at time t (eq. 4).
   const auto append = [&](double s0, double v0, double s1, double v1, std::size_t j) {
     const double dt = 2.0 * (s1 - s0) / (v0 + v1);
-    segments.push_back({t, s0, v0, (v1 - v0) / dt, 0.0, j});
+    // On a very short segment (a 1 µm joint step) the rounding of u = v² at the nodes is a
+    // noticeable share of its change: keep the acceleration within its limits to the last bit
+    // (the piece then ends within ~1e-15 m/s of v1).
+    const double a = std::clamp((v1 - v0) / dt, -decel, accel);
+    segments.push_back({t, s0, v0, a, 0.0, j});
     t += dt;
   };
   for (std::size_t j = 0; j + 1 < n; ++j) {

@@ -1,0 +1,194 @@
+"""Trajectory guarantees checked by an oracle that is not tread.
+
+The C++ sweeps measure the limits with the trajectory's own interpolated curvature, and their
+optimum runs on tread's own path interpolation. Here the true curve comes from the builder's
+polynomial coefficients alone (QuinticHermiteSpline.coefficients, CubicBezierChain.control_points),
+evaluated in numpy (tests/python/oracle_geometry.py): over seeded random quintic and Bezier paths
+of 2-8 waypoints with tight and loose limits of every kind, every limit holds at 1 ms samples
+within 1e-9 relative on the true geometry, and a jerk-free trajectory's duration is compared with
+an independent forward-backward optimum on a 1 mm arc-length grid of the true curve: 0.1 % is the
+claim (a strict xfail: it does not hold yet with wheel acceleration limits or at Bezier joints
+whose curvature jumps), and what holds today is asserted so that it cannot get worse.
+
+TREAD_ORACLE_SWEEP=<count> runs another number of cases (default 2000).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+import tread
+from oracle_geometry import TrueCurve, bezier_coefficients, limits_excess, optimal_durations
+from random_paths import random_constraints, random_curve, random_poses
+
+COUNT = int(os.environ.get("TREAD_ORACLE_SWEEP", "2000"))
+EXCESS = 1e-9
+OPTIMALITY = 1e-3
+
+
+def generate(path: tread.Path, c: tread.Constraints) -> tuple[tread.Trajectory, tread.Constraints]:
+    """The trajectory, from rest when the requested start or end speed is infeasible."""
+    try:
+        return tread.Trajectory.generate(path, c), c
+    except ValueError as error:
+        assert str(error).startswith(("start_velocity", "end_velocity")), str(error)
+        c.start_velocity = 0.0
+        c.end_velocity = 0.0
+        return tread.Trajectory.generate(path, c), c
+
+
+def sample_times(duration: float) -> np.ndarray:
+    return np.append(np.arange(0.0, duration, 1e-3), duration)
+
+
+def test_true_curve_matches_the_builders_evaluation():
+    # The oracle's coefficients describe the same curve as the builder (checked once, so that the
+    # sweep below measures tread's trajectory against the builder's curve, not a different one).
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        curve_object, curve, _ = random_curve(rng)
+        for k in range(curve_object.segment_count):
+            for u in (0.0, 0.3, 1.0):
+                d = curve_object.evaluate(k, u)
+                p = TrueCurve._poly(curve.c, np.array([k]), np.array([u]))[0]
+                assert math.dist((d.position.x, d.position.y), p) < 1e-12
+        path = curve_object.to_path()
+        assert abs(path.length - curve.length) < 1e-9 * curve.length
+        g = curve.geometry(np.asarray(path.s))
+        assert np.max(np.hypot(g["x"] - path.x, g["y"] - path.y)) < 1e-9
+
+
+def test_coefficient_arrays_are_read_only_float64():
+    spline = tread.QuinticHermiteSpline.through([(0, 0, 0), (2, 1, 0.5), (4, 0, 0)])
+    c = spline.coefficients
+    assert c.shape == (2, 6, 2) and c.dtype == np.float64
+    with pytest.raises(ValueError):
+        c[0, 0, 0] = 1.0
+    np.testing.assert_allclose(c[0, 0], [0, 0], atol=1e-15)
+    np.testing.assert_allclose(c[-1].sum(axis=0), [4, 0], atol=1e-12)  # r(1) of the last segment
+    chain = tread.CubicBezierChain.from_points([(0, 0), (1, 0), (2, 1), (3, 1)])
+    p = chain.control_points
+    assert p.shape == (1, 4, 2) and p.dtype == np.float64
+    np.testing.assert_array_equal(p[0], [[0, 0], [1, 0], [2, 1], [3, 1]])
+    with pytest.raises(ValueError):
+        p[0, 0, 0] = 1.0
+
+
+def test_the_oracle_is_exact_on_a_parabola():
+    # Analytic case for the oracle itself: y = x², x in [0, 1], as a cubic Bezier, has length
+    # sqrt(5)/2 + asinh(2)/4, curvature 2 / (1 + 4x²)^1.5 and dκ/ds = -24x / (1 + 4x²)^3.
+    curve = TrueCurve(bezier_coefficients([[[0, 0], [1 / 3, 0], [2 / 3, 1 / 3], [1, 1]]]))
+    assert abs(curve.length - (math.sqrt(5) / 2 + math.asinh(2) / 4)) < 1e-13
+    s = np.linspace(0, curve.length, 1001)
+    g = curve.geometry(s)
+    x = g["x"]
+    np.testing.assert_allclose(g["y"], x * x, atol=1e-14)
+    # The arc length from 0 to x, in closed form, is s.
+    exact_s = (x * np.sqrt(1 + 4 * x * x)) / 2 + np.arcsinh(2 * x) / 4
+    np.testing.assert_allclose(exact_s, s, atol=1e-12)
+    np.testing.assert_allclose(g["curvature"], 2 / (1 + 4 * x * x) ** 1.5, rtol=1e-12)
+    np.testing.assert_allclose(g["dcurvature"], -24 * x / (1 + 4 * x * x) ** 3, atol=1e-11)
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    """Every case of the sweep: its curve, constraints, trajectory and the excess of each limit."""
+    rng = np.random.default_rng(20261217)
+    cases = []
+    for index in range(COUNT):
+        curve_object, curve, kind = random_curve(rng)
+        path = curve_object.to_path()
+        c = random_constraints(rng, path.length, jerk=rng.uniform() < 0.25)
+        trajectory, c = generate(path, c)
+        samples = trajectory.sample_many(sample_times(trajectory.duration))
+        geometry = curve.geometry(samples["s"])
+        sign = -1.0 if c.reversed else 1.0
+        excess = limits_excess(samples, geometry, c, sign)
+        position = float(np.max(np.hypot(samples["x"] - geometry["x"], samples["y"] - geometry["y"])))
+        cases.append({"index": index, "kind": kind, "curve": curve, "c": c, "trajectory": trajectory,
+                      "excess": excess, "position": position})
+    return cases
+
+
+def test_no_limit_is_exceeded_on_the_true_geometry(sweep):
+    assert len(sweep) == COUNT
+    worst = {}
+    failures = []
+    for case in sweep:
+        for name, value in case["excess"].items():
+            if value > worst.get(name, (-math.inf,))[0]:
+                worst[name] = (value, case["index"])
+            if value > EXCESS:
+                failures.append(f"case {case['index']} ({case['kind']}) {name} +{value:.3g}: {case['c']!r}")
+        # The robot is on the true curve within the builder's position tolerance (0.5 mm).
+        assert case["position"] < 5.5e-4, (case["index"], case["position"])
+    print("\nworst relative excess per limit on the true geometry:",
+          {name: f"{value:.2e} (case {i})" for name, (value, i) in sorted(worst.items())})
+    assert not failures, "\n".join(failures[:20])
+    # Every limit kind was exercised, and bound somewhere.
+    for name in ("velocity", "acceleration", "deceleration", "centripetal", "angular", "wheel_speed",
+                 "wheel_acceleration", "jerk", "zone0"):
+        assert name in worst, name
+        assert worst[name][0] > -1e-3, (name, worst[name])
+
+
+@pytest.fixture(scope="module")
+def optimality(sweep):
+    """duration / the oracle's optimum of every jerk-free case, and which have a wheel limit."""
+    jerk_free = [case for case in sweep if not math.isfinite(case["c"].max_jerk)]
+    assert len(jerk_free) > COUNT // 2
+    optimum = optimal_durations([(case["curve"], case["c"]) for case in jerk_free])
+    ratios = np.array([case["trajectory"].duration for case in jerk_free]) / np.array(optimum)
+    wheel = np.array([math.isfinite(case["c"].max_wheel_acceleration) for case in jerk_free])
+    for label, mask in (("without", ~wheel), ("with", wheel)):
+        r = ratios[mask]
+        print(f"\nduration / true optimum, {label} max_wheel_acceleration, {r.size} cases: "
+              f"[{r.min():.6f}, {r.max():.6f}], median {np.median(r):.6f}, "
+              f"outside 0.1 %: {int(np.sum(np.abs(r - 1) > OPTIMALITY))}")
+    return jerk_free, ratios, wheel
+
+
+def test_duration_stays_near_the_true_optimum(optimality):
+    # What holds today (measured at 2,000 cases): within 0.26 % (asserted 0.3 %) without a wheel acceleration limit
+    # (Bezier joints whose curvature jumps make up the cases beyond 0.1 %), and from -0.8 % to
+    # +5.9 % with one. Held there so that neither gets worse unnoticed; the 0.1 % claim is the
+    # strict xfail below.
+    _, ratios, wheel = optimality
+    assert np.all(np.abs(ratios[~wheel] - 1) < 3e-3), (ratios[~wheel].min(), ratios[~wheel].max())
+    assert np.all((ratios[wheel] > 0.99) & (ratios[wheel] < 1.06)), (ratios[wheel].min(), ratios[wheel].max())
+
+
+@pytest.mark.xfail(strict=True, reason="issue 9, open: with a wheel acceleration limit tread loses up to 5.8 % "
+                   "(the linear rows on a 5 mm grid), and at Bezier joints whose curvature jumps up to 0.25 %")
+def test_duration_is_within_a_tenth_of_a_percent_of_the_true_optimum(optimality):
+    jerk_free, ratios, _ = optimality
+    bad = [f"case {case['index']} ({case['kind']}) ratio {r:.6f}: {case['c']!r}"
+           for case, r in zip(jerk_free, ratios) if abs(r - 1) > OPTIMALITY]
+    assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])
+
+
+@pytest.mark.xfail(strict=True, reason="issue 9 finding: inside a near-cusp spike the path builder's samples "
+                   "leave the true curve (arc length, curvature); a fix belongs in src/tread/path/arc_length.cpp")
+def test_near_cusp_paths_disagree_with_the_true_curve():
+    # Case 1316 of the unfiltered sweep: a quintic spline with |kappa| ~ 2.6e3 1/m next to a
+    # waypoint. The samples' curvature should be the curve's at their arc length (docs/paths.md).
+    rng = np.random.default_rng(20261217)
+    worst = 0.0
+    for _ in range(400):
+        poses = random_poses(rng, int(rng.integers(2, 9)))
+        try:
+            spline = tread.QuinticHermiteSpline.through(poses)
+        except ValueError:
+            continue
+        curve = TrueCurve(spline.coefficients)
+        if curve.max_curvature() < 1e3:
+            continue
+        path = spline.to_path()
+        s = np.asarray(path.s)
+        g = curve.geometry(s)
+        worst = max(worst, float(np.max(np.abs(g["curvature"] - path.curvature) / (1 + np.abs(g["curvature"])))))
+    assert worst < 1e-9 + 2 * tread.PATH_CURVATURE_TOLERANCE, worst
