@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert_support.hpp"
 #include "enum_names.hpp"
 #include "control_arrays.hpp"
 #include "tread/control/exit_conditions.hpp"
@@ -133,9 +134,11 @@ nb::dict replay(Pid& pid, const InArray& setpoints, const InArray& measurements,
   std::optional<InArray> dts;
   double dt_scalar = 0.0;
   if (nb::isinstance<nb::float_>(dt) || nb::isinstance<nb::int_>(dt)) {
-    dt_scalar = nb::cast<double>(dt);
+    dt_scalar = to_double(dt, "dt");
   } else {
-    dts = nb::cast<InArray>(dt);
+    InArray array;
+    if (!nb::try_cast(dt, array)) throw_type("dt", "a number or a 1-D array of numbers", dt);
+    dts = array;
     require_same_length("setpoints", setpoints, "dt", *dts);
   }
   if (feedforward) require_same_length("setpoints", setpoints, "feedforward", *feedforward);

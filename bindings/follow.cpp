@@ -99,13 +99,13 @@ void write_csv(const nb::dict& arrays, const std::string& path) {
 DifferentialFeedforwardConfig feedforward_from(nb::handle value) {
   if (nb::isinstance<DifferentialFeedforward>(value)) return nb::cast<DifferentialFeedforward&>(value).config();
   if (!nb::isinstance<nb::dict>(value)) {
-    throw_invalid_message("feedforward must be a dict of DifferentialFeedforward keyword arguments "
-                          "(as tread.model_feedforward returns) or a tread.DifferentialFeedforward");
+    throw_type("feedforward", "a dict of DifferentialFeedforward keyword arguments (as tread.model_feedforward "
+               "returns) or a tread.DifferentialFeedforward", value);
   }
   DifferentialFeedforwardConfig c;
-  for (auto [key, v] : nb::cast<nb::dict>(value)) {
-    const std::string name = nb::cast<std::string>(key);
-    const double x = nb::cast<double>(v);
+  for (auto [key, v] : nb::borrow<nb::dict>(value)) {
+    const std::string name = key_name(key, "feedforward");
+    const double x = to_double(v, "feedforward." + name);
     if (name == "ks") c.ks = x;
     else if (name == "kv_linear") c.kv_linear = x;
     else if (name == "ka_linear") c.ka_linear = x;
@@ -133,13 +133,13 @@ nb::dict feedforward_dict(const DifferentialFeedforwardConfig& c) {
 EncoderOdometryConfig odometry_from(nb::handle value, const EncoderOdometryConfig& base) {
   if (nb::isinstance<EncoderOdometryConfig>(value)) return nb::cast<EncoderOdometryConfig>(value);
   if (!nb::isinstance<nb::dict>(value)) {
-    throw_invalid_message("odometry must be a dict (max_wheel_step, max_heading_step, "
-                          "velocity_time_constant, acceleration_time_constant, track_width)");
+    throw_type("odometry", "a dict (max_wheel_step, max_heading_step, velocity_time_constant, "
+               "acceleration_time_constant, track_width)", value);
   }
   EncoderOdometryConfig c = base;
-  for (auto [key, v] : nb::cast<nb::dict>(value)) {
-    const std::string name = nb::cast<std::string>(key);
-    const double x = nb::cast<double>(v);
+  for (auto [key, v] : nb::borrow<nb::dict>(value)) {
+    const std::string name = key_name(key, "odometry");
+    const double x = to_double(v, "odometry." + name);
     if (name == "track_width") c.track_width = x;
     else if (name == "max_wheel_step") c.max_wheel_step = x;
     else if (name == "max_heading_step") c.max_heading_step = x;
@@ -152,11 +152,11 @@ EncoderOdometryConfig odometry_from(nb::handle value, const EncoderOdometryConfi
 
 PidGains gains_from(nb::handle value) {
   if (nb::isinstance<PidGains>(value)) return nb::cast<PidGains>(value);
-  if (!nb::isinstance<nb::dict>(value)) throw_invalid_message("wheel_pid must be a tread.PidGains or a dict");
+  if (!nb::isinstance<nb::dict>(value)) throw_type("wheel_pid", "a tread.PidGains or a dict", value);
   PidGains g;
-  for (auto [key, v] : nb::cast<nb::dict>(value)) {
-    const std::string name = nb::cast<std::string>(key);
-    const double x = nb::cast<double>(v);
+  for (auto [key, v] : nb::borrow<nb::dict>(value)) {
+    const std::string name = key_name(key, "wheel_pid");
+    const double x = to_double(v, "wheel_pid." + name);
     if (name == "kp") g.kp = x;
     else if (name == "ki") g.ki = x;
     else if (name == "kd") g.kd = x;
@@ -181,13 +181,13 @@ constexpr DoubleField<PidConfig> kWheelPidFields[] = {
 
 PidConfig pid_config_from(nb::handle value, PidConfig c) {
   if (!nb::isinstance<nb::dict>(value)) {
-    throw_invalid_message("wheel_pid_config must be a dict of tread.Pid keyword options (output_limits, "
-                          "anti_windup, tracking_time, integral_zone, ...)");
+    throw_type("wheel_pid_config", "a dict of tread.Pid keyword options (output_limits, anti_windup, "
+               "tracking_time, integral_zone, ...)", value);
   }
-  for (auto [key, v] : nb::cast<nb::dict>(value)) {
-    const std::string name = nb::cast<std::string>(key);
+  for (auto [key, v] : nb::borrow<nb::dict>(value)) {
+    const std::string name = key_name(key, "wheel_pid_config");
     if (name == "output_limits") {
-      const auto [lo, hi] = nb::cast<std::pair<double, double>>(v);
+      const auto [lo, hi] = to_number_pair(v, "wheel_pid_config.output_limits");
       c.output_min = lo;
       c.output_max = hi;
     } else if (name == "anti_windup") {
@@ -195,12 +195,12 @@ PidConfig pid_config_from(nb::handle value, PidConfig c) {
     } else if (name == "derivative_on") {
       c.derivative_on = enum_from<DerivativeOn>(v, "wheel_pid_config.derivative_on", kDerivativeOnNames);
     } else if (name == "tracking_time") {
-      c.tracking_time = v.is_none() ? std::nullopt : std::optional<double>(nb::cast<double>(v));
+      c.tracking_time = v.is_none() ? std::nullopt : std::optional<double>(to_double(v, "wheel_pid_config.tracking_time"));
     } else {
       bool found = false;
       for (const auto& field : kWheelPidFields) {
         if (name == field.name) {
-          c.*field.member = nb::cast<double>(v);
+          c.*field.member = to_double(v, "wheel_pid_config." + name);
           found = true;
         }
       }
@@ -229,24 +229,25 @@ nb::dict pid_config_dict(const PidConfig& c) {
 }
 
 bool set_follower_field(FollowerConfig& c, const std::string& name, nb::handle value) {
-  if (name == "track_width") c.track_width = nb::cast<double>(value);
+  const std::string field = "FollowerConfig." + name;
+  if (name == "track_width") c.track_width = to_double(value, field);
   else if (name == "pursuit") {
     if (nb::isinstance<nb::dict>(value)) {
-      for (auto [key, v] : nb::cast<nb::dict>(value)) {
-        const std::string field = nb::cast<std::string>(key);
-        if (!set_pursuit_field(c.pursuit, field, v)) throw_invalid_message("pursuit has no field '" + field + "'");
+      for (auto [key, v] : nb::borrow<nb::dict>(value)) {
+        const std::string sub = key_name(key, "pursuit");
+        if (!set_pursuit_field(c.pursuit, sub, v, "pursuit.")) throw_invalid_message("pursuit has no field '" + sub + "'");
       }
     } else {
-      c.pursuit = nb::cast<PurePursuitConfig>(value);
+      c.pursuit = to_object<PurePursuitConfig>(value, "pursuit", "a tread.PurePursuitConfig or a dict of its fields");
     }
   } else if (name == "odometry") c.odometry = odometry_from(value, c.odometry);
   else if (name == "feedforward") c.feedforward = feedforward_from(value);
   else if (name == "wheel_pid") c.wheel_pid = gains_from(value);
   else if (name == "wheel_pid_config") c.wheel_pid_config = pid_config_from(value, c.wheel_pid_config);
-  else if (name == "battery_voltage") c.battery_voltage = nb::cast<double>(value);
-  else if (name == "wheel_velocity_time_constant") c.wheel_velocity_time_constant = nb::cast<double>(value);
-  else if (name == "max_rejected_readings") c.max_rejected_readings = nb::cast<std::uint32_t>(value);
-  else if (name == "telemetry_capacity") c.telemetry_capacity = nb::cast<std::size_t>(value);
+  else if (name == "battery_voltage") c.battery_voltage = to_double(value, field);
+  else if (name == "wheel_velocity_time_constant") c.wheel_velocity_time_constant = to_double(value, field);
+  else if (name == "max_rejected_readings") c.max_rejected_readings = to_count<std::uint32_t>(value, field);
+  else if (name == "telemetry_capacity") c.telemetry_capacity = to_count<std::size_t>(value, field);
   else return false;
   return true;
 }
@@ -281,7 +282,7 @@ void bind_follow(nb::module_& m) {
            [](FollowerConfig* self, const nb::kwargs& kwargs) {
              FollowerConfig c;
              for (auto [key, value] : kwargs) {
-               const std::string name = nb::cast<std::string>(key);
+               const std::string name = key_name(key, "FollowerConfig");
                if (!set_follower_field(c, name, value)) {
                  throw nb::type_error(("FollowerConfig() got an unexpected keyword argument '" + name + "'").c_str());
                }

@@ -15,6 +15,10 @@ NB_MODULE(_core, m) {
       std::rethrow_exception(p);
     } catch (const tread::InvalidArgument& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const nb::cast_error&) {
+      // A conversion the shared helpers (convert_support.hpp) do not cover is still a wrong
+      // type, not an internal error: TypeError rather than nanobind's RuntimeError.
+      PyErr_SetString(PyExc_TypeError, "a value has the wrong type for this tread call (see its signature)");
     }
   });
   using namespace tread::bindings;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert_support.hpp"
 #include "tread/error.hpp"
 #include "tread/odometry/encoder_odometry.hpp"
 #include "tread/odometry/odometry_output.hpp"
@@ -93,15 +94,8 @@ std::pair<Out<T>, T*> new_array(std::initializer_list<std::size_t> shape) {
 // A tread.Pose2 or an (x, y, heading) sequence; the heading is wrapped.
 Pose2 to_pose(nb::handle value) {
   if (nb::isinstance<Pose2>(value)) return nb::cast<Pose2>(value);
-  if (!nb::isinstance<nb::str>(value) && nb::hasattr(value, "__len__") && nb::len(value) == 3) {
-    try {
-      return Pose2::make(nb::cast<double>(value[0]), nb::cast<double>(value[1]),
-                         nb::cast<double>(value[2]));
-    } catch (const nb::cast_error&) {
-    }
-  }
-  throw_invalid_message("pose must be a tread.Pose2 or an (x, y, heading) tuple, got " +
-                        nb::cast<std::string>(nb::repr(value)));
+  if (!is_sequence(value) || nb::len(value) != 3) throw_type("pose", "a tread.Pose2 or an (x, y, heading) tuple", value);
+  return Pose2::make(to_double(value[0], "pose.x"), to_double(value[1], "pose.y"), to_double(value[2], "pose.heading"));
 }
 
 Pose2 to_valid_pose(nb::handle value) {

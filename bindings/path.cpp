@@ -13,11 +13,13 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert_support.hpp"
 #include "tread/error.hpp"
 #include "tread/path/bezier.hpp"
 #include "tread/path/path.hpp"
 #include "tread/path/quintic_hermite.hpp"
 #include "tread/path/smoothing.hpp"
+#include "tread/ranges.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -33,7 +35,7 @@ ReadOnlyArray view(std::span<const double> values, nb::handle owner) {
   return ReadOnlyArray(values.data(), 1, shape, owner);
 }
 
-std::string describe(nb::handle item) { return nb::cast<std::string>(nb::repr(item)); }
+std::string describe(nb::handle item) { return short_repr(item); }
 
 /** Sequence items as Pose2: a Pose2 or any (x, y, heading) sequence. */
 std::vector<Pose2> to_poses(nb::handle poses) {
@@ -44,13 +46,11 @@ std::vector<Pose2> to_poses(nb::handle poses) {
     if (nb::try_cast(item, pose)) {
       out.push_back(pose);
     } else {
-      const bool is_sequence = PySequence_Check(item.ptr()) && !nb::isinstance<nb::str>(item);
-      if (!is_sequence || nb::len(item) != 3) {
-        throw_invalid_message("poses[" + std::to_string(index) +
-                              "] must be a Pose2 or an (x, y, heading) tuple, got " + describe(item));
-      }
+      const std::string name = "poses[" + std::to_string(index) + "]";
+      if (!is_sequence(item) || nb::len(item) != 3) throw_type(name, "a Pose2 or an (x, y, heading) tuple", item);
       // Headings are kept as given (not wrapped) so non-finite values reach the builder's check.
-      out.push_back(Pose2{nb::cast<double>(item[0]), nb::cast<double>(item[1]), nb::cast<double>(item[2])});
+      out.push_back(Pose2{to_double(item[0], name + "[0]"), to_double(item[1], name + "[1]"),
+                          to_double(item[2], name + "[2]")});
     }
     ++index;
   }
@@ -61,11 +61,8 @@ std::vector<Pose2> to_poses(nb::handle poses) {
 Vec2 to_point(nb::handle item, const std::string& name) {
   Vec2 point;
   if (nb::try_cast(item, point)) return point;
-  const bool is_sequence = PySequence_Check(item.ptr()) && !nb::isinstance<nb::str>(item);
-  if (!is_sequence || nb::len(item) != 2) {
-    throw_invalid_message(name + " must be a Vec2 or an (x, y) pair, got " + describe(item));
-  }
-  return {nb::cast<double>(item[0]), nb::cast<double>(item[1])};
+  if (!is_sequence(item) || nb::len(item) != 2) throw_type(name, "a Vec2 or an (x, y) pair", item);
+  return {to_double(item[0], name + "[0]"), to_double(item[1], name + "[1]")};
 }
 
 /** Sequence items (or rows of an (N, 2) array) as points. */
@@ -90,6 +87,12 @@ std::string sample_repr(const PathSample& p) {
 }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/** The curve parameter of evaluate(): finite and in [0, 1] (the segment's own range). */
+double checked_u(double u) {
+  require_in_range("u", u, 0.0, 1.0);
+  return u;
+}
 
 }  // namespace
 
@@ -245,9 +248,10 @@ void bind_path(nb::module_& m) {
            "Exact nearest point of the path to (x, y) (global search).")
       .def(
           "closest_forward",
-          [](const Path& p, double x, double y, std::size_t start_index, double window_length,
+          [](const Path& p, double x, double y, nb::handle start_index, double window_length,
              double recovery_distance) {
-            return p.closest_forward({x, y}, start_index, window_length, recovery_distance);
+            return p.closest_forward({x, y}, to_index(start_index, "start_index", p.size()), window_length,
+                                     recovery_distance);
           },
           "x"_a, "y"_a, "start_index"_a, "window_length"_a, "recovery_distance"_a = kInf,
           "Nearest point searched forward from segment start_index over window_length m; a global "
@@ -255,6 +259,10 @@ void bind_path(nb::module_& m) {
       .def(
           "circle_intersection",
           [](const Path& p, double x, double y, double radius, double min_s, double max_s) {
+            // The core's documented ranges, raised here rather than answered with None.
+            require_range("x", x, range::kCoordinate);
+            require_range("y", y, range::kCoordinate);
+            require_range("radius", radius, range::kLength);
             return p.circle_intersection({x, y}, radius, min_s, max_s);
           },
           "x"_a, "y"_a, "radius"_a, "min_s"_a = 0.0, "max_s"_a = kInf,
@@ -274,9 +282,16 @@ void bind_path(nb::module_& m) {
           },
           "poses"_a, "tangent_scales"_a = nb::none())
       .def_prop_ro("segment_count", &QuinticHermiteSpline::segment_count)
-      .def("evaluate", &QuinticHermiteSpline::evaluate, "segment"_a, "u"_a,
-           "r and its u-derivatives on a segment at u in [0, 1].")
-      .def("knot_second_derivative", &QuinticHermiteSpline::knot_second_derivative, "k"_a,
+      .def("evaluate",
+           [](const QuinticHermiteSpline& c, nb::handle segment, double u) {
+             return c.evaluate(to_index(segment, "segment", c.segment_count()), checked_u(u));
+           },
+           "segment"_a, "u"_a, "r and its u-derivatives on a segment at u in [0, 1].")
+      .def("knot_second_derivative",
+           [](const QuinticHermiteSpline& c, nb::handle k) {
+             return c.knot_second_derivative(to_index(k, "k", c.segment_count() + 1));
+           },
+           "k"_a,
            "Second derivative at waypoint k in the chord-length parameter, 1/m.")
       .def("to_path", &QuinticHermiteSpline::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
            "tolerance"_a = kDefaultPathTolerance);
@@ -286,7 +301,11 @@ void bind_path(nb::module_& m) {
                   "points"_a)
       .def_static("from_waypoints", &CubicBezierChain::from_waypoints, "waypoints"_a)
       .def_prop_ro("segment_count", &CubicBezierChain::segment_count)
-      .def("evaluate", &CubicBezierChain::evaluate, "segment"_a, "u"_a)
+      .def("evaluate",
+           [](const CubicBezierChain& c, nb::handle segment, double u) {
+             return c.evaluate(to_index(segment, "segment", c.segment_count()), checked_u(u));
+           },
+           "segment"_a, "u"_a, "r and its u-derivatives on a segment at u in [0, 1].")
       .def("to_path", &CubicBezierChain::to_path, "spacing"_a = kDefaultPathSpacing, "reversed"_a = false,
            "tolerance"_a = kDefaultPathTolerance);
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert_support.hpp"
 #include "tread/error.hpp"
 #include "tread/profile/profile_state.hpp"
 #include "tread/profile/scurve_profile.hpp"
@@ -30,12 +31,10 @@ using Array = nb::ndarray<nb::numpy, double>;
 template <std::size_t N>
 std::array<double, N> read_state(nb::handle value, const char* name, const char* fields) {
   std::array<double, N> out{};
-  if (!nb::isinstance<nb::sequence>(value) || nb::len(value) != N) {
-    throw InvalidArgument(std::string(name) + " must be a sequence of " + std::to_string(N) +
-                          " numbers (" + fields + "), got " +
-                          nb::cast<std::string>(nb::repr(value)));
+  if (!is_sequence(value) || nb::len(value) != N) {
+    throw_type(name, "a sequence of " + std::to_string(N) + " numbers (" + fields + ")", value);
   }
-  for (std::size_t i = 0; i < N; ++i) out[i] = nb::cast<double>(value[i]);
+  for (std::size_t i = 0; i < N; ++i) out[i] = to_double(value[i], std::string(name) + "[" + std::to_string(i) + "]");
   return out;
 }
 
@@ -47,21 +46,20 @@ ProfileState read_scurve_state(nb::handle value, const char* name) {
     const Py_ssize_t n = PyTuple_GET_SIZE(value.ptr());
     double out[3] = {0.0, 0.0, 0.0};
     for (Py_ssize_t i = 0; i < n; ++i) {
-      out[i] = PyFloat_AsDouble(PyTuple_GET_ITEM(value.ptr(), i));
-      if (out[i] == -1.0 && PyErr_Occurred()) throw nb::python_error();
+      PyObject* item = PyTuple_GET_ITEM(value.ptr(), i);
+      out[i] = PyFloat_CheckExact(item) ? PyFloat_AS_DOUBLE(item)
+                                        : to_double(item, std::string(name) + "[" + std::to_string(i) + "]");
     }
     return {out[0], out[1], out[2]};
   }
-  if (!nb::isinstance<nb::sequence>(value) || (nb::len(value) != 2 && nb::len(value) != 3)) {
-    throw InvalidArgument(std::string(name) +
-                          " must be a sequence of 2 or 3 numbers (position, velocity[, "
-                          "acceleration]), got " +
-                          nb::cast<std::string>(nb::repr(value)));
+  if (!is_sequence(value) || (nb::len(value) != 2 && nb::len(value) != 3)) {
+    throw_type(name, "a sequence of 2 or 3 numbers (position, velocity[, acceleration])", value);
   }
+  const std::string field(name);
   ProfileState state;
-  state.position = nb::cast<double>(value[0]);
-  state.velocity = nb::cast<double>(value[1]);
-  if (nb::len(value) == 3) state.acceleration = nb::cast<double>(value[2]);
+  state.position = to_double(value[0], field + "[0]");
+  state.velocity = to_double(value[1], field + "[1]");
+  if (nb::len(value) == 3) state.acceleration = to_double(value[2], field + "[2]");
   return state;
 }
 

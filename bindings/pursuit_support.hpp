@@ -10,24 +10,21 @@
 #include <string_view>
 #include <utility>
 
+#include "convert_support.hpp"
 #include "tread/error.hpp"
 #include "tread/geometry/pose2.hpp"
 #include "tread/pursuit/pure_pursuit.hpp"
 
 namespace tread::bindings {
 
-/** A tread.Pose2 or an (x, y, heading) sequence of numbers; anything else is a ValueError. */
+/** A tread.Pose2 or an (x, y, heading) sequence of numbers; anything else is a TypeError. */
 inline Pose2 to_pose2(nanobind::handle value, const char* name = "pose") {
   namespace nb = nanobind;
   if (nb::isinstance<Pose2>(value)) return nb::cast<Pose2>(value);
-  if (!nb::isinstance<nb::str>(value) && nb::hasattr(value, "__len__") && nb::len(value) == 3) {
-    try {
-      return Pose2::make(nb::cast<double>(value[0]), nb::cast<double>(value[1]),
-                         nb::cast<double>(value[2]));
-    } catch (const nb::cast_error&) {
-    }
-  }
-  throw_invalid_message(std::string(name) + " must be a tread.Pose2 or (x, y, heading)");
+  if (!is_sequence(value) || nb::len(value) != 3) throw_type(name, "a tread.Pose2 or (x, y, heading)", value);
+  const std::string field(name);
+  return Pose2::make(to_double(value[0], field + ".x"), to_double(value[1], field + ".y"),
+                     to_double(value[2], field + ".heading"));
 }
 
 /** One double field of a config struct: its Python name, member and doc (with units). */
@@ -44,15 +41,15 @@ E enum_from(nanobind::handle value, const char* field, std::span<const std::pair
   namespace nb = nanobind;
   if (nb::isinstance<E>(value)) return nb::cast<E>(value);
   std::string choices;
-  if (nb::isinstance<nb::str>(value)) {
+  for (const auto& [n, e] : names) choices += std::string(choices.empty() ? "" : ", ") + "'" + n + "'";
+  if (!nb::isinstance<nb::str>(value)) throw_type(field, "a name (" + choices + ") or the enum", value);
+  {
     const std::string text = nb::cast<std::string>(value);
     for (const auto& [n, e] : names) {
       if (text == n) return e;
     }
   }
-  for (const auto& [n, e] : names) choices += std::string(choices.empty() ? "" : ", ") + "'" + n + "'";
-  throw_invalid_message(std::string(field) + " must be one of " + choices + ", got " +
-                        nb::cast<std::string>(nb::repr(value)));
+  throw_invalid_message(std::string(field) + " must be one of " + choices + ", got " + short_repr(value));
 }
 
 template <class E>
@@ -99,10 +96,12 @@ inline constexpr DoubleField<PurePursuitConfig> kPursuitFields[] = {
 /** A LookaheadConfig, or a dict of its fields applied over base. */
 inline LookaheadConfig lookahead_from(nanobind::handle value, LookaheadConfig base) {
   namespace nb = nanobind;
-  if (!nb::isinstance<nb::dict>(value)) return nb::cast<LookaheadConfig>(value);
-  for (auto [key, v] : nb::cast<nb::dict>(value)) {
-    const std::string name = nb::cast<std::string>(key);
-    const double x = nb::cast<double>(v);
+  if (!nb::isinstance<nb::dict>(value)) {
+    return to_object<LookaheadConfig>(value, "lookahead", "a tread.LookaheadConfig or a dict of its fields");
+  }
+  for (auto [key, v] : nb::borrow<nb::dict>(value)) {
+    const std::string name = key_name(key, "lookahead");
+    const double x = to_double(v, "lookahead." + name);
     if (name == "distance") base.distance = x;
     else if (name == "speed_gain") base.speed_gain = x;
     else if (name == "error_gain") base.error_gain = x;
@@ -113,20 +112,24 @@ inline LookaheadConfig lookahead_from(nanobind::handle value, LookaheadConfig ba
   return base;
 }
 
-/** Sets one PurePursuitConfig field from a Python value; false if the name is not a field. */
-inline bool set_pursuit_field(PurePursuitConfig& c, std::string_view name, nanobind::handle value) {
-  namespace nb = nanobind;
+/**
+ * Sets one PurePursuitConfig field from a Python value; false if the name is not a field.
+ * prefix names the struct in messages ("PurePursuitConfig." or "pursuit.").
+ */
+inline bool set_pursuit_field(PurePursuitConfig& c, std::string_view name, nanobind::handle value,
+                              std::string_view prefix = "PurePursuitConfig.") {
+  const std::string field = std::string(prefix) + std::string(name);
   for (const auto& f : kPursuitFields) {
     if (name == f.name) {
-      c.*(f.member) = nb::cast<double>(value);
+      c.*(f.member) = to_double(value, field);
       return true;
     }
   }
   if (name == "lookahead") c.lookahead = lookahead_from(value, c.lookahead);
   else if (name == "steering") c.steering = steering_from(value);
   else if (name == "timing") c.timing = timing_from(value);
-  else if (name == "settle_heading") c.settle_heading = nb::cast<bool>(value);
-  else if (name == "max_rejected_ticks") c.max_rejected_ticks = nb::cast<std::uint32_t>(value);
+  else if (name == "settle_heading") c.settle_heading = to_bool(value, field);
+  else if (name == "max_rejected_ticks") c.max_rejected_ticks = to_count<std::uint32_t>(value, field);
   else return false;
   return true;
 }
@@ -138,7 +141,7 @@ inline void define_pursuit_config(nanobind::class_<PurePursuitConfig>& cls) {
   cls.def("__init__", [](PurePursuitConfig* self, const nb::kwargs& kwargs) {
     PurePursuitConfig c;
     for (auto [key, value] : kwargs) {
-      const std::string name = nb::cast<std::string>(key);
+      const std::string name = key_name(key, "PurePursuitConfig");
       if (!set_pursuit_field(c, name, value)) {
         throw nb::type_error(("PurePursuitConfig() got an unexpected keyword argument '" + name + "'").c_str());
       }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert_support.hpp"
 #include "tread/error.hpp"
 #include "tread/sim/dc_motor.hpp"
 #include "tread/sim/drivetrain_sim.hpp"
@@ -39,7 +40,14 @@ nb::object apply_overrides(nb::object target, const nb::kwargs& overrides, const
                             nb::cast<std::string>(name) + "'")
                                .c_str());
     }
-    nb::setattr(target, name, value);
+    try {
+      nb::setattr(target, name, value);
+    } catch (nb::python_error& error) {
+      // The attribute setter's own message names neither the field nor the function.
+      if (!error.matches(PyExc_TypeError)) throw;
+      throw_type(std::string(function) + "(" + key_name(name, function) + "=...)", "a number of the field's type",
+                 value);
+    }
   }
   return target;
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert_support.hpp"
 #include "tread/error.hpp"
 #include "tread/path/path.hpp"
 #include "tread/trajectory/constraints.hpp"
@@ -47,14 +48,12 @@ std::vector<VelocityZone> to_zones(nb::handle zones) {
     if (nb::try_cast(item, zone)) {
       out.push_back(zone);
     } else {
-      const bool is_sequence = PySequence_Check(item.ptr()) && !nb::isinstance<nb::str>(item);
-      if (!is_sequence || nb::len(item) != 3) {
-        throw_invalid_message("velocity_zones[" + std::to_string(index) +
-                              "] must be a VelocityZone or a (start_distance, end_distance, "
-                              "max_velocity) tuple, got " +
-                              nb::cast<std::string>(nb::repr(item)));
+      const std::string name = "velocity_zones[" + std::to_string(index) + "]";
+      if (!is_sequence(item) || nb::len(item) != 3) {
+        throw_type(name, "a VelocityZone or a (start_distance, end_distance, max_velocity) tuple", item);
       }
-      out.push_back({nb::cast<double>(item[0]), nb::cast<double>(item[1]), nb::cast<double>(item[2])});
+      out.push_back({to_double(item[0], name + "[0]"), to_double(item[1], name + "[1]"),
+                     to_double(item[2], name + "[2]")});
     }
     ++index;
   }
@@ -146,7 +145,11 @@ nb::dict sample_many(const Trajectory& trajectory, nb::handle t) {
 
 std::vector<Trajectory> to_trajectories(nb::handle parts) {
   std::vector<Trajectory> out;
-  for (nb::handle item : parts) out.push_back(nb::cast<Trajectory>(item));
+  std::size_t index = 0;
+  for (nb::handle item : parts) {
+    out.push_back(to_object<Trajectory>(item, "parts[" + std::to_string(index) + "]", "a tread.Trajectory"));
+    ++index;
+  }
   return out;
 }
 
