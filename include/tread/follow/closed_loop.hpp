@@ -35,10 +35,11 @@ struct ClosedLoopSample {
  * previous tick, and the simulator holds the follower's voltages for dt.
  * @param follower built with initial readings matching sim's sensors (or none: zeros).
  * @param sim the robot, usually at the follower's initial pose.
- * @param dt controller period, s, finite and > 0.
+ * @param dt controller period, s, finite, > 0 and at least max_time / 1e7 (at most 1e7 ticks).
  * @param max_time s, finite and > 0.
  * @return one sample per tick.
- * @throws InvalidArgument "dt must be finite and > 0, got 0", "max_time must be finite and > 0, got inf".
+ * @throws InvalidArgument "dt must be finite and > 0, got 0", "max_time must be finite and > 0, got inf",
+ *         "dt must be at least max_time / 10000000 = 5e-07 s, got 1e-12".
  */
 std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
                                               double max_time, const ClosedLoopOptions& options = {});

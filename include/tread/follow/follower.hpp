@@ -64,7 +64,7 @@ struct FollowerConfig {
   /** Odometry readings rejected in a row before the motion stops with PursuitFault::sensor_lost, >= 1. */
   std::uint32_t max_rejected_readings = 10;
   /**
-   * Telemetry records kept on the robot (a ring buffer, sized at construction), >= 0. The
+   * Telemetry records kept on the robot (a ring buffer, sized at construction), in [0, 262144]. The
    * default keeps 20 s at 10 ms; each record is sizeof(TelemetryRecord), under 0.6 kB on a 64-bit host.
    */
   std::size_t telemetry_capacity = 2048;

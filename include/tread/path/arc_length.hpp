@@ -49,7 +49,7 @@ class ParametricCurve {
   virtual ~ParametricCurve() = default;
   /** Number of segments (at least 1). */
   virtual std::size_t segment_count() const noexcept = 0;
-  /** r and its derivatives on segment k at parameter u in [0, 1]. */
+  /** r and its derivatives on segment k at parameter u in [0, 1]. @pre segment < segment_count() (unchecked). */
   virtual CurveDerivatives evaluate(std::size_t segment, double u) const noexcept = 0;
   /** |dr/du| on segment k at u (meters per unit u); override where it is cheaper than evaluate(). */
   virtual double speed(std::size_t segment, double u) const noexcept {

@@ -49,9 +49,13 @@ class CubicBezierChain final : public ParametricCurve {
   static CubicBezierChain from_waypoints(const std::vector<BezierWaypoint>& waypoints);
 
   std::size_t segment_count() const noexcept override;
-  /** De Casteljau position and hodograph derivatives on segment k at u in [0, 1]. */
+  /**
+   * De Casteljau position and hodograph derivatives on segment k at u in [0, 1].
+   * @pre segment < segment_count() and u in [0, 1] (unchecked: this runs in the sampler's inner
+   *      loop; a segment past the end reads out of bounds). The Python face checks both.
+   */
   CurveDerivatives evaluate(std::size_t segment, double u) const noexcept override;
-  /** The four control points of segment k. */
+  /** The four control points of segment k. @pre k < segment_count() (unchecked). */
   const std::array<Vec2, 4>& segment(std::size_t k) const noexcept;
 
   /**

@@ -228,9 +228,10 @@ class Path {
    * that lies at or after min_s wins. Cost O(log size()) to find min_s plus one projection per
    * segment until a crossing is found: O(size()) in the worst case (no crossing); use the bounded
    * overload per tick.
-   * @param center circle center, meters (usually the robot position).
-   * @param radius circle radius, meters (usually the lookahead distance); <= 0 or non-finite
-   *        gives std::nullopt.
+   * @param center circle center, meters (usually the robot position); a coordinate outside
+   *        [-1e6, 1e6] gives std::nullopt (the Python face raises ValueError).
+   * @param radius circle radius, meters (usually the lookahead distance); outside [1e-6, 1e6]
+   *        (or non-finite) gives std::nullopt.
    * @param min_s arc length to start from, meters (usually the closest point's s); clamped to
    *        [0, length].
    * @return the intersection point (interpolated sample), or std::nullopt if the circle does not

@@ -43,12 +43,19 @@ class QuinticHermiteSpline final : public ParametricCurve {
                                       const std::vector<double>& tangent_scales = {});
 
   std::size_t segment_count() const noexcept override;
-  /** Position and derivatives with respect to u on segment k (u in [0, 1]). */
+  /**
+   * Position and derivatives with respect to u on segment k (u in [0, 1]).
+   * @pre segment < segment_count() and u in [0, 1] (unchecked: this runs in the sampler's inner
+   *      loop; a segment past the end reads out of bounds). The Python face checks both.
+   */
   CurveDerivatives evaluate(std::size_t segment, double u) const noexcept override;
-  /** |dr/du| on segment k at u, meters per unit u (Horner on the derivative's coefficients). */
+  /** |dr/du| on segment k at u, meters per unit u (Horner on the derivative's coefficients). @pre as evaluate(). */
   double speed(std::size_t segment, double u) const noexcept override;
 
-  /** The second derivative chosen at waypoint k, with respect to the chord-length parameter, 1/m. */
+  /**
+   * The second derivative chosen at waypoint k, with respect to the chord-length parameter, 1/m.
+   * @pre k <= segment_count() (one per waypoint; unchecked). The Python face checks it.
+   */
   Vec2 knot_second_derivative(std::size_t k) const noexcept;
 
   /**

@@ -9,13 +9,13 @@ namespace tread {
 
 /** Limits of an S-curve; the same bound applies both ways (min = -max). */
 struct SCurveConstraints {
-  double max_velocity = 1.0;      ///< m/s, finite and > 0
-  double max_acceleration = 1.0;  ///< m/s^2, finite and > 0
-  double max_jerk = 1.0;          ///< m/s^3, finite and > 0
+  double max_velocity = 1.0;      ///< m/s, in [1e-6, 1e6]
+  double max_acceleration = 1.0;  ///< m/s^2, in [1e-6, 1e6]
+  double max_jerk = 1.0;          ///< m/s^3, in [1e-6, 1e6]
 
   /**
-   * Throws unless all three limits are finite and > 0.
-   * @throws InvalidArgument "max_jerk must be finite and > 0, got 0" (or the other names).
+   * Throws unless all three limits are in [1e-6, 1e6] (include/tread/ranges.hpp).
+   * @throws InvalidArgument "max_jerk must be finite and in [1e-06, 1e+06], got 0" (or the other names).
    */
   void validate() const;
   constexpr bool operator==(const SCurveConstraints&) const = default;
@@ -62,8 +62,8 @@ class SCurveProfile {
   /**
    * Plans the profile.
    * @param constraints the limits, validated here.
-   * @param start position (m), velocity (m/s), acceleration (m/s^2) at t = 0; finite.
-   * @param goal position, velocity and acceleration at t = duration(); |velocity| <=
+   * @param start position (m), velocity (m/s), acceleration (m/s^2) at t = 0; position in [-1e6, 1e6], velocity and acceleration in [-1e6, 1e6].
+   * @param goal position (in [-1e6, 1e6]), velocity and acceleration at t = duration(); |velocity| <=
    *        max_velocity, |acceleration| <= max_acceleration, and the velocity the goal had when
    *        its acceleration was last zero, velocity - acceleration * |acceleration| /
    *        (2 max_jerk), within [-max_velocity, max_velocity].

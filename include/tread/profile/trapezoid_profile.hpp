@@ -8,12 +8,12 @@ namespace tread {
 
 /** Limits of a trapezoid profile. Validated when a TrapezoidProfile is built. */
 struct TrapezoidConstraints {
-  double max_velocity = 1.0;      ///< m/s, finite and > 0; the profile keeps |v| <= this
-  double max_acceleration = 1.0;  ///< m/s^2, finite and > 0; the profile keeps |a| <= this
+  double max_velocity = 1.0;      ///< m/s, in [1e-6, 1e6]; the profile keeps |v| <= this
+  double max_acceleration = 1.0;  ///< m/s^2, in [1e-6, 1e6]; the profile keeps |a| <= this
 
   /**
-   * Throws unless both limits are finite and > 0.
-   * @throws InvalidArgument "max_velocity must be finite and > 0, got -1" (or max_acceleration).
+   * Throws unless both limits are in [1e-6, 1e6] (include/tread/ranges.hpp).
+   * @throws InvalidArgument "max_velocity must be finite and in [1e-06, 1e+06], got -1" (or max_acceleration).
    */
   void validate() const;
   constexpr bool operator==(const TrapezoidConstraints&) const = default;
@@ -45,8 +45,8 @@ class TrapezoidProfile {
   /**
    * Plans the profile.
    * @param constraints the limits, validated here.
-   * @param start position (m, finite) and velocity (m/s, |v| <= max_velocity) at t = 0.
-   * @param goal position (m, finite) and velocity (m/s, |v| <= max_velocity) at t = duration().
+   * @param start position (m, in [-1e6, 1e6]) and velocity (m/s, |v| <= max_velocity) at t = 0.
+   * @param goal position (m, in [-1e6, 1e6]) and velocity (m/s, |v| <= max_velocity) at t = duration().
    * @throws InvalidArgument when a limit is not finite and > 0, a position is not finite, or a
    *         velocity is outside [-max_velocity, max_velocity], e.g.
    *         "start.velocity must be finite and in [-1, 1], got 2".

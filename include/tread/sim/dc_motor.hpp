@@ -50,12 +50,12 @@ double v5_encoder_ticks_per_revolution(V5Cartridge cartridge) noexcept;
  * @endcode
  */
 struct MotorParams {
-  double stall_torque = 1.0;      ///< N·m at zero speed and nominal voltage, without the current limit; > 0
-  double stall_current = 10.0;    ///< A at zero speed and nominal voltage, without the limit; > 0
-  double free_speed = 100.0;      ///< rad/s with no load at nominal voltage; > 0
+  double stall_torque = 1.0;      ///< N·m at zero speed and nominal voltage, without the current limit; in [1e-4, 1e4]
+  double stall_current = 10.0;    ///< A at zero speed and nominal voltage, without the limit; in [0.001, 1e5]
+  double free_speed = 100.0;      ///< rad/s with no load at nominal voltage; in [1, 1e5]
   double free_current = 0.0;      ///< A with no load at nominal voltage; >= 0 and < stall_current
-  double nominal_voltage = 12.0;  ///< V at which the figures above were measured; > 0
-  /** Stator current clamp, A (> 0); nullopt for none. |current| never exceeds it. */
+  double nominal_voltage = 12.0;  ///< V at which the figures above were measured; in [1, 1000]
+  /** Stator current clamp, A (in [0.001, 1e5]); nullopt for none. |current| never exceeds it. */
   std::optional<double> current_limit;
 
   /**

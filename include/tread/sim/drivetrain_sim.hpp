@@ -31,39 +31,39 @@ inline constexpr double kStandardGravity = 9.80665;
  * @endcode
  */
 struct DrivetrainParams {
-  double mass = 6.8;                ///< kg, whole robot; > 0
-  double moment_of_inertia = 0.16;  ///< kg·m² about the vertical axis through the center; > 0
-  double wheel_radius = 0.041275;   ///< m; > 0
-  /** Motor output revolutions per wheel revolution (> 1 is a reduction); > 0. */
+  double mass = 6.8;                ///< kg, whole robot; in [0.01, 1e4]
+  double moment_of_inertia = 0.16;  ///< kg·m² about the vertical axis through the center; in [1e-6, 1e5]
+  double wheel_radius = 0.041275;   ///< m; in [0.001, 1]
+  /** Motor output revolutions per wheel revolution (> 1 is a reduction); in [0.01, 1000]. */
   double gear_ratio = 4.0 / 3.0;
-  int motors_per_side = 3;  ///< motors geared to each side's wheels; >= 1
+  int motors_per_side = 3;  ///< motors geared to each side's wheels; in [1, 100]
   /** The motor (all motors alike), at the shaft the gear_ratio starts from. */
   MotorParams motor = MotorParams::vex_v5(V5Cartridge::blue);
-  double track_width = 0.30;  ///< m, between the left and right wheel contact lines; > 0
+  double track_width = 0.30;  ///< m, between the left and right wheel contact lines; in [0.01, 10]
   /**
-   * Rolling resistance coefficient (dimensionless, >= 0): each side feels
+   * Rolling resistance coefficient (dimensionless, in [0, 10]): each side feels
    * rolling_resistance * (its share of the weight) against its wheels' rotation (eq. 12).
    */
   double rolling_resistance = 0.02;
-  double viscous_friction = 0.0;  ///< N·s/m per side, force against the wheel surface speed; >= 0
+  double viscous_friction = 0.0;  ///< N·s/m per side, force against the wheel surface speed; in [0, 1e5]
   /**
-   * kg·m² per side about the axle: wheels, gears and motor rotors as seen at the wheel; >= 0.
+   * kg·m² per side about the axle: wheels, gears and motor rotors as seen at the wheel; in [0, 1e5].
    * Must be > 0 when traction_coefficient is set (a slipping wheel needs inertia).
    */
   double wheel_inertia = 2e-4;
   /**
-   * Traction limit μ (> 0): the ground force on each side is at most μ times its normal force,
+   * Traction limit μ (in [0.001, 10]): the ground force on each side is at most μ times its normal force,
    * and beyond it the wheels slip (eq. 15). nullopt: the wheels never slip.
    */
   std::optional<double> traction_coefficient;
-  /** m/s of slip (wheel surface speed - ground speed) at which traction reaches 71% of μN; > 0. */
+  /** m/s of slip (wheel surface speed - ground speed) at which traction reaches 71% of μN; in [1e-6, 1e6]. */
   double slip_speed = 0.05;
   /**
    * m/s: Coulomb friction (rolling resistance, motor friction) is smoothed as
-   * x / sqrt(x² + smoothing²) so it fades out near zero speed instead of chattering; > 0.
+   * x / sqrt(x² + smoothing²) so it fades out near zero speed instead of chattering; in [1e-6, 1e6].
    */
   double friction_smoothing_speed = 0.01;
-  double battery_voltage = 12.0;  ///< V; commands are clamped to ±battery_voltage; > 0
+  double battery_voltage = 12.0;  ///< V; commands are clamped to ±battery_voltage; in [1, 1000]
   /**
    * s, in (0, 0.001]: the longest RK4 step. The simulator divides it further when the
    * parameters make the dynamics stiff (eq. 19); internal_step() reports the step in use.
@@ -88,12 +88,12 @@ struct DrivetrainParams {
  * platform.
  */
 struct SensorParams {
-  /** Encoder ticks per wheel revolution (> 0), or 0 for unquantized distance. */
+  /** Encoder ticks per wheel revolution (in [1, 1e9]), or 0 for unquantized distance. */
   double encoder_ticks_per_revolution = 0.0;
-  double imu_heading_noise = 0.0;  ///< rad, standard deviation of white noise on heading; >= 0
-  double imu_rate_noise = 0.0;     ///< rad/s, standard deviation of white noise on the rate; >= 0
-  double imu_drift_rate = 0.0;     ///< rad/s, constant gyro bias (heading drifts by it); finite
-  /** rad/s per sqrt(s): the gyro bias performs a random walk of this intensity; >= 0. */
+  double imu_heading_noise = 0.0;  ///< rad, standard deviation of white noise on heading; in [0, 1000]
+  double imu_rate_noise = 0.0;     ///< rad/s, standard deviation of white noise on the rate; in [0, 1000]
+  double imu_drift_rate = 0.0;     ///< rad/s, constant gyro bias (heading drifts by it); in [-1000, 1000]
+  /** rad/s per sqrt(s): the gyro bias performs a random walk of this intensity; in [0, 1000]. */
   double imu_bias_random_walk = 0.0;
   /** s, in [0, 10]: every reading is this old, rounded to whole internal steps. */
   double latency = 0.0;
@@ -147,6 +147,11 @@ struct SimStepResult {
 void validate_drivetrain_params(const DrivetrainParams& params);
 /** Throws unless params are valid sensor settings. @throws InvalidArgument naming the field. */
 void validate_sensor_params(const SensorParams& params);
+/**
+ * Throws unless pose is a place on a field: x and y in [-1e6, 1e6] m, heading in [-1e6, 1e6] rad.
+ * @throws InvalidArgument "pose.x must be finite and in [-1e+06, 1e+06], got nan".
+ */
+void validate_sim_pose(const Pose2& pose);
 
 /**
  * A simulated differential-drive robot, stepped by any controller.
@@ -170,7 +175,7 @@ class DrivetrainSim {
  public:
   /**
    * A robot at rest at initial_pose.
-   * @throws InvalidArgument if params or sensors are not valid.
+   * @throws InvalidArgument if params, sensors or initial_pose are not valid (validate_sim_pose).
    */
   explicit DrivetrainSim(const DrivetrainParams& params, const SensorParams& sensors = {},
                          const Pose2& initial_pose = {});
@@ -188,8 +193,11 @@ class DrivetrainSim {
   void run(std::span<const double> left_voltages, std::span<const double> right_voltages,
            double dt, std::span<SimStepResult> out);
 
-  /** Back to rest at pose, time 0, wheel distances 0, and the sensor noise sequence restarted. */
-  void reset(const Pose2& pose = {}) noexcept;
+  /**
+   * Back to rest at pose, time 0, wheel distances 0, and the sensor noise sequence restarted.
+   * @throws InvalidArgument if pose is not valid (validate_sim_pose); the state is then unchanged.
+   */
+  void reset(const Pose2& pose = {});
 
   /** The true pose. */
   Pose2 pose() const noexcept;

@@ -46,27 +46,27 @@ struct VelocityZone {
 struct Constraints {
   static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
-  /** Speed limit along the path, m/s; > 0 (infinity allowed when other limits bound the speed). */
+  /** Speed limit along the path, m/s, in [1e-6, 1e6] (infinity allowed when other limits bound the speed). */
   double max_velocity = 0.0;
-  /** Tangential acceleration limit while speeding up, m/s², finite and > 0. */
+  /** Tangential acceleration limit while speeding up, m/s², in [1e-6, 1e6]. */
   double max_acceleration = 0.0;
-  /** Tangential deceleration limit while slowing down, m/s², finite and > 0; unset: max_acceleration. */
+  /** Tangential deceleration limit while slowing down, m/s², in [1e-6, 1e6]; unset: max_acceleration. */
   std::optional<double> max_deceleration = std::nullopt;
-  /** Lateral (centripetal) acceleration limit v²|κ|, m/s², > 0 or infinity. */
+  /** Lateral (centripetal) acceleration limit v²|κ|, m/s², in [1e-6, 1e6] or infinity. */
   double max_centripetal_acceleration = kNoLimit;
-  /** Angular velocity limit |v κ|, rad/s, > 0 or infinity. */
+  /** Angular velocity limit |v κ|, rad/s, in [1e-6, 1e6] or infinity. */
   double max_angular_velocity = kNoLimit;
-  /** Distance between the left and right wheel contact lines, meters, >= 0; 0: no wheels modelled. */
+  /** Distance between the left and right wheel contact lines, meters, in [0.01, 10], or 0: no wheels modelled. */
   double track_width = 0.0;
-  /** Wheel speed limit |v (1 ± κ w/2)|, m/s, > 0 or infinity; needs track_width > 0. */
+  /** Wheel speed limit |v (1 ± κ w/2)|, m/s, in [1e-6, 1e6] or infinity; needs track_width > 0. */
   double max_wheel_speed = kNoLimit;
-  /** Wheel acceleration limit, m/s², > 0 or infinity; needs track_width > 0. */
+  /** Wheel acceleration limit, m/s², in [1e-6, 1e6] or infinity; needs track_width > 0. */
   double max_wheel_acceleration = kNoLimit;
-  /** Tangential jerk limit |da/dt|, m/s³, > 0 or infinity (infinity: constant acceleration pieces). */
+  /** Tangential jerk limit |da/dt|, m/s³, in [1e-6, 1e6] or infinity (infinity: constant acceleration pieces). */
   double max_jerk = kNoLimit;
-  /** Speed at the start of the path, m/s, finite and >= 0. */
+  /** Speed at the start of the path, m/s, in [0, 1e6]. */
   double start_velocity = 0.0;
-  /** Speed at the end of the path, m/s, finite and >= 0. */
+  /** Speed at the end of the path, m/s, in [0, 1e6]. */
   double end_velocity = 0.0;
   /** Extra speed limits over arc-length ranges. */
   std::vector<VelocityZone> velocity_zones = {};
@@ -77,7 +77,7 @@ struct Constraints {
   double deceleration() const noexcept { return max_deceleration.value_or(max_acceleration); }
 
   /**
-   * Checks every field on its own (path-independent rules).
+   * Checks every field on its own (path-independent rules; the ranges of include/tread/ranges.hpp).
    * @throws InvalidArgument naming the field and the rule, e.g.
    *         "max_acceleration must be finite and > 0, got 0".
    */

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 namespace {
@@ -27,9 +28,17 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
                                               double max_time, const ClosedLoopOptions& options) {
   require_positive("dt", dt);
   require_positive("max_time", max_time);
-  require_non_negative("settle_after_done", options.settle_after_done);
-  require_non_negative("rest_speed", options.rest_speed);
-  const auto ticks = static_cast<std::size_t>(std::ceil(max_time / dt - 1e-9));
+  require_range("settle_after_done", options.settle_after_done, range::kTime);
+  require_range("rest_speed", options.rest_speed, range::kSpeed);
+  // Bounded work and memory: max_time / dt is at most kMaxSteps ticks (a 1e-300 s dt would make
+  // it infinite, and the cast to an integer undefined).
+  const double tick_count = std::ceil(max_time / dt - 1e-9);
+  if (!(tick_count <= static_cast<double>(range::kMaxSteps))) {
+    throw_invalid("dt", "at least max_time / " + std::to_string(range::kMaxSteps) + " = " +
+                            format_number(max_time / static_cast<double>(range::kMaxSteps)) + " s",
+                  dt);
+  }
+  const auto ticks = static_cast<std::size_t>(tick_count);
   std::vector<ClosedLoopSample> out;
   out.reserve(ticks);
   // The truth's closest point, searched forward from where the follower is (so a run continued

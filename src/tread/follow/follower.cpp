@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 namespace {
@@ -70,7 +71,7 @@ double finite_or(std::optional<double> value, double fallback) noexcept {
 }  // namespace
 
 void FollowerConfig::validate() const {
-  require_positive("track_width", track_width);
+  require_range("track_width", track_width, range::kTrackWidth);
   PurePursuitConfig p = pursuit;
   inherit_track_width("pursuit.track_width", p.track_width, track_width);
   p.validate("pursuit.");
@@ -82,8 +83,12 @@ void FollowerConfig::validate() const {
   prefixed("feedforward.", [&] { return DifferentialFeedforward(f); });
   validate_gains(wheel_pid, "wheel_pid.");
   prefixed("wheel_pid_config.", [&] { return Pid(wheel_pid, wheel_pid_config); });
-  require_positive("battery_voltage", battery_voltage);
-  require_non_negative("wheel_velocity_time_constant", wheel_velocity_time_constant);
+  require_range("battery_voltage", battery_voltage, range::kVoltage);
+  require_range("wheel_velocity_time_constant", wheel_velocity_time_constant, range::kTime);
+  if (telemetry_capacity > range::kMaxTelemetryCapacity) {
+    throw_invalid("telemetry_capacity", "at most " + std::to_string(range::kMaxTelemetryCapacity) + " records",
+                  static_cast<double>(telemetry_capacity));
+  }
   if (max_rejected_readings < 1) {
     throw_invalid("max_rejected_readings", ">= 1", static_cast<double>(max_rejected_readings));
   }

@@ -7,6 +7,7 @@
 
 #include "tread/detail/sorted_search.hpp"
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
@@ -245,8 +246,10 @@ std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius, 
 
 std::optional<PathSample> Path::circle_intersection(Vec2 center, double radius, double min_s,
                                                     double max_s, std::size_t& hint) const noexcept {
-  if (!(std::isfinite(radius) && radius > 0.0) || !std::isfinite(center.x) ||
-      !std::isfinite(center.y) || std::isnan(min_s) || std::isnan(max_s)) {
+  // Outside the documented ranges (ranges.hpp) the squares below could overflow: no crossing.
+  const auto in = [](double v, Range r) { return v >= r.min && v <= r.max; };
+  if (!in(radius, range::kLength) || !in(center.x, range::kCoordinate) || !in(center.y, range::kCoordinate) ||
+      std::isnan(min_s) || std::isnan(max_s)) {
     return std::nullopt;
   }
   const std::vector<double>& arc = samples_.s;

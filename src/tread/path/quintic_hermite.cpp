@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "validate.hpp"
 
 namespace tread {
@@ -14,7 +15,7 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
   path_detail::require_waypoint_count(n);
   for (std::size_t k = 0; k < n; ++k) {
     path_detail::require_finite_point(poses[k].translation(), k);
-    require_finite("heading", poses[k].heading, k);
+    require_range("heading", poses[k].heading, range::kHeading, k);
   }
   if (!tangent_scales.empty() && tangent_scales.size() != n) {
     throw_invalid_message("tangent_scales must be empty or have one entry per waypoint (" +

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "validate.hpp"
 
 namespace tread {
@@ -26,7 +27,10 @@ void validate_params(const SmoothingParams& p) {
     throw_invalid("weight_data + 2 weight_smooth", "< 2 for the smoothing to converge", relaxation);
   }
   require_positive("tolerance", p.tolerance);
-  if (p.max_iterations < 1) throw_invalid("max_iterations", "at least 1", static_cast<double>(p.max_iterations));
+  if (p.max_iterations < 1 || p.max_iterations > range::kMaxSteps) {
+    throw_invalid("max_iterations", "in [1, " + std::to_string(range::kMaxSteps) + "]",
+                  static_cast<double>(p.max_iterations));
+  }
 }
 
 /** Signed curvature of the circle through a, b, c (positive when a -> b -> c turns left), 1/m. */

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread::path_detail {
 
@@ -11,8 +12,9 @@ void require_waypoint_count(std::size_t count) {
 }
 
 void require_finite_point(Vec2 point, std::size_t index, const char* x_name, const char* y_name) {
-  require_finite(x_name, point.x, index);
-  require_finite(y_name, point.y, index);
+  // A range, not only finiteness: a 1e300 m coordinate overflows the spline's chord lengths.
+  require_range(x_name, point.x, range::kCoordinate, index);
+  require_range(y_name, point.y, range::kCoordinate, index);
 }
 
 void require_distinct(Vec2 previous, Vec2 point, std::size_t index) {

@@ -13,7 +13,10 @@ inline constexpr double kMinWaypointDistance = 1e-6;
 /** Throws "number of waypoints must be at least 2, got n" unless count >= 2. */
 void require_waypoint_count(std::size_t count);
 
-/** Throws "x must be finite, got nan (waypoint i)" (or y) unless the point is finite. */
+/**
+ * Throws "x must be finite and in [-1e+06, 1e+06], got nan (waypoint i)" (or y) unless both
+ * coordinates are in range::kCoordinate.
+ */
 void require_finite_point(Vec2 point, std::size_t index, const char* x_name = "x",
                           const char* y_name = "y");
 

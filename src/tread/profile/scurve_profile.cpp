@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/profile/detail/polynomial_roots.hpp"
 
 // Equation numbers refer to docs/derivations/scurve.md.
@@ -498,9 +499,10 @@ Brake plan_brake(double v0, double a0, const Limits& l) noexcept {
 }  // namespace
 
 void SCurveConstraints::validate() const {
-  require_positive("max_velocity", max_velocity);
-  require_positive("max_acceleration", max_acceleration);
-  require_positive("max_jerk", max_jerk);
+  // Ranges, not signs: a denormal limit passes "> 0" and gives an infinite duration.
+  require_range("max_velocity", max_velocity, range::kLimit);
+  require_range("max_acceleration", max_acceleration, range::kLimit);
+  require_range("max_jerk", max_jerk, range::kLimit);
 }
 
 SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const ProfileState& start,
@@ -508,10 +510,11 @@ SCurveProfile::SCurveProfile(const SCurveConstraints& constraints, const Profile
     : constraints_(constraints), start_(start), goal_(goal) {
   constraints.validate();
   const Limits limits{constraints.max_velocity, constraints.max_acceleration, constraints.max_jerk};
-  require_finite("start.position", start.position);
-  require_finite("start.velocity", start.velocity);
-  require_finite("start.acceleration", start.acceleration);
-  require_finite("goal.position", goal.position);
+  constexpr Range kState{-range::kLimit.max, range::kLimit.max};
+  require_range("start.position", start.position, range::kCoordinate);
+  require_range("start.velocity", start.velocity, kState);
+  require_range("start.acceleration", start.acceleration, kState);
+  require_range("goal.position", goal.position, range::kCoordinate);
   require_in_range("goal.velocity", goal.velocity, -limits.v, limits.v);
   require_in_range("goal.acceleration", goal.acceleration, -limits.a, limits.a);
   // Eq. 23: the goal must have been inside the velocity limit when its acceleration was zero.

@@ -4,12 +4,14 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 
 void TrapezoidConstraints::validate() const {
-  require_positive("max_velocity", max_velocity);
-  require_positive("max_acceleration", max_acceleration);
+  // Ranges, not signs: a denormal limit passes "> 0" and gives an infinite duration.
+  require_range("max_velocity", max_velocity, range::kLimit);
+  require_range("max_acceleration", max_acceleration, range::kLimit);
 }
 
 TrapezoidProfile::TrapezoidProfile(const TrapezoidConstraints& constraints,
@@ -18,9 +20,9 @@ TrapezoidProfile::TrapezoidProfile(const TrapezoidConstraints& constraints,
   constraints.validate();
   const double v_max = constraints.max_velocity;
   const double a_max = constraints.max_acceleration;
-  require_finite("start.position", start.position);
+  require_range("start.position", start.position, range::kCoordinate);
   require_in_range("start.velocity", start.velocity, -v_max, v_max);
-  require_finite("goal.position", goal.position);
+  require_range("goal.position", goal.position, range::kCoordinate);
   require_in_range("goal.velocity", goal.velocity, -v_max, v_max);
 
   // docs/derivations/trapezoid.md: eq. 1 is the displacement of the direct ramp v0 -> vf at

@@ -5,17 +5,18 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 
 void LookaheadConfig::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_positive(p + "distance", distance);
-  require_non_negative(p + "speed_gain", speed_gain);
-  require_non_negative(p + "error_gain", error_gain);
-  require_positive(p + "min_distance", min_distance);
-  if (!(std::isfinite(max_distance) && max_distance >= min_distance)) {
-    throw_invalid(p + "max_distance", "finite and >= min_distance (" + format_number(min_distance) + ")",
+  require_range(p + "distance", distance, range::kLength);
+  require_range(p + "speed_gain", speed_gain, range::kGain);
+  require_range(p + "error_gain", error_gain, range::kGain);
+  require_range(p + "min_distance", min_distance, range::kLength);
+  if (!(max_distance <= range::kLength.max && max_distance >= min_distance)) {
+    throw_invalid(p + "max_distance", "<= 1e+06 and >= min_distance (" + format_number(min_distance) + ")",
                   max_distance);
   }
 }

@@ -7,15 +7,11 @@
 #include <utility>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
 namespace {
-
-void require_limit(const std::string& name, double value) {
-  // A limit: > 0, infinity meaning "none".
-  if (!(value > 0.0)) throw_invalid(name, "> 0 (inf: no limit)", value);
-}
 
 const PurePursuitConfig& validated(const PurePursuitConfig& config) {
   config.validate();
@@ -41,15 +37,16 @@ double approach(double x, double gain, double accel, double max, double deadband
 
 void PurePursuitConfig::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_positive(p + "track_width", track_width);
+  // Ranges, not signs (include/tread/ranges.hpp): a denormal gain or a 1e300 distance passes
+  // "> 0" and overflows the tick's arithmetic.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  require_range(p + "track_width", track_width, range::kTrackWidth);
   lookahead.validate(p + "lookahead.");
-  require_non_negative(p + "time_lead", time_lead);
-  require_non_negative(p + "along_track_gain", along_track_gain);
-  require_positive(p + "search_window", search_window);
-  if (!(recovery_distance > 0.0)) {
-    throw_invalid(p + "recovery_distance", "> 0 (inf: never search globally)", recovery_distance);
-  }
-  if (!(max_deviation > 0.0)) throw_invalid(p + "max_deviation", "> 0 (inf: never)", max_deviation);
+  require_range(p + "time_lead", time_lead, range::kTime);
+  require_range(p + "along_track_gain", along_track_gain, range::kGain);
+  require_range(p + "search_window", search_window, range::kLength);
+  require_range_or(p + "recovery_distance", recovery_distance, range::kLength, kInf, "never search globally");
+  require_range_or(p + "max_deviation", max_deviation, range::kLength, kInf, "never");
   if (max_rejected_ticks < 1) {
     throw_invalid(p + "max_rejected_ticks", ">= 1", static_cast<double>(max_rejected_ticks));
   }
@@ -57,19 +54,19 @@ void PurePursuitConfig::validate(std::string_view prefix) const {
   require_limit(p + "max_angular_velocity", max_angular_velocity);
   require_limit(p + "max_lateral_acceleration", max_lateral_acceleration);
   require_limit(p + "max_velocity_rate", max_velocity_rate);
-  require_positive(p + "position_tolerance", position_tolerance);
-  require_positive(p + "lateral_tolerance", lateral_tolerance);
-  require_positive(p + "settle_distance", settle_distance);
-  require_positive(p + "settle_gain", settle_gain);
-  require_positive(p + "settle_deceleration", settle_deceleration);
-  require_positive(p + "max_settle_speed", max_settle_speed);
-  require_positive(p + "heading_tolerance", heading_tolerance);
-  require_positive(p + "heading_gain", heading_gain);
-  require_positive(p + "max_settle_angular_velocity", max_settle_angular_velocity);
-  require_non_negative(p + "settle_time", settle_time);
-  require_non_negative(p + "stop_speed", stop_speed);
-  require_non_negative(p + "stop_time", stop_time);
-  require_positive(p + "settle_timeout", settle_timeout);
+  require_range(p + "position_tolerance", position_tolerance, range::kLength);
+  require_range(p + "lateral_tolerance", lateral_tolerance, range::kLength);
+  require_range(p + "settle_distance", settle_distance, range::kLength);
+  require_range(p + "settle_gain", settle_gain, range::kPositiveGain);
+  require_range(p + "settle_deceleration", settle_deceleration, range::kLimit);
+  require_range(p + "max_settle_speed", max_settle_speed, range::kLimit);
+  require_range(p + "heading_tolerance", heading_tolerance, range::kLength);
+  require_range(p + "heading_gain", heading_gain, range::kPositiveGain);
+  require_range(p + "max_settle_angular_velocity", max_settle_angular_velocity, range::kLimit);
+  require_range(p + "settle_time", settle_time, range::kTime);
+  require_range(p + "stop_speed", stop_speed, range::kSpeed);
+  require_range(p + "stop_time", stop_time, range::kTime);
+  require_range(p + "settle_timeout", settle_timeout, range::kPositiveTime);
 }
 
 PurePursuit::PurePursuit(Path path, const Constraints& constraints, const PurePursuitConfig& config)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
@@ -14,7 +15,14 @@ Path path_from_trajectory(const Trajectory& trajectory, double spacing) {
   require_positive("spacing", spacing);
   const double length = trajectory.length();
   require_positive("trajectory.length()", length);
-  const auto n = static_cast<std::size_t>(std::ceil(length / spacing)) + 1;
+  // Bounded memory: at most kMaxSteps samples (a 1e-12 m spacing would ask for terabytes).
+  const double count = std::ceil(length / spacing) + 1.0;
+  if (!(count <= static_cast<double>(range::kMaxSteps))) {
+    throw_invalid("spacing", "at least length / " + std::to_string(range::kMaxSteps) + " = " +
+                                 format_number(length / static_cast<double>(range::kMaxSteps)) + " m",
+                  spacing);
+  }
+  const auto n = static_cast<std::size_t>(count);
   PathSamples p;
   for (auto* v : {&p.s, &p.x, &p.y, &p.heading, &p.curvature, &p.dcurvature}) v->resize(n);
   // Direction of travel: a reversed trajectory moves against the robot's heading.

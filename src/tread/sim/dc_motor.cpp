@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 namespace {
@@ -88,17 +89,18 @@ MotorParams MotorParams::falcon500() noexcept { return frc_motor(4.69, 257.0, 1.
 MotorParams MotorParams::kraken_x60() noexcept { return frc_motor(7.09, 366.0, 2.0, 6000.0); }
 
 void validate_motor_params(const MotorParams& p, std::string_view prefix) {
-  require_positive(field(prefix, "stall_torque"), p.stall_torque);
-  require_positive(field(prefix, "stall_current"), p.stall_current);
-  require_positive(field(prefix, "free_speed"), p.free_speed);
-  require_positive(field(prefix, "nominal_voltage"), p.nominal_voltage);
+  // Ranges, not signs: a 5e-324 free speed passes "> 0" and gives an infinite torque (ranges.hpp).
+  require_range(field(prefix, "stall_torque"), p.stall_torque, range::kMotorTorque);
+  require_range(field(prefix, "stall_current"), p.stall_current, range::kMotorCurrent);
+  require_range(field(prefix, "free_speed"), p.free_speed, range::kMotorSpeed);
+  require_range(field(prefix, "nominal_voltage"), p.nominal_voltage, range::kVoltage);
   if (!(std::isfinite(p.free_current) && p.free_current >= 0.0 &&
         p.free_current < p.stall_current)) {
     throw_invalid(field(prefix, "free_current"),
                   "finite, >= 0 and < stall_current (" + format_number(p.stall_current) + ")",
                   p.free_current);
   }
-  if (p.current_limit) require_positive(field(prefix, "current_limit"), *p.current_limit);
+  if (p.current_limit) require_range(field(prefix, "current_limit"), *p.current_limit, range::kMotorCurrent);
 }
 
 DcMotor::DcMotor(const MotorParams& params) : params_(params) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
@@ -47,28 +48,29 @@ DrivetrainParams DrivetrainParams::frc_kitbot() noexcept {
 }
 
 void validate_drivetrain_params(const DrivetrainParams& p) {
-  require_positive("mass", p.mass);
-  require_positive("moment_of_inertia", p.moment_of_inertia);
-  require_positive("wheel_radius", p.wheel_radius);
-  require_positive("gear_ratio", p.gear_ratio);
-  if (p.motors_per_side < 1) {
-    throw_invalid("motors_per_side", ">= 1", static_cast<double>(p.motors_per_side));
+  // Ranges, not signs: a 5e-324 wheel radius passes "> 0" and gives a NaN pose (ranges.hpp).
+  require_range("mass", p.mass, range::kMass);
+  require_range("moment_of_inertia", p.moment_of_inertia, range::kMomentOfInertia);
+  require_range("wheel_radius", p.wheel_radius, range::kWheelRadius);
+  require_range("gear_ratio", p.gear_ratio, range::kGearRatio);
+  if (p.motors_per_side < 1 || p.motors_per_side > 100) {
+    throw_invalid("motors_per_side", "in [1, 100]", static_cast<double>(p.motors_per_side));
   }
   validate_motor_params(p.motor, "motor.");
-  require_positive("track_width", p.track_width);
-  require_non_negative("rolling_resistance", p.rolling_resistance);
-  require_non_negative("viscous_friction", p.viscous_friction);
-  require_non_negative("wheel_inertia", p.wheel_inertia);
+  require_range("track_width", p.track_width, range::kTrackWidth);
+  require_range("rolling_resistance", p.rolling_resistance, range::kCoefficient);
+  require_range("viscous_friction", p.viscous_friction, range::kResistance);
+  require_range("wheel_inertia", p.wheel_inertia, range::kResistance);
   if (p.traction_coefficient) {
-    require_positive("traction_coefficient", *p.traction_coefficient);
+    require_range("traction_coefficient", *p.traction_coefficient, {1e-3, range::kCoefficient.max});
     if (!(std::isfinite(p.wheel_inertia) && p.wheel_inertia > 0.0)) {
       throw_invalid("wheel_inertia", "finite and > 0 when traction_coefficient is set",
                     p.wheel_inertia);
     }
   }
-  require_positive("slip_speed", p.slip_speed);
-  require_positive("friction_smoothing_speed", p.friction_smoothing_speed);
-  require_positive("battery_voltage", p.battery_voltage);
+  require_range("slip_speed", p.slip_speed, range::kLimit);
+  require_range("friction_smoothing_speed", p.friction_smoothing_speed, range::kLimit);
+  require_range("battery_voltage", p.battery_voltage, range::kVoltage);
   if (!(std::isfinite(p.max_internal_step) && p.max_internal_step > 0.0 &&
         p.max_internal_step <= 0.001)) {
     throw_invalid("max_internal_step", "finite and in (0, 0.001]", p.max_internal_step);
@@ -76,11 +78,12 @@ void validate_drivetrain_params(const DrivetrainParams& p) {
 }
 
 void validate_sensor_params(const SensorParams& s) {
-  require_non_negative("encoder_ticks_per_revolution", s.encoder_ticks_per_revolution);
-  require_non_negative("imu_heading_noise", s.imu_heading_noise);
-  require_non_negative("imu_rate_noise", s.imu_rate_noise);
-  require_finite("imu_drift_rate", s.imu_drift_rate);
-  require_non_negative("imu_bias_random_walk", s.imu_bias_random_walk);
+  require_range_or("encoder_ticks_per_revolution", s.encoder_ticks_per_revolution, range::kEncoderTicks, 0.0,
+                   "ideal encoder");
+  require_range("imu_heading_noise", s.imu_heading_noise, range::kNoise);
+  require_range("imu_rate_noise", s.imu_rate_noise, range::kNoise);
+  require_range("imu_drift_rate", s.imu_drift_rate, {-range::kNoise.max, range::kNoise.max});
+  require_range("imu_bias_random_walk", s.imu_bias_random_walk, range::kNoise);
   require_in_range("latency", s.latency, 0.0, 10.0);
 }
 
@@ -129,7 +132,14 @@ DrivetrainSim::DrivetrainSim(const DrivetrainParams& params, const SensorParams&
   reset(initial_pose);
 }
 
-void DrivetrainSim::reset(const Pose2& pose) noexcept {
+void validate_sim_pose(const Pose2& pose) {
+  require_range("pose.x", pose.x, range::kCoordinate);
+  require_range("pose.y", pose.y, range::kCoordinate);
+  require_range("pose.heading", pose.heading, range::kHeading);
+}
+
+void DrivetrainSim::reset(const Pose2& pose) {
+  validate_sim_pose(pose);
   x_ = Vector{pose.x, pose.y, wrap_angle(pose.heading), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   steps_taken_ = 0;
   pending_time_ = 0.0;

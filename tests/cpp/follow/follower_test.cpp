@@ -140,13 +140,13 @@ TEST(FollowerConfig, RejectsBadFieldsNamingThem) {
     change(c);
     return message_of([&] { Follower(path, plan, c); });
   };
-  EXPECT_EQ(bad([](FollowerConfig& c) { c.track_width = 0.0; }), "track_width must be finite and > 0, got 0");
+  EXPECT_EQ(bad([](FollowerConfig& c) { c.track_width = 0.0; }), "track_width must be finite and in [0.01, 10], got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.pursuit.track_width = 0.5; }),
             "pursuit.track_width must be 0 (inherit) or track_width (0.56), got 0.5");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.pursuit.lookahead.distance = 0.0; }),
-            "pursuit.lookahead.distance must be finite and > 0, got 0");
+            "pursuit.lookahead.distance must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.pursuit.max_wheel_speed = kNan; }),
-            "pursuit.max_wheel_speed must be > 0 (inf: no limit), got nan");
+            "pursuit.max_wheel_speed must be in [1e-06, 1e+06] or inf (no limit), got nan");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.odometry.track_width = 0.3; }),
             "odometry.track_width must be 0 (inherit) or track_width (0.56), got 0.3");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.odometry.max_wheel_step = 0.0; }),
@@ -159,9 +159,9 @@ TEST(FollowerConfig, RejectsBadFieldsNamingThem) {
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid.ki = kInf; }), "wheel_pid.ki must be finite and >= 0, got inf");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid_config.derivative_filter_time = -1.0; }),
             "wheel_pid_config.derivative_filter_time must be finite and >= 0, got -1");
-  EXPECT_EQ(bad([](FollowerConfig& c) { c.battery_voltage = 0.0; }), "battery_voltage must be finite and > 0, got 0");
+  EXPECT_EQ(bad([](FollowerConfig& c) { c.battery_voltage = 0.0; }), "battery_voltage must be finite and in [1, 1000], got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_velocity_time_constant = kNan; }),
-            "wheel_velocity_time_constant must be finite and >= 0, got nan");
+            "wheel_velocity_time_constant must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.max_rejected_readings = 0; }), "max_rejected_readings must be >= 1, got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid_config.output_max = -13.0; c.wheel_pid_config.output_min = -20.0; }),
             "wheel_pid_config.output_max must be > output_min within ±battery_voltage (-12), got -13");

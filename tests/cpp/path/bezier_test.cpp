@@ -154,7 +154,7 @@ TEST(CubicBezier, RejectsBadInputWithTheAnchorIndex) {
   EXPECT_EQ(message_of([] { Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}, {4.0, 0.0}}); }),
             "number of control points must be 3n + 1 with n >= 1 (4, 7, 10, ...), got 5");
   EXPECT_EQ(message_of([] { Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}, {4.0, NAN}, {5.0, 0.0}, {6.0, 0.0}}); }),
-            "y must be finite, got nan (waypoint 1)");
+            "y must be finite and in [-1e+06, 1e+06], got nan (waypoint 1)");
   EXPECT_EQ(message_of([] { Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {0.0, 0.0}}); }),
             "distance to the previous waypoint must be >= 1e-06 m, got 0 (waypoint 1)");
   EXPECT_EQ(message_of([] { Path::bezier(kParabola, {.spacing = NAN}); }), "spacing must be finite and > 0, got nan");
@@ -165,7 +165,7 @@ TEST(CubicBezier, RejectsBadInputWithTheAnchorIndex) {
   EXPECT_EQ(message_of([] {
               Path::bezier(std::vector<BezierWaypoint>{{{0.0, 0.0}, std::nullopt, Vec2{0.5, 0.0}}, {{1.0, INFINITY}, Vec2{0.5, 0.0}, std::nullopt}});
             }),
-            "anchor.y must be finite, got inf (waypoint 1)");
+            "anchor.y must be finite and in [-1e+06, 1e+06], got inf (waypoint 1)");
   // A reversal: both controls of the middle anchor at the same point (PathPlanner isReversal).
   EXPECT_EQ(message_of([] {
               Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}, {2.0, 0.0}, {1.0, 0.5}, {0.0, 0.5}});

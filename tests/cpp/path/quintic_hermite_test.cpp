@@ -252,9 +252,9 @@ TEST(QuinticHermite, RejectsBadInputWithTheWaypointIndex) {
             "number of waypoints must be at least 2, got 1");
   EXPECT_EQ(message_of([] { Path::quintic({}); }), "number of waypoints must be at least 2, got 0");
   EXPECT_EQ(message_of([] { Path::quintic({{0.0, 0.0, 0.0}, {1.0, std::nan(""), 0.0}}); }),
-            "y must be finite, got nan (waypoint 1)");
+            "y must be finite and in [-1e+06, 1e+06], got nan (waypoint 1)");
   EXPECT_EQ(message_of([] { Path::quintic({{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.0, 0.0, INFINITY}}); }),
-            "heading must be finite, got inf (waypoint 2)");
+            "heading must be finite and in [-1e+06, 1e+06], got inf (waypoint 2)");
   EXPECT_EQ(message_of([] { Path::quintic({{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {1.0, 0.0, 0.5}}); }),
             "distance to the previous waypoint must be >= 1e-06 m, got 0 (waypoint 2)");
   EXPECT_EQ(message_of([] { Path::quintic({{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}, {.spacing = 0.0}); }),

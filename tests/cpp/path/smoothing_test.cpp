@@ -152,7 +152,7 @@ TEST(Smoothing, RejectsBadInputWithItsMessage) {
   EXPECT_EQ(message_of([] { Path::smoothed({{0.0, 0.0}}); }), "number of waypoints must be at least 2, got 1");
   EXPECT_EQ(message_of([] { Path::smoothed({{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}}); }),
             "distance to the previous waypoint must be >= 1e-06 m, got 0 (waypoint 2)");
-  EXPECT_EQ(message_of([] { Path::smoothed({{0.0, 0.0}, {NAN, 0.0}}); }), "x must be finite, got nan (waypoint 1)");
+  EXPECT_EQ(message_of([] { Path::smoothed({{0.0, 0.0}, {NAN, 0.0}}); }), "x must be finite and in [-1e+06, 1e+06], got nan (waypoint 1)");
   EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.spacing = 0.0}); }), "spacing must be finite and > 0, got 0");
   EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.weight_data = 0.0}); }),
             "weight_data must be finite and > 0, got 0");
@@ -163,5 +163,5 @@ TEST(Smoothing, RejectsBadInputWithItsMessage) {
   EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.weight_data = 0.5, .weight_smooth = 0.75}); }),
             "weight_data + 2 weight_smooth must be < 2 for the smoothing to converge, got 2");
   EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.tolerance = -1.0}); }), "tolerance must be finite and > 0, got -1");
-  EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.max_iterations = 0}); }), "max_iterations must be at least 1, got 0");
+  EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.max_iterations = 0}); }), "max_iterations must be in [1, 10000000], got 0");
 }

@@ -82,17 +82,17 @@ TEST(LookaheadDistance, GrowsWithSpeedAndErrorAndIsClamped) {
 
 TEST(LookaheadConfig, RejectsBadFieldsWithTheirNames) {
   EXPECT_EQ(message_of([] { LookaheadConfig{.distance = 0.0}.validate(); }),
-            "lookahead.distance must be finite and > 0, got 0");
+            "lookahead.distance must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(message_of([] { LookaheadConfig{.speed_gain = -1.0}.validate(); }),
-            "lookahead.speed_gain must be finite and >= 0, got -1");
+            "lookahead.speed_gain must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(message_of([] { LookaheadConfig{.error_gain = kNan}.validate("pursuit.lookahead."); }),
-            "pursuit.lookahead.error_gain must be finite and >= 0, got nan");
+            "pursuit.lookahead.error_gain must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(message_of([] { LookaheadConfig{.min_distance = 0.0}.validate(); }),
-            "lookahead.min_distance must be finite and > 0, got 0");
+            "lookahead.min_distance must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(message_of([] { LookaheadConfig{.min_distance = 0.5, .max_distance = 0.4}.validate(); }),
-            "lookahead.max_distance must be finite and >= min_distance (0.5), got 0.4");
+            "lookahead.max_distance must be <= 1e+06 and >= min_distance (0.5), got 0.4");
   EXPECT_EQ(message_of([] { LookaheadConfig{.max_distance = kInf}.validate(); }),
-            "lookahead.max_distance must be finite and >= min_distance (0.05), got inf");
+            "lookahead.max_distance must be <= 1e+06 and >= min_distance (0.05), got inf");
   EXPECT_EQ(message_of([] { LookaheadConfig{}.validate(); }), "no exception");
 }
 

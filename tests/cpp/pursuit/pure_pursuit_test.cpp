@@ -85,50 +85,50 @@ TEST(PurePursuitConfig, RejectsBadFieldsWithTheirNames) {
     return message_of([&] { c.validate(); });
   };
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.track_width = 0.0; }),
-            "track_width must be finite and > 0, got 0");
+            "track_width must be finite and in [0.01, 10], got 0");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.lookahead.distance = kNan; }),
-            "lookahead.distance must be finite and > 0, got nan");
+            "lookahead.distance must be finite and in [1e-06, 1e+06], got nan");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.time_lead = -0.01; }),
-            "time_lead must be finite and >= 0, got -0.01");
+            "time_lead must be finite and in [0, 1e+06], got -0.01");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.search_window = kInf; }),
-            "search_window must be finite and > 0, got inf");
+            "search_window must be finite and in [1e-06, 1e+06], got inf");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.recovery_distance = 0.0; }),
-            "recovery_distance must be > 0 (inf: never search globally), got 0");
+            "recovery_distance must be in [1e-06, 1e+06] or inf (never search globally), got 0");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_deviation = kNan; }),
-            "max_deviation must be > 0 (inf: never), got nan");
+            "max_deviation must be in [1e-06, 1e+06] or inf (never), got nan");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_rejected_ticks = 0; }),
             "max_rejected_ticks must be >= 1, got 0");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_wheel_speed = -1.0; }),
-            "max_wheel_speed must be > 0 (inf: no limit), got -1");
+            "max_wheel_speed must be in [1e-06, 1e+06] or inf (no limit), got -1");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_angular_velocity = 0.0; }),
-            "max_angular_velocity must be > 0 (inf: no limit), got 0");
+            "max_angular_velocity must be in [1e-06, 1e+06] or inf (no limit), got 0");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_lateral_acceleration = kNan; }),
-            "max_lateral_acceleration must be > 0 (inf: no limit), got nan");
+            "max_lateral_acceleration must be in [1e-06, 1e+06] or inf (no limit), got nan");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_velocity_rate = 0.0; }),
-            "max_velocity_rate must be > 0 (inf: no limit), got 0");
+            "max_velocity_rate must be in [1e-06, 1e+06] or inf (no limit), got 0");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.position_tolerance = 0.0; }),
-            "position_tolerance must be finite and > 0, got 0");
+            "position_tolerance must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.lateral_tolerance = kInf; }),
-            "lateral_tolerance must be finite and > 0, got inf");
+            "lateral_tolerance must be finite and in [1e-06, 1e+06], got inf");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.settle_gain = -2.0; }),
-            "settle_gain must be finite and > 0, got -2");
+            "settle_gain must be finite and in [1e-06, 1e+06], got -2");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.settle_time = kNan; }),
-            "settle_time must be finite and >= 0, got nan");
+            "settle_time must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.settle_timeout = 0.0; }),
-            "settle_timeout must be finite and > 0, got 0");
+            "settle_timeout must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.heading_gain = 0.0; }),
-            "heading_gain must be finite and > 0, got 0");
+            "heading_gain must be finite and in [1e-06, 1e+06], got 0");
   PurePursuitConfig prefixed = config();
   prefixed.track_width = -1.0;
   EXPECT_EQ(message_of([&] { prefixed.validate("pursuit."); }),
-            "pursuit.track_width must be finite and > 0, got -1");
+            "pursuit.track_width must be finite and in [0.01, 10], got -1");
   EXPECT_EQ(bad([](PurePursuitConfig&) {}), "no exception");
 }
 
 TEST(PurePursuit, ConstructorValidatesTheConfigAndTheTrajectory) {
   const Path path = s_curve();
   EXPECT_EQ(message_of([&] { PurePursuit(path, kLimits, PurePursuitConfig{}); }),
-            "track_width must be finite and > 0, got 0");
+            "track_width must be finite and in [0.01, 10], got 0");
   const Path other = Path::quintic({{0, 0, 0}, {2, 0, 0}});
   const Trajectory wrong = Trajectory::generate(other, kLimits);
   const std::string message = message_of([&] { PurePursuit(path, wrong, config()); });

@@ -146,28 +146,28 @@ TEST(MotorParams, RejectsEachBadFieldByName) {
     return message_of([&] { DcMotor motor(p); });
   };
   EXPECT_EQ(with([](MotorParams& p) { p.stall_torque = 0.0; }),
-            "stall_torque must be finite and > 0, got 0");
+            "stall_torque must be finite and in [1e-04, 10000], got 0");
   EXPECT_EQ(with([](MotorParams& p) { p.stall_current = -1.0; }),
-            "stall_current must be finite and > 0, got -1");
+            "stall_current must be finite and in [0.001, 1e+05], got -1");
   EXPECT_EQ(with([](MotorParams& p) { p.free_speed = kNan; }),
-            "free_speed must be finite and > 0, got nan");
+            "free_speed must be finite and in [1, 1e+05], got nan");
   EXPECT_EQ(with([](MotorParams& p) { p.nominal_voltage = kInf; }),
-            "nominal_voltage must be finite and > 0, got inf");
+            "nominal_voltage must be finite and in [1, 1000], got inf");
   EXPECT_EQ(with([](MotorParams& p) { p.free_current = -0.5; }),
             "free_current must be finite, >= 0 and < stall_current (133), got -0.5");
   EXPECT_EQ(with([](MotorParams& p) { p.free_current = 133.0; }),
             "free_current must be finite, >= 0 and < stall_current (133), got 133");
   EXPECT_EQ(with([](MotorParams& p) { p.current_limit = 0.0; }),
-            "current_limit must be finite and > 0, got 0");
+            "current_limit must be finite and in [0.001, 1e+05], got 0");
   EXPECT_EQ(with([](MotorParams& p) { p.current_limit = kNan; }),
-            "current_limit must be finite and > 0, got nan");
+            "current_limit must be finite and in [0.001, 1e+05], got nan");
 }
 
 TEST(MotorParams, PrefixNamesTheNestedField) {
   MotorParams p = MotorParams::neo();
   p.stall_torque = -2.0;
   EXPECT_EQ(message_of([&] { tread::validate_motor_params(p, "motor."); }),
-            "motor.stall_torque must be finite and > 0, got -2");
+            "motor.stall_torque must be finite and in [1e-04, 10000], got -2");
 }
 
 TEST(MotorParams, PresetsAreValid) {

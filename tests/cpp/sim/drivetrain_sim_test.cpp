@@ -554,41 +554,41 @@ TEST(DrivetrainParams, RejectsEachBadFieldByName) {
     change(p);
     return message_of([&] { DrivetrainSim sim(p); });
   };
-  EXPECT_EQ(with([](DrivetrainParams& p) { p.mass = 0.0; }), "mass must be finite and > 0, got 0");
-  EXPECT_EQ(with([](DrivetrainParams& p) { p.mass = kNan; }), "mass must be finite and > 0, got nan");
+  EXPECT_EQ(with([](DrivetrainParams& p) { p.mass = 0.0; }), "mass must be finite and in [0.01, 10000], got 0");
+  EXPECT_EQ(with([](DrivetrainParams& p) { p.mass = kNan; }), "mass must be finite and in [0.01, 10000], got nan");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.moment_of_inertia = -1.0; }),
-            "moment_of_inertia must be finite and > 0, got -1");
+            "moment_of_inertia must be finite and in [1e-06, 1e+05], got -1");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.wheel_radius = kInf; }),
-            "wheel_radius must be finite and > 0, got inf");
+            "wheel_radius must be finite and in [0.001, 1], got inf");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.gear_ratio = -2.0; }),
-            "gear_ratio must be finite and > 0, got -2");
+            "gear_ratio must be finite and in [0.01, 1000], got -2");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.motors_per_side = 0; }),
-            "motors_per_side must be >= 1, got 0");
+            "motors_per_side must be in [1, 100], got 0");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.motor.free_speed = 0.0; }),
-            "motor.free_speed must be finite and > 0, got 0");
+            "motor.free_speed must be finite and in [1, 1e+05], got 0");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.motor.current_limit = -1.0; }),
-            "motor.current_limit must be finite and > 0, got -1");
+            "motor.current_limit must be finite and in [0.001, 1e+05], got -1");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.track_width = 0.0; }),
-            "track_width must be finite and > 0, got 0");
+            "track_width must be finite and in [0.01, 10], got 0");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.rolling_resistance = -0.1; }),
-            "rolling_resistance must be finite and >= 0, got -0.1");
+            "rolling_resistance must be finite and in [0, 10], got -0.1");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.viscous_friction = kNan; }),
-            "viscous_friction must be finite and >= 0, got nan");
+            "viscous_friction must be finite and in [0, 1e+05], got nan");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.wheel_inertia = -1e-3; }),
-            "wheel_inertia must be finite and >= 0, got -0.001");
+            "wheel_inertia must be finite and in [0, 1e+05], got -0.001");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.traction_coefficient = 0.0; }),
-            "traction_coefficient must be finite and > 0, got 0");
+            "traction_coefficient must be finite and in [0.001, 10], got 0");
   EXPECT_EQ(with([](DrivetrainParams& p) {
               p.traction_coefficient = 1.0;
               p.wheel_inertia = 0.0;
             }),
             "wheel_inertia must be finite and > 0 when traction_coefficient is set, got 0");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.slip_speed = 0.0; }),
-            "slip_speed must be finite and > 0, got 0");
+            "slip_speed must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.friction_smoothing_speed = -0.01; }),
-            "friction_smoothing_speed must be finite and > 0, got -0.01");
+            "friction_smoothing_speed must be finite and in [1e-06, 1e+06], got -0.01");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.battery_voltage = 0.0; }),
-            "battery_voltage must be finite and > 0, got 0");
+            "battery_voltage must be finite and in [1, 1000], got 0");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.max_internal_step = 0.01; }),
             "max_internal_step must be finite and in (0, 0.001], got 0.01");
   EXPECT_EQ(with([](DrivetrainParams& p) { p.max_internal_step = 0.0; }),
@@ -613,15 +613,15 @@ TEST(SensorParams, RejectsEachBadFieldByName) {
     return message_of([&] { DrivetrainSim sim(DrivetrainParams::vex_v5(), s); });
   };
   EXPECT_EQ(with([](SensorParams& s) { s.encoder_ticks_per_revolution = -1.0; }),
-            "encoder_ticks_per_revolution must be finite and >= 0, got -1");
+            "encoder_ticks_per_revolution must be in [1, 1e+09] or 0 (ideal encoder), got -1");
   EXPECT_EQ(with([](SensorParams& s) { s.imu_heading_noise = kNan; }),
-            "imu_heading_noise must be finite and >= 0, got nan");
+            "imu_heading_noise must be finite and in [0, 1000], got nan");
   EXPECT_EQ(with([](SensorParams& s) { s.imu_rate_noise = -0.1; }),
-            "imu_rate_noise must be finite and >= 0, got -0.1");
+            "imu_rate_noise must be finite and in [0, 1000], got -0.1");
   EXPECT_EQ(with([](SensorParams& s) { s.imu_drift_rate = kInf; }),
-            "imu_drift_rate must be finite, got inf");
+            "imu_drift_rate must be finite and in [-1000, 1000], got inf");
   EXPECT_EQ(with([](SensorParams& s) { s.imu_bias_random_walk = -1.0; }),
-            "imu_bias_random_walk must be finite and >= 0, got -1");
+            "imu_bias_random_walk must be finite and in [0, 1000], got -1");
   EXPECT_EQ(with([](SensorParams& s) { s.latency = 11.0; }),
             "latency must be finite and in [0, 10], got 11");
   EXPECT_EQ(with([](SensorParams& s) { s.latency = -0.001; }),

@@ -38,30 +38,30 @@ TEST(TrajectoryErrors, EachFieldNamesItsRule) {
     edit(c);
     return generate_message(c);
   };
-  EXPECT_EQ(with([](Constraints& c) { c.max_velocity = 0.0; }), "max_velocity must be > 0, got 0");
-  EXPECT_EQ(with([](Constraints& c) { c.max_velocity = std::nan(""); }), "max_velocity must be > 0, got nan");
+  EXPECT_EQ(with([](Constraints& c) { c.max_velocity = 0.0; }), "max_velocity must be in [1e-06, 1e+06] or inf (no limit), got 0");
+  EXPECT_EQ(with([](Constraints& c) { c.max_velocity = std::nan(""); }), "max_velocity must be in [1e-06, 1e+06] or inf (no limit), got nan");
   EXPECT_EQ(with([](Constraints& c) { c.max_acceleration = 0.0; }),
-            "max_acceleration must be finite and > 0, got 0");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(with([](Constraints& c) { c.max_deceleration = 0.0; }),
-            "max_deceleration must be finite and > 0, got 0");
+            "max_deceleration must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(with([](Constraints& c) { c.max_centripetal_acceleration = 0.0; }),
-            "max_centripetal_acceleration must be > 0 (or inf for no limit), got 0");
+            "max_centripetal_acceleration must be in [1e-06, 1e+06] or inf (no limit), got 0");
   EXPECT_EQ(with([](Constraints& c) { c.max_centripetal_acceleration = std::nan(""); }),
-            "max_centripetal_acceleration must be > 0 (or inf for no limit), got nan");
+            "max_centripetal_acceleration must be in [1e-06, 1e+06] or inf (no limit), got nan");
   EXPECT_EQ(with([](Constraints& c) { c.max_angular_velocity = -1.0; }),
-            "max_angular_velocity must be > 0 (or inf for no limit), got -1");
-  EXPECT_EQ(with([](Constraints& c) { c.track_width = -1.0; }), "track_width must be finite and >= 0, got -1");
+            "max_angular_velocity must be in [1e-06, 1e+06] or inf (no limit), got -1");
+  EXPECT_EQ(with([](Constraints& c) { c.track_width = -1.0; }), "track_width must be in [0.01, 10] or 0 (no wheels modelled), got -1");
   EXPECT_EQ(with([](Constraints& c) { c.max_wheel_speed = 2.0; }),
             "track_width must be > 0 when max_wheel_speed is set, got 0");
   EXPECT_EQ(with([](Constraints& c) { c.max_wheel_acceleration = 2.0; }),
             "track_width must be > 0 when max_wheel_acceleration is set, got 0");
   EXPECT_EQ(with([](Constraints& c) { c.track_width = 0.5; c.max_wheel_speed = 0.0; }),
-            "max_wheel_speed must be > 0 (or inf for no limit), got 0");
+            "max_wheel_speed must be in [1e-06, 1e+06] or inf (no limit), got 0");
   EXPECT_EQ(with([](Constraints& c) { c.track_width = 0.5; c.max_wheel_acceleration = 0.0; }),
-            "max_wheel_acceleration must be > 0 (or inf for no limit), got 0");
-  EXPECT_EQ(with([](Constraints& c) { c.max_jerk = 0.0; }), "max_jerk must be > 0 (or inf for no limit), got 0");
-  EXPECT_EQ(with([](Constraints& c) { c.start_velocity = -1.0; }), "start_velocity must be finite and >= 0, got -1");
-  EXPECT_EQ(with([](Constraints& c) { c.end_velocity = INFINITY; }), "end_velocity must be finite and >= 0, got inf");
+            "max_wheel_acceleration must be in [1e-06, 1e+06] or inf (no limit), got 0");
+  EXPECT_EQ(with([](Constraints& c) { c.max_jerk = 0.0; }), "max_jerk must be in [1e-06, 1e+06] or inf (no limit), got 0");
+  EXPECT_EQ(with([](Constraints& c) { c.start_velocity = -1.0; }), "start_velocity must be finite and in [0, 1e+06], got -1");
+  EXPECT_EQ(with([](Constraints& c) { c.end_velocity = INFINITY; }), "end_velocity must be finite and in [0, 1e+06], got inf");
 }
 
 TEST(TrajectoryErrors, VelocityZonesAreValidated) {
@@ -70,10 +70,10 @@ TEST(TrajectoryErrors, VelocityZonesAreValidated) {
     c.velocity_zones = {{0.1, 0.2, 1.0}, zone};
     return generate_message(c);
   };
-  EXPECT_EQ(with_zone({-1.0, 0.5, 1.0}), "velocity_zones[1].start_distance must be finite and >= 0, got -1");
+  EXPECT_EQ(with_zone({-1.0, 0.5, 1.0}), "velocity_zones[1].start_distance must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(with_zone({1.0, 0.5, 1.0}),
             "velocity_zones[1].end_distance must be finite and > start_distance 1, got 0.5");
-  EXPECT_EQ(with_zone({0.0, 0.5, 0.0}), "velocity_zones[1].max_velocity must be finite and > 0, got 0");
+  EXPECT_EQ(with_zone({0.0, 0.5, 0.0}), "velocity_zones[1].max_velocity must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(with_zone({9.0, 10.0, 1.0}),
             "velocity_zones[1].start_distance must be < the path length 3.75 m, got 9");
   // A zone may run past the end of the path: it is clamped.
