@@ -12,6 +12,7 @@ import pathlib
 from typing import Any
 
 from . import _core
+from ._checks import loads_json
 
 # Route-file fields that take the file's length unit; the rest of the robot section is SI.
 _LENGTH_FIELDS = {"wheel_radius", "track_width", "slip_speed", "friction_smoothing_speed"}
@@ -116,7 +117,7 @@ def load_robot_file(file: str | pathlib.Path) -> dict[str, Any]:
     """Read a robot file (``{"format": "tread-robot", "version": 1, "units": ..., "robot": {...}}``)."""
     file = pathlib.Path(file)
     try:
-        return json.loads(file.read_text())
+        return loads_json(file.read_text(), str(file))
     except OSError as error:
         raise ValueError(f"{file}: cannot read: {error.strerror or error}") from None
     except json.JSONDecodeError as error:

@@ -13,6 +13,7 @@ import pathlib
 from typing import Any
 
 from . import _core
+from ._checks import loads_json
 
 FORMAT = "tread-route"
 VERSION = 1
@@ -245,11 +246,13 @@ def _read_robot_file(name: str, source: str) -> tuple[dict[str, Any], tuple[floa
     base = pathlib.Path(source).parent if source != "<route>" else pathlib.Path.cwd()
     file = base / name
     try:
-        document = json.loads(file.read_text())
+        document = loads_json(file.read_text(), str(file))
     except OSError as error:
         raise RouteError(f"{source}: robot: cannot read robot file {file}: {error.strerror or error}") from None
     except json.JSONDecodeError as error:
         raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
+    except ValueError as error:
+        raise RouteError(str(error)) from None
     _validate(document, str(file), robot_file_schema())
     units = document.get("units", {})
     return document["robot"], (_LENGTH_TO_M[units.get("length", "m")], _ANGLE_TO_RAD[units.get("angle", "rad")])
@@ -263,9 +266,11 @@ def load_route(file: str | pathlib.Path) -> Route:
     except OSError as error:
         raise RouteError(f"{file}: cannot read: {error.strerror or error}") from None
     try:
-        document = json.loads(text)
+        document = loads_json(text, str(file))
     except json.JSONDecodeError as error:
         raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
+    except ValueError as error:
+        raise RouteError(str(error)) from None
     return parse_route(document, str(file))
 
 

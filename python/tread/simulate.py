@@ -24,6 +24,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _core
+from ._checks import MAX_STEPS, describe, number, step_count
 from .robot import Robot
 
 # Columns every simulation's telemetry has (tread's follower records many more).
@@ -90,19 +91,25 @@ def simulate(plan, robot: Robot | None = None, controller: Callable | None = Non
     path: the geometry the cross-track error is measured against (default: the plan's path).
     initial_pose: where the robot really starts (default: the trajectory's start).
     max_time: stop after this long (default: duration + settle_time). progress(fraction) is
-    called as the run advances. Raises ValueError for a bad plan, robot or dt.
+    called as the run advances. Raises ValueError for a bad plan, robot, dt or max_time (a run is
+    at most MAX_STEPS = 10,000,000 ticks and max_time at most 1e6 s), TypeError for a wrong type.
     """
     robot = robot or Robot.frc_kitbot()
-    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be finite and > 0, got {dt}")
+    dt = number("dt", dt, positive=True)
+    if max_time is not None:
+        max_time = number("max_time", max_time, 0.0, 1e6, positive=True)
+    settle_time = number("settle_time", settle_time, 0.0, 1e6)
     if isinstance(plan, _core.Path):
         if constraints is None:
             raise ValueError("constraints must be given to simulate a Path (or pass a Trajectory)")
         path, trajectory = plan, _core.Trajectory.generate(plan, constraints)
-    else:
+    elif isinstance(plan, _core.Trajectory):
         trajectory = plan
         path = path if path is not None else _core.path_from_trajectory(trajectory)
+    else:
+        raise TypeError(f"plan must be a tread.Trajectory or a tread.Path, got {type(plan).__name__}")
     limit = max_time if max_time is not None else trajectory.duration + settle_time
+    step_count("dt", dt, limit, MAX_STEPS, "max_time" if max_time is not None else "duration + settle_time")
     if controller is None:
         return _simulate_follower(path, trajectory, robot, dt, initial_pose, limit, progress)
     return _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, limit, progress)
@@ -153,9 +160,8 @@ def _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, max
     for tick in range(ticks):
         pose = odometry.update(readings.left_distance, readings.right_distance,
                                readings.heading if robot.use_imu else None, dt=dt)
-        command = controller(t, pose, trajectory.sample(t))
-        v, omega = float(command[0]), float(command[1])
-        done = bool(command[2]) if len(command) > 2 else t >= trajectory.duration
+        v, omega, done = _command(controller(t, pose, trajectory.sample(t)))
+        done = t >= trajectory.duration if done is None else done
         a, alpha = (v - prev_v) / dt, (omega - prev_omega) / dt
         prev_v, prev_omega = v, omega
         wheels = kinematics.to_wheel_speeds(v, omega)
@@ -180,6 +186,15 @@ def _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, max
     if progress:
         progress(1.0)
     return SimResult(telemetry, summarize(telemetry, trajectory, finish), path, trajectory)
+
+
+def _command(command) -> tuple[float, float, bool | None]:
+    """(v, omega, done or None) from a controller's return value; TypeError/ValueError naming it."""
+    if isinstance(command, (str, bytes)) or not hasattr(command, "__len__") or len(command) not in (2, 3):
+        raise TypeError(f"controller must return (v, omega) or (v, omega, done), got {describe(command)}")
+    v = number("controller's v", command[0])
+    omega = number("controller's omega", command[1])
+    return v, omega, (bool(command[2]) if len(command) == 3 else None)
 
 
 def telemetry_to_csv(telemetry: dict[str, np.ndarray]) -> str:

@@ -21,9 +21,11 @@ state carries the instantaneous acceleration at the end.
 from __future__ import annotations
 
 import json
-import math
 
 import numpy as np
+
+from . import _core
+from ._checks import MAX_EXPORT_SAMPLES, number, step_count
 
 #: The columns of to_csv and to_json, in order, with their units.
 COLUMNS: tuple[tuple[str, str], ...] = (
@@ -48,11 +50,17 @@ JSON_SCHEMA = "tread-trajectory/1"
 
 
 def sample_times(trajectory, dt: float) -> np.ndarray:
-    """0, dt, 2 dt, ... up to the trajectory's duration, which is always the last time (seconds)."""
-    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be finite and > 0, got {dt}")
+    """0, dt, 2 dt, ... up to the trajectory's duration, which is always the last time (seconds).
+
+    TypeError unless trajectory is a tread.Trajectory and dt a number; ValueError unless dt is
+    finite, > 0 and gives at most MAX_EXPORT_SAMPLES (1,000,000) samples.
+    """
+    if not isinstance(trajectory, _core.Trajectory):
+        raise TypeError(f"trajectory must be a tread.Trajectory, got {type(trajectory).__name__}")
+    dt = number("dt", dt, positive=True)
     duration = trajectory.duration
-    times = np.arange(0.0, duration, float(dt))
+    step_count("dt", dt, duration, MAX_EXPORT_SAMPLES, f"the duration {duration:.6g} s")
+    times = np.arange(0.0, duration, dt)
     if times.size == 0 or duration - times[-1] > 1e-9 * max(1.0, duration):
         times = np.append(times, duration)
     else:
@@ -61,7 +69,8 @@ def sample_times(trajectory, dt: float) -> np.ndarray:
 
 
 def _states(trajectory, dt: float) -> dict[str, np.ndarray]:
-    return trajectory.sample_many(sample_times(trajectory, dt))
+    times = sample_times(trajectory, dt)  # checks trajectory and dt first
+    return trajectory.sample_many(times)
 
 
 def to_csv(trajectory, dt: float = 0.01) -> str:

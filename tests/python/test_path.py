@@ -163,7 +163,7 @@ def test_smoothed_reports_iterations_and_keeps_endpoints():
     "call, message",
     [
         (lambda: tread.Path.quintic([(0, 0, 0)]), "number of waypoints must be at least 2, got 1"),
-        (lambda: tread.Path.quintic([(0, 0, 0), (1, math.nan, 0)]), "y must be finite, got nan (waypoint 1)"),
+        (lambda: tread.Path.quintic([(0, 0, 0), (1, math.nan, 0)]), "y must be finite and in [-1e+06, 1e+06], got nan (waypoint 1)"),
         (
             lambda: tread.Path.quintic([(0, 0, 0), (1, 0, 0), (1, 0, 0)]),
             "distance to the previous waypoint must be >= 1e-06 m, got 0 (waypoint 2)",
@@ -173,7 +173,6 @@ def test_smoothed_reports_iterations_and_keeps_endpoints():
             lambda: tread.Path.quintic([(0, 0, 0), (1, 0, 0)], tangent_scales=[1.0, -1.0]),
             "tangent_scale must be finite and > 0, got -1 (waypoint 1)",
         ),
-        (lambda: tread.Path.quintic([(0, 0, 0), "ab"]), "poses[1] must be a Pose2 or an (x, y, heading) tuple, got 'ab'"),
         (
             lambda: tread.Path.smoothed([(0, 0), (1, 0), (1, 1)], weight_data=0.5, weight_smooth=0.75),
             "weight_data + 2 weight_smooth must be < 2 for the smoothing to converge, got 2",
@@ -193,6 +192,14 @@ def test_bad_input_raises_value_error_with_its_message(call, message):
     with pytest.raises(ValueError) as error:
         call()
     assert str(error.value) == message
+
+
+def test_wrong_types_raise_type_error_naming_the_item():
+    with pytest.raises(TypeError) as error:
+        tread.Path.quintic([(0, 0, 0), "ab"])
+    assert str(error.value) == "poses[1] must be a Pose2 or an (x, y, heading) tuple, got 'ab' (str)"
+    with pytest.raises(TypeError, match=r"^poses\[1\]\[0\] must be a number, got '1' \(str\)$"):
+        tread.Path.quintic([(0, 0, 0), ("1", 1, 0)])
 
 
 def test_cusp_is_rejected_with_the_waypoint():

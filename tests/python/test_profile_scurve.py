@@ -278,18 +278,17 @@ def test_sample_many_returns_float64_arrays_shaped_like_t():
 @pytest.mark.parametrize(
     "kwargs, message",
     [
-        (dict(max_velocity=0.0), "max_velocity must be finite and > 0, got 0"),
-        (dict(max_acceleration=float("inf")), "max_acceleration must be finite and > 0, got inf"),
-        (dict(max_jerk=-1.0), "max_jerk must be finite and > 0, got -1"),
-        (dict(max_jerk=float("nan")), "max_jerk must be finite and > 0, got nan"),
-        (dict(start=(float("nan"), 0.0, 0.0)), "start.position must be finite, got nan"),
-        (dict(start=(0.0, 0.0, float("inf"))), "start.acceleration must be finite, got inf"),
+        (dict(max_velocity=0.0), "max_velocity must be finite and in [1e-06, 1e+06], got 0"),
+        (dict(max_acceleration=float("inf")), "max_acceleration must be finite and in [1e-06, 1e+06], got inf"),
+        (dict(max_jerk=-1.0), "max_jerk must be finite and in [1e-06, 1e+06], got -1"),
+        (dict(max_jerk=float("nan")), "max_jerk must be finite and in [1e-06, 1e+06], got nan"),
+        (dict(start=(float("nan"), 0.0, 0.0)), "start.position must be finite and in [-1e+06, 1e+06], got nan"),
+        (dict(start=(0.0, 0.0, float("inf"))), "start.acceleration must be finite and in [-1e+06, 1e+06], got inf"),
         (dict(goal=(1.0, 2.0, 0.0)), "goal.velocity must be finite and in [-1, 1], got 2"),
         (dict(goal=(1.0, 0.0, -3.0)), "goal.acceleration must be finite and in [-2, 2], got -3"),
         (dict(goal=(1.0, 1.0, -1.0)),
          "goal.velocity - goal.acceleration * |goal.acceleration| / (2 max_jerk) must be in "
          "[-max_velocity, max_velocity] = [-1, 1], got 1.5"),
-        (dict(start=(0.0,)), "start must be a sequence of 2 or 3 numbers"),
     ],
 )
 def test_bad_input_raises_value_error(kwargs, message):
@@ -307,3 +306,11 @@ def test_start_beyond_limits_is_allowed_but_goal_is_not():
         tread.SCurveProfile(1.0, 1.0, 1.0, start=(0.0, 0.0, 0.0), goal=(1.0, 3.0, 0.0))
     assert math.isfinite(
         tread.SCurveProfile(1.0, 1.0, 1.0, start=(0.0, -3.0, -5.0), goal=(1.0, 0.0, 0.0)).duration)
+
+
+def test_wrong_types_raise_type_error_naming_the_field():
+    args = dict(max_velocity=1.0, max_acceleration=2.0, max_jerk=1.0, goal=(1.0, 0.0, 0.0))
+    with pytest.raises(TypeError, match=r"^start must be a sequence of 2 or 3 numbers"):
+        tread.SCurveProfile(**args, start=(0.0,))
+    with pytest.raises(TypeError, match=r"^start\[1\] must be a number, got 'x' \(str\)$"):
+        tread.SCurveProfile(**args, start=(0.0, "x"))

@@ -116,13 +116,12 @@ def test_sample_many_returns_float64_arrays_shaped_like_t():
 @pytest.mark.parametrize(
     "kwargs, message",
     [
-        (dict(max_velocity=0.0), "max_velocity must be finite and > 0, got 0"),
-        (dict(max_velocity=float("nan")), "max_velocity must be finite and > 0, got nan"),
-        (dict(max_acceleration=-1.0), "max_acceleration must be finite and > 0, got -1"),
+        (dict(max_velocity=0.0), "max_velocity must be finite and in [1e-06, 1e+06], got 0"),
+        (dict(max_velocity=float("nan")), "max_velocity must be finite and in [1e-06, 1e+06], got nan"),
+        (dict(max_acceleration=-1.0), "max_acceleration must be finite and in [1e-06, 1e+06], got -1"),
         (dict(start=(0.0, 1.5)), "start.velocity must be finite and in [-1, 1], got 1.5"),
-        (dict(goal=(float("inf"), 0.0)), "goal.position must be finite, got inf"),
+        (dict(goal=(float("inf"), 0.0)), "goal.position must be finite and in [-1e+06, 1e+06], got inf"),
         (dict(goal=(1.0, -2.0)), "goal.velocity must be finite and in [-1, 1], got -2"),
-        (dict(start=(0.0, 0.0, 0.0)), "start must be a sequence of 2 numbers"),
     ],
 )
 def test_bad_input_raises_value_error(kwargs, message):
@@ -131,3 +130,12 @@ def test_bad_input_raises_value_error(kwargs, message):
     with pytest.raises(ValueError) as error:
         tread.TrapezoidProfile(**args)
     assert str(error.value).startswith(message)
+
+
+def test_wrong_types_raise_type_error_naming_the_field():
+    with pytest.raises(TypeError, match=r"^start must be a sequence of 2 numbers"):
+        tread.TrapezoidProfile(1.0, 1.0, start=(0.0, 0.0, 0.0), goal=(1.0, 0.0))
+    with pytest.raises(TypeError, match=r"^start must be a sequence of 2 numbers .*, got 'ab' \(str\)$"):
+        tread.TrapezoidProfile(1.0, 1.0, start="ab", goal=(1.0, 0.0))
+    with pytest.raises(TypeError, match=r"^goal\[1\] must be a number, got None"):
+        tread.TrapezoidProfile(1.0, 1.0, start=(0.0, 0.0), goal=(1.0, None))

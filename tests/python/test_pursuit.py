@@ -49,7 +49,7 @@ def test_lookahead_distance_is_fixed_or_adaptive_and_clamped():
                                      min_distance=0.1, max_distance=1.0)
     assert tread.lookahead_distance(adaptive, 2.0, 0.05) == pytest.approx(0.5)
     assert tread.lookahead_distance(adaptive, 10.0, 0.0) == 1.0
-    with pytest.raises(ValueError, match=r"^lookahead.max_distance must be finite and >= min_distance \(0.5\), got 0.4$"):
+    with pytest.raises(ValueError, match=r"^lookahead.max_distance must be <= 1e\+06 and >= min_distance \(0.5\), got 0.4$"):
         tread.LookaheadConfig(min_distance=0.5, max_distance=0.4).validate()
 
 
@@ -75,11 +75,11 @@ def test_config_takes_keywords_enum_names_and_validates():
         tread.PurePursuitConfig(timing="soon")
     with pytest.raises(TypeError, match="unexpected keyword argument 'lookahed'"):
         tread.PurePursuitConfig(lookahed=0.3)
-    with pytest.raises(ValueError, match=r"^track_width must be finite and > 0, got 0$"):
+    with pytest.raises(ValueError, match=r"^track_width must be finite and in \[0.01, 10\], got 0$"):
         tread.PurePursuitConfig().validate()
-    with pytest.raises(ValueError, match=r"^max_wheel_speed must be > 0 \(inf: no limit\), got -1$"):
+    with pytest.raises(ValueError, match=r"^max_wheel_speed must be in \[1e-06, 1e\+06\] or inf \(no limit\), got -1$"):
         tread.PurePursuitConfig(track_width=0.5, max_wheel_speed=-1.0).validate()
-    with pytest.raises(ValueError, match=r"^lookahead.distance must be finite and > 0, got nan$"):
+    with pytest.raises(ValueError, match=r"^lookahead.distance must be finite and in \[1e-06, 1e\+06\], got nan$"):
         tread.PurePursuit(s_curve(), limits(), tread.PurePursuitConfig(
             track_width=0.5, lookahead=tread.LookaheadConfig(distance=math.nan)))
 
@@ -140,7 +140,7 @@ def test_bad_input_is_rejected_not_raised_and_never_gives_nan():
     assert pursuit.update((math.inf, 0.0, 0.0), 0.01).state == tread.PursuitState.fault
     assert pursuit.fault == tread.PursuitFault.invalid_input
     assert pursuit.output.v == 0.0 and math.isfinite(pursuit.output.omega)
-    with pytest.raises(ValueError, match=r"^pose must be a tread.Pose2 or \(x, y, heading\)$"):
+    with pytest.raises(TypeError, match=r"^pose must be a tread.Pose2 or \(x, y, heading\), got 'here' \(str\)$"):
         pursuit.update("here", 0.01)
 
 

@@ -159,7 +159,7 @@ def test_robot_file_is_read_relative_to_the_route(tmp_path):
 def test_bad_robot_field_names_the_field():
     doc = route()
     doc["robot"] = {"drivetrain": {"mass": 0.0}}
-    with pytest.raises(RouteError, match=r"robot: mass must be finite and > 0, got 0"):
+    with pytest.raises(RouteError, match=r"robot: mass must be finite and in \[0.01, 10000\], got 0"):
         parse_route(doc, "r.json").robot()
     doc["robot"] = {"drivetrain": {"masss": 1.0}}
     with pytest.raises(RouteError, match=r"robot\.drivetrain: unknown field\(s\) \['masss'\]"):

@@ -138,15 +138,15 @@ def test_traction_limit_caps_acceleration():
 
 
 @pytest.mark.parametrize("field, value, message", [
-    ("mass", 0.0, "mass must be finite and > 0, got 0"),
-    ("moment_of_inertia", math.nan, "moment_of_inertia must be finite and > 0, got nan"),
-    ("wheel_radius", -0.05, "wheel_radius must be finite and > 0, got -0.05"),
-    ("gear_ratio", -1.0, "gear_ratio must be finite and > 0, got -1"),
-    ("motors_per_side", 0, "motors_per_side must be >= 1, got 0"),
-    ("track_width", 0.0, "track_width must be finite and > 0, got 0"),
-    ("rolling_resistance", -1.0, "rolling_resistance must be finite and >= 0, got -1"),
-    ("traction_coefficient", 0.0, "traction_coefficient must be finite and > 0, got 0"),
-    ("battery_voltage", math.inf, "battery_voltage must be finite and > 0, got inf"),
+    ("mass", 0.0, "mass must be finite and in [0.01, 10000], got 0"),
+    ("moment_of_inertia", math.nan, "moment_of_inertia must be finite and in [1e-06, 1e+05], got nan"),
+    ("wheel_radius", -0.05, "wheel_radius must be finite and in [0.001, 1], got -0.05"),
+    ("gear_ratio", -1.0, "gear_ratio must be finite and in [0.01, 1000], got -1"),
+    ("motors_per_side", 0, "motors_per_side must be in [1, 100], got 0"),
+    ("track_width", 0.0, "track_width must be finite and in [0.01, 10], got 0"),
+    ("rolling_resistance", -1.0, "rolling_resistance must be finite and in [0, 10], got -1"),
+    ("traction_coefficient", 0.0, "traction_coefficient must be finite and in [0.001, 10], got 0"),
+    ("battery_voltage", math.inf, "battery_voltage must be finite and in [1, 1000], got inf"),
     ("max_internal_step", 0.002, "max_internal_step must be finite and in (0, 0.001], got 0.002"),
 ])
 def test_bad_drivetrain_params_raise_value_error(field, value, message):
@@ -162,14 +162,14 @@ def test_bad_motor_inside_drivetrain_names_the_nested_field():
     motor = params.motor
     motor.free_speed = -3.0
     params.motor = motor
-    with pytest.raises(ValueError, match=r"^motor.free_speed must be finite and > 0, got -3$"):
+    with pytest.raises(ValueError, match=r"^motor.free_speed must be finite and in \[1, 1e\+05\], got -3$"):
         tread.DrivetrainSim(params)
 
 
 @pytest.mark.parametrize("field, value, message", [
-    ("encoder_ticks_per_revolution", -1.0, "encoder_ticks_per_revolution must be finite and >= 0, got -1"),
-    ("imu_heading_noise", math.nan, "imu_heading_noise must be finite and >= 0, got nan"),
-    ("imu_drift_rate", math.inf, "imu_drift_rate must be finite, got inf"),
+    ("encoder_ticks_per_revolution", -1.0, "encoder_ticks_per_revolution must be in [1, 1e+09] or 0 (ideal encoder), got -1"),
+    ("imu_heading_noise", math.nan, "imu_heading_noise must be finite and in [0, 1000], got nan"),
+    ("imu_drift_rate", math.inf, "imu_drift_rate must be finite and in [-1000, 1000], got inf"),
     ("latency", 20.0, "latency must be finite and in [0, 10], got 20"),
 ])
 def test_bad_sensor_params_raise_value_error(field, value, message):

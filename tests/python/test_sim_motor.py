@@ -72,11 +72,11 @@ def test_motor_params_keywords_and_current_limit():
 
 
 def test_bad_motor_params_raise_value_error_naming_the_field():
-    with pytest.raises(ValueError, match=r"^stall_torque must be finite and > 0, got -1$"):
+    with pytest.raises(ValueError, match=r"^stall_torque must be finite and in \[1e-04, 10000\], got -1$"):
         tread.DcMotor(tread.MotorParams(stall_torque=-1.0))
     with pytest.raises(ValueError, match=r"^free_current must be finite, >= 0 and < stall_current"):
         tread.DcMotor(tread.MotorParams(stall_current=5.0, free_current=6.0))
-    with pytest.raises(ValueError, match=r"^current_limit must be finite and > 0, got nan$"):
+    with pytest.raises(ValueError, match=r"^current_limit must be finite and in \[0.001, 1e\+05\], got nan$"):
         tread.DcMotor(tread.MotorParams(current_limit=math.nan))
     with pytest.raises(ValueError, match=r"^cartridge must be 'red', 'green' or 'blue', got 'pink'$"):
         tread.MotorParams.vex_v5("pink")

@@ -44,20 +44,24 @@ def test_constraints_keywords_fields_and_repr():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    (dict(max_velocity=0.0, max_acceleration=1.0), "max_velocity must be > 0, got 0"),
-    (dict(max_velocity=1.0, max_acceleration=math.nan), "max_acceleration must be finite and > 0, got nan"),
+    (dict(max_velocity=0.0, max_acceleration=1.0), "max_velocity must be in [1e-06, 1e+06] or inf (no limit), got 0"),
+    (dict(max_velocity=1.0, max_acceleration=math.nan), "max_acceleration must be finite and in [1e-06, 1e+06], got nan"),
     (dict(LIMITS, max_wheel_speed=2.0), "track_width must be > 0 when max_wheel_speed is set, got 0"),
-    (dict(LIMITS, start_velocity=-1.0), "start_velocity must be finite and >= 0, got -1"),
+    (dict(LIMITS, start_velocity=-1.0), "start_velocity must be finite and in [0, 1e+06], got -1"),
     (dict(LIMITS, velocity_zones=[(2.0, 1.0, 1.0)]),
      "velocity_zones[0].end_distance must be finite and > start_distance 2, got 1"),
-    (dict(LIMITS, velocity_zones=[(0.0, 1.0)]),
-     "velocity_zones[0] must be a VelocityZone or a (start_distance, end_distance, max_velocity) tuple, "
-     "got (0.0, 1.0)"),
 ])
 def test_constraints_reject_bad_fields(kwargs, message):
     with pytest.raises(ValueError) as error:
         tread.Constraints(**kwargs)
     assert str(error.value) == message
+
+
+def test_constraints_reject_wrong_types_naming_the_field():
+    with pytest.raises(TypeError) as error:
+        tread.Constraints(**LIMITS, velocity_zones=[(0.0, 1.0)])
+    assert str(error.value) == ("velocity_zones[0] must be a VelocityZone or a (start_distance, end_distance, "
+                                "max_velocity) tuple, got (0.0, 1.0) (tuple)")
 
 
 def test_straight_line_takes_the_trapezoid_time():
