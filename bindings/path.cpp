@@ -88,6 +88,16 @@ std::string sample_repr(const PathSample& p) {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/**
+ * A query point of Path.closest / closest_forward / circle_intersection: x and y in
+ * range::kCoordinate (the core's documented precondition; a NaN point gives a NaN distance there).
+ */
+Vec2 query_point(double x, double y) {
+  require_range("x", x, range::kCoordinate);
+  require_range("y", y, range::kCoordinate);
+  return {x, y};
+}
+
 /** The curve parameter of evaluate(): finite and in [0, 1] (the segment's own range). */
 double checked_u(double u) {
   require_in_range("u", u, 0.0, 1.0);
@@ -244,13 +254,13 @@ void bind_path(nb::module_& m) {
       .def("sample", nb::overload_cast<double>(&Path::sample_at_distance, nb::const_), "s"_a,
            "The state at arc length s (m), interpolated; s is clamped to [0, length].")
       .def("sample_at_distance", nb::overload_cast<double>(&Path::sample_at_distance, nb::const_), "s"_a, "Same as sample(s).")
-      .def("closest", [](const Path& p, double x, double y) { return p.closest({x, y}); }, "x"_a, "y"_a,
-           "Exact nearest point of the path to (x, y) (global search).")
+      .def("closest", [](const Path& p, double x, double y) { return p.closest(query_point(x, y)); }, "x"_a, "y"_a,
+           "Exact nearest point of the path to (x, y) (global search); x, y in [-1e6, 1e6] m.")
       .def(
           "closest_forward",
           [](const Path& p, double x, double y, nb::handle start_index, double window_length,
              double recovery_distance) {
-            return p.closest_forward({x, y}, to_index(start_index, "start_index", p.size()), window_length,
+            return p.closest_forward(query_point(x, y), to_index(start_index, "start_index", p.size()), window_length,
                                      recovery_distance);
           },
           "x"_a, "y"_a, "start_index"_a, "window_length"_a, "recovery_distance"_a = kInf,
@@ -260,10 +270,9 @@ void bind_path(nb::module_& m) {
           "circle_intersection",
           [](const Path& p, double x, double y, double radius, double min_s, double max_s) {
             // The core's documented ranges, raised here rather than answered with None.
-            require_range("x", x, range::kCoordinate);
-            require_range("y", y, range::kCoordinate);
+            const Vec2 center = query_point(x, y);
             require_range("radius", radius, range::kLength);
-            return p.circle_intersection({x, y}, radius, min_s, max_s);
+            return p.circle_intersection(center, radius, min_s, max_s);
           },
           "x"_a, "y"_a, "radius"_a, "min_s"_a = 0.0, "max_s"_a = kInf,
           "First crossing at arc length in [min_s, max_s] of the circle centred at (x, y) with the "

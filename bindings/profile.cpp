@@ -118,6 +118,9 @@ Array time_constructions(nb::ndarray<const double, nb::ndim<2>, nb::c_contig, nb
   if (rows.shape(1) != width) {
     throw InvalidArgument("problems must have " + std::to_string(width) + " columns");
   }
+  if (repeats < 1 || repeats > 1'000'000) {
+    throw_invalid("repeats", "in [1, 1000000]", static_cast<double>(repeats));
+  }
   const std::size_t count = rows.shape(0);
   OutputArray out(count, {count});
   volatile double sink = 0.0;

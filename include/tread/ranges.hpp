@@ -82,8 +82,15 @@ inline constexpr Range kNoise{0.0, 1e3};
 inline constexpr Range kResistance{0.0, 1e5};
 /** Records kept by a telemetry ring: 262144 (43 minutes at 100 Hz, about 150 MB on a host). */
 inline constexpr std::size_t kMaxTelemetryCapacity = std::size_t{1} << 18;
-/** Ticks or samples one call may produce (run_closed_loop, path_from_trajectory, exports). */
-inline constexpr std::size_t kMaxSteps = 10'000'000;
+/**
+ * Ticks one run_closed_loop call may simulate: 500,000 (83 minutes at 100 Hz). Each tick keeps a
+ * record of about 0.7 kB, so this bounds the run's memory to about 350 MB.
+ */
+inline constexpr std::size_t kMaxClosedLoopTicks = 500'000;
+/** Samples path_from_trajectory may produce: 1,000,000 (about 56 MB). */
+inline constexpr std::size_t kMaxPathSamples = 1'000'000;
+/** Sweeps an iterative smoother may run (max_iterations). */
+inline constexpr std::size_t kMaxIterations = 1'000'000;
 }  // namespace range
 
 /** "finite and in [min, max]" (the rule text of require_range's message). */
@@ -121,17 +128,6 @@ inline void require_range_or(std::string_view parameter, double value, Range r, 
 /** A limit that may be left at infinity: in range::kLimit or inf (no limit). */
 inline void require_limit(std::string_view parameter, double value, std::optional<std::size_t> index = std::nullopt) {
   require_range_or(parameter, value, range::kLimit, std::numeric_limits<double>::infinity(), "no limit", index);
-}
-
-/**
- * Throws unless count <= max; for sizes and step counts whose memory or time would otherwise be
- * unbounded. @throws InvalidArgument "<parameter> must be at most <max> <what>, got <count>".
- */
-inline void require_count(std::string_view parameter, double count, std::size_t max, std::string_view what) {
-  if (!(count <= static_cast<double>(max))) {
-    throw_invalid_message(std::string(parameter) + " must give at most " + std::to_string(max) + " " +
-                          std::string(what) + ", got " + format_number(count));
-  }
 }
 
 }  // namespace tread

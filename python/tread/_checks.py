@@ -11,10 +11,11 @@ import math
 import numbers
 from typing import Any
 
-#: Samples or ticks one helper call may produce (tread.simulate, the trajectory exports).
-MAX_STEPS = 10_000_000
-#: Rows one text export may hold (to_csv, to_json, to_wpilib_json): about 300 MB of CSV.
-MAX_EXPORT_SAMPLES = 1_000_000
+#: Ticks one tread.simulate run may take (as the core's run_closed_loop): 83 minutes at 100 Hz;
+#: the telemetry of so many ticks is several hundred MB.
+MAX_STEPS = 500_000
+#: Rows one text export may hold (to_csv, to_json, to_wpilib_json): about 150 MB of CSV.
+MAX_EXPORT_SAMPLES = 500_000
 #: Deepest nesting a JSON file may have (route, robot and importer files have fewer than 10 levels).
 MAX_JSON_DEPTH = 64
 #: Integers in JSON files longer than this many digits are read as floats (and so are finite or inf).
@@ -42,9 +43,11 @@ def number(name: str, value: Any, minimum: float | None = None, maximum: float |
         x = float(value)
     except OverflowError:
         raise ValueError(f"{name} must be finite, got an integer too large for a float") from None
-    rule = "finite" + (" and > 0" if positive else "")
-    if minimum is not None or maximum is not None:
-        rule += f" and in [{minimum if minimum is not None else '-inf'}, {maximum if maximum is not None else 'inf'}]"
+    low = "(0" if positive and (minimum is None or minimum <= 0) else f"[{minimum if minimum is not None else '-inf'}"
+    if minimum is None and maximum is None:
+        rule = "finite and > 0" if positive else "finite"
+    else:
+        rule = f"finite and in {low}, {maximum if maximum is not None else 'inf'}]"
     if (not math.isfinite(x) or (positive and not x > 0) or (minimum is not None and x < minimum)
             or (maximum is not None and x > maximum)):
         raise ValueError(f"{name} must be {rule}, got {x!r}")
@@ -55,7 +58,7 @@ def step_count(name: str, step: float, span: float, limit: int, span_name: str) 
     """The number of steps of length step in span; ValueError naming name if it exceeds limit."""
     ratio = span / step if span > 0 else 0.0  # may be inf for a denormal step
     if not ratio <= limit:
-        raise ValueError(f"{name} must be at least {span_name} / {limit} = {span / limit:.3g}, got {step!r} "
+        raise ValueError(f"{name} must be at least ({span_name}) / {limit} = {span / limit:.3g}, got {step!r} "
                          f"({ratio:.3g} samples; the limit is {limit})")
     return math.ceil(ratio - 1e-9)
 

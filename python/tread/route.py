@@ -42,7 +42,7 @@ class PathSpec:
         """Build the tread.Path this spec describes. Raises RouteError naming the path."""
         try:
             return _BUILDERS[self.builder](self.data, self.reversed)
-        except ValueError as error:
+        except (ValueError, TypeError) as error:  # TypeError: a wrong type the schema let through
             raise RouteError(f"{self.where}: {error}") from None
 
     def trajectory_constraints(self, track_width: float | None = None) -> "_core.Constraints":
@@ -59,7 +59,7 @@ class PathSpec:
         values["velocity_zones"] = [_core.VelocityZone(z["start"], z["end"], z["max_velocity"]) for z in zones]
         try:
             return _core.Constraints(**values)
-        except ValueError as error:
+        except (ValueError, TypeError) as error:
             raise RouteError(f"{self.where}: constraints: {error}") from None
 
     def plan(self, path: "_core.Path | None" = None, track_width: float | None = None) -> "_core.Trajectory":
@@ -68,7 +68,7 @@ class PathSpec:
         constraints = self.trajectory_constraints(track_width)
         try:
             return _core.Trajectory.generate(path, constraints)
-        except ValueError as error:
+        except (ValueError, TypeError) as error:
             raise RouteError(f"{self.where}: {error}") from None
 
 
@@ -97,7 +97,7 @@ class Route:
             return Robot.frc_kitbot()
         try:
             return robot_from_config(self.robot_config, *self.robot_units, where=f"{self.source}: robot")
-        except ValueError as error:
+        except (ValueError, TypeError) as error:
             raise RouteError(str(error)) from None
 
     def path(self, name: str) -> PathSpec:

@@ -92,7 +92,7 @@ def simulate(plan, robot: Robot | None = None, controller: Callable | None = Non
     initial_pose: where the robot really starts (default: the trajectory's start).
     max_time: stop after this long (default: duration + settle_time). progress(fraction) is
     called as the run advances. Raises ValueError for a bad plan, robot, dt or max_time (a run is
-    at most MAX_STEPS = 10,000,000 ticks and max_time at most 1e6 s), TypeError for a wrong type.
+    at most MAX_STEPS = 500,000 ticks and max_time at most 1e6 s), TypeError for a wrong type.
     """
     robot = robot or Robot.frc_kitbot()
     dt = number("dt", dt, positive=True)

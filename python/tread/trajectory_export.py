@@ -53,7 +53,7 @@ def sample_times(trajectory, dt: float) -> np.ndarray:
     """0, dt, 2 dt, ... up to the trajectory's duration, which is always the last time (seconds).
 
     TypeError unless trajectory is a tread.Trajectory and dt a number; ValueError unless dt is
-    finite, > 0 and gives at most MAX_EXPORT_SAMPLES (1,000,000) samples.
+    finite, > 0 and gives at most MAX_EXPORT_SAMPLES (500,000) samples.
     """
     if not isinstance(trajectory, _core.Trajectory):
         raise TypeError(f"trajectory must be a tread.Trajectory, got {type(trajectory).__name__}")

@@ -231,9 +231,26 @@ def path_targets() -> list[Target]:
         ("Trajectory.join(parts[1])", lambda v: trajectory_numbers(tread.Trajectory.join([TRAJECTORY, v]))),
         ("Trajectory.sample(t)", lambda v: pose_numbers(TRAJECTORY.sample(v).pose)),
         ("to_csv(dt)", lambda v: len(to_csv(TRAJECTORY, v))),
+        ("Path.from_samples(x[1])", lambda v: path_numbers(tread.Path.from_samples(
+            [0.0, 1.0, 2.0], [0.0, v, 2.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]))),
+        ("Path.from_samples(curvature[1])", lambda v: trajectory_numbers(tread.Trajectory.generate(
+            tread.Path.from_samples([0.0, 1.0, 2.0], [0.0, 1.0, 2.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, v, 0.0]),
+            tread.Constraints(**LIMITS)))),
+        ("simulate(dt)", lambda v: list(tread.simulate(TRAJECTORY, dt=v, max_time=0.2).summary.values())),
+        ("simulate(max_time)", lambda v: list(tread.simulate(TRAJECTORY, dt=0.01, max_time=v).summary.values())),
+        ("run_closed_loop(dt)", closed_loop),
         ("to_csv(trajectory)", lambda v: len(to_csv(v))),
     ]
     return targets
+
+
+def closed_loop(dt) -> dict:
+    from tread.simulate import follower_config
+
+    robot = tread.Robot.frc_kitbot()
+    sim = tread.DrivetrainSim(robot.drivetrain, tread.SensorParams(), TRAJECTORY.start_state.pose)
+    follower = tread.Follower(PATH, TRAJECTORY, follower_config(robot))
+    return tread.run_closed_loop(follower, sim, dt, 0.2)
 
 
 def sample(s) -> list[float]:

@@ -35,11 +35,12 @@ struct ClosedLoopSample {
  * previous tick, and the simulator holds the follower's voltages for dt.
  * @param follower built with initial readings matching sim's sensors (or none: zeros).
  * @param sim the robot, usually at the follower's initial pose.
- * @param dt controller period, s, finite, > 0 and at least max_time / 1e7 (at most 1e7 ticks).
+ * @param dt controller period, s, finite, > 0 and at least max_time / 500000 (at most
+ *        range::kMaxClosedLoopTicks = 500,000 ticks, about 350 MB of samples).
  * @param max_time s, finite and > 0.
  * @return one sample per tick.
  * @throws InvalidArgument "dt must be finite and > 0, got 0", "max_time must be finite and > 0, got inf",
- *         "dt must be at least max_time / 10000000 = 5e-07 s, got 1e-12".
+ *         "dt must be at least max_time / 500000 = 1e-05 s (at most 500000 ticks), got 1e-12".
  */
 std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
                                               double max_time, const ClosedLoopOptions& options = {});

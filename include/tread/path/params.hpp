@@ -100,7 +100,7 @@ struct SmoothingParams {
   double weight_smooth = 0.3;
   /** Stop when no coordinate moves more than this in one sweep, meters, finite and > 0. */
   double tolerance = 1e-8;
-  /** Iteration cap (sweeps over all points), >= 1. */
+  /** Iteration cap (sweeps over all points), in [1, 1000000]. */
   std::size_t max_iterations = 10000;
   /** True when the robot drives this path backwards. */
   bool reversed = false;

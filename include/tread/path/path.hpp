@@ -107,7 +107,7 @@ class Path {
   /**
    * Builds a path from sample arrays.
    * @param samples equal-length arrays, at least 2 samples, s starting at 0 and strictly
-   *        increasing, every value finite.
+   *        increasing, every value finite; x and y in [-1e6, 1e6] m, curvature in [-1e6, 1e6] 1/m.
    * @param knot_s arc length at each waypoint the path was built from (for diagnostics that name
    *        a waypoint segment); may be empty, otherwise non-decreasing within [0, length].
    * @param reversed true when the robot drives this path backwards.

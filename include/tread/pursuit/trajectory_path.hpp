@@ -18,7 +18,7 @@ namespace tread {
  * length equals trajectory.length(). The result is reversed when the robot drives backwards.
  * Cost O(length / spacing × log size), once.
  * @param trajectory a trajectory that keeps one direction of travel.
- * @param spacing meters, finite, > 0 and at least length / 1e7 (at most 1e7 samples).
+ * @param spacing meters, finite, > 0 and at least length / 1e6 (at most range::kMaxPathSamples = 1e6 samples).
  * @throws InvalidArgument "spacing must be finite and > 0, got 0"; "trajectory must keep one
  *         direction of travel (it changes at s = 2.5 m); follow each part separately".
  */

@@ -30,12 +30,14 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
   require_positive("max_time", max_time);
   require_range("settle_after_done", options.settle_after_done, range::kTime);
   require_range("rest_speed", options.rest_speed, range::kSpeed);
-  // Bounded work and memory: max_time / dt is at most kMaxSteps ticks (a 1e-300 s dt would make
-  // it infinite, and the cast to an integer undefined).
+  // Bounded work and memory: max_time / dt is at most kMaxClosedLoopTicks ticks (a 1e-300 s dt
+  // would make it infinite, and the cast to an integer undefined).
+  constexpr std::size_t kMax = range::kMaxClosedLoopTicks;
   const double tick_count = std::ceil(max_time / dt - 1e-9);
-  if (!(tick_count <= static_cast<double>(range::kMaxSteps))) {
-    throw_invalid("dt", "at least max_time / " + std::to_string(range::kMaxSteps) + " = " +
-                            format_number(max_time / static_cast<double>(range::kMaxSteps)) + " s",
+  if (!(tick_count <= static_cast<double>(kMax))) {
+    throw_invalid("dt", "at least max_time / " + std::to_string(kMax) + " = " +
+                            format_number(max_time / static_cast<double>(kMax)) + " s (at most " +
+                            std::to_string(kMax) + " ticks)",
                   dt);
   }
   const auto ticks = static_cast<std::size_t>(tick_count);

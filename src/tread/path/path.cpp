@@ -45,6 +45,18 @@ Path Path::from_samples(PathSamples samples, std::vector<double> knot_s, bool re
   }
   require_all_finite("s", samples.s);
   for (const auto& [name, values] : arrays) require_all_finite(name, *values);
+  // Ranges, not only finiteness: a 1e300 m coordinate or curvature overflows the queries'
+  // squares and the trajectory's speed limits (ranges.hpp).
+  const std::pair<const char*, const std::vector<double>*> ranged[] = {
+      {"x", &samples.x}, {"y", &samples.y}, {"curvature", &samples.curvature}};
+  for (const auto& [name, values] : ranged) {
+    const Range r = *name == 'c' ? Range{-1e6, 1e6} : range::kCoordinate;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!((*values)[i] >= r.min && (*values)[i] <= r.max)) {
+        require_range(std::string(name) + "[" + std::to_string(i) + "]", (*values)[i], r);
+      }
+    }
+  }
   if (samples.s[0] != 0.0) throw_invalid("s[0]", "0", samples.s[0]);
   for (std::size_t i = 1; i < n; ++i) {
     if (!(samples.s[i] > samples.s[i - 1])) {

@@ -27,8 +27,8 @@ void validate_params(const SmoothingParams& p) {
     throw_invalid("weight_data + 2 weight_smooth", "< 2 for the smoothing to converge", relaxation);
   }
   require_positive("tolerance", p.tolerance);
-  if (p.max_iterations < 1 || p.max_iterations > range::kMaxSteps) {
-    throw_invalid("max_iterations", "in [1, " + std::to_string(range::kMaxSteps) + "]",
+  if (p.max_iterations < 1 || p.max_iterations > range::kMaxIterations) {
+    throw_invalid("max_iterations", "in [1, " + std::to_string(range::kMaxIterations) + "]",
                   static_cast<double>(p.max_iterations));
   }
 }

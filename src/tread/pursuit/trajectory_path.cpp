@@ -15,11 +15,12 @@ Path path_from_trajectory(const Trajectory& trajectory, double spacing) {
   require_positive("spacing", spacing);
   const double length = trajectory.length();
   require_positive("trajectory.length()", length);
-  // Bounded memory: at most kMaxSteps samples (a 1e-12 m spacing would ask for terabytes).
+  // Bounded memory: at most kMaxPathSamples samples (a 1e-12 m spacing would ask for terabytes).
+  constexpr std::size_t kMax = range::kMaxPathSamples;
   const double count = std::ceil(length / spacing) + 1.0;
-  if (!(count <= static_cast<double>(range::kMaxSteps))) {
-    throw_invalid("spacing", "at least length / " + std::to_string(range::kMaxSteps) + " = " +
-                                 format_number(length / static_cast<double>(range::kMaxSteps)) + " m",
+  if (!(count <= static_cast<double>(kMax))) {
+    throw_invalid("spacing", "at least length / " + std::to_string(kMax) + " = " +
+                                 format_number(length / static_cast<double>(kMax)) + " m",
                   spacing);
   }
   const auto n = static_cast<std::size_t>(count);

@@ -163,5 +163,5 @@ TEST(Smoothing, RejectsBadInputWithItsMessage) {
   EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.weight_data = 0.5, .weight_smooth = 0.75}); }),
             "weight_data + 2 weight_smooth must be < 2 for the smoothing to converge, got 2");
   EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.tolerance = -1.0}); }), "tolerance must be finite and > 0, got -1");
-  EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.max_iterations = 0}); }), "max_iterations must be in [1, 10000000], got 0");
+  EXPECT_EQ(message_of([] { Path::smoothed(kCorner, {.max_iterations = 0}); }), "max_iterations must be in [1, 1000000], got 0");
 }

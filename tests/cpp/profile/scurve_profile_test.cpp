@@ -281,38 +281,38 @@ TEST(SCurveProfile, RandomProfilesFromOutsideTheLimitsBrakeBackAndReachTheGoal) 
 
 TEST(SCurveProfile, RejectsBadLimitsWithTheUniformMessage) {
   EXPECT_EQ(message_of([] { make(0.0, 1.0, 1.0, at(0.0), at(1.0)); }),
-            "max_velocity must be finite and > 0, got 0");
+            "max_velocity must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(message_of([] { make(std::nan(""), 1.0, 1.0, at(0.0), at(1.0)); }),
-            "max_velocity must be finite and > 0, got nan");
+            "max_velocity must be finite and in [1e-06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { make(1.0, -1.0, 1.0, at(0.0), at(1.0)); }),
-            "max_acceleration must be finite and > 0, got -1");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got -1");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, at(0.0), at(1.0)); }),
-            "max_jerk must be finite and > 0, got 0");
+            "max_jerk must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(message_of([] {
               make(1.0, 1.0, std::numeric_limits<double>::infinity(), at(0.0), at(1.0));
             }),
-            "max_jerk must be finite and > 0, got inf");
+            "max_jerk must be finite and in [1e-06, 1e+06], got inf");
   EXPECT_EQ(message_of([] {
               SCurveConstraints{.max_velocity = 1.0, .max_acceleration = 1.0, .max_jerk = -3.0}
                   .validate();
             }),
-            "max_jerk must be finite and > 0, got -3");
+            "max_jerk must be finite and in [1e-06, 1e+06], got -3");
 }
 
 TEST(SCurveProfile, RejectsNonFiniteStartWithTheUniformMessage) {
   const double nan = std::nan("");
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(message_of([&] { make(1.0, 1.0, 1.0, at(nan), at(1.0)); }),
-            "start.position must be finite, got nan");
+            "start.position must be finite and in [-1e+06, 1e+06], got nan");
   EXPECT_EQ(message_of([&] { make(1.0, 1.0, 1.0, at(0.0, inf), at(1.0)); }),
-            "start.velocity must be finite, got inf");
+            "start.velocity must be finite and in [-1e+06, 1e+06], got inf");
   EXPECT_EQ(message_of([&] { make(1.0, 1.0, 1.0, at(0.0, 0.0, -inf), at(1.0)); }),
-            "start.acceleration must be finite, got -inf");
+            "start.acceleration must be finite and in [-1e+06, 1e+06], got -inf");
 }
 
 TEST(SCurveProfile, RejectsGoalOutsideTheLimitsWithTheUniformMessage) {
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 1.0, at(0.0), at(std::nan(""))); }),
-            "goal.position must be finite, got nan");
+            "goal.position must be finite and in [-1e+06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 1.0, at(0.0), at(1.0, 1.5)); }),
             "goal.velocity must be finite and in [-1, 1], got 1.5");
   EXPECT_EQ(message_of([] { make(1.0, 4.0, 1.0, at(0.0), at(1.0, 0.0, -5.0)); }),

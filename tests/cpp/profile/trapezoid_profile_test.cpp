@@ -167,28 +167,28 @@ TEST(TrapezoidProfile, RandomProfilesRespectLimitsAndReachTheGoal) {
 
 TEST(TrapezoidProfile, RejectsBadLimitsWithTheUniformMessage) {
   EXPECT_EQ(message_of([] { make(0.0, 1.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_velocity must be finite and > 0, got 0");
+            "max_velocity must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(message_of([] { make(-1.0, 1.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_velocity must be finite and > 0, got -1");
+            "max_velocity must be finite and in [1e-06, 1e+06], got -1");
   EXPECT_EQ(message_of([] { make(std::nan(""), 1.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_velocity must be finite and > 0, got nan");
+            "max_velocity must be finite and in [1e-06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { make(1.0, std::numeric_limits<double>::infinity(), 0.0, 0.0, 1.0, 0.0); }),
-            "max_acceleration must be finite and > 0, got inf");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got inf");
   EXPECT_EQ(message_of([] { make(1.0, -2.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_acceleration must be finite and > 0, got -2");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got -2");
   EXPECT_EQ(message_of([] { TrapezoidConstraints{.max_velocity = 1.0, .max_acceleration = 0.0}.validate(); }),
-            "max_acceleration must be finite and > 0, got 0");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got 0");
 }
 
 TEST(TrapezoidProfile, RejectsBadBoundariesWithTheUniformMessage) {
   EXPECT_EQ(message_of([] { make(1.0, 1.0, std::nan(""), 0.0, 1.0, 0.0); }),
-            "start.position must be finite, got nan");
+            "start.position must be finite and in [-1e+06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, 1.5, 1.0, 0.0); }),
             "start.velocity must be finite and in [-1, 1], got 1.5");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, std::nan(""), 1.0, 0.0); }),
             "start.velocity must be finite and in [-1, 1], got nan");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, 0.0, -std::numeric_limits<double>::infinity(), 0.0); }),
-            "goal.position must be finite, got -inf");
+            "goal.position must be finite and in [-1e+06, 1e+06], got -inf");
   EXPECT_EQ(message_of([] { make(2.0, 1.0, 0.0, 0.0, 1.0, -2.5); }),
             "goal.velocity must be finite and in [-2, 2], got -2.5");
 }

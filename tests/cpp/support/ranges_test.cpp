@@ -118,16 +118,16 @@ TEST(Ranges, ClosedLoopAndResamplingWorkIsBounded) {
   const Path path = s_curve();
   const Trajectory plan = Trajectory::generate(path, {.max_velocity = 2.0, .max_acceleration = 2.0,
                                                       .track_width = 0.56, .max_wheel_speed = 3.0});
-  EXPECT_EQ(message_of([&] { (void)tread::path_from_trajectory(plan, 1e-12); }).substr(0, 40),
-            "spacing must be at least length / 100000");
+  EXPECT_EQ(message_of([&] { (void)tread::path_from_trajectory(plan, 1e-12); }).substr(0, 41),
+            "spacing must be at least length / 1000000");
   tread::FollowerConfig config;
   config.track_width = 0.56;
   config.feedforward = tread::model_feedforward(DrivetrainParams::frc_kitbot());
   tread::Follower follower(path, plan, config);
   DrivetrainSim sim(DrivetrainParams::frc_kitbot());
   for (double dt : {1e-12, 1e-300}) {
-    EXPECT_EQ(message_of([&] { (void)tread::run_closed_loop(follower, sim, dt, 5.0); }).substr(0, 42),
-              "dt must be at least max_time / 10000000 = ")
+    EXPECT_EQ(message_of([&] { (void)tread::run_closed_loop(follower, sim, dt, 5.0); }).substr(0, 39),
+              "dt must be at least max_time / 500000 =")
         << dt;
   }
   config.telemetry_capacity = std::size_t{1} << 40;
