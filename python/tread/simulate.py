@@ -109,7 +109,10 @@ def simulate(plan, robot: Robot | None = None, controller: Callable | None = Non
     else:
         raise TypeError(f"plan must be a tread.Trajectory or a tread.Path, got {type(plan).__name__}")
     limit = max_time if max_time is not None else trajectory.duration + settle_time
-    step_count("dt", dt, limit, MAX_STEPS, "max_time" if max_time is not None else "duration + settle_time")
+    span_name = "max_time" if max_time is not None else "duration + settle_time"
+    if dt > limit:
+        raise ValueError(f"dt must be at most {span_name} = {limit:.6g} s (one tick at least), got {dt!r}")
+    step_count("dt", dt, limit, MAX_STEPS, span_name)
     if controller is None:
         return _simulate_follower(path, trajectory, robot, dt, initial_pose, limit, progress)
     return _simulate_chassis(path, trajectory, controller, robot, dt, initial_pose, limit, progress)

@@ -26,12 +26,12 @@ namespace tread {
 class MotorFeedforward {
  public:
   /**
-   * @param ks static friction voltage, volts, finite and >= 0.
-   * @param kv velocity gain, volts per (unit/s), finite and >= 0.
-   * @param ka acceleration gain, volts per (unit/s²), finite and >= 0.
+   * @param ks static friction voltage, volts, in [0, 1e6].
+   * @param kv velocity gain, volts per (unit/s), in [0, 1e6].
+   * @param ka acceleration gain, volts per (unit/s²), in [0, 1e6].
    * @param velocity_deadband speeds at or under this are "at rest" for the sign of ks, unit/s,
-   *   finite and >= 0.
-   * @throws InvalidArgument "kv must be finite and >= 0, got -1" and so on.
+   *   in [0, 1e6].
+   * @throws InvalidArgument "kv must be finite and in [0, 1e+06], got -1" and so on.
    */
   MotorFeedforward(double ks, double kv, double ka, double velocity_deadband = 0.0);
 
@@ -83,13 +83,13 @@ struct WheelVoltages {
  * (both sides get the same voltage) and spinning in place (right +V, left -V).
  */
 struct DifferentialFeedforwardConfig {
-  double ks = 0.0;          ///< static friction per side, volts, >= 0
-  double kv_linear = 0.0;   ///< common-mode volts per (m/s), >= 0
-  double ka_linear = 0.0;   ///< common-mode volts per (m/s²), >= 0
-  double kv_angular = 0.0;  ///< differential volts per (rad/s), >= 0
-  double ka_angular = 0.0;  ///< differential volts per (rad/s²), >= 0
-  double track_width = 0.0; ///< distance between the left and right wheel contacts, m, > 0
-  /** Side speeds at or under this count as at rest for the sign of ks, m/s, >= 0. */
+  double ks = 0.0;          ///< static friction per side, volts, in [0, 1e6]
+  double kv_linear = 0.0;   ///< common-mode volts per (m/s), in [0, 1e6]
+  double ka_linear = 0.0;   ///< common-mode volts per (m/s²), in [0, 1e6]
+  double kv_angular = 0.0;  ///< differential volts per (rad/s), in [0, 1e6]
+  double ka_angular = 0.0;  ///< differential volts per (rad/s²), in [0, 1e6]
+  double track_width = 0.0; ///< distance between the left and right wheel contacts, m, in [0.01, 10]
+  /** Side speeds at or under this count as at rest for the sign of ks, m/s, in [0, 1e6]. */
   double velocity_deadband = 0.0;
 };
 
@@ -116,13 +116,13 @@ struct DifferentialFeedforwardConfig {
  */
 class DifferentialFeedforward {
  public:
-  /** @throws InvalidArgument for a negative or non-finite gain or track_width not > 0. */
+  /** @throws InvalidArgument for a negative or non-finite gain or track_width outside [0.01, 10] (include/tread/ranges.hpp). */
   explicit DifferentialFeedforward(const DifferentialFeedforwardConfig& config);
 
   /**
    * A drive whose sides each behave as `side`, ignoring that rotation differs from translation:
    * kv_angular = kv*w/2, ka_angular = ka*w/2. A starting point for tuning.
-   * @throws InvalidArgument when track_width is not finite and > 0.
+   * @throws InvalidArgument when track_width is not in [0.01, 10].
    */
   static DifferentialFeedforward from_wheel(const MotorFeedforward& side, double track_width);
 

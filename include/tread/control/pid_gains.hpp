@@ -9,7 +9,7 @@ namespace tread {
 
 /**
  * Gains of the parallel (non-interactive) form u = kp*e + ki*∫e dt + kd*de/dt + kf*r.
- * All gains finite and >= 0. Units: output per error unit (kp), per error-unit-second (ki),
+ * All gains finite and in [0, 1e6] (include/tread/ranges.hpp). Units: output per error unit (kp), per error-unit-second (ki),
  * output-seconds per error unit (kd), output per setpoint unit (kf).
  */
 struct PidGains {
@@ -49,10 +49,10 @@ PidGains to_parallel(const SeriesGains& gains);
 SeriesGains to_series(const PidGains& gains);
 
 /**
- * Throws unless every gain is finite and >= 0.
+ * Throws unless every gain is finite and in [0, 1e6].
  * @param gains the gains to check.
  * @param prefix put before each field name in the message, e.g. "schedule[2]." gives
- *   "schedule[2].kp must be finite and >= 0, got -1".
+ *   "schedule[2].kp must be finite and in [0, 1e+06], got -1".
  * @throws InvalidArgument naming the first bad gain.
  */
 void validate_gains(const PidGains& gains, const char* prefix = "");

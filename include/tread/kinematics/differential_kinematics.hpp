@@ -42,8 +42,8 @@ struct WheelSpeeds {
 class DifferentialKinematics {
  public:
   /**
-   * @param track_width meters, finite and > 0.
-   * @throws InvalidArgument "track_width must be finite and > 0, got 0".
+   * @param track_width meters, in [0.01, 10].
+   * @throws InvalidArgument "track_width must be finite and in [0.01, 10], got 0".
    */
   explicit DifferentialKinematics(double track_width);
 

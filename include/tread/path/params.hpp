@@ -35,7 +35,7 @@ inline constexpr double kDefaultTangentScale = 1.2;
 
 /** Options of the quintic Hermite builder (docs/paths.md, "Quintic Hermite splines"). */
 struct QuinticParams {
-  /** Largest arc-length step between samples, meters, finite and > 0. */
+  /** Largest arc-length step between samples, meters, finite, > 0 and >= length / 1e6 (at most 1e6 samples). */
   double spacing = kDefaultPathSpacing;
   /**
    * Largest distance between the stored polyline and the curve, meters, finite and >= 1e-9:
@@ -46,7 +46,7 @@ struct QuinticParams {
    * Tangent scale λ per waypoint (empty: kDefaultTangentScale everywhere): the first derivative
    * at waypoint k is λ_k × (unit heading) in the chord-length parameter, so each adjacent segment
    * leaves or enters it with |dr/du| = λ_k × its chord. Larger values make the path hold the
-   * waypoint's heading longer. Each finite and > 0; one per pose.
+   * waypoint's heading longer. Each in [1e-6, 1e6]; one per pose.
    */
   std::vector<double> tangent_scales = {};
   /** True when the robot drives this path backwards (Path::reversed()). */
@@ -75,7 +75,7 @@ struct BezierWaypoint {
 
 /** Options of the cubic Bezier builder. */
 struct BezierParams {
-  /** Largest arc-length step between samples, meters, finite and > 0. */
+  /** Largest arc-length step between samples, meters, finite, > 0 and >= length / 1e6 (at most 1e6 samples). */
   double spacing = kDefaultPathSpacing;
   /**
    * Largest distance between the stored polyline and the curve, meters, finite and >= 1e-9:
@@ -92,7 +92,7 @@ struct BezierParams {
  * weight_smooth >= 0 and weight_data + 2 weight_smooth < 2.
  */
 struct SmoothingParams {
-  /** Distance between injected points, meters, finite and > 0. */
+  /** Distance between injected points, meters, finite, > 0 and >= length / 1e6 (at most 1e6 points). */
   double spacing = 0.05;
   /** α: pull of each point toward its injected position, in (0, 2). */
   double weight_data = 0.1;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 
@@ -22,10 +23,10 @@ double friction_sign(double velocity, double acceleration, double deadband) noex
 
 MotorFeedforward::MotorFeedforward(double ks, double kv, double ka, double velocity_deadband)
     : ks_(ks), kv_(kv), ka_(ka), velocity_deadband_(velocity_deadband) {
-  require_non_negative("ks", ks);
-  require_non_negative("kv", kv);
-  require_non_negative("ka", ka);
-  require_non_negative("velocity_deadband", velocity_deadband);
+  require_range("ks", ks, range::kGain);
+  require_range("kv", kv, range::kGain);
+  require_range("ka", ka, range::kGain);
+  require_range("velocity_deadband", velocity_deadband, range::kSpeed);
 }
 
 double MotorFeedforward::calculate(double velocity, double acceleration) const noexcept {
@@ -51,18 +52,18 @@ double MotorFeedforward::max_acceleration(double max_voltage, double velocity) c
 
 DifferentialFeedforward::DifferentialFeedforward(const DifferentialFeedforwardConfig& config)
     : config_(config) {
-  require_non_negative("ks", config.ks);
-  require_non_negative("kv_linear", config.kv_linear);
-  require_non_negative("ka_linear", config.ka_linear);
-  require_non_negative("kv_angular", config.kv_angular);
-  require_non_negative("ka_angular", config.ka_angular);
-  require_positive("track_width", config.track_width);
-  require_non_negative("velocity_deadband", config.velocity_deadband);
+  require_range("ks", config.ks, range::kGain);
+  require_range("kv_linear", config.kv_linear, range::kGain);
+  require_range("ka_linear", config.ka_linear, range::kGain);
+  require_range("kv_angular", config.kv_angular, range::kGain);
+  require_range("ka_angular", config.ka_angular, range::kGain);
+  require_range("track_width", config.track_width, range::kTrackWidth);
+  require_range("velocity_deadband", config.velocity_deadband, range::kSpeed);
 }
 
 DifferentialFeedforward DifferentialFeedforward::from_wheel(const MotorFeedforward& side,
                                                             double track_width) {
-  require_positive("track_width", track_width);
+  require_range("track_width", track_width, range::kTrackWidth);
   const double half = 0.5 * track_width;
   return DifferentialFeedforward({.ks = side.ks(),
                                   .kv_linear = side.kv(),

@@ -4,15 +4,16 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 
 void validate_gains(const PidGains& gains, const char* prefix) {
   const std::string p(prefix);
-  require_non_negative(p + "kp", gains.kp);
-  require_non_negative(p + "ki", gains.ki);
-  require_non_negative(p + "kd", gains.kd);
-  require_non_negative(p + "kf", gains.kf);
+  require_range(p + "kp", gains.kp, range::kGain);
+  require_range(p + "ki", gains.ki, range::kGain);
+  require_range(p + "kd", gains.kd, range::kGain);
+  require_range(p + "kf", gains.kf, range::kGain);
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 
@@ -14,7 +15,7 @@ bool usable(const WheelSpeeds& w, double max_wheel_speed) noexcept {
 }  // namespace
 
 DifferentialKinematics::DifferentialKinematics(double track_width) : track_width_(track_width) {
-  require_positive("track_width", track_width);
+  require_range("track_width", track_width, range::kTrackWidth);
 }
 
 WheelSpeeds DifferentialKinematics::to_wheel_speeds(const ChassisSpeeds& chassis) const noexcept {

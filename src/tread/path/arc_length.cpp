@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/path/quintic_hermite.hpp"
 
@@ -200,8 +201,11 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
     segment_length[k] = gauss_legendre_8(speed, 0.0, 0.5) + gauss_legendre_8(speed, 0.5, 1.0);
     total += segment_length[k];
   }
-  if (!(total / spacing < 1e8)) {
-    throw_invalid("spacing", "at least length / 1e8 = " + format_number(total / 1e8) + " m", spacing);
+  // Bounded memory: at most kMaxPathSamples samples from the spacing (ranges.hpp).
+  constexpr double kMax = static_cast<double>(range::kMaxPathSamples);
+  if (!(total / spacing <= kMax)) {
+    throw_invalid("spacing", "at least length / " + format_number(kMax) + " = " + format_number(total / kMax) + " m",
+                  spacing);
   }
 
   PathSamples out;

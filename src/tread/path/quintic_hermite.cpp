@@ -22,7 +22,7 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
                           std::to_string(n) + "), got " + std::to_string(tangent_scales.size()));
   }
   for (std::size_t k = 0; k < tangent_scales.size(); ++k) {
-    require_positive("tangent_scale", tangent_scales[k], k);
+    require_range("tangent_scale", tangent_scales[k], range::kPositiveGain, k);
   }
   for (std::size_t k = 1; k < n; ++k) {
     path_detail::require_distinct(poses[k - 1].translation(), poses[k].translation(), k);

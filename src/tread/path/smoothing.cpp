@@ -46,15 +46,20 @@ std::vector<Vec2> inject_points(const std::vector<Vec2>& polyline, double spacin
                                 std::vector<std::size_t>* vertex_index) {
   validate_polyline(polyline);
   require_positive("spacing", spacing);
+  // Bounded memory: at most kMaxPathSamples points from the spacing (ranges.hpp).
+  double total = 0.0;
+  for (std::size_t k = 0; k + 1 < polyline.size(); ++k) total += distance(polyline[k], polyline[k + 1]);
+  constexpr double kMax = static_cast<double>(range::kMaxPathSamples);
+  if (!(total / spacing <= kMax)) {
+    throw_invalid("spacing", "at least length / " + format_number(kMax) + " = " + format_number(total / kMax) + " m",
+                  spacing);
+  }
   std::vector<Vec2> out;
   if (vertex_index) vertex_index->clear();
   for (std::size_t k = 0; k + 1 < polyline.size(); ++k) {
     const Vec2 a = polyline[k];
     const Vec2 b = polyline[k + 1];
     const double pieces_real = std::ceil(distance(a, b) / spacing);
-    if (!(pieces_real < 1e8)) {
-      throw_invalid("spacing", "at least segment length / 1e8", spacing, k);
-    }
     const auto pieces = std::max<std::size_t>(1, static_cast<std::size_t>(pieces_real));
     if (vertex_index) vertex_index->push_back(out.size());
     for (std::size_t i = 0; i < pieces; ++i) {

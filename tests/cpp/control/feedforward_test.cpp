@@ -59,13 +59,13 @@ TEST(MotorFeedforward, MaxVelocityAndAccelerationInvertTheModel) {
 
 TEST(MotorFeedforward, RejectsBadGainsWithTheirMessages) {
   EXPECT_EQ(message_of([] { MotorFeedforward ff(-0.1, 1.0, 1.0); }),
-            "ks must be finite and >= 0, got -0.1");
+            "ks must be finite and in [0, 1e+06], got -0.1");
   EXPECT_EQ(message_of([] { MotorFeedforward ff(0.0, kNan, 1.0); }),
-            "kv must be finite and >= 0, got nan");
+            "kv must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(message_of([] { MotorFeedforward ff(0.0, 1.0, kInf); }),
-            "ka must be finite and >= 0, got inf");
+            "ka must be finite and in [0, 1e+06], got inf");
   EXPECT_EQ(message_of([] { MotorFeedforward ff(0.0, 1.0, 1.0, -1.0); }),
-            "velocity_deadband must be finite and >= 0, got -1");
+            "velocity_deadband must be finite and in [0, 1e+06], got -1");
 }
 
 TEST(DifferentialFeedforward, DrivingStraightGivesBothSidesTheLinearVoltage) {
@@ -125,18 +125,18 @@ TEST(DifferentialFeedforward, NonFiniteInputGivesZeroVolts) {
 TEST(DifferentialFeedforward, RejectsBadConfigWithTheirMessages) {
   using C = tread::DifferentialFeedforwardConfig;
   auto make = [](C c) { return [c] { DifferentialFeedforward ff(c); }; };
-  EXPECT_EQ(message_of(make(C{.ks = -1.0, .track_width = 0.3})), "ks must be finite and >= 0, got -1");
+  EXPECT_EQ(message_of(make(C{.ks = -1.0, .track_width = 0.3})), "ks must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(message_of(make(C{.kv_linear = kNan, .track_width = 0.3})),
-            "kv_linear must be finite and >= 0, got nan");
+            "kv_linear must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(message_of(make(C{.ka_linear = -2.0, .track_width = 0.3})),
-            "ka_linear must be finite and >= 0, got -2");
+            "ka_linear must be finite and in [0, 1e+06], got -2");
   EXPECT_EQ(message_of(make(C{.kv_angular = kInf, .track_width = 0.3})),
-            "kv_angular must be finite and >= 0, got inf");
+            "kv_angular must be finite and in [0, 1e+06], got inf");
   EXPECT_EQ(message_of(make(C{.ka_angular = -0.1, .track_width = 0.3})),
-            "ka_angular must be finite and >= 0, got -0.1");
-  EXPECT_EQ(message_of(make(C{})), "track_width must be finite and > 0, got 0");
+            "ka_angular must be finite and in [0, 1e+06], got -0.1");
+  EXPECT_EQ(message_of(make(C{})), "track_width must be finite and in [0.01, 10], got 0");
   EXPECT_EQ(message_of(make(C{.track_width = 0.3, .velocity_deadband = kNan})),
-            "velocity_deadband must be finite and >= 0, got nan");
+            "velocity_deadband must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(message_of([] { DifferentialFeedforward::from_wheel({0.0, 1.0, 0.0}, -0.3); }),
-            "track_width must be finite and > 0, got -0.3");
+            "track_width must be finite and in [0.01, 10], got -0.3");
 }

@@ -52,10 +52,10 @@ TEST(GainSchedule, RejectsBadTablesWithTheirMessages) {
   EXPECT_EQ(message_of([] { GainSchedule s(std::vector<tread::GainScheduleEntry>{{std::nan(""), {}}}); }),
             "schedule[0].key must be finite, got nan");
   EXPECT_EQ(message_of([] { GainSchedule s({{0.0, {}}, {1.0, {.ki = -1.0}}}); }),
-            "schedule[1].ki must be finite and >= 0, got -1");
+            "schedule[1].ki must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(message_of([] {
               GainSchedule s(std::vector<tread::GainScheduleEntry>{
                   {0.0, {.kf = std::numeric_limits<double>::infinity()}}});
             }),
-            "schedule[0].kf must be finite and >= 0, got inf");
+            "schedule[0].kf must be finite and in [0, 1e+06], got inf");
 }

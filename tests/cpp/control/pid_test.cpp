@@ -451,8 +451,8 @@ TEST(Pid, NonFiniteInputOrBadDtHoldsTheLastOutputAndSetsFault) {
 }
 
 TEST(Pid, OverflowingFiniteInputHoldsInsteadOfReturningInfinity) {
-  Pid pid({.kp = 1e300});
-  EXPECT_EQ(pid.update(1e300, -1e300, 0.01), 0.0);
+  Pid pid({.kp = 1e6});  // the largest accepted gain: 1e6 x 2e304 overflows
+  EXPECT_EQ(pid.update(1e304, -1e304, 0.01), 0.0);
   EXPECT_TRUE(pid.terms().fault);
 }
 
@@ -521,10 +521,10 @@ TEST(Pid, ScheduledIntegralGainChangeDoesNotBumpTheOutput) {
 TEST(PidConfig, RejectsEachInvalidSettingWithItsMessage) {
   auto make = [](PidGains g, PidConfig c) { return [g, c] { Pid pid(g, c); }; };
   const std::vector<std::pair<std::function<void()>, std::string>> cases = {
-      {make({.kp = -1.0}, {}), "kp must be finite and >= 0, got -1"},
-      {make({.ki = kNan}, {}), "ki must be finite and >= 0, got nan"},
-      {make({.kd = kInf}, {}), "kd must be finite and >= 0, got inf"},
-      {make({.kf = -0.5}, {}), "kf must be finite and >= 0, got -0.5"},
+      {make({.kp = -1.0}, {}), "kp must be finite and in [0, 1e+06], got -1"},
+      {make({.ki = kNan}, {}), "ki must be finite and in [0, 1e+06], got nan"},
+      {make({.kd = kInf}, {}), "kd must be finite and in [0, 1e+06], got inf"},
+      {make({.kf = -0.5}, {}), "kf must be finite and in [0, 1e+06], got -0.5"},
       {make({}, {.output_min = 1.0, .output_max = -1.0}),
        "output_max must be > output_min (1), got -1"},
       {make({}, {.output_min = 1.0, .output_max = 1.0}),

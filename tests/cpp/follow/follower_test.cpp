@@ -152,11 +152,11 @@ TEST(FollowerConfig, RejectsBadFieldsNamingThem) {
   EXPECT_EQ(bad([](FollowerConfig& c) { c.odometry.max_wheel_step = 0.0; }),
             "odometry.max_wheel_step must be > 0 (inf disables the check), got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.feedforward.kv_linear = -1.0; }),
-            "feedforward.kv_linear must be finite and >= 0, got -1");
+            "feedforward.kv_linear must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.feedforward.track_width = 0.6; }),
             "feedforward.track_width must be 0 (inherit) or track_width (0.56), got 0.6");
-  EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid.kp = kNan; }), "wheel_pid.kp must be finite and >= 0, got nan");
-  EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid.ki = kInf; }), "wheel_pid.ki must be finite and >= 0, got inf");
+  EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid.kp = kNan; }), "wheel_pid.kp must be finite and in [0, 1e+06], got nan");
+  EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid.ki = kInf; }), "wheel_pid.ki must be finite and in [0, 1e+06], got inf");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid_config.derivative_filter_time = -1.0; }),
             "wheel_pid_config.derivative_filter_time must be finite and >= 0, got -1");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.battery_voltage = 0.0; }), "battery_voltage must be finite and in [1, 1000], got 0");

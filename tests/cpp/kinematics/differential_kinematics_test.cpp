@@ -62,10 +62,10 @@ TEST(DifferentialKinematics, ChassisAndWheelSpeedsRoundTrip) {
 }
 
 TEST(DifferentialKinematics, RejectsBadTrackWidthWithItsMessage) {
-  EXPECT_EQ(message_of(0.0), "track_width must be finite and > 0, got 0");
-  EXPECT_EQ(message_of(-0.3), "track_width must be finite and > 0, got -0.3");
-  EXPECT_EQ(message_of(kNan), "track_width must be finite and > 0, got nan");
-  EXPECT_EQ(message_of(kInf), "track_width must be finite and > 0, got inf");
+  EXPECT_EQ(message_of(0.0), "track_width must be finite and in [0.01, 10], got 0");
+  EXPECT_EQ(message_of(-0.3), "track_width must be finite and in [0.01, 10], got -0.3");
+  EXPECT_EQ(message_of(kNan), "track_width must be finite and in [0.01, 10], got nan");
+  EXPECT_EQ(message_of(kInf), "track_width must be finite and in [0.01, 10], got inf");
 }
 
 TEST(Desaturate, LeavesReachableSpeedsAlone) {

@@ -264,7 +264,7 @@ TEST(QuinticHermite, RejectsBadInputWithTheWaypointIndex) {
   EXPECT_EQ(message_of([] { Path::quintic({{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}, {.tangent_scales = {1.0}}); }),
             "tangent_scales must be empty or have one entry per waypoint (2), got 1");
   EXPECT_EQ(message_of([] { Path::quintic({{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}, {.tangent_scales = {1.0, -2.0}}); }),
-            "tangent_scale must be finite and > 0, got -2 (waypoint 1)");
+            "tangent_scale must be finite and in [1e-06, 1e+06], got -2 (waypoint 1)");
 }
 
 TEST(QuinticHermite, RejectsASegmentWithACusp) {
