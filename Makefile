@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 JOBS ?= 2
 CMAKE_GEN := -G Ninja
 
-.PHONY: all demo test test-cpp test-asan test-python install embedded bench dev dev-test clean system
+.PHONY: all demo test test-cpp test-asan test-python install embedded bench bench-cpp dev dev-test clean system
 
 all: test
 
@@ -38,8 +38,10 @@ test-asan: build/asan/build.ninja
 install: $(VENV)/.stamp
 	$(PY) -m pip install -q --no-build-isolation --no-deps .
 
-test-python: install
-	$(PY) -m pytest -q tests/python
+# Strict: a missing peer library or C++ twin example fails instead of skipping (tests/strict_peers.py).
+test-python: install build/release/build.ninja
+	cmake --build build/release -j $(JOBS)
+	TREAD_STRICT_TESTS=1 TREAD_EXAMPLES_BIN=$(abspath build/release/examples) $(PY) -m pytest -q tests/python
 
 # --- Main entry points -------------------------------------------------------------------------
 test: test-cpp test-asan test-python
@@ -49,6 +51,10 @@ demo: install
 
 bench: install
 	$(PY) bench/run.py
+
+# C++ against C++ (WPILib's libwpimath.so, Ruckig from source): also part of make bench.
+bench-cpp: $(VENV)/.stamp
+	$(PY) bench/bench_cpp_peers.py
 
 # Cross-compile the core for the VEX V5 CPU and print its size.
 embedded:

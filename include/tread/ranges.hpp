@@ -9,6 +9,7 @@
  * any real robot, from a VEX micro-bot to a 150 kg FRC robot or a field vehicle, yet keep every
  * product and quotient the planners and the simulator form far from overflow and underflow, so
  * finite accepted input gives finite output. docs/reliability.md lists them per entry point.
+ * The per-tick dt range (kMinDt, kMaxDt) lives with the per-tick objects in tread/tick.hpp.
  *
  * @code
  * tread::require_range("wheel_radius", params.wheel_radius, tread::range::kWheelRadius);

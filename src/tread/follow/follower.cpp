@@ -8,6 +8,7 @@
 
 #include "tread/error.hpp"
 #include "tread/ranges.hpp"
+#include "tread/tick.hpp"
 
 namespace tread {
 namespace {
@@ -68,7 +69,21 @@ double finite_or(std::optional<double> value, double fallback) noexcept {
   return value && std::isfinite(*value) ? *value : fallback;
 }
 
+// FollowerConfig::max_wheel_speed_reading, with 0 resolved from the robot (see its comment).
+double speed_reading_limit(const FollowerConfig& c) noexcept {
+  if (c.max_wheel_speed_reading > 0.0) return c.max_wheel_speed_reading;
+  if (c.feedforward.kv_linear > 0.0) return 2.0 * c.battery_voltage / c.feedforward.kv_linear;
+  if (std::isfinite(c.pursuit.max_wheel_speed)) return 2.0 * c.pursuit.max_wheel_speed;
+  return 50.0;
+}
+
 }  // namespace
+
+FollowerConfig FollowerConfig::normalized() const {
+  FollowerConfig c = tread::normalized(*this);
+  c.max_wheel_speed_reading = speed_reading_limit(c);
+  return c;
+}
 
 void FollowerConfig::validate() const {
   require_range("track_width", track_width, range::kTrackWidth);
@@ -89,6 +104,7 @@ void FollowerConfig::validate() const {
     throw_invalid("telemetry_capacity", "at most " + std::to_string(range::kMaxTelemetryCapacity) + " records",
                   static_cast<double>(telemetry_capacity));
   }
+  require_range("max_wheel_speed_reading", max_wheel_speed_reading, range::kSpeed);
   if (max_rejected_readings < 1) {
     throw_invalid("max_rejected_readings", ">= 1", static_cast<double>(max_rejected_readings));
   }
@@ -111,12 +127,11 @@ Follower::Follower(Path path, Trajectory trajectory, const FollowerConfig& confi
       odometry_((validate_readings(initial_readings), config_.odometry),
                 validated_pose(initial_pose, pursuit_.trajectory()), initial_readings.left_distance,
                 initial_readings.right_distance, initial_readings.heading),
-      feedforward_(config_.feedforward),
-      left_pid_(config_.wheel_pid, config_.wheel_pid_config),
-      right_pid_(config_.wheel_pid, config_.wheel_pid_config),
+      wheels_(config_.feedforward, config_.wheel_pid, config_.wheel_pid_config, config_.battery_voltage),
       telemetry_(config_.telemetry_capacity),
       last_left_(initial_readings.left_distance),
-      last_right_(initial_readings.right_distance) {
+      last_right_(initial_readings.right_distance),
+      max_speed_reading_(speed_reading_limit(config_)) {
   last_.odometry = odometry_.output();
   last_.pursuit = pursuit_.output();
   last_.left_distance = initial_readings.left_distance;
@@ -134,7 +149,7 @@ const TelemetryRecord& Follower::update(const FollowerReadings& readings, double
   rec.imu_heading = readings.heading ? *readings.heading : std::numeric_limits<double>::quiet_NaN();
 
   rec.odometry = odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
-  const bool good_dt = std::isfinite(dt) && dt > 0.0;
+  const bool good_dt = valid_dt(dt);
   if (rec.odometry.accepted()) {
     // Wheel speeds from the encoders (filtered), over the time since the last good reading.
     const double span = pending_dt_ + dt;
@@ -147,42 +162,32 @@ const TelemetryRecord& Follower::update(const FollowerReadings& readings, double
   } else if (good_dt) {
     pending_dt_ += dt;
   }
-  rec.left_measured_velocity = finite_or(readings.left_velocity, left_speed_);
-  rec.right_measured_velocity = finite_or(readings.right_velocity, right_speed_);
+  // A smart motor's speed is used when it is plausible; else the encoders' speed, flagged.
+  const auto wheel_speed = [&](std::optional<double> reading, double from_encoders) noexcept {
+    if (!reading) return from_encoders;
+    if (std::abs(*reading) <= max_speed_reading_) return *reading;  // false for NaN
+    rec.wheel_velocity_rejected = true;
+    return from_encoders;
+  };
+  rec.left_measured_velocity = wheel_speed(readings.left_velocity, left_speed_);
+  rec.right_measured_velocity = wheel_speed(readings.right_velocity, right_speed_);
   if (rec.odometry.consecutive_rejections > config_.max_rejected_readings) {
     pursuit_.stop(PursuitFault::sensor_lost);
   }
 
   rec.pursuit = pursuit_.update(rec.odometry.pose, dt, rec.odometry.velocity_robot.x);
   const PursuitOutput& p = rec.pursuit;
-  double left = 0.0;
-  double right = 0.0;
-  if (p.done) {
-    left_pid_.reset();
-    right_pid_.reset();
-  } else {
-    const WheelVoltages ff = feedforward_.calculate_wheels(p.left_velocity, p.right_velocity,
-                                                           p.left_acceleration, p.right_acceleration);
-    rec.left_feedforward = ff.left;
-    rec.right_feedforward = ff.right;
-    left = left_pid_.update(p.left_velocity, rec.left_measured_velocity, dt, {.feedforward = ff.left});
-    right = right_pid_.update(p.right_velocity, rec.right_measured_velocity, dt,
-                              {.feedforward = ff.right});
-    rec.left_pid = left_pid_.terms();
-    rec.right_pid = right_pid_.terms();
-  }
-  // Never a NaN, never more than the battery.
-  const double limit = config_.battery_voltage;
-  const auto safe = [&](double volts) noexcept {
-    if (!std::isfinite(volts)) {
-      rec.voltage_limited = true;
-      return 0.0;
-    }
-    if (std::abs(volts) > limit) rec.voltage_limited = true;
-    return std::clamp(volts, -limit, limit);
-  };
-  rec.left_voltage = safe(left);
-  rec.right_voltage = safe(right);
+  const WheelDriveOutput w =
+      p.done ? wheels_.stop()
+             : wheels_.update(p.left_velocity, p.right_velocity, p.left_acceleration, p.right_acceleration,
+                              rec.left_measured_velocity, rec.right_measured_velocity, dt);
+  rec.left_feedforward = w.feedforward.left;
+  rec.right_feedforward = w.feedforward.right;
+  rec.left_pid = w.left_pid;
+  rec.right_pid = w.right_pid;
+  rec.left_voltage = w.left_voltage;
+  rec.right_voltage = w.right_voltage;
+  rec.voltage_limited = w.voltage_limited;
   last_ = rec;
   telemetry_.push(rec);
   return last_;

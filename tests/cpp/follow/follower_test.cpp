@@ -162,6 +162,8 @@ TEST(FollowerConfig, RejectsBadFieldsNamingThem) {
   EXPECT_EQ(bad([](FollowerConfig& c) { c.battery_voltage = 0.0; }), "battery_voltage must be finite and in [1, 1000], got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_velocity_time_constant = kNan; }),
             "wheel_velocity_time_constant must be finite and in [0, 1e+06], got nan");
+  EXPECT_EQ(bad([](FollowerConfig& c) { c.max_wheel_speed_reading = -1.0; }),
+            "max_wheel_speed_reading must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.max_rejected_readings = 0; }), "max_rejected_readings must be >= 1, got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid_config.output_max = -13.0; c.wheel_pid_config.output_min = -20.0; }),
             "wheel_pid_config.output_max must be > output_min within ±battery_voltage (-12), got -13");
@@ -412,7 +414,9 @@ TEST(RunClosedLoop, RunsUntilDoneAndAtRest) {
   for (const auto& s : samples) worst = std::max(worst, std::abs(s.true_cross_track_error));
   EXPECT_LT(worst, 0.005);
   EXPECT_LT(tread::distance(samples.back().truth.pose.translation(), follower.pursuit().goal().translation()), 0.006);
-  EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, 0.0, 1.0); }), "dt must be finite and > 0, got 0");
+  EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, 0.0, 1.0); }), "dt must be within [1e-6, 1] s (kMinDt, kMaxDt), got 0");
+  EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, 1e-300, 1.0); }),
+            "dt must be within [1e-6, 1] s (kMinDt, kMaxDt), got 1e-300");
   EXPECT_EQ(message_of([&] { tread::run_closed_loop(follower, sim, kDt, kInf); }),
             "max_time must be finite and > 0, got inf");
 }

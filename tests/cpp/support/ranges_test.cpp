@@ -125,11 +125,11 @@ TEST(Ranges, ClosedLoopAndResamplingWorkIsBounded) {
   config.feedforward = tread::model_feedforward(DrivetrainParams::frc_kitbot());
   tread::Follower follower(path, plan, config);
   DrivetrainSim sim(DrivetrainParams::frc_kitbot());
-  for (double dt : {1e-12, 1e-300}) {
-    EXPECT_EQ(message_of([&] { (void)tread::run_closed_loop(follower, sim, dt, 5.0); }).substr(0, 39),
-              "dt must be at least max_time / 500000 =")
-        << dt;
-  }
+  // dt itself is in [1e-6, 1] s (tread/tick.hpp); the tick count is bounded on its own.
+  EXPECT_EQ(message_of([&] { (void)tread::run_closed_loop(follower, sim, 1e-3, 1e4); }),
+            "dt must be at least max_time / 500000 = 0.02 s (at most 500000 ticks), got 0.001");
+  EXPECT_EQ(message_of([&] { (void)tread::run_closed_loop(follower, sim, 1e-300, 5.0); }).substr(0, 26),
+            "dt must be within [1e-6, 1");
   config.telemetry_capacity = std::size_t{1} << 40;
   EXPECT_EQ(message_of([&] { config.validate(); }), "telemetry_capacity must be at most 262144 records, got 1099511627776");
 }
