@@ -148,11 +148,4 @@ inline bool is_sequence(nanobind::handle value) {
   return PySequence_Check(value.ptr()) && !PyUnicode_Check(value.ptr()) && !PyBytes_Check(value.ptr());
 }
 
-/** A (a, b) pair of numbers. */
-inline std::pair<double, double> to_number_pair(nanobind::handle value, std::string_view field) {
-  if (!is_sequence(value) || nanobind::len(value) != 2) throw_type(field, "a pair of numbers", value);
-  const std::string name(field);
-  return {to_double(value[0], name + "[0]"), to_double(value[1], name + "[1]")};
-}
-
 }  // namespace tread::bindings

@@ -140,10 +140,10 @@ def test_replay_with_dt_array_feedforward_and_schedule():
 @pytest.mark.parametrize(
     "kwargs, message",
     [
-        ({"kp": -1.0}, "kp must be finite and >= 0, got -1"),
-        ({"ki": math.nan}, "ki must be finite and >= 0, got nan"),
-        ({"kd": math.inf}, "kd must be finite and >= 0, got inf"),
-        ({"kf": -0.5}, "kf must be finite and >= 0, got -0.5"),
+        ({"kp": -1.0}, "kp must be finite and in \\[0, 1e\\+06\\], got -1"),
+        ({"ki": math.nan}, "ki must be finite and in \\[0, 1e\\+06\\], got nan"),
+        ({"kd": math.inf}, "kd must be finite and in \\[0, 1e\\+06\\], got inf"),
+        ({"kf": -0.5}, "kf must be finite and in \\[0, 1e\\+06\\], got -0.5"),
         ({"output_min": 1.0, "output_max": -1.0}, r"output_max must be > output_min \(1\), got -1"),
         ({"anti_windup": "sometimes"},
          "anti_windup must be one of none, clamping, back_calculation, unwind, got 'sometimes'"),
@@ -184,7 +184,7 @@ def test_gain_schedule_rejects_bad_tables():
         tread.GainSchedule([])
     with pytest.raises(ValueError, match=r"schedule\[1\].key must be finite and > 1 \(the previous key\), got 0.5"):
         tread.GainSchedule([(1.0, tread.PidGains()), (0.5, tread.PidGains())])
-    with pytest.raises(ValueError, match=r"schedule\[0\].kp must be finite and >= 0, got -1"):
+    with pytest.raises(ValueError, match=r"schedule\[0\].kp must be finite and in \[0, 1e\+06\], got -1"):
         tread.GainSchedule([(0.0, tread.PidGains(kp=-1.0))])
 
 
@@ -213,7 +213,7 @@ def test_motor_feedforward_scalar_and_bulk():
 
 
 def test_motor_feedforward_rejects_bad_gains():
-    with pytest.raises(ValueError, match="kv must be finite and >= 0, got -2"):
+    with pytest.raises(ValueError, match=r"kv must be finite and in \[0, 1e\+06\], got -2"):
         tread.MotorFeedforward(0.5, -2.0, 0.3)
     with pytest.raises(ValueError, match="velocity and acceleration must have the same length, got 3 and 2"):
         tread.MotorFeedforward(0.5, 2.0, 0.3).calculate(np.zeros(3), np.zeros(2))
@@ -235,9 +235,9 @@ def test_differential_feedforward_modes():
 
 
 def test_differential_feedforward_rejects_bad_config():
-    with pytest.raises(ValueError, match="track_width must be finite and > 0, got 0"):
+    with pytest.raises(ValueError, match=r"track_width must be finite and in \[0.01, 10\], got 0"):
         tread.DifferentialFeedforward(track_width=0.0)
-    with pytest.raises(ValueError, match="ka_angular must be finite and >= 0, got -1"):
+    with pytest.raises(ValueError, match=r"ka_angular must be finite and in \[0, 1e\+06\], got -1"):
         tread.DifferentialFeedforward(track_width=0.3, ka_angular=-1.0)
 
 

@@ -74,9 +74,9 @@ def test_config_errors_name_the_field():
         "pursuit.lookahead.distance must be finite and in [1e-06, 1e+06], got 0": dict(
             pursuit=dict(lookahead=tread.LookaheadConfig(distance=0.0))),
         "pursuit.track_width must be 0 (inherit) or track_width (0.56), got 0.5": dict(pursuit=dict(track_width=0.5)),
-        "feedforward.kv_linear must be finite and >= 0, got -1": dict(
+        "feedforward.kv_linear must be finite and in [0, 1e+06], got -1": dict(
             feedforward=dict(tread.model_feedforward(ROBOT), kv_linear=-1.0)),
-        "wheel_pid.kp must be finite and >= 0, got nan": dict(wheel_pid=dict(kp=math.nan)),
+        "wheel_pid.kp must be finite and in [0, 1e+06], got nan": dict(wheel_pid=dict(kp=math.nan)),
         "odometry.max_wheel_step must be > 0 (inf disables the check), got 0": dict(odometry=dict(max_wheel_step=0.0)),
         "battery_voltage must be finite and in [1, 1000], got 0": dict(battery_voltage=0.0),
         "max_rejected_readings must be >= 1, got 0": dict(max_rejected_readings=0),

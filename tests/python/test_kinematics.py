@@ -64,7 +64,7 @@ def test_desaturate_never_passes_nan():
 
 def test_rejects_bad_track_width():
     for bad, text in ((0.0, "0"), (-1.0, "-1"), (math.nan, "nan"), (math.inf, "inf")):
-        with pytest.raises(ValueError, match=f"track_width must be finite and > 0, got {text}"):
+        with pytest.raises(ValueError, match=rf"track_width must be finite and in \[0.01, 10\], got {text}"):
             tread.DifferentialKinematics(bad)
 
 

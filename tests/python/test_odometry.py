@@ -174,10 +174,6 @@ def test_run_outputs_returns_every_field_with_its_shape_and_dtype():
         ({"track_width": 0.3, "acceleration_time_constant": math.inf},
          "acceleration_time_constant must be finite and >= 0, got inf"),
         ({"track_width": 0.3, "pose": (math.nan, 0, 0)}, "pose.x must be finite, got nan"),
-        ({"track_width": 0.3, "pose": "origin"},
-         "pose must be a tread.Pose2 or an (x, y, heading) tuple, got 'origin'"),
-        ({"track_width": 0.3, "pose": (1, 2)},
-         "pose must be a tread.Pose2 or an (x, y, heading) tuple, got (1, 2)"),
         ({"track_width": 0.3, "left_distance": math.inf}, "left_distance must be finite, got inf"),
         ({"track_width": 0.3, "heading": math.nan}, "heading must be finite, got nan"),
     ],
@@ -186,6 +182,14 @@ def test_construction_errors_are_value_errors_with_the_cpp_message(kwargs, messa
     with pytest.raises(ValueError) as error:
         tread.EncoderOdometry(**kwargs)
     assert str(error.value) == message
+
+
+def test_a_pose_of_the_wrong_type_is_a_type_error_naming_it():
+    with pytest.raises(TypeError) as error:
+        tread.EncoderOdometry(track_width=0.3, pose="origin")
+    assert str(error.value) == "pose must be a tread.Pose2 or an (x, y, heading) tuple, got 'origin' (str)"
+    with pytest.raises(TypeError, match=r"^pose must be a tread.Pose2 or an \(x, y, heading\) tuple, got \(1, 2\)"):
+        tread.EncoderOdometry(track_width=0.3, pose=(1, 2))
 
 
 @pytest.mark.parametrize(

@@ -171,7 +171,7 @@ def test_smoothed_reports_iterations_and_keeps_endpoints():
         (lambda: tread.Path.quintic([(0, 0, 0), (1, 0, 0)], spacing=0), "spacing must be finite and > 0, got 0"),
         (
             lambda: tread.Path.quintic([(0, 0, 0), (1, 0, 0)], tangent_scales=[1.0, -1.0]),
-            "tangent_scale must be finite and > 0, got -1 (waypoint 1)",
+            "tangent_scale must be finite and in [1e-06, 1e+06], got -1 (waypoint 1)",
         ),
         (
             lambda: tread.Path.smoothed([(0, 0), (1, 0), (1, 1)], weight_data=0.5, weight_smooth=0.75),

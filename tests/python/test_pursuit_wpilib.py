@@ -167,7 +167,7 @@ def test_a_callable_may_return_v_and_omega_and_its_errors_propagate(plan):
     with pytest.raises(RuntimeError, match="controller failed"):
         tread.run_tracking_loop(broken, path, sim, config, dt=0.01, max_time=2.0, trajectory=trajectory)
     sim, config = sim_and_config(trajectory)
-    with pytest.raises(TypeError, match="returns a ChassisCommand"):
+    with pytest.raises(TypeError, match="must be a ChassisCommand"):
         tread.run_tracking_loop(lambda t, pose, ref: (1.0,), path, sim, config, dt=0.01, max_time=2.0,
                                 trajectory=trajectory)
     with pytest.raises(TypeError, match="tracker must be"):

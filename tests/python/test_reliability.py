@@ -99,8 +99,8 @@ TYPE_CASES = {
                               "lambda: tread.FollowerConfig(pursuit={'time_lead': [1]}))"),
     "follower_feedforward": ("expect(TypeError, ['feedforward.ks'], "
                              "lambda: tread.FollowerConfig(feedforward={'ks': 'a'}))"),
-    "follower_output_limits": ("expect(TypeError, ['wheel_pid_config.output_limits'], "
-                               "lambda: tread.FollowerConfig(wheel_pid_config={'output_limits': 3}))"),
+    "follower_output_min": ("expect(TypeError, ['wheel_pid_config.output_min'], "
+                            "lambda: tread.FollowerConfig(wheel_pid_config={'output_min': 'low'}))"),
     "follower_pursuit_obj": "expect(TypeError, ['pursuit'], lambda: tread.FollowerConfig(pursuit=3))",
     "quintic_pose": "expect(TypeError, ['poses[1][0]'], lambda: tread.Path.quintic([(0, 0, 0), ('1', 1, 0)]))",
     "bezier_point": "expect(TypeError, ['points[2][1]'], lambda: tread.Path.bezier([(0, 0), (1, 0), (2, None), (3, 1)]))",
@@ -141,9 +141,17 @@ BOUND_CASES = {
     "simulate_max_time": "expect(ValueError, ['max_time'], lambda: tread.simulate(traj(), dt=0.01, max_time=1e300))",
     "simulate_controller": ("expect(TypeError, ['controller'], "
                             "lambda: tread.simulate(traj(), controller=lambda t, pose, ref: (1.0,), dt=0.01))"),
-    "simulate_controller_nan": ("expect(ValueError, ['controller'], "
-                                "lambda: tread.simulate(traj(), controller=lambda t, pose, ref: (math.nan, 0.0), dt=0.01))"),
 }
+
+
+def test_a_controller_returning_nan_is_a_tick_fault_not_a_motor_command():
+    """At tick time nothing raises: the NaN command is rejected and the motors get finite volts."""
+    check("""
+    import numpy as np
+    r = tread.simulate(traj(), controller=lambda t, pose, ref: (math.nan, 0.0), dt=0.01)
+    volts = np.concatenate([r.telemetry["left_voltage"], r.telemetry["right_voltage"]])
+    assert volts.size and np.isfinite(volts).all(), volts
+    """)
 
 
 def closed_loop(dt: str) -> str:

@@ -151,5 +151,5 @@ def test_the_remaining_cpp_python_differences_are_as_docs_api_md_says():
 def test_the_wheel_speed_bound_is_a_follower_setting():
     config = tread.FollowerConfig(track_width=0.5, max_wheel_speed_reading=4.0)
     assert config.max_wheel_speed_reading == 4.0
-    with pytest.raises(ValueError, match=r"^max_wheel_speed_reading must be finite and >= 0, got -1$"):
+    with pytest.raises(ValueError, match=r"^max_wheel_speed_reading must be finite and in \[0, 1e\+06\], got -1$"):
         tread.FollowerConfig(track_width=0.5, max_wheel_speed_reading=-1.0).validate()

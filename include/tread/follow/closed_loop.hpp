@@ -45,4 +45,12 @@ struct ClosedLoopSample {
 std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
                                               double max_time, const ClosedLoopOptions& options = {});
 
+/**
+ * The number of ticks a closed-loop run of max_time at period dt takes, after checking dt
+ * (tick.hpp's range), max_time (finite and > 0), the options and the bound of
+ * range::kMaxClosedLoopTicks; shared by run_closed_loop and run_tracking_loop.
+ * @throws InvalidArgument as run_closed_loop.
+ */
+std::size_t closed_loop_ticks(double dt, double max_time, const ClosedLoopOptions& options);
+
 }  // namespace tread

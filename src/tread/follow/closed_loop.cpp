@@ -26,16 +26,15 @@ FollowerReadings to_readings(const SensorReadings& s, const ClosedLoopOptions& o
 
 }  // namespace
 
-std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
-                                              double max_time, const ClosedLoopOptions& options) {
+std::size_t closed_loop_ticks(double dt, double max_time, const ClosedLoopOptions& options) {
   // Every tick of a dt outside tick.hpp's range would be rejected; a tiny one would also ask for
   // an absurd number of ticks.
   if (!valid_dt(dt)) throw_invalid("dt", "within [1e-6, 1] s (kMinDt, kMaxDt)", dt);
   require_positive("max_time", max_time);
   require_range("settle_after_done", options.settle_after_done, range::kTime);
   require_range("rest_speed", options.rest_speed, range::kSpeed);
-  // Bounded work and memory: max_time / dt is at most kMaxClosedLoopTicks ticks (a 1e-300 s dt
-  // would make it infinite, and the cast to an integer undefined).
+  // Bounded work and memory: max_time / dt is at most kMaxClosedLoopTicks ticks (a 1e300 s
+  // max_time would make it infinite, and the cast to an integer undefined).
   constexpr std::size_t kMax = range::kMaxClosedLoopTicks;
   const double tick_count = std::ceil(max_time / dt - 1e-9);
   if (!(tick_count <= static_cast<double>(kMax))) {
@@ -44,7 +43,12 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
                             std::to_string(kMax) + " ticks)",
                   dt);
   }
-  const auto ticks = static_cast<std::size_t>(tick_count);
+  return static_cast<std::size_t>(tick_count);
+}
+
+std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
+                                              double max_time, const ClosedLoopOptions& options) {
+  const std::size_t ticks = closed_loop_ticks(dt, max_time, options);
   std::vector<ClosedLoopSample> out;
   out.reserve(ticks);
   // The truth's closest point, searched forward from where the follower is (so a run continued

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "tread/error.hpp"
+#include "tread/follow/closed_loop.hpp"
 #include "tread/tick.hpp"
 
 namespace tread {
@@ -124,11 +125,8 @@ double TruePathError::update(Vec2 point) noexcept {
 std::vector<TrackingSample> run_tracking_loop(ChassisTracker& tracker, const Path& path, DrivetrainSim& sim,
                                               const FollowerConfig& config, double dt, double max_time,
                                               const ClosedLoopOptions& options) {
-  // Every tick of a dt outside tick.hpp's range would be rejected (as run_closed_loop says).
-  if (!valid_dt(dt)) throw_invalid("dt", "within [1e-6, 1] s (kMinDt, kMaxDt)", dt);
-  require_positive("max_time", max_time);
-  require_non_negative("settle_after_done", options.settle_after_done);
-  require_non_negative("rest_speed", options.rest_speed);
+  // The same dt range and tick bound as run_closed_loop.
+  const std::size_t ticks = closed_loop_ticks(dt, max_time, options);
   const auto to_readings = [&](const SensorReadings& s) {
     FollowerReadings r{.left_distance = s.left_distance, .right_distance = s.right_distance};
     if (options.use_imu) r.heading = s.heading;
@@ -140,7 +138,6 @@ std::vector<TrackingSample> run_tracking_loop(ChassisTracker& tracker, const Pat
   };
   SensorReadings sensors = sim.step(0.0, 0.0, 0.0).sensors;
   TrackingLoop loop(config, sim.pose(), to_readings(sensors));
-  const auto ticks = static_cast<std::size_t>(std::ceil(max_time / dt - 1e-9));
   std::vector<TrackingSample> out;
   out.reserve(ticks);
   TruePathError truth_error(path);
