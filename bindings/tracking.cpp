@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert_support.hpp"
 #include "pursuit_support.hpp"
 #include "tread/error.hpp"
 #include "tread/follow/tracking_loop.hpp"
@@ -51,11 +52,12 @@ class CallbackTracker final : public ChassisTracker {
       nb::object ref = trajectory_ ? nb::cast(trajectory_->sample(in.time)) : nb::none();
       nb::object result = fn_(in.time, in.pose, ref);
       if (nb::isinstance<ChassisCommand>(result)) return nb::cast<ChassisCommand>(result);
-      const nb::sequence items = nb::cast<nb::sequence>(result);
-      const std::size_t n = nb::len(items);
-      if (n < 2 || n > 3) throw nb::type_error("a controller returns a ChassisCommand, (v, omega) or (v, omega, done)");
-      ChassisCommand cmd{.v = nb::cast<double>(items[0]), .omega = nb::cast<double>(items[1])};
-      cmd.done = n == 3 ? nb::cast<bool>(items[2]) : (trajectory_ && in.time >= trajectory_->duration());
+      constexpr const char* kShape = "a ChassisCommand, (v, omega) or (v, omega, done)";
+      if (!is_sequence(result)) throw_type("controller's return value", kShape, result);
+      const std::size_t n = nb::len(result);
+      if (n < 2 || n > 3) throw_type("controller's return value", kShape, result);
+      ChassisCommand cmd{.v = to_double(result[0], "controller's v"), .omega = to_double(result[1], "controller's omega")};
+      cmd.done = n == 3 ? to_bool(result[2], "controller's done") : (trajectory_ && in.time >= trajectory_->duration());
       return cmd;
     } catch (nb::python_error& e) {
       error_.emplace(std::move(e));

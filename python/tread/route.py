@@ -13,6 +13,7 @@ import pathlib
 from typing import Any
 
 from . import _core
+from ._checks import loads_json
 
 FORMAT = "tread-route"
 VERSION = 1
@@ -32,7 +33,6 @@ MAX_POINTS = 10_000
 MAX_TOTAL_POINTS = 100_000
 """Most waypoints, control points and points in one file, all paths together."""
 _POINT_FIELDS = ("waypoints", "control_points", "points")
-_MAX_INTEGER_DIGITS = 19  # longer integers are read as floats (inf beyond a double's range)
 _ANGLE_TO_RAD = {"rad": 1.0, "deg": math.pi / 180.0}
 
 
@@ -65,7 +65,7 @@ class PathSpec:
         """Build the tread.Path this spec describes. Raises RouteError naming the path."""
         try:
             return _BUILDERS[self.builder](self.data, self.reversed)
-        except ValueError as error:
+        except (ValueError, TypeError) as error:  # TypeError: a wrong type the schema let through
             raise RouteError(f"{self.where}: {error}") from None
 
     def trajectory_constraints(self, track_width: float | None = None) -> "_core.Constraints":
@@ -82,7 +82,7 @@ class PathSpec:
         values["velocity_zones"] = [_core.VelocityZone(z["start"], z["end"], z["max_velocity"]) for z in zones]
         try:
             return _core.Constraints(**values)
-        except ValueError as error:
+        except (ValueError, TypeError) as error:
             raise RouteError(f"{self.where}: constraints: {error}") from None
 
     def plan(self, path: "_core.Path | None" = None, track_width: float | None = None) -> "_core.Trajectory":
@@ -91,7 +91,7 @@ class PathSpec:
         constraints = self.trajectory_constraints(track_width)
         try:
             return _core.Trajectory.generate(path, constraints)
-        except ValueError as error:
+        except (ValueError, TypeError) as error:
             raise RouteError(f"{self.where}: {error}") from None
 
 
@@ -361,12 +361,6 @@ def _read_robot_file(name: str, source: str) -> tuple[dict[str, Any], tuple[floa
     return document["robot"], (_LENGTH_TO_M[units.get("length", "m")], _ANGLE_TO_RAD[units.get("angle", "rad")])
 
 
-def _parse_int(text: str):
-    # An integer too long for a 64-bit value is read as a float (inf beyond a double's range,
-    # which the finiteness checks then name), never as a huge int that overflows later.
-    return int(text) if len(text.lstrip("-")) <= _MAX_INTEGER_DIGITS else float(text)
-
-
 def read_json(file: str | pathlib.Path) -> Any:
     """Parse a JSON file of at most MAX_FILE_BYTES of UTF-8. Raises OSError when it cannot be
     read, RouteError naming the file (and the line and column) for anything else."""
@@ -381,11 +375,11 @@ def read_json(file: str | pathlib.Path) -> Any:
         raise RouteError(f"{file}: not UTF-8 text (byte {error.start} is 0x{data[error.start]:02x}); "
                          "route files are UTF-8 JSON") from None
     try:
-        return json.loads(text, parse_int=_parse_int)
+        return loads_json(text, str(file))  # bounded nesting; long integers read as floats
     except json.JSONDecodeError as error:
         raise RouteError(f"{file}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}") from None
-    except RecursionError:
-        raise RouteError(f"{file}: invalid JSON: arrays and objects nested deeper than {MAX_DEPTH} levels") from None
+    except ValueError as error:
+        raise RouteError(str(error)) from None
 
 
 def load_route(file: str | pathlib.Path) -> Route:

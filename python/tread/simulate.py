@@ -29,6 +29,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _core
+from ._checks import MAX_STEPS, describe, number, step_count
 from .robot import Robot
 
 # Columns every simulation's telemetry has (tread's follower records many more).
@@ -97,19 +98,28 @@ def simulate(plan, robot: Robot | None = None, controller: Callable | None = Non
     path: the geometry the cross-track error is measured against (default: the plan's path).
     initial_pose: where the robot really starts (default: the trajectory's start).
     max_time: stop after this long (default: duration + settle_time). progress(fraction) is
-    called as the run advances. Raises ValueError for a bad plan, robot or dt.
+    called as the run advances. Raises ValueError for a bad plan, robot, dt or max_time (a run is
+    at most MAX_STEPS = 500,000 ticks and max_time at most 1e6 s), TypeError for a wrong type.
     """
     robot = robot or Robot.frc_kitbot()
-    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be finite and > 0, got {dt}")
+    dt = number("dt", dt, positive=True)
+    if max_time is not None:
+        max_time = number("max_time", max_time, 0.0, 1e6, positive=True)
+    settle_time = number("settle_time", settle_time, 0.0, 1e6)
     if isinstance(plan, _core.Path):
         if constraints is None:
             raise ValueError("constraints must be given to simulate a Path (or pass a Trajectory)")
         path, trajectory = plan, _core.Trajectory.generate(plan, constraints)
-    else:
+    elif isinstance(plan, _core.Trajectory):
         trajectory = plan
         path = path if path is not None else _core.path_from_trajectory(trajectory)
+    else:
+        raise TypeError(f"plan must be a tread.Trajectory or a tread.Path, got {type(plan).__name__}")
     limit = max_time if max_time is not None else trajectory.duration + settle_time
+    span_name = "max_time" if max_time is not None else "duration + settle_time"
+    if dt > limit:
+        raise ValueError(f"dt must be at most {span_name} = {limit:.6g} s (one tick at least), got {dt!r}")
+    step_count("dt", dt, limit, MAX_STEPS, span_name)
     if controller is None:
         return _simulate_follower(path, trajectory, robot, dt, initial_pose, limit, progress)
     return _simulate_tracker(path, trajectory, controller, robot, dt, initial_pose, limit, progress)

@@ -35,12 +35,22 @@ struct ClosedLoopSample {
  * previous tick, and the simulator holds the follower's voltages for dt.
  * @param follower built with initial readings matching sim's sensors (or none: zeros).
  * @param sim the robot, usually at the follower's initial pose.
- * @param dt controller period, s, kMinDt to kMaxDt (1e-6 to 1, tread/tick.hpp).
+ * @param dt controller period, s, kMinDt to kMaxDt (1e-6 to 1, tread/tick.hpp), and at least
+ *        max_time / 500000 (at most range::kMaxClosedLoopTicks = 500,000 ticks, about 350 MB).
  * @param max_time s, finite and > 0.
  * @return one sample per tick.
- * @throws InvalidArgument "dt must be within [1e-6, 1] s (kMinDt, kMaxDt), got 0", "max_time must be finite and > 0, got inf".
+ * @throws InvalidArgument "dt must be within [1e-6, 1] s (kMinDt, kMaxDt), got 0", "max_time must be finite and > 0, got inf",
+ *         "dt must be at least max_time / 500000 = 1e-05 s (at most 500000 ticks), got 1e-05".
  */
 std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim& sim, double dt,
                                               double max_time, const ClosedLoopOptions& options = {});
+
+/**
+ * The number of ticks a closed-loop run of max_time at period dt takes, after checking dt
+ * (tick.hpp's range), max_time (finite and > 0), the options and the bound of
+ * range::kMaxClosedLoopTicks; shared by run_closed_loop and run_tracking_loop.
+ * @throws InvalidArgument as run_closed_loop.
+ */
+std::size_t closed_loop_ticks(double dt, double max_time, const ClosedLoopOptions& options);
 
 }  // namespace tread

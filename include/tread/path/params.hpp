@@ -46,7 +46,7 @@ enum class QuinticInterior { kC2, kWpilib };
 
 /** Options of the quintic Hermite builder (docs/paths.md, "Quintic Hermite splines"). */
 struct QuinticParams {
-  /** Largest arc-length step between samples, meters, finite and > 0. */
+  /** Largest arc-length step between samples, meters, finite, > 0 and >= length / 1e6 (at most 1e6 samples). */
   double spacing = kDefaultPathSpacing;
   /**
    * Largest distance between the stored polyline and the curve, meters, finite and >= 1e-9:
@@ -57,7 +57,7 @@ struct QuinticParams {
    * Tangent scale λ per waypoint (empty: kDefaultTangentScale everywhere): the first derivative
    * at waypoint k is λ_k × (unit heading) in the chord-length parameter, so each adjacent segment
    * leaves or enters it with |dr/du| = λ_k × its chord. Larger values make the path hold the
-   * waypoint's heading longer. Each finite and > 0; one per pose.
+   * waypoint's heading longer. Each in [1e-6, 1e6]; one per pose.
    */
   std::vector<double> tangent_scales = {};
   /** Second derivatives at interior waypoints: kC2 (curvature-continuous) or kWpilib (zero). */
@@ -95,7 +95,7 @@ struct BezierWaypoint {
 
 /** Options of the cubic Bezier builder. */
 struct BezierParams {
-  /** Largest arc-length step between samples, meters, finite and > 0. */
+  /** Largest arc-length step between samples, meters, finite, > 0 and >= length / 1e6 (at most 1e6 samples). */
   double spacing = kDefaultPathSpacing;
   /**
    * Largest distance between the stored polyline and the curve, meters, finite and >= 1e-9:
@@ -112,7 +112,7 @@ struct BezierParams {
  * weight_smooth >= 0 and weight_data + 2 weight_smooth < 2.
  */
 struct SmoothingParams {
-  /** Distance between injected points, meters, finite and > 0. */
+  /** Distance between injected points, meters, finite, > 0 and >= length / 1e6 (at most 1e6 points). */
   double spacing = 0.05;
   /** α: pull of each point toward its injected position, in (0, 2). */
   double weight_data = 0.1;
@@ -120,7 +120,7 @@ struct SmoothingParams {
   double weight_smooth = 0.3;
   /** Stop when no coordinate moves more than this in one sweep, meters, finite and > 0. */
   double tolerance = 1e-8;
-  /** Iteration cap (sweeps over all points), >= 1. */
+  /** Iteration cap (sweeps over all points), in [1, 1000000]. */
   std::size_t max_iterations = 10000;
   /** True when the robot drives this path backwards. */
   bool reversed = false;

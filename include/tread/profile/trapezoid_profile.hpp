@@ -10,12 +10,12 @@ namespace tread {
 
 /** Limits of a trapezoid profile. Validated when a TrapezoidProfile is built. */
 struct TrapezoidConstraints {
-  double max_velocity = 1.0;      ///< m/s, finite and > 0; the profile keeps |v| <= this
-  double max_acceleration = 1.0;  ///< m/s^2, finite and > 0; the profile keeps |a| <= this
+  double max_velocity = 1.0;      ///< m/s, in [1e-6, 1e6]; the profile keeps |v| <= this
+  double max_acceleration = 1.0;  ///< m/s^2, in [1e-6, 1e6]; the profile keeps |a| <= this
 
   /**
-   * Throws unless both limits are finite and > 0.
-   * @throws InvalidArgument "max_velocity must be finite and > 0, got -1" (or max_acceleration).
+   * Throws unless both limits are in [1e-6, 1e6] (include/tread/ranges.hpp).
+   * @throws InvalidArgument "max_velocity must be finite and in [1e-06, 1e+06], got -1" (or max_acceleration).
    */
   void validate() const;
   constexpr bool operator==(const TrapezoidConstraints&) const = default;
@@ -51,12 +51,12 @@ class TrapezoidProfile {
   /**
    * Plans the profile.
    * @param constraints the limits, validated here.
-   * @param start position (m) and velocity (m/s) at t = 0, finite; a velocity beyond
-   *        max_velocity is braked back into the limit first.
-   * @param goal position (m) and velocity (m/s) at t = duration(), finite; a velocity beyond
-   *        max_velocity is clamped to it (goal() returns the clamped goal).
-   * @throws InvalidArgument when a limit is not finite and > 0 or a boundary value is not
-   *         finite, e.g. "start.velocity must be finite, got nan".
+   * @param start position (m, in [-1e6, 1e6]) and velocity (m/s, finite) at t = 0; a velocity
+   *        beyond max_velocity is braked back into the limit first.
+   * @param goal position (m, in [-1e6, 1e6]) and velocity (m/s, finite) at t = duration(); a
+   *        velocity beyond max_velocity is clamped to it (goal() returns the clamped goal).
+   * @throws InvalidArgument when a limit is outside [1e-6, 1e6], a position outside [-1e6, 1e6]
+   *         or a boundary value is not finite, e.g. "start.velocity must be finite, got nan".
    */
   TrapezoidProfile(const TrapezoidConstraints& constraints, const ProfileBoundary& start,
                    const ProfileBoundary& goal);

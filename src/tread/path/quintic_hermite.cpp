@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "validate.hpp"
 
 namespace tread {
@@ -23,14 +24,14 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
   path_detail::require_waypoint_count(n);
   for (std::size_t k = 0; k < n; ++k) {
     path_detail::require_finite_point(poses[k].translation(), k);
-    require_finite("heading", poses[k].heading, k);
+    require_range("heading", poses[k].heading, range::kHeading, k);
   }
   if (!tangent_scales.empty() && tangent_scales.size() != n) {
     throw_invalid_message("tangent_scales must be empty or have one entry per waypoint (" +
                           std::to_string(n) + "), got " + std::to_string(tangent_scales.size()));
   }
   for (std::size_t k = 0; k < tangent_scales.size(); ++k) {
-    require_positive("tangent_scale", tangent_scales[k], k);
+    require_range("tangent_scale", tangent_scales[k], range::kPositiveGain, k);
   }
   if (!tangent_lengths.empty()) {
     if (!wpilib) {

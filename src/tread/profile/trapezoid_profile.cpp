@@ -6,12 +6,14 @@
 
 #include "tread/error.hpp"
 #include "tread/profile/detail/first_time_at.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 
 void TrapezoidConstraints::validate() const {
-  require_positive("max_velocity", max_velocity);
-  require_positive("max_acceleration", max_acceleration);
+  // Ranges, not signs: a denormal limit passes "> 0" and gives an infinite duration.
+  require_range("max_velocity", max_velocity, range::kLimit);
+  require_range("max_acceleration", max_acceleration, range::kLimit);
 }
 
 namespace {
@@ -73,10 +75,12 @@ TrapezoidProfile::TrapezoidProfile(const TrapezoidConstraints& constraints,
   constraints.validate();
   const double v_max = constraints.max_velocity;
   const double a_max = constraints.max_acceleration;
-  require_finite("start.position", start.position);
-  require_finite("start.velocity", start.velocity);
-  require_finite("goal.position", goal.position);
-  require_finite("goal.velocity", goal.velocity);
+  // Ranges, not only finiteness: a 1e300 m/s start braked at 1e-6 m/s^2 needs an infinite distance.
+  constexpr Range kState{-range::kLimit.max, range::kLimit.max};
+  require_range("start.position", start.position, range::kCoordinate);
+  require_range("start.velocity", start.velocity, kState);
+  require_range("goal.position", goal.position, range::kCoordinate);
+  require_range("goal.velocity", goal.velocity, kState);
   if (std::abs(goal.velocity) > v_max) {
     goal_.velocity = std::copysign(v_max, goal.velocity);
     goal_velocity_clamped_ = true;

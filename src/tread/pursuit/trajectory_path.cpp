@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/geometry/angle.hpp"
 
 namespace tread {
@@ -14,7 +15,15 @@ Path path_from_trajectory(const Trajectory& trajectory, double spacing) {
   require_positive("spacing", spacing);
   const double length = trajectory.length();
   require_positive("trajectory.length()", length);
-  const auto n = static_cast<std::size_t>(std::ceil(length / spacing)) + 1;
+  // Bounded memory: at most kMaxPathSamples samples (a 1e-12 m spacing would ask for terabytes).
+  constexpr std::size_t kMax = range::kMaxPathSamples;
+  const double count = std::ceil(length / spacing) + 1.0;
+  if (!(count <= static_cast<double>(kMax))) {
+    throw_invalid("spacing", "at least length / " + std::to_string(kMax) + " = " +
+                                 format_number(length / static_cast<double>(kMax)) + " m",
+                  spacing);
+  }
+  const auto n = static_cast<std::size_t>(count);
   PathSamples p;
   for (auto* v : {&p.s, &p.x, &p.y, &p.heading, &p.curvature, &p.dcurvature}) v->resize(n);
   // Direction of travel: a reversed trajectory moves against the robot's heading.

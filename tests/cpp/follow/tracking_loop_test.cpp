@@ -180,7 +180,7 @@ TEST(TrackingLoop, RejectsBadSettingsNamingTheField) {
   FollowerConfig config = robot_config();
   config.battery_voltage = -1.0;
   EXPECT_EQ(tread::testing::message_of([&] { TrackingLoop loop(config, kStart); }),
-            "battery_voltage must be finite and > 0, got -1");
+            "battery_voltage must be finite and in [1, 1000], got -1");
   EXPECT_EQ(tread::testing::message_of([&] { TrackingLoop loop(robot_config(), {std::nan(""), 0, 0}); }),
             "initial_pose.x must be finite, got nan");
   ConstantTracker t({});

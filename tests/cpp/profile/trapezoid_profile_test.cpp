@@ -167,30 +167,30 @@ TEST(TrapezoidProfile, RandomProfilesRespectLimitsAndReachTheGoal) {
 
 TEST(TrapezoidProfile, RejectsBadLimitsWithTheUniformMessage) {
   EXPECT_EQ(message_of([] { make(0.0, 1.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_velocity must be finite and > 0, got 0");
+            "max_velocity must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(message_of([] { make(-1.0, 1.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_velocity must be finite and > 0, got -1");
+            "max_velocity must be finite and in [1e-06, 1e+06], got -1");
   EXPECT_EQ(message_of([] { make(std::nan(""), 1.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_velocity must be finite and > 0, got nan");
+            "max_velocity must be finite and in [1e-06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { make(1.0, std::numeric_limits<double>::infinity(), 0.0, 0.0, 1.0, 0.0); }),
-            "max_acceleration must be finite and > 0, got inf");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got inf");
   EXPECT_EQ(message_of([] { make(1.0, -2.0, 0.0, 0.0, 1.0, 0.0); }),
-            "max_acceleration must be finite and > 0, got -2");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got -2");
   EXPECT_EQ(message_of([] { TrapezoidConstraints{.max_velocity = 1.0, .max_acceleration = 0.0}.validate(); }),
-            "max_acceleration must be finite and > 0, got 0");
+            "max_acceleration must be finite and in [1e-06, 1e+06], got 0");
 }
 
 TEST(TrapezoidProfile, RejectsBadBoundariesWithTheUniformMessage) {
   EXPECT_EQ(message_of([] { make(1.0, 1.0, std::nan(""), 0.0, 1.0, 0.0); }),
-            "start.position must be finite, got nan");
+            "start.position must be finite and in [-1e+06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, std::nan(""), 1.0, 0.0); }),
-            "start.velocity must be finite, got nan");
+            "start.velocity must be finite and in [-1e+06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, std::numeric_limits<double>::infinity(), 1.0, 0.0); }),
-            "start.velocity must be finite, got inf");
+            "start.velocity must be finite and in [-1e+06, 1e+06], got inf");
   EXPECT_EQ(message_of([] { make(1.0, 1.0, 0.0, 0.0, -std::numeric_limits<double>::infinity(), 0.0); }),
-            "goal.position must be finite, got -inf");
+            "goal.position must be finite and in [-1e+06, 1e+06], got -inf");
   EXPECT_EQ(message_of([] { make(2.0, 1.0, 0.0, 0.0, 1.0, std::nan("")); }),
-            "goal.velocity must be finite, got nan");
+            "goal.velocity must be finite and in [-1e+06, 1e+06], got nan");
 }
 
 // Issue 9, part 9: translated from the peers' unit tests. (0, 3) -> (1, 1) at 4 m/s^2 is one
