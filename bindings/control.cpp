@@ -105,7 +105,7 @@ PidConfig make_config(TREAD_PID_CONFIG_PARAMS) {
 
 #define TREAD_PID_CONFIG_DOC \
   "Keyword options (all validated; ValueError names the bad one):\n" \
-  "  output_min, output_max: output range, output_min < output_max (default unbounded).\n" \
+  "  output_min, output_max: output range in [-1e6, 1e6], output_min < output_max (default unbounded).\n" \
   "  anti_windup: AntiWindup or 'none' | 'clamping' (default) | 'back_calculation' | 'unwind'.\n" \
   "  tracking_time: back-calculation Tt in s (default sqrt(Ti*Td), or Ti without D).\n" \
   "  unwind_tolerance: |error| at or under which unwind resets the integral.\n" \
@@ -116,7 +116,8 @@ PidConfig make_config(TREAD_PID_CONFIG_PARAMS) {
   "  derivative_filter_n: alternative filter, Tf = Td/N.\n" \
   "  setpoint_weight_p (b), setpoint_weight_d (c): setpoint weights in [0, 1].\n" \
   "  continuous_period: wrap the error to this period (2*pi for headings, 0: off).\n" \
-  "  max_output_rate: slew limit on the output, units/s."
+  "  max_output_rate: slew limit on the output, units/s.\n" \
+  "The accepted range of each option is in docs/reliability.md (ValueError outside it)."
 
 std::string repr_terms(const PidTerms& t) {
   return "PidTerms(p=" + format_number(t.p) + ", i=" + format_number(t.i) +

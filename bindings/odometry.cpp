@@ -292,7 +292,7 @@ void bind_odometry(nb::module_& m) {
            "max_heading_step"_a = encoder_defaults.max_heading_step,
            "velocity_time_constant"_a = encoder_defaults.velocity_time_constant,
            "acceleration_time_constant"_a = encoder_defaults.acceleration_time_constant,
-           "track_width (m, > 0); pose: tread.Pose2 or (x, y, heading); left/right_distance: the\n"
+           "track_width (m, 0.01 to 10); pose: tread.Pose2 or (x, y, heading); left/right_distance: the\n"
            "wheel readings at pose (m); heading: the IMU reading at pose (rad) if known.")
       .def("update", &EncoderOdometry::update, "left_distance"_a, "right_distance"_a, "dt"_a,
            "heading"_a = nb::none(),

@@ -81,6 +81,27 @@ inline constexpr Range kCoefficient{0.0, 10.0};
 inline constexpr Range kNoise{0.0, 1e3};
 /** A mass-like resistance per side: viscous friction N·s/m, wheel inertia kg·m². */
 inline constexpr Range kResistance{0.0, 1e5};
+/** A controller output bound (output_min, output_max), output units (V, duty, ...). */
+inline constexpr Range kOutput{-1e6, 1e6};
+/**
+ * A size in the quantity's own unit that may be zero: an error tolerance, an unwind tolerance,
+ * the largest integral term (error or output units).
+ */
+inline constexpr Range kMagnitude{0.0, 1e6};
+/** A positive size in the quantity's own unit: an integral zone, a continuous-input period. */
+inline constexpr Range kPositiveMagnitude{1e-6, 1e6};
+/** A setpoint weight (PID b and c), dimensionless. */
+inline constexpr Range kWeight{0.0, 1.0};
+/** The derivative filter ratio N (Tf = Td / N), dimensionless; 5 to 20 is typical. */
+inline constexpr Range kFilterRatio{1e-3, 1e3};
+/** A gain-schedule key (speed, distance, ... in the scheduling variable's unit). */
+inline constexpr Range kScheduleKey{-1e6, 1e6};
+/** A sensor's offset from the tracking centre (tracking wheels), m: within 10 m either way. */
+inline constexpr Range kOffset{-10.0, 10.0};
+/** The smallest spacing of two parallel tracking wheels, m (their offsets must differ by this). */
+inline constexpr double kMinWheelSpacing = 1e-2;
+/** Largest plausible rotation in one odometry tick, rad: a millionth of a radian to a full turn. */
+inline constexpr Range kHeadingStep{1e-6, 6.283185307179586};
 /** Records kept by a telemetry ring: 262144 (43 minutes at 100 Hz, about 150 MB on a host). */
 inline constexpr std::size_t kMaxTelemetryCapacity = std::size_t{1} << 18;
 /**

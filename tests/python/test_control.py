@@ -1,4 +1,5 @@
 import math
+import re
 
 import numpy as np
 import pytest
@@ -148,12 +149,12 @@ def test_replay_with_dt_array_feedforward_and_schedule():
         ({"anti_windup": "sometimes"},
          "anti_windup must be one of none, clamping, back_calculation, unwind, got 'sometimes'"),
         ({"derivative_on": "setpoint"}, "derivative_on must be one of measurement, error, got 'setpoint'"),
-        ({"tracking_time": -1.0}, "tracking_time must be finite and > 0, got -1"),
-        ({"integral_zone": 0.0}, r"integral_zone must be > 0 \(inf for none\), got 0"),
-        ({"derivative_filter_time": -0.1}, "derivative_filter_time must be finite and >= 0, got -0.1"),
+        ({"tracking_time": -1.0}, re.escape("tracking_time must be finite and in [1e-06, 1e+06], got -1")),
+        ({"integral_zone": 0.0}, re.escape("integral_zone must be in [1e-06, 1e+06] or inf (none), got 0")),
+        ({"derivative_filter_time": -0.1}, re.escape("derivative_filter_time must be finite and in [0, 1e+06], got -0.1")),
         ({"setpoint_weight_p": 2.0}, r"setpoint_weight_p must be finite and in \[0, 1\], got 2"),
-        ({"max_output_rate": 0.0}, r"max_output_rate must be > 0 \(inf for none\), got 0"),
-        ({"continuous_period": -6.0}, "continuous_period must be finite and >= 0, got -6"),
+        ({"max_output_rate": 0.0}, re.escape("max_output_rate must be in [1e-06, 1e+06] or inf (no limit), got 0")),
+        ({"continuous_period": -6.0}, re.escape("continuous_period must be in [1e-06, 1e+06] or 0 (not continuous), got -6")),
     ],
 )
 def test_pid_rejects_bad_config_naming_parameter_and_value(kwargs, message):
@@ -268,9 +269,9 @@ def test_exit_conditions_report_the_reason():
 
 
 def test_exit_conditions_reject_bad_settings():
-    with pytest.raises(ValueError, match="tolerance must be finite and >= 0, got -1"):
+    with pytest.raises(ValueError, match=re.escape("tolerance must be finite and in [0, 1e+06], got -1")):
         tread.ErrorExit(-1.0, 0.1)
-    with pytest.raises(ValueError, match="timeout must be finite and > 0, got 0"):
+    with pytest.raises(ValueError, match=re.escape("timeout must be finite and in [1e-06, 1e+06], got 0")):
         tread.TimeoutExit(0.0)
     with pytest.raises(ValueError, match="ExitConditions needs at least one of error, speed or timeout"):
         tread.ExitConditions()

@@ -77,7 +77,7 @@ def test_config_errors_name_the_field():
         "feedforward.kv_linear must be finite and in [0, 1e+06], got -1": dict(
             feedforward=dict(tread.model_feedforward(ROBOT), kv_linear=-1.0)),
         "wheel_pid.kp must be finite and in [0, 1e+06], got nan": dict(wheel_pid=dict(kp=math.nan)),
-        "odometry.max_wheel_step must be > 0 (inf disables the check), got 0": dict(odometry=dict(max_wheel_step=0.0)),
+        "odometry.max_wheel_step must be in [1e-06, 1e+06] or inf (no check), got 0": dict(odometry=dict(max_wheel_step=0.0)),
         "battery_voltage must be finite and in [1, 1000], got 0": dict(battery_voltage=0.0),
         "max_rejected_readings must be >= 1, got 0": dict(max_rejected_readings=0),
     }

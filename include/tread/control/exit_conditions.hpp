@@ -23,9 +23,9 @@ namespace tread {
 class ErrorExit {
  public:
   /**
-   * @param tolerance largest |error| that counts as settled, error units, finite and >= 0.
-   * @param duration how long it must hold, seconds, finite and >= 0 (0: the first tick within).
-   * @throws InvalidArgument "tolerance must be finite and >= 0, got -1" and so on.
+   * @param tolerance largest |error| that counts as settled, error units, in [0, 1e6].
+   * @param duration how long it must hold, seconds, in [0, 1e6] (0: the first tick within).
+   * @throws InvalidArgument "tolerance must be finite and in [0, 1e+06], got -1" and so on.
    */
   ErrorExit(double tolerance, double duration);
   /** One tick. A non-finite error counts as outside. @return whether the condition holds. */
@@ -54,9 +54,9 @@ class ErrorExit {
 class SpeedExit {
  public:
   /**
-   * @param max_speed largest |speed| that counts as stopped, speed units, finite and >= 0.
-   * @param duration seconds, finite and >= 0.
-   * @throws InvalidArgument "max_speed must be finite and >= 0, got -1" and so on.
+   * @param max_speed largest |speed| that counts as stopped, speed units, in [0, 1e6].
+   * @param duration seconds, in [0, 1e6].
+   * @throws InvalidArgument "max_speed must be finite and in [0, 1e+06], got -1" and so on.
    */
   SpeedExit(double max_speed, double duration);
   /** One tick. A non-finite speed counts as moving. @return whether the condition holds. */
@@ -74,7 +74,7 @@ class SpeedExit {
 /** True once a time budget is spent. */
 class TimeoutExit {
  public:
-  /** @param timeout seconds, finite and > 0. @throws InvalidArgument. */
+  /** @param timeout seconds, in [1e-6, 1e6]. @throws InvalidArgument. */
   explicit TimeoutExit(double timeout);
   /** One tick. @return whether the elapsed time has reached the timeout. */
   bool update(double dt) noexcept;

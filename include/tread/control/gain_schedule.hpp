@@ -12,7 +12,7 @@ namespace tread {
 
 /** One row of a gain table: the gains that hold at one value of the scheduling variable. */
 struct GainScheduleEntry {
-  double key = 0.0;  ///< scheduling variable value, caller's units (m/s, m...)
+  double key = 0.0;  ///< scheduling variable value, caller's units (m/s, m...), in [-1e6, 1e6]
   PidGains gains;    ///< the gains at key
   constexpr bool operator==(const GainScheduleEntry&) const = default;
 };
@@ -31,7 +31,7 @@ struct GainScheduleEntry {
 class GainSchedule {
  public:
   /**
-   * @param entries at least one row, keys finite and strictly increasing, gains finite and >= 0.
+   * @param entries at least one row, keys in [-1e6, 1e6] and strictly increasing, gains in [0, 1e6].
    * @throws InvalidArgument "schedule size must be >= 1, got 0",
    *   "schedule[1].key must be finite and > 2 (the previous key), got 1", or a bad gain as
    *   "schedule[1].ki must be finite and >= 0, got -1".

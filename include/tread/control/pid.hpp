@@ -64,39 +64,39 @@ enum class DerivativeOn {
 
 /** Every setting of a Pid except its gains. Defaults give a plain PID with no limits. */
 struct PidConfig {
-  /** Lowest output, output units; -inf for none. Must be < output_max. */
+  /** Lowest output, output units: in [-1e6, 1e6] or -inf for none. Must be < output_max. */
   double output_min = -std::numeric_limits<double>::infinity();
-  /** Highest output, output units; inf for none. */
+  /** Highest output, output units: in [-1e6, 1e6] or inf for none. */
   double output_max = std::numeric_limits<double>::infinity();
   /** Integral anti-windup strategy. */
   AntiWindup anti_windup = AntiWindup::clamping;
   /**
-   * Back-calculation tracking time constant Tt, seconds, > 0. Unset: sqrt(Ti*Td) = sqrt(kd/ki)
+   * Back-calculation tracking time constant Tt, seconds, in [1e-6, 1e6]. Unset: sqrt(Ti*Td) = sqrt(kd/ki)
    * when kd > 0, else Ti = kp/ki (Åström and Hägglund's rule of thumb), evaluated with the gains
    * of the tick. Per tick the correction is min(dt/Tt, 1) * (u_applied - u_unlimited), so a tiny
    * Tt (or kp = 0) moves the integral just enough to bring u back to the limit, never past it.
    */
   std::optional<double> tracking_time{};
-  /** Error magnitude at or under which unwind resets the integral, error units, >= 0. */
+  /** Error magnitude at or under which unwind resets the integral, error units, in [0, 1e6]. */
   double unwind_tolerance = 0.0;
   /**
-   * Integral zone, error units, > 0: while |e| > integral_zone the integral is reset to zero and
+   * Integral zone, error units, in [1e-6, 1e6]: while |e| > integral_zone the integral is reset to zero and
    * does not accumulate, so it only acts near the setpoint. inf (default) turns it off.
    */
   double integral_zone = std::numeric_limits<double>::infinity();
-  /** Largest |I| term, output units, >= 0; inf (default) for none. */
+  /** Largest |I| term, output units, in [0, 1e6]; inf (default) for none. */
   double max_integral = std::numeric_limits<double>::infinity();
   /** Whether D acts on the measurement (no setpoint kick) or on the (weighted) error. */
   DerivativeOn derivative_on = DerivativeOn::measurement;
   /**
-   * Time constant Tf of the first-order low-pass on the D term, seconds, >= 0 (0 = unfiltered).
+   * Time constant Tf of the first-order low-pass on the D term, seconds, in [0, 1e6] (0 = unfiltered).
    * The filtered term obeys Tf dD/dt + D = kd ds/dt, discretized with backward Euler so it is
    * stable for every dt.
    */
   double derivative_filter_time = 0.0;
   /**
-   * Alternative to derivative_filter_time: Tf = Td/N = kd/(kp*N), >= 0 (0 = unused; 5 to 20 is
-   * typical). Only one of the two may be set; needs kp > 0 wherever kd > 0.
+   * Alternative to derivative_filter_time: Tf = Td/N = kd/(kp*N), in [1e-3, 1e3] or 0 (unused; 5 to 20 is
+   * typical). Only one of the two may be set; needs kp >= 1e-6 wherever kd > 0.
    */
   double derivative_filter_n = 0.0;
   /** Setpoint weight b on P, in [0, 1]. Below 1 softens the response to setpoint steps. */
@@ -104,12 +104,12 @@ struct PidConfig {
   /** Setpoint weight c on D when derivative_on == error, in [0, 1]. */
   double setpoint_weight_d = 1.0;
   /**
-   * Period of a continuous (wrapping) input, measurement units, >= 0; 0 (default) = not
+   * Period of a continuous (wrapping) input, measurement units, in [1e-6, 1e6] or 0 (default) = not
    * continuous, 2π for headings in radians. The error and the derivative's differences are
    * wrapped to (-period/2, period/2]. Setpoint weights must be 1 with continuous input.
    */
   double continuous_period = 0.0;
-  /** Largest output change per second, output units / s, > 0; inf (default) for none. */
+  /** Largest output change per second, output units / s, in [1e-6, 1e6]; inf (default) for none. */
   double max_output_rate = std::numeric_limits<double>::infinity();
 };
 

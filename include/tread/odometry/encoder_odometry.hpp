@@ -15,18 +15,18 @@ namespace tread {
  * @endcode
  */
 struct EncoderOdometryConfig {
-  /** Distance between the left and right wheel contact lines, m (finite, > 0). */
+  /** Distance between the left and right wheel contact lines, m, in [0.01, 10]. */
   double track_width = 0.0;
   /**
-   * Largest plausible travel of one wheel in one tick, m (> 0; inf disables the check). A
+   * Largest plausible travel of one wheel in one tick, m (in [1e-6, 1e6]; inf disables the check). A
    * reading that moves further is rejected as OdometryFault::jump.
    */
   double max_wheel_step = 0.5;
-  /** Largest plausible rotation in one tick, rad (> 0; inf disables the check). */
+  /** Largest plausible rotation in one tick, rad (in [1e-6, 2π]; inf disables the check). */
   double max_heading_step = 1.0;
-  /** Time constant of the low-pass filter on the velocity estimates, s (finite, >= 0; 0 = raw). */
+  /** Time constant of the low-pass filter on the velocity estimates, s (in [0, 1e6]; 0 = raw). */
   double velocity_time_constant = 0.02;
-  /** Time constant of the low-pass filter on the acceleration estimates, s (finite, >= 0). */
+  /** Time constant of the low-pass filter on the acceleration estimates, s (in [0, 1e6]). */
   double acceleration_time_constant = 0.05;
 };
 

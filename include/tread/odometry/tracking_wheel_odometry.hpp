@@ -35,22 +35,22 @@ namespace tread {
  * @endcode
  */
 struct TrackingWheelConfig {
-  /** Lateral offset of the (first) parallel wheel, m, left positive (finite). */
+  /** Lateral offset of the (first) parallel wheel, m, left positive, in [-10, 10]. */
   double parallel_offset = 0.0;
   /**
-   * Lateral offset of a second parallel wheel, m, left positive (finite, != parallel_offset);
+   * Lateral offset of a second parallel wheel, m, left positive, in [-10, 10] and at least 0.01 m from parallel_offset;
    * nullopt when there is one parallel wheel and the heading comes from an IMU.
    */
   std::optional<double> second_parallel_offset = std::nullopt;
-  /** Longitudinal offset of the perpendicular wheel, m, forward positive (finite), or nullopt. */
+  /** Longitudinal offset of the perpendicular wheel, m, forward positive, in [-10, 10], or nullopt. */
   std::optional<double> perpendicular_offset = std::nullopt;
-  /** Largest plausible travel of one wheel in one tick, m (> 0; inf disables the check). */
+  /** Largest plausible travel of one wheel in one tick, m (in [1e-6, 1e6]; inf disables the check). */
   double max_wheel_step = 0.5;
-  /** Largest plausible rotation in one tick, rad (> 0; inf disables the check). */
+  /** Largest plausible rotation in one tick, rad (in [1e-6, 2π]; inf disables the check). */
   double max_heading_step = 1.0;
-  /** Time constant of the low-pass filter on the velocity estimates, s (finite, >= 0; 0 = raw). */
+  /** Time constant of the low-pass filter on the velocity estimates, s (in [0, 1e6]; 0 = raw). */
   double velocity_time_constant = 0.02;
-  /** Time constant of the low-pass filter on the acceleration estimates, s (finite, >= 0). */
+  /** Time constant of the low-pass filter on the acceleration estimates, s (in [0, 1e6]). */
   double acceleration_time_constant = 0.05;
 };
 

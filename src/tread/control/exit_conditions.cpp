@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/tick.hpp"
 
 namespace tread {
@@ -13,8 +14,8 @@ constexpr double kTimeSlack = 1e-9;
 }  // namespace
 
 ErrorExit::ErrorExit(double tolerance, double duration) : tolerance_(tolerance), duration_(duration) {
-  require_non_negative("tolerance", tolerance);
-  require_non_negative("duration", duration);
+  require_range("tolerance", tolerance, range::kMagnitude);
+  require_range("duration", duration, range::kTime);
 }
 
 bool ErrorExit::update(double error, double dt) noexcept {
@@ -39,13 +40,13 @@ void ErrorExit::reset() noexcept {
 }
 
 SpeedExit::SpeedExit(double max_speed, double duration)
-    : below_((require_non_negative("max_speed", max_speed), max_speed), duration) {}
+    : below_((require_range("max_speed", max_speed, range::kSpeed), max_speed), duration) {}
 
 bool SpeedExit::update(double speed, double dt) noexcept { return below_.update(speed, dt); }
 
 void SpeedExit::reset() noexcept { below_.reset(); }
 
-TimeoutExit::TimeoutExit(double timeout) : timeout_(timeout) { require_positive("timeout", timeout); }
+TimeoutExit::TimeoutExit(double timeout) : timeout_(timeout) { require_range("timeout", timeout, range::kPositiveTime); }
 
 bool TimeoutExit::update(double dt) noexcept {
   rejected_ = !valid_dt(dt);

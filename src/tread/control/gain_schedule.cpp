@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 
@@ -13,7 +14,7 @@ GainSchedule::GainSchedule(std::vector<GainScheduleEntry> entries) : entries_(st
   if (entries_.empty()) throw_invalid("schedule size", ">= 1", 0.0);
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const std::string name = "schedule[" + std::to_string(i) + "].";
-    require_finite(name + "key", entries_[i].key);
+    require_range(name + "key", entries_[i].key, range::kScheduleKey);
     if (i > 0 && !(entries_[i].key > entries_[i - 1].key)) {
       throw_invalid(name + "key",
                     "finite and > " + format_number(entries_[i - 1].key) + " (the previous key)",

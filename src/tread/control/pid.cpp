@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/tick.hpp"
 
 namespace tread {
@@ -21,16 +23,18 @@ double wrap_to_period(double x, double period) noexcept {
   return wrapped;
 }
 
-void validate_config(const PidConfig& c) {
-  if (std::isnan(c.output_min) || c.output_min == std::numeric_limits<double>::infinity()) {
-    throw_invalid("output_min", "finite or -inf", c.output_min);
-  }
-  if (std::isnan(c.output_max) || c.output_max == -std::numeric_limits<double>::infinity()) {
-    throw_invalid("output_max", "finite or inf", c.output_max);
-  }
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void validate_limits(const PidConfig& c) {
+  require_range_or("output_min", c.output_min, range::kOutput, -kInf, "no limit");
+  require_range_or("output_max", c.output_max, range::kOutput, kInf, "no limit");
   if (!(c.output_max > c.output_min)) {
     throw_invalid("output_max", "> output_min (" + format_number(c.output_min) + ")", c.output_max);
   }
+  require_limit("max_output_rate", c.max_output_rate);
+}
+
+void validate_integral(const PidConfig& c) {
   switch (c.anti_windup) {
     case AntiWindup::none:
     case AntiWindup::clamping:
@@ -40,22 +44,29 @@ void validate_config(const PidConfig& c) {
     default:
       throw_invalid("anti_windup", "a listed AntiWindup mode", static_cast<double>(c.anti_windup));
   }
-  if (c.tracking_time) require_positive("tracking_time", *c.tracking_time);
-  require_non_negative("unwind_tolerance", c.unwind_tolerance);
-  if (!(c.integral_zone > 0.0)) throw_invalid("integral_zone", "> 0 (inf for none)", c.integral_zone);
-  if (!(c.max_integral >= 0.0)) throw_invalid("max_integral", ">= 0 (inf for none)", c.max_integral);
+  if (c.tracking_time) require_range("tracking_time", *c.tracking_time, range::kPositiveTime);
+  require_range("unwind_tolerance", c.unwind_tolerance, range::kMagnitude);
+  require_range_or("integral_zone", c.integral_zone, range::kPositiveMagnitude, kInf, "none");
+  require_range_or("max_integral", c.max_integral, range::kMagnitude, kInf, "none");
+}
+
+void validate_derivative(const PidConfig& c) {
   if (c.derivative_on != DerivativeOn::measurement && c.derivative_on != DerivativeOn::error) {
     throw_invalid("derivative_on", "a listed DerivativeOn value", static_cast<double>(c.derivative_on));
   }
-  require_non_negative("derivative_filter_time", c.derivative_filter_time);
-  require_non_negative("derivative_filter_n", c.derivative_filter_n);
+  require_range("derivative_filter_time", c.derivative_filter_time, range::kTime);
+  require_range_or("derivative_filter_n", c.derivative_filter_n, range::kFilterRatio, 0.0, "unused");
   if (c.derivative_filter_time > 0.0 && c.derivative_filter_n > 0.0) {
     throw_invalid("derivative_filter_n", "0 when derivative_filter_time is set",
                   c.derivative_filter_n);
   }
-  require_in_range("setpoint_weight_p", c.setpoint_weight_p, 0.0, 1.0);
-  require_in_range("setpoint_weight_d", c.setpoint_weight_d, 0.0, 1.0);
-  require_non_negative("continuous_period", c.continuous_period);
+}
+
+void validate_setpoint_handling(const PidConfig& c) {
+  require_range("setpoint_weight_p", c.setpoint_weight_p, range::kWeight);
+  require_range("setpoint_weight_d", c.setpoint_weight_d, range::kWeight);
+  require_range_or("continuous_period", c.continuous_period, range::kPositiveMagnitude, 0.0,
+                   "not continuous");
   if (c.continuous_period > 0.0) {
     if (c.setpoint_weight_p != 1.0) {
       throw_invalid("setpoint_weight_p", "1 when continuous_period is set", c.setpoint_weight_p);
@@ -64,15 +75,22 @@ void validate_config(const PidConfig& c) {
       throw_invalid("setpoint_weight_d", "1 when continuous_period is set", c.setpoint_weight_d);
     }
   }
-  if (!(c.max_output_rate > 0.0)) {
-    throw_invalid("max_output_rate", "> 0 (inf for none)", c.max_output_rate);
-  }
+}
+
+void validate_config(const PidConfig& c) {
+  validate_limits(c);
+  validate_integral(c);
+  validate_derivative(c);
+  validate_setpoint_handling(c);
 }
 
 /** Td = kd/kp is needed for derivative_filter_n; it does not exist without P. */
 void validate_filter_n(const PidConfig& c, const PidGains& g, const std::string& prefix) {
-  if (c.derivative_filter_n > 0.0 && g.kd > 0.0 && !(g.kp > 0.0)) {
-    throw_invalid(prefix + "kp", "> 0 when derivative_filter_n is set and kd > 0", g.kp);
+  // Tf = kd / (kp N) must stay finite: kp is at least the smallest positive gain.
+  if (c.derivative_filter_n > 0.0 && g.kd > 0.0 && !(g.kp >= range::kPositiveGain.min)) {
+    throw_invalid(prefix + "kp",
+                  ">= " + format_number(range::kPositiveGain.min) + " when derivative_filter_n is set and kd > 0",
+                  g.kp);
   }
 }
 

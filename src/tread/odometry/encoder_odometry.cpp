@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 namespace {
@@ -13,7 +14,7 @@ detail::OdometryTuning tuning_of(const EncoderOdometryConfig& config) {
 }
 
 const EncoderOdometryConfig& validated(const EncoderOdometryConfig& config) {
-  require_positive("track_width", config.track_width);
+  require_range("track_width", config.track_width, range::kTrackWidth);
   detail::validate_tuning(tuning_of(config));
   return config;
 }

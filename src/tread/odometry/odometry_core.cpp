@@ -5,16 +5,12 @@
 #include <limits>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/tick.hpp"
 
 namespace tread::detail {
 namespace {
-
-// A limit that may be +inf (the check is off) but not NaN, zero or negative.
-void require_limit(std::string_view parameter, double value) {
-  if (!(value > 0.0)) throw_invalid(parameter, "> 0 (inf disables the check)", value);
-}
 
 // Weight of the new sample in a first-order low-pass with time constant tau over a step of dt:
 // the exact response of dy/dt = (u - y)/tau to an input held for dt (odometry.md, eq. 11).
@@ -34,10 +30,11 @@ std::uint32_t saturating_increment(std::uint32_t n) noexcept {
 }  // namespace
 
 void validate_tuning(const OdometryTuning& tuning) {
-  require_limit("max_wheel_step", tuning.max_wheel_step);
-  require_limit("max_heading_step", tuning.max_heading_step);
-  require_non_negative("velocity_time_constant", tuning.velocity_time_constant);
-  require_non_negative("acceleration_time_constant", tuning.acceleration_time_constant);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  require_range_or("max_wheel_step", tuning.max_wheel_step, range::kLength, kInf, "no check");
+  require_range_or("max_heading_step", tuning.max_heading_step, range::kHeadingStep, kInf, "no check");
+  require_range("velocity_time_constant", tuning.velocity_time_constant, range::kTime);
+  require_range("acceleration_time_constant", tuning.acceleration_time_constant, range::kTime);
 }
 
 void validate_pose(const Pose2& pose) {

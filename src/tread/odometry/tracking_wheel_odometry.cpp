@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 
 namespace tread {
 namespace {
@@ -14,18 +15,22 @@ detail::OdometryTuning tuning_of(const TrackingWheelConfig& config) {
 }
 
 const TrackingWheelConfig& validated(const TrackingWheelConfig& config) {
-  require_finite("parallel_offset", config.parallel_offset);
+  require_range("parallel_offset", config.parallel_offset, range::kOffset);
   if (config.second_parallel_offset) {
     const double second = *config.second_parallel_offset;
-    // Equal offsets leave the rotation unobservable (eq. 3 divides by their difference).
-    if (!std::isfinite(second) || second == config.parallel_offset) {
+    // Equal offsets leave the rotation unobservable (eq. 3 divides by their difference), and
+    // nearly equal ones turn a millimetre of wheel noise into turns of heading.
+    require_range("second_parallel_offset", second, range::kOffset);
+    // The slack lets 0.12 and 0.11 (0.00999... apart in binary) through.
+    if (!(std::abs(second - config.parallel_offset) >= range::kMinWheelSpacing * (1.0 - 1e-9))) {
       throw_invalid("second_parallel_offset",
-                    "finite and != parallel_offset (" + format_number(config.parallel_offset) + ")",
+                    "at least " + format_number(range::kMinWheelSpacing) + " m from parallel_offset (" +
+                        format_number(config.parallel_offset) + ")",
                     second);
     }
   }
   if (config.perpendicular_offset) {
-    require_finite("perpendicular_offset", *config.perpendicular_offset);
+    require_range("perpendicular_offset", *config.perpendicular_offset, range::kOffset);
   }
   detail::validate_tuning(tuning_of(config));
   return config;

@@ -110,12 +110,12 @@ TEST(ExitConditions, UpdateAllocatesNothing) {
 }
 
 TEST(ExitConditions, RejectsBadSettingsWithTheirMessages) {
-  EXPECT_EQ(message_of([] { ErrorExit e(-1.0, 0.1); }), "tolerance must be finite and >= 0, got -1");
+  EXPECT_EQ(message_of([] { ErrorExit e(-1.0, 0.1); }), "tolerance must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(message_of([] { ErrorExit e(0.1, std::nan("")); }),
-            "duration must be finite and >= 0, got nan");
-  EXPECT_EQ(message_of([] { SpeedExit e(-0.5, 0.1); }), "max_speed must be finite and >= 0, got -0.5");
-  EXPECT_EQ(message_of([] { SpeedExit e(0.5, -0.1); }), "duration must be finite and >= 0, got -0.1");
-  EXPECT_EQ(message_of([] { TimeoutExit e(0.0); }), "timeout must be finite and > 0, got 0");
+            "duration must be finite and in [0, 1e+06], got nan");
+  EXPECT_EQ(message_of([] { SpeedExit e(-0.5, 0.1); }), "max_speed must be finite and in [0, 1e+06], got -0.5");
+  EXPECT_EQ(message_of([] { SpeedExit e(0.5, -0.1); }), "duration must be finite and in [0, 1e+06], got -0.1");
+  EXPECT_EQ(message_of([] { TimeoutExit e(0.0); }), "timeout must be finite and in [1e-06, 1e+06], got 0");
   EXPECT_EQ(message_of([] { ExitConditions e(std::nullopt, std::nullopt, std::nullopt); }),
             "ExitConditions needs at least one of error, speed or timeout");
 }

@@ -50,7 +50,7 @@ TEST(GainSchedule, RejectsBadTablesWithTheirMessages) {
   EXPECT_EQ(message_of([] { GainSchedule s({{0.0, {}}, {0.0, {}}}); }),
             "schedule[1].key must be finite and > 0 (the previous key), got 0");
   EXPECT_EQ(message_of([] { GainSchedule s(std::vector<tread::GainScheduleEntry>{{std::nan(""), {}}}); }),
-            "schedule[0].key must be finite, got nan");
+            "schedule[0].key must be finite and in [-1e+06, 1e+06], got nan");
   EXPECT_EQ(message_of([] { GainSchedule s({{0.0, {}}, {1.0, {.ki = -1.0}}}); }),
             "schedule[1].ki must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(message_of([] {

@@ -292,10 +292,11 @@ TEST(PidAntiWindup, ClampingHoldsTheIntegralWhileTheErrorPushesIntoTheLimit) {
 }
 
 TEST(PidAntiWindup, BackCalculationPullsTheIntegralToTheLimit) {
-  // Tt far below dt: one tick moves the integral exactly so that u equals the limit.
+  // Tt far below dt (1e-6 s, the smallest accepted): one tick moves the integral exactly so
+  // that u equals the limit.
   Pid pid({.kp = 1.0, .ki = 1.0}, {.output_min = -1.0, .output_max = 1.0,
                                    .anti_windup = AntiWindup::back_calculation,
-                                   .tracking_time = 1e-9});
+                                   .tracking_time = 1e-6});
   pid.update(3.0, 0.0, 0.01);
   const auto& t = pid.terms();
   EXPECT_DOUBLE_EQ(t.output, 1.0);
@@ -529,36 +530,36 @@ TEST(PidConfig, RejectsEachInvalidSettingWithItsMessage) {
        "output_max must be > output_min (1), got -1"},
       {make({}, {.output_min = 1.0, .output_max = 1.0}),
        "output_max must be > output_min (1), got 1"},
-      {make({}, {.output_min = kNan}), "output_min must be finite or -inf, got nan"},
-      {make({}, {.output_min = kInf}), "output_min must be finite or -inf, got inf"},
-      {make({}, {.output_max = kNan}), "output_max must be finite or inf, got nan"},
-      {make({}, {.output_max = -kInf}), "output_max must be finite or inf, got -inf"},
+      {make({}, {.output_min = kNan}), "output_min must be in [-1e+06, 1e+06] or -inf (no limit), got nan"},
+      {make({}, {.output_min = kInf}), "output_min must be in [-1e+06, 1e+06] or -inf (no limit), got inf"},
+      {make({}, {.output_max = kNan}), "output_max must be in [-1e+06, 1e+06] or inf (no limit), got nan"},
+      {make({}, {.output_max = -kInf}), "output_max must be in [-1e+06, 1e+06] or inf (no limit), got -inf"},
       {make({}, {.anti_windup = static_cast<AntiWindup>(9)}),
        "anti_windup must be a listed AntiWindup mode, got 9"},
-      {make({}, {.tracking_time = 0.0}), "tracking_time must be finite and > 0, got 0"},
-      {make({}, {.unwind_tolerance = -0.1}), "unwind_tolerance must be finite and >= 0, got -0.1"},
-      {make({}, {.integral_zone = 0.0}), "integral_zone must be > 0 (inf for none), got 0"},
-      {make({}, {.integral_zone = kNan}), "integral_zone must be > 0 (inf for none), got nan"},
-      {make({}, {.max_integral = -1.0}), "max_integral must be >= 0 (inf for none), got -1"},
+      {make({}, {.tracking_time = 0.0}), "tracking_time must be finite and in [1e-06, 1e+06], got 0"},
+      {make({}, {.unwind_tolerance = -0.1}), "unwind_tolerance must be finite and in [0, 1e+06], got -0.1"},
+      {make({}, {.integral_zone = 0.0}), "integral_zone must be in [1e-06, 1e+06] or inf (none), got 0"},
+      {make({}, {.integral_zone = kNan}), "integral_zone must be in [1e-06, 1e+06] or inf (none), got nan"},
+      {make({}, {.max_integral = -1.0}), "max_integral must be in [0, 1e+06] or inf (none), got -1"},
       {make({}, {.derivative_on = static_cast<DerivativeOn>(5)}),
        "derivative_on must be a listed DerivativeOn value, got 5"},
       {make({}, {.derivative_filter_time = -0.01}),
-       "derivative_filter_time must be finite and >= 0, got -0.01"},
-      {make({}, {.derivative_filter_n = kNan}), "derivative_filter_n must be finite and >= 0, got nan"},
+       "derivative_filter_time must be finite and in [0, 1e+06], got -0.01"},
+      {make({}, {.derivative_filter_n = kNan}), "derivative_filter_n must be in [0.001, 1000] or 0 (unused), got nan"},
       {make({}, {.derivative_filter_time = 0.01, .derivative_filter_n = 10.0}),
        "derivative_filter_n must be 0 when derivative_filter_time is set, got 10"},
       {make({.kd = 0.1}, {.derivative_filter_n = 10.0}),
-       "kp must be > 0 when derivative_filter_n is set and kd > 0, got 0"},
+       "kp must be >= 1e-06 when derivative_filter_n is set and kd > 0, got 0"},
       {make({}, {.setpoint_weight_p = 1.5}), "setpoint_weight_p must be finite and in [0, 1], got 1.5"},
       {make({}, {.setpoint_weight_d = -0.5}),
        "setpoint_weight_d must be finite and in [0, 1], got -0.5"},
-      {make({}, {.continuous_period = -1.0}), "continuous_period must be finite and >= 0, got -1"},
+      {make({}, {.continuous_period = -1.0}), "continuous_period must be in [1e-06, 1e+06] or 0 (not continuous), got -1"},
       {make({}, {.setpoint_weight_p = 0.5, .continuous_period = 6.0}),
        "setpoint_weight_p must be 1 when continuous_period is set, got 0.5"},
       {make({}, {.derivative_on = DerivativeOn::error, .setpoint_weight_d = 0.5,
                  .continuous_period = 6.0}),
        "setpoint_weight_d must be 1 when continuous_period is set, got 0.5"},
-      {make({}, {.max_output_rate = 0.0}), "max_output_rate must be > 0 (inf for none), got 0"},
+      {make({}, {.max_output_rate = 0.0}), "max_output_rate must be in [1e-06, 1e+06] or inf (no limit), got 0"},
       {[] { Pid pid = Pid::series(SeriesGains{.k = 1.0, .ti = 0.0}); }, "ti must be > 0 (inf for no integral), got 0"},
       {[] { Pid pid = Pid::series(SeriesGains{.k = -1.0}); }, "k must be finite and >= 0, got -1"},
       {[] { Pid pid = Pid::series(SeriesGains{.k = 1.0, .td = kNan}); }, "td must be finite and >= 0, got nan"},
@@ -567,7 +568,7 @@ TEST(PidConfig, RejectsEachInvalidSettingWithItsMessage) {
          Pid pid(tread::GainSchedule({{0.0, {.kp = 1.0, .kd = 0.1}}, {1.0, {.kd = 0.1}}}),
                  {.derivative_filter_n = 5.0});
        },
-       "schedule[1].kp must be > 0 when derivative_filter_n is set and kd > 0, got 0"},
+       "schedule[1].kp must be >= 1e-06 when derivative_filter_n is set and kd > 0, got 0"},
   };
   for (const auto& [call, expected] : cases) EXPECT_EQ(message_of(call), expected);
 }

@@ -150,7 +150,7 @@ TEST(FollowerConfig, RejectsBadFieldsNamingThem) {
   EXPECT_EQ(bad([](FollowerConfig& c) { c.odometry.track_width = 0.3; }),
             "odometry.track_width must be 0 (inherit) or track_width (0.56), got 0.3");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.odometry.max_wheel_step = 0.0; }),
-            "odometry.max_wheel_step must be > 0 (inf disables the check), got 0");
+            "odometry.max_wheel_step must be in [1e-06, 1e+06] or inf (no check), got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.feedforward.kv_linear = -1.0; }),
             "feedforward.kv_linear must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.feedforward.track_width = 0.6; }),
@@ -158,7 +158,7 @@ TEST(FollowerConfig, RejectsBadFieldsNamingThem) {
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid.kp = kNan; }), "wheel_pid.kp must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid.ki = kInf; }), "wheel_pid.ki must be finite and in [0, 1e+06], got inf");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_pid_config.derivative_filter_time = -1.0; }),
-            "wheel_pid_config.derivative_filter_time must be finite and >= 0, got -1");
+            "wheel_pid_config.derivative_filter_time must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.battery_voltage = 0.0; }), "battery_voltage must be finite and in [1, 1000], got 0");
   EXPECT_EQ(bad([](FollowerConfig& c) { c.wheel_velocity_time_constant = kNan; }),
             "wheel_velocity_time_constant must be finite and in [0, 1e+06], got nan");

@@ -36,20 +36,20 @@ EncoderOdometryConfig config(double track_width = 0.3) {
 
 TEST(EncoderOdometryConfig, RejectsEachBadFieldWithItsMessage) {
   auto build = [](EncoderOdometryConfig c) { return [c] { EncoderOdometry odometry(c); }; };
-  EXPECT_EQ(message_of(build({.track_width = 0.0})), "track_width must be finite and > 0, got 0");
-  EXPECT_EQ(message_of(build({.track_width = -0.3})), "track_width must be finite and > 0, got -0.3");
-  EXPECT_EQ(message_of(build({.track_width = kNan})), "track_width must be finite and > 0, got nan");
-  EXPECT_EQ(message_of(build({.track_width = kInf})), "track_width must be finite and > 0, got inf");
+  EXPECT_EQ(message_of(build({.track_width = 0.0})), "track_width must be finite and in [0.01, 10], got 0");
+  EXPECT_EQ(message_of(build({.track_width = -0.3})), "track_width must be finite and in [0.01, 10], got -0.3");
+  EXPECT_EQ(message_of(build({.track_width = kNan})), "track_width must be finite and in [0.01, 10], got nan");
+  EXPECT_EQ(message_of(build({.track_width = kInf})), "track_width must be finite and in [0.01, 10], got inf");
   EXPECT_EQ(message_of(build({.track_width = 0.3, .max_wheel_step = -1.0})),
-            "max_wheel_step must be > 0 (inf disables the check), got -1");
+            "max_wheel_step must be in [1e-06, 1e+06] or inf (no check), got -1");
   EXPECT_EQ(message_of(build({.track_width = 0.3, .max_wheel_step = kNan})),
-            "max_wheel_step must be > 0 (inf disables the check), got nan");
+            "max_wheel_step must be in [1e-06, 1e+06] or inf (no check), got nan");
   EXPECT_EQ(message_of(build({.track_width = 0.3, .max_heading_step = 0.0})),
-            "max_heading_step must be > 0 (inf disables the check), got 0");
+            "max_heading_step must be in [1e-06, 6.283185307179586] or inf (no check), got 0");
   EXPECT_EQ(message_of(build({.track_width = 0.3, .velocity_time_constant = kNan})),
-            "velocity_time_constant must be finite and >= 0, got nan");
+            "velocity_time_constant must be finite and in [0, 1e+06], got nan");
   EXPECT_EQ(message_of(build({.track_width = 0.3, .acceleration_time_constant = -0.01})),
-            "acceleration_time_constant must be finite and >= 0, got -0.01");
+            "acceleration_time_constant must be finite and in [0, 1e+06], got -0.01");
 }
 
 TEST(EncoderOdometryConfig, InfiniteLimitsDisableTheChecks) {

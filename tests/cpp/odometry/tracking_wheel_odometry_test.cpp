@@ -97,21 +97,21 @@ TEST(TrackingWheelConfig, RejectsEachBadFieldWithItsMessage) {
   auto build = [](TrackingWheelConfig c) { return [c] { TrackingWheelOdometry odometry(c); }; };
   TrackingWheelConfig c;
   c.parallel_offset = kNan;
-  EXPECT_EQ(message_of(build(c)), "parallel_offset must be finite, got nan");
+  EXPECT_EQ(message_of(build(c)), "parallel_offset must be finite and in [-10, 10], got nan");
   c = {.parallel_offset = 0.1, .second_parallel_offset = 0.1};
-  EXPECT_EQ(message_of(build(c)), "second_parallel_offset must be finite and != parallel_offset (0.1), got 0.1");
+  EXPECT_EQ(message_of(build(c)), "second_parallel_offset must be at least 0.01 m from parallel_offset (0.1), got 0.1");
   c = {.parallel_offset = 0.1, .second_parallel_offset = kInf};
-  EXPECT_EQ(message_of(build(c)), "second_parallel_offset must be finite and != parallel_offset (0.1), got inf");
+  EXPECT_EQ(message_of(build(c)), "second_parallel_offset must be finite and in [-10, 10], got inf");
   c = {.perpendicular_offset = -kInf};
-  EXPECT_EQ(message_of(build(c)), "perpendicular_offset must be finite, got -inf");
+  EXPECT_EQ(message_of(build(c)), "perpendicular_offset must be finite and in [-10, 10], got -inf");
   c = {.max_wheel_step = 0.0};
-  EXPECT_EQ(message_of(build(c)), "max_wheel_step must be > 0 (inf disables the check), got 0");
+  EXPECT_EQ(message_of(build(c)), "max_wheel_step must be in [1e-06, 1e+06] or inf (no check), got 0");
   c = {.max_heading_step = kNan};
-  EXPECT_EQ(message_of(build(c)), "max_heading_step must be > 0 (inf disables the check), got nan");
+  EXPECT_EQ(message_of(build(c)), "max_heading_step must be in [1e-06, 6.283185307179586] or inf (no check), got nan");
   c = {.velocity_time_constant = -0.5};
-  EXPECT_EQ(message_of(build(c)), "velocity_time_constant must be finite and >= 0, got -0.5");
+  EXPECT_EQ(message_of(build(c)), "velocity_time_constant must be finite and in [0, 1e+06], got -0.5");
   c = {.acceleration_time_constant = kInf};
-  EXPECT_EQ(message_of(build(c)), "acceleration_time_constant must be finite and >= 0, got inf");
+  EXPECT_EQ(message_of(build(c)), "acceleration_time_constant must be finite and in [0, 1e+06], got inf");
 }
 
 TEST(TrackingWheelConfig, RejectsNonFiniteStartPoseAndReadings) {
