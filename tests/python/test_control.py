@@ -280,7 +280,7 @@ def test_exit_conditions_reject_bad_settings():
 def test_slew_rate_limiter():
     ramp = tread.SlewRateLimiter(24.0)
     assert ramp.update(12.0, 0.01) == pytest.approx(0.24)
-    with pytest.raises(ValueError, match="max_rate must be > 0, got 0"):
+    with pytest.raises(ValueError, match=re.escape("max_rate must be in [1e-06, 1e+06] or inf (no limit), got 0")):
         tread.SlewRateLimiter(0.0)
 
 

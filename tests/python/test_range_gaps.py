@@ -39,6 +39,12 @@ def test_pid_options_at_the_ends_of_their_ranges_are_accepted():
     assert math.isfinite(pid.update(1e9, -1e9, 1.0))
 
 
+def test_slew_rate_limiter_rate_out_of_range():
+    with pytest.raises(ValueError) as error:
+        tread.SlewRateLimiter(DENORMAL)
+    assert str(error.value) == "max_rate must be in [1e-06, 1e+06] or inf (no limit), got 5e-324"
+
+
 def test_gain_schedule_keys_out_of_range():
     with pytest.raises(ValueError) as error:
         tread.GainSchedule([(-1e300, tread.PidGains(kp=1.0)), (0.0, tread.PidGains(kp=2.0))])

@@ -13,9 +13,9 @@ namespace tread {
 class SlewRateLimiter {
  public:
   /**
-   * @param max_rate largest change per second, units/s, > 0 (inf allowed: no limit).
+   * @param max_rate largest change per second, units/s, in [1e-6, 1e6] or inf (no limit).
    * @param initial_value the starting value, finite.
-   * @throws InvalidArgument "max_rate must be > 0, got 0", "initial_value must be finite, got nan".
+   * @throws InvalidArgument "max_rate must be in [1e-06, 1e+06] or inf (no limit), got 0", "initial_value must be finite, got nan".
    */
   explicit SlewRateLimiter(double max_rate, double initial_value = 0.0);
   /**

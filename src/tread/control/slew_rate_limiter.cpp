@@ -4,13 +4,14 @@
 #include <cmath>
 
 #include "tread/error.hpp"
+#include "tread/ranges.hpp"
 #include "tread/tick.hpp"
 
 namespace tread {
 
 SlewRateLimiter::SlewRateLimiter(double max_rate, double initial_value)
     : max_rate_(max_rate), value_(initial_value) {
-  if (!(max_rate > 0.0)) throw_invalid("max_rate", "> 0", max_rate);
+  require_limit("max_rate", max_rate);
   require_finite("initial_value", initial_value);
 }
 

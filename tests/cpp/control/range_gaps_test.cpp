@@ -12,6 +12,7 @@
 #include "tread/control/exit_conditions.hpp"
 #include "tread/control/gain_schedule.hpp"
 #include "tread/control/pid.hpp"
+#include "tread/control/slew_rate_limiter.hpp"
 #include "tread/odometry/encoder_odometry.hpp"
 #include "tread/odometry/tracking_wheel_odometry.hpp"
 #include "tread/ranges.hpp"
@@ -81,6 +82,14 @@ TEST(RangeGapsPid, SetpointHandlingHasAPhysicalRange) {
             "continuous_period must be in [1e-06, 1e+06] or 0 (not continuous), got 1e+300");
   EXPECT_EQ(pid_message({.continuous_period = -1.0}),
             "continuous_period must be in [1e-06, 1e+06] or 0 (not continuous), got -1");
+}
+
+TEST(RangeGapsPid, SlewRateLimiterRateHasAPhysicalRange) {
+  EXPECT_EQ(message_of([] { SlewRateLimiter r(kDenormal); }),
+            "max_rate must be in [1e-06, 1e+06] or inf (no limit), got 5e-324");
+  EXPECT_EQ(message_of([] { SlewRateLimiter r(1e300); }),
+            "max_rate must be in [1e-06, 1e+06] or inf (no limit), got 1e+300");
+  EXPECT_EQ(message_of([] { SlewRateLimiter r(kInf); }), "no exception");
 }
 
 TEST(RangeGapsPid, GainScheduleKeysHaveAPhysicalRange) {
@@ -244,6 +253,24 @@ TEST(RangeGapsProperty, PidTicksStayFiniteAndUnfaultedOverTheAcceptedRanges) {
   }
   // Every tick was in range, so none needed the overflow guard either.
   EXPECT_EQ(faulted, 0);
+}
+
+TEST(RangeGapsProperty, SlewRateLimiterTicksStayFiniteOverTheAcceptedRange) {
+  Sampler s(3);
+  for (int n = 0; n < kConfigs; ++n) {
+    SlewRateLimiter ramp(s.in_or(range::kLimit, kInf), s.reading());
+    for (int t = 0; t < kTicks; ++t) {
+      const double before = ramp.value();
+      const double dt = s.dt();
+      const double out = ramp.update(s.reading(), dt);
+      ASSERT_TRUE(std::isfinite(out)) << "config " << n << " tick " << t;
+      if (!std::isinf(ramp.max_rate())) {
+        // The difference of two values near 1e9 is known to their last bits only.
+        const double rounding = 4e-16 * std::max(std::abs(before), std::abs(out));
+        ASSERT_LE(std::abs(out - before), ramp.max_rate() * dt * (1 + 1e-12) + rounding);
+      }
+    }
+  }
 }
 
 void expect_finite(const OdometryOutput& o, int n, int t) {

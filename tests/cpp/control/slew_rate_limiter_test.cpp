@@ -40,8 +40,8 @@ TEST(SlewRateLimiter, InfiniteRateDoesNotLimit) {
 }
 
 TEST(SlewRateLimiter, RejectsBadSettingsWithTheirMessages) {
-  EXPECT_EQ(message_of([] { SlewRateLimiter r(0.0); }), "max_rate must be > 0, got 0");
-  EXPECT_EQ(message_of([] { SlewRateLimiter r(std::nan("")); }), "max_rate must be > 0, got nan");
+  EXPECT_EQ(message_of([] { SlewRateLimiter r(0.0); }), "max_rate must be in [1e-06, 1e+06] or inf (no limit), got 0");
+  EXPECT_EQ(message_of([] { SlewRateLimiter r(std::nan("")); }), "max_rate must be in [1e-06, 1e+06] or inf (no limit), got nan");
   EXPECT_EQ(message_of([] { SlewRateLimiter r(1.0, std::nan("")); }),
             "initial_value must be finite, got nan");
 }
