@@ -190,12 +190,7 @@ class Follower {
   WheelDrive wheels_;
   TelemetryBuffer telemetry_;
   TelemetryRecord last_;
-  double last_left_ = 0.0;    // m, last accepted encoder readings
-  double last_right_ = 0.0;
-  double left_speed_ = 0.0;   // m/s, filtered wheel speeds from the encoders
-  double right_speed_ = 0.0;
-  double pending_dt_ = 0.0;   // s of rejected ticks since the last good reading
-  double max_speed_reading_ = 0.0;  // m/s, max_wheel_speed_reading resolved
+  WheelSensing sensing_;  // each wheel's measured speed
 };
 
 }  // namespace tread

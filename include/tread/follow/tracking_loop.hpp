@@ -97,11 +97,7 @@ class TrackingLoop {
   WheelDrive wheels_;
   TrackingRecord last_;
   double time_ = 0.0;
-  double last_left_ = 0.0;   // m, last accepted encoder readings
-  double last_right_ = 0.0;
-  double left_speed_ = 0.0;  // m/s, filtered wheel speeds from the encoders
-  double right_speed_ = 0.0;
-  double pending_dt_ = 0.0;  // s of rejected ticks since the last good reading
+  WheelSensing sensing_;     // each wheel's measured speed
   double last_v_ = 0.0;      // the last command, for trackers without an acceleration feedforward
   double last_omega_ = 0.0;
 };

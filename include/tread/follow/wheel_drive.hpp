@@ -1,9 +1,12 @@
 #pragma once
 /**
  * @file
- * WheelDrive: the wheel stage shared by Follower and TrackingLoop: each wheel's velocity Pid on
- * top of the motor feedforward, and the battery clamp (never a NaN to a motor).
+ * The wheel stages shared by Follower and TrackingLoop: WheelSensing (each wheel's measured
+ * speed) and WheelDrive (each wheel's velocity Pid on top of the motor feedforward, and the
+ * battery clamp: never a NaN to a motor).
  */
+#include <optional>
+
 #include "tread/control/feedforward.hpp"
 #include "tread/control/pid.hpp"
 
@@ -48,6 +51,45 @@ class WheelDrive {
   Pid left_pid_;
   Pid right_pid_;
   double battery_voltage_;
+};
+
+/** The measured wheel speeds of one tick. */
+struct MeasuredWheelSpeeds {
+  double left = 0.0;   ///< m/s
+  double right = 0.0;  ///< m/s
+  bool reading_rejected = false;  ///< a wheel-speed reading was not finite or too fast: the encoders' speed was used
+};
+
+/**
+ * Each wheel's measured speed: the encoders' speed, low-pass filtered over the time since the last
+ * accepted reading, or a smart motor's own speed reading when it is plausible (finite and at most
+ * max_speed_reading). update() is noexcept and allocates nothing.
+ */
+class WheelSensing {
+ public:
+  /**
+   * @param left_distance, right_distance m, the encoders' first readings.
+   * @param time_constant s, the encoder-speed filter's (validated by the caller, >= 0).
+   * @param max_speed_reading m/s, the largest plausible wheel-speed reading (> 0).
+   */
+  WheelSensing(double left_distance, double right_distance, double time_constant,
+               double max_speed_reading) noexcept;
+
+  /**
+   * One tick. @param accepted the odometry accepted this tick's encoder readings.
+   * @param good_dt dt is within tick.hpp's range (a rejected tick adds nothing to the span).
+   */
+  MeasuredWheelSpeeds update(double left_distance, double right_distance, std::optional<double> left_velocity,
+                     std::optional<double> right_velocity, bool accepted, bool good_dt, double dt) noexcept;
+
+ private:
+  double last_left_;         // m, last accepted encoder readings
+  double last_right_;
+  double left_speed_ = 0.0;  // m/s, filtered wheel speeds from the encoders
+  double right_speed_ = 0.0;
+  double pending_dt_ = 0.0;  // s of rejected ticks since the last good reading
+  double time_constant_;
+  double max_speed_reading_;
 };
 
 }  // namespace tread

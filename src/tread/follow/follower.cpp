@@ -129,9 +129,8 @@ Follower::Follower(Path path, Trajectory trajectory, const FollowerConfig& confi
                 initial_readings.right_distance, initial_readings.heading),
       wheels_(config_.feedforward, config_.wheel_pid, config_.wheel_pid_config, config_.battery_voltage),
       telemetry_(config_.telemetry_capacity),
-      last_left_(initial_readings.left_distance),
-      last_right_(initial_readings.right_distance),
-      max_speed_reading_(speed_reading_limit(config_)) {
+      sensing_(initial_readings.left_distance, initial_readings.right_distance,
+               config_.wheel_velocity_time_constant, speed_reading_limit(config_)) {
   last_.odometry = odometry_.output();
   last_.pursuit = pursuit_.output();
   last_.left_distance = initial_readings.left_distance;
@@ -150,27 +149,11 @@ const TelemetryRecord& Follower::update(const FollowerReadings& readings, double
 
   rec.odometry = odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
   const bool good_dt = valid_dt(dt);
-  if (rec.odometry.accepted()) {
-    // Wheel speeds from the encoders (filtered), over the time since the last good reading.
-    const double span = pending_dt_ + dt;
-    const double alpha = span / (config_.wheel_velocity_time_constant + span);
-    left_speed_ += alpha * ((readings.left_distance - last_left_) / span - left_speed_);
-    right_speed_ += alpha * ((readings.right_distance - last_right_) / span - right_speed_);
-    last_left_ = readings.left_distance;
-    last_right_ = readings.right_distance;
-    pending_dt_ = 0.0;
-  } else if (good_dt) {
-    pending_dt_ += dt;
-  }
-  // A smart motor's speed is used when it is plausible; else the encoders' speed, flagged.
-  const auto wheel_speed = [&](std::optional<double> reading, double from_encoders) noexcept {
-    if (!reading) return from_encoders;
-    if (std::abs(*reading) <= max_speed_reading_) return *reading;  // false for NaN
-    rec.wheel_velocity_rejected = true;
-    return from_encoders;
-  };
-  rec.left_measured_velocity = wheel_speed(readings.left_velocity, left_speed_);
-  rec.right_measured_velocity = wheel_speed(readings.right_velocity, right_speed_);
+  const MeasuredWheelSpeeds speeds = sensing_.update(readings.left_distance, readings.right_distance, readings.left_velocity,
+                                             readings.right_velocity, rec.odometry.accepted(), good_dt, dt);
+  rec.left_measured_velocity = speeds.left;
+  rec.right_measured_velocity = speeds.right;
+  rec.wheel_velocity_rejected = speeds.reading_rejected;
   if (rec.odometry.consecutive_rejections > config_.max_rejected_readings) {
     pursuit_.stop(PursuitFault::sensor_lost);
   }

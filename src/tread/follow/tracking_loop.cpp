@@ -37,8 +37,8 @@ TrackingLoop::TrackingLoop(const FollowerConfig& config, const Pose2& initial_po
                 initial_readings.heading),
       kinematics_(config_.track_width),
       wheels_(config_.feedforward, config_.wheel_pid, config_.wheel_pid_config, config_.battery_voltage),
-      last_left_(initial_readings.left_distance),
-      last_right_(initial_readings.right_distance) {
+      sensing_(initial_readings.left_distance, initial_readings.right_distance,
+               config_.wheel_velocity_time_constant, config_.max_wheel_speed_reading) {
   last_.odometry = odometry_.output();
 }
 
@@ -49,27 +49,11 @@ const TrackingRecord& TrackingLoop::update(ChassisTracker& tracker, const Follow
   rec.time = time_;
   rec.odometry = odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
   const bool good_dt = valid_dt(dt);
-  if (rec.odometry.accepted()) {
-    // Wheel speeds from the encoders (filtered), over the time since the last good reading.
-    const double span = pending_dt_ + dt;
-    const double alpha = span / (config_.wheel_velocity_time_constant + span);
-    left_speed_ += alpha * ((readings.left_distance - last_left_) / span - left_speed_);
-    right_speed_ += alpha * ((readings.right_distance - last_right_) / span - right_speed_);
-    last_left_ = readings.left_distance;
-    last_right_ = readings.right_distance;
-    pending_dt_ = 0.0;
-  } else if (good_dt) {
-    pending_dt_ += dt;
-  }
-  // A smart motor's speed is used when it is plausible; else the encoders' speed, flagged.
-  const auto wheel_speed = [&](std::optional<double> reading, double from_encoders) noexcept {
-    if (!reading) return from_encoders;
-    if (std::abs(*reading) <= config_.max_wheel_speed_reading) return *reading;  // false for NaN
-    rec.wheel_velocity_rejected = true;
-    return from_encoders;
-  };
-  rec.left_measured_velocity = wheel_speed(readings.left_velocity, left_speed_);
-  rec.right_measured_velocity = wheel_speed(readings.right_velocity, right_speed_);
+  const MeasuredWheelSpeeds speeds = sensing_.update(readings.left_distance, readings.right_distance, readings.left_velocity,
+                                             readings.right_velocity, rec.odometry.accepted(), good_dt, dt);
+  rec.left_measured_velocity = speeds.left;
+  rec.right_measured_velocity = speeds.right;
+  rec.wheel_velocity_rejected = speeds.reading_rejected;
   rec.sensor_lost = last_.sensor_lost || rec.odometry.consecutive_rejections > config_.max_rejected_readings;
   if (!good_dt) {  // nothing to integrate over: hold the last command
     rec.left_voltage = last_.left_voltage;

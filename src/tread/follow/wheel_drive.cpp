@@ -38,4 +38,39 @@ WheelDriveOutput WheelDrive::stop() noexcept {
   return {};
 }
 
+WheelSensing::WheelSensing(double left_distance, double right_distance, double time_constant,
+                           double max_speed_reading) noexcept
+    : last_left_(left_distance),
+      last_right_(right_distance),
+      time_constant_(time_constant),
+      max_speed_reading_(max_speed_reading) {}
+
+MeasuredWheelSpeeds WheelSensing::update(double left_distance, double right_distance, std::optional<double> left_velocity,
+                                 std::optional<double> right_velocity, bool accepted, bool good_dt,
+                                 double dt) noexcept {
+  if (accepted) {
+    // Wheel speeds from the encoders (filtered), over the time since the last good reading.
+    const double span = pending_dt_ + dt;
+    const double alpha = span / (time_constant_ + span);
+    left_speed_ += alpha * ((left_distance - last_left_) / span - left_speed_);
+    right_speed_ += alpha * ((right_distance - last_right_) / span - right_speed_);
+    last_left_ = left_distance;
+    last_right_ = right_distance;
+    pending_dt_ = 0.0;
+  } else if (good_dt) {
+    pending_dt_ += dt;
+  }
+  // A smart motor's speed is used when it is plausible; else the encoders' speed, flagged.
+  MeasuredWheelSpeeds out;
+  const auto pick = [&](std::optional<double> reading, double from_encoders) noexcept {
+    if (!reading) return from_encoders;
+    if (std::abs(*reading) <= max_speed_reading_) return *reading;  // false for NaN
+    out.reading_rejected = true;
+    return from_encoders;
+  };
+  out.left = pick(left_velocity, left_speed_);
+  out.right = pick(right_velocity, right_speed_);
+  return out;
+}
+
 }  // namespace tread
