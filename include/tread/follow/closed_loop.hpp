@@ -53,4 +53,13 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
  */
 std::size_t closed_loop_ticks(double dt, double max_time, const ClosedLoopOptions& options);
 
+/**
+ * Whether a closed-loop run whose controller is done may stop now: counts the time since done in
+ * done_for (s) and is true once the wheels are at rest (options.rest_speed, m/s at the wheel's
+ * radius, m) or options.settle_after_done has passed; shared by run_closed_loop and
+ * run_tracking_loop.
+ */
+bool settled_after_done(const DrivetrainState& state, double wheel_radius, double dt, const ClosedLoopOptions& options,
+                        double& done_for) noexcept;
+
 }  // namespace tread

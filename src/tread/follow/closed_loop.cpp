@@ -26,6 +26,14 @@ FollowerReadings to_readings(const SensorReadings& s, const ClosedLoopOptions& o
 
 }  // namespace
 
+bool settled_after_done(const DrivetrainState& state, double wheel_radius, double dt, const ClosedLoopOptions& options,
+                        double& done_for) noexcept {
+  done_for += dt;
+  const double wheel_speed = wheel_radius * std::max(std::abs(state.left_wheel_angular_velocity),
+                                                     std::abs(state.right_wheel_angular_velocity));
+  return wheel_speed <= options.rest_speed || done_for >= options.settle_after_done;
+}
+
 std::size_t closed_loop_ticks(double dt, double max_time, const ClosedLoopOptions& options) {
   // Every tick of a dt outside tick.hpp's range would be rejected; a tiny one would also ask for
   // an absurd number of ticks.
@@ -66,12 +74,7 @@ std::vector<ClosedLoopSample> run_closed_loop(Follower& follower, DrivetrainSim&
     sample.truth = step.state;
     sample.true_cross_track_error = truth_error.update(step.state.pose.translation());
     out.push_back(sample);
-    if (follower.done()) {
-      done_for += dt;
-      const double wheel_speed = radius * std::max(std::abs(step.state.left_wheel_angular_velocity),
-                                                   std::abs(step.state.right_wheel_angular_velocity));
-      if (wheel_speed <= options.rest_speed || done_for >= options.settle_after_done) break;
-    }
+    if (follower.done() && settled_after_done(step.state, radius, dt, options, done_for)) break;
   }
   return out;
 }

@@ -135,12 +135,7 @@ std::vector<TrackingSample> run_tracking_loop(ChassisTracker& tracker, const Pat
     sample.truth = step.state;
     sample.true_cross_track_error = truth_error.update(step.state.pose.translation());
     out.push_back(sample);
-    if (loop.done()) {
-      done_for += dt;
-      const double wheel_speed = radius * std::max(std::abs(step.state.left_wheel_angular_velocity),
-                                                   std::abs(step.state.right_wheel_angular_velocity));
-      if (wheel_speed <= options.rest_speed || done_for >= options.settle_after_done) break;
-    }
+    if (loop.done() && settled_after_done(step.state, radius, dt, options, done_for)) break;
   }
   return out;
 }
