@@ -83,8 +83,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   std::optional<Trajectory> trajectory;
   if (!fuzz::plans([&] { trajectory = Trajectory::generate(*path, c); })) return 0;
-  bool finite = fuzz::all_finite({c.max_velocity, c.max_acceleration, c.track_width, c.start_velocity,
-                                  c.end_velocity, c.deceleration()});
+  // max_velocity may be infinite (documented: no speed limit where other limits bound the speed).
+  bool finite = fuzz::all_finite({c.max_acceleration, c.track_width, c.start_velocity, c.end_velocity,
+                                  c.deceleration()}) &&
+                !std::isnan(c.max_velocity);
   for (const auto& z : c.velocity_zones) finite = finite && fuzz::all_finite({z.start_distance, z.end_distance, z.max_velocity});
   if (!finite) fuzz::fail("generate accepted a non-finite constraint");
   fuzz::require_finite(trajectory->duration(), "trajectory duration");

@@ -37,20 +37,18 @@ CubicBezierChain CubicBezierChain::from_waypoints(const std::vector<BezierWaypoi
   for (std::size_t k = 0; k < n; ++k) {
     const BezierWaypoint& w = waypoints[k];
     path_detail::require_finite_point(w.anchor, k, "anchor.x", "anchor.y");
-    if (k > 0) {
-      if (!w.prev_control) {
-        throw_invalid_message("prev_control must be given except on the first waypoint, got none (waypoint " +
-                              std::to_string(k) + ")");
-      }
-      path_detail::require_finite_point(*w.prev_control, k, "prev_control.x", "prev_control.y");
+    if (k > 0 && !w.prev_control) {
+      throw_invalid_message("prev_control must be given except on the first waypoint, got none (waypoint " +
+                            std::to_string(k) + ")");
     }
-    if (k + 1 < n) {
-      if (!w.next_control) {
-        throw_invalid_message("next_control must be given except on the last waypoint, got none (waypoint " +
-                              std::to_string(k) + ")");
-      }
-      path_detail::require_finite_point(*w.next_control, k, "next_control.x", "next_control.y");
+    if (k + 1 < n && !w.next_control) {
+      throw_invalid_message("next_control must be given except on the last waypoint, got none (waypoint " +
+                            std::to_string(k) + ")");
     }
+    // A control that is given is checked even where the chain does not use it (the first
+    // waypoint's prev_control, the last one's next_control): bad input is never accepted silently.
+    if (w.prev_control) path_detail::require_finite_point(*w.prev_control, k, "prev_control.x", "prev_control.y");
+    if (w.next_control) path_detail::require_finite_point(*w.next_control, k, "next_control.x", "next_control.y");
   }
   std::vector<std::array<Vec2, 4>> segments;
   for (std::size_t k = 0; k + 1 < n; ++k) {

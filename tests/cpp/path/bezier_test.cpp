@@ -166,6 +166,16 @@ TEST(CubicBezier, RejectsBadInputWithTheAnchorIndex) {
               Path::bezier(std::vector<BezierWaypoint>{{{0.0, 0.0}, std::nullopt, Vec2{0.5, 0.0}}, {{1.0, INFINITY}, Vec2{0.5, 0.0}, std::nullopt}});
             }),
             "anchor.y must be finite and in [-1e+06, 1e+06], got inf (waypoint 1)");
+  // A control the chain does not use (the first prev, the last next) is still checked when given
+  // (fuzz finding: it was accepted silently).
+  EXPECT_EQ(message_of([] {
+              Path::bezier(std::vector<BezierWaypoint>{{{0.0, 0.0}, Vec2{INFINITY, 0.0}, Vec2{0.5, 0.0}}, {{1.0, 0.0}, Vec2{0.5, 0.0}, std::nullopt}});
+            }),
+            "prev_control.x must be finite and in [-1e+06, 1e+06], got inf (waypoint 0)");
+  EXPECT_EQ(message_of([] {
+              Path::bezier(std::vector<BezierWaypoint>{{{0.0, 0.0}, std::nullopt, Vec2{0.5, 0.0}}, {{1.0, 0.0}, Vec2{0.5, 0.0}, Vec2{NAN, 0.0}}});
+            }),
+            "next_control.x must be finite and in [-1e+06, 1e+06], got nan (waypoint 1)");
   // A reversal: both controls of the middle anchor at the same point (PathPlanner isReversal).
   EXPECT_EQ(message_of([] {
               Path::bezier(std::vector<Vec2>{{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}, {2.0, 0.0}, {1.0, 0.5}, {0.0, 0.5}});
