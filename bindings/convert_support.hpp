@@ -65,8 +65,11 @@ inline bool to_bool(nanobind::handle value, std::string_view field) {
   return value.ptr() == Py_True;
 }
 
-/** An integer (int, numpy integer; not bool, not float) in [lo, hi]; ValueError outside. */
-inline long long to_integer(nanobind::handle value, std::string_view field, long long lo, long long hi) {
+/**
+ * The value of an integer (int, numpy integer; not bool, not float) as a long long; TypeError
+ * naming field for anything else. overflow is set when it does not fit.
+ */
+inline long long integer_value(nanobind::handle value, std::string_view field, bool& overflow) {
   PyObject* o = value.ptr();
   if (PyBool_Check(o) || !PyIndex_Check(o)) throw_type(field, "an integer", value);
   PyObject* index = PyNumber_Index(o);
@@ -74,11 +77,19 @@ inline long long to_integer(nanobind::handle value, std::string_view field, long
     PyErr_Clear();
     throw_type(field, "an integer", value);
   }
-  int overflow = 0;
-  const long long x = PyLong_AsLongLongAndOverflow(index, &overflow);
+  int too_large = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(index, &too_large);
   Py_DECREF(index);
   PyErr_Clear();
-  if (overflow != 0 || x < lo || x > hi) {
+  overflow = too_large != 0;
+  return x;
+}
+
+/** An integer (int, numpy integer; not bool, not float) in [lo, hi]; ValueError outside. */
+inline long long to_integer(nanobind::handle value, std::string_view field, long long lo, long long hi) {
+  bool overflow = false;
+  const long long x = integer_value(value, field, overflow);
+  if (overflow || x < lo || x > hi) {
     throw_invalid_message(std::string(field) + " must be an integer in [" + std::to_string(lo) + ", " +
                           std::to_string(hi) + "], got " + short_repr(value));
   }
@@ -98,20 +109,11 @@ T to_count(nanobind::handle value, std::string_view field, T lo = 0,
  * @throws ValueError "segment must be in [0, 2], got 3" (or "... has no elements" when count is 0).
  */
 inline std::size_t to_index(nanobind::handle value, std::string_view field, std::size_t count) {
-  PyObject* o = value.ptr();
-  if (PyBool_Check(o) || !PyIndex_Check(o)) throw_type(field, "an integer", value);
+  bool overflow = false;
+  const long long x = integer_value(value, field, overflow);
   if (count == 0) throw_invalid_message(std::string(field) + ": there are no elements to index");
   const long long last = static_cast<long long>(count - 1);
-  PyObject* index = PyNumber_Index(o);
-  if (index == nullptr) {
-    PyErr_Clear();
-    throw_type(field, "an integer", value);
-  }
-  int overflow = 0;
-  const long long x = PyLong_AsLongLongAndOverflow(index, &overflow);
-  Py_DECREF(index);
-  PyErr_Clear();
-  if (overflow != 0 || x < 0 || x > last) {
+  if (overflow || x < 0 || x > last) {
     throw_invalid_message(std::string(field) + " must be in [0, " + std::to_string(last) + "], got " +
                           short_repr(value));
   }
