@@ -52,6 +52,20 @@ TurnOptions turn_options(nb::handle direction, double max_speed, double min_spee
 
 const TurnOptions kTurn{};
 const DriveOptions kDrive{};
+const MoveOptions kMove{};
+
+MoveOptions move_options(bool forwards, std::optional<double> lead, double max_speed, double min_speed,
+                         double early_exit_range, double settle_error, double settle_heading_error,
+                         double settle_time, double stop_speed, double stop_time, std::optional<double> timeout) {
+  return {forwards, lead, max_speed, min_speed, early_exit_range, settle_error, settle_heading_error, settle_time,
+          stop_speed, stop_time, timeout};
+}
+
+#define TREAD_MOVE_ARGS                                                                                         \
+  "forwards"_a = kMove.forwards, "max_speed"_a = kMove.max_speed, "min_speed"_a = kMove.min_speed,              \
+  "early_exit_range"_a = kMove.early_exit_range, "settle_error"_a = kMove.settle_error,                          \
+  "settle_heading_error"_a = kMove.settle_heading_error, "settle_time"_a = kMove.settle_time,                    \
+  "stop_speed"_a = kMove.stop_speed, "stop_time"_a = kMove.stop_time, "timeout"_a = nb::none()
 
 #define TREAD_TURN_ARGS                                                                                       \
   "direction"_a = "shortest", "max_speed"_a = kTurn.max_speed, "min_speed"_a = kTurn.min_speed,                \
@@ -266,7 +280,38 @@ void bind_motions(nb::class_<Chassis>& c) {
            "Follow a Trajectory (along path, default path_from_trajectory) with adaptive pure pursuit\n"
            "(config.drive.pursuit), or run a ReferenceTracker (LTV or Ramsete) or PursuitTracker as built.\n"
            "timeout s (None: the plan's duration + 1 s); early_exit_range m: end 'chained' this close to\n"
-           "the end, for the next motion to take the speed over.");
+           "the end, for the next motion to take the speed over.")
+      .def("move_to_point",
+           [](Chassis& self, double x, double y, bool forwards, double max_speed, double min_speed,
+              double early_exit_range, double settle_error, double settle_heading_error, double settle_time,
+              double stop_speed, double stop_time, std::optional<double> timeout) {
+             self.move_to_point(x, y, move_options(forwards, std::nullopt, max_speed, min_speed, early_exit_range,
+                                                   settle_error, settle_heading_error, settle_time, stop_speed,
+                                                   stop_time, timeout));
+           },
+           "x"_a, "y"_a, nb::kw_only(), TREAD_MOVE_ARGS,
+           "Move to the point (x, y) in m, planned from the measured pose and speed (plan_to_point:\n"
+           "a turn in place first when the point is not ahead) and tracked with pure pursuit.\n"
+           "forwards=False backs there; speeds m/s, errors m, times s; min_speed > 0 chains;\n"
+           "timeout None: the plan's duration + 2 s. Returns at once; tick() runs it.")
+      .def("move_to_pose",
+           [](Chassis& self, double x, double y, double heading, bool forwards, std::optional<double> lead,
+              double max_speed, double min_speed, double early_exit_range, double settle_error,
+              double settle_heading_error, double settle_time, double stop_speed, double stop_time,
+              std::optional<double> timeout) {
+             self.move_to_pose(x, y, heading, move_options(forwards, lead, max_speed, min_speed, early_exit_range,
+                                                           settle_error, settle_heading_error, settle_time,
+                                                           stop_speed, stop_time, timeout));
+           },
+           "x"_a, "y"_a, "heading"_a, nb::kw_only(), "forwards"_a = kMove.forwards, "lead"_a = nb::none(),
+           "max_speed"_a = kMove.max_speed, "min_speed"_a = kMove.min_speed,
+           "early_exit_range"_a = kMove.early_exit_range, "settle_error"_a = kMove.settle_error,
+           "settle_heading_error"_a = kMove.settle_heading_error, "settle_time"_a = kMove.settle_time,
+           "stop_speed"_a = kMove.stop_speed, "stop_time"_a = kMove.stop_time, "timeout"_a = nb::none(),
+           "Move to the pose (x, y in m, heading in rad), planned from the measured pose and speed\n"
+           "(plan_to_pose: never fails for a target behind, beside or on the robot) and tracked with\n"
+           "pure pursuit, settling onto the heading. lead (in [0, 1], LemLib's default 0.6): LemLib's\n"
+           "boomerang instead, chasing the carrot point. Options as move_to_point.");
 }
 
 }  // namespace

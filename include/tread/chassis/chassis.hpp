@@ -19,6 +19,7 @@
 #include "tread/motion/drive_distance.hpp"
 #include "tread/motion/follow.hpp"
 #include "tread/motion/motion.hpp"
+#include "tread/motion/move_to.hpp"
 #include "tread/motion/turn.hpp"
 
 namespace tread {
@@ -159,6 +160,17 @@ class Chassis {
   void follow(Trajectory trajectory, const FollowOptions& options = {});
   /** Follows with a tracker of your choice (a ReferenceTracker with LTV or Ramsete, or a PursuitTracker). */
   void follow(FollowMotion::Tracker tracker, const FollowOptions& options = {});
+
+  /**
+   * start(tread::move_to_point({x, y}, options)): planned from the measured pose and speed to the
+   * point (m), the end heading free. @throws InvalidArgument naming the field.
+   */
+  void move_to_point(double x, double y, const MoveOptions& options = {});
+  /**
+   * start(tread::move_to_pose({x, y, heading}, options)): m, m, rad; planned, or LemLib's
+   * boomerang with options.lead. @throws InvalidArgument naming the field.
+   */
+  void move_to_pose(double x, double y, double heading, const MoveOptions& options = {});
 
   /** Ends the running motion (MotionExit::cancelled); the wheels get 0 V from the next tick. */
   void cancel() noexcept;

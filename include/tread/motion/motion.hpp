@@ -16,6 +16,7 @@
 #include "tread/control/pid_gains.hpp"
 #include "tread/geometry/pose2.hpp"
 #include "tread/profile/scurve_profile.hpp"
+#include "tread/pursuit/pure_pursuit.hpp"
 
 namespace tread {
 
@@ -58,6 +59,11 @@ struct MotionContext {
    * TrackingLoop does with pursuit.max_wheel_speed; inf: no cap.
    */
   double wheel_speed_cap = std::numeric_limits<double>::infinity();
+  /**
+   * The pursuit settings of the motions that plan a path and track it (move_to_point,
+   * move_to_pose): ChassisConfig::drive.pursuit with its track width filled in.
+   */
+  PurePursuitConfig pursuit = {.track_width = 0.3};
 };
 
 /**

@@ -62,7 +62,8 @@ MotionContext ChassisConfig::context() const {
           .heading_pid = heading_pid,
           .distance_pid = distance_pid,
           .sensor_latency = sensor_latency,
-          .wheel_speed_cap = normalized.pursuit.max_wheel_speed};
+          .wheel_speed_cap = normalized.pursuit.max_wheel_speed,
+          .pursuit = normalized.pursuit};
 }
 
 Chassis::Chassis(const ChassisConfig& config, const Pose2& initial_pose, const ChassisReadings& initial_readings)
@@ -143,6 +144,14 @@ void Chassis::follow(Trajectory trajectory, const FollowOptions& options) {
 
 void Chassis::follow(FollowMotion::Tracker tracker, const FollowOptions& options) {
   start(tread::follow(std::move(tracker), options));
+}
+
+void Chassis::move_to_point(double x, double y, const MoveOptions& options) {
+  start(tread::move_to_point({x, y}, options));
+}
+
+void Chassis::move_to_pose(double x, double y, double heading, const MoveOptions& options) {
+  start(tread::move_to_pose(Pose2{x, y, heading}, options));
 }
 
 void Chassis::cancel() noexcept {

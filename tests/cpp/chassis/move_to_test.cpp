@@ -1,0 +1,200 @@
+// move_to_point and move_to_pose on tread's simulated V5 drive with sensor noise and latency
+// (chassis_rig.hpp): the issue 12 target (move_to_pose from rest ends within 1 cm and 1 degree),
+// targets behind, beside and on top of the robot, the boomerang mode, chaining, and the motion's
+// own contract (bad options, no allocation per tick).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "chassis_rig.hpp"
+#include "error_message.hpp"
+#include "tread/geometry/angle.hpp"
+
+namespace {
+
+using tread::deg_to_rad;
+using tread::MotionExit;
+using tread::Pose2;
+using tread::rad_to_deg;
+using tread::testing::ChassisRig;
+using tread::testing::message_of;
+
+const std::uint64_t kSeeds = [] {
+  const char* text = std::getenv("TREAD_ROUTINE_SEEDS");
+  const long long n = text ? std::atoll(text) : 0;
+  return n > 0 ? static_cast<std::uint64_t>(n) : std::uint64_t{6};
+}();
+
+/** Where a move ended, against the truth. */
+struct MoveResult {
+  MotionExit exit = MotionExit::none;
+  double position_error = 0.0;  // m, true distance to the target 0.5 s after the exit
+  double heading_error = 0.0;   // deg, true |heading error| then
+  double exit_time = 0.0;       // s from the start
+  double planned = 0.0;         // s, the plan's duration
+};
+
+template <class Begin>
+MoveResult run_move(ChassisRig& rig, const Pose2& target, Begin begin) {
+  rig.run_for(0.1);
+  const double t0 = rig.ticks.back().record.time;
+  begin(rig.chassis);
+  const std::size_t exit = rig.run_motion(20.0);
+  rig.run_for(0.5);
+  MoveResult r;
+  r.exit = rig.chassis.last_exit();
+  r.exit_time = rig.ticks[exit].record.time - t0;
+  r.planned = rig.chassis.motion()->planned_duration();
+  const Pose2 end = rig.ticks.back().truth.pose;
+  r.position_error = std::hypot(end.x - target.x, end.y - target.y);
+  r.heading_error = std::abs(rad_to_deg(tread::angle_difference(end.heading, target.heading)));
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void print_figures(const char* what, const std::vector<double>& position, const std::vector<double>& heading) {
+  std::printf("[ figures  ] %s over %d seeds: position error worst %.2f mm, median %.2f mm; heading error "
+              "worst %.3f deg, median %.3f deg\n",
+              what, static_cast<int>(position.size()), 1e3 * *std::max_element(position.begin(), position.end()),
+              1e3 * median(position), *std::max_element(heading.begin(), heading.end()), median(heading));
+}
+
+}  // namespace
+
+TEST(ChassisMoveToPose, FromRestEndsWithinOneCentimetreAndOneDegree) {
+  const Pose2 target{1.2, 0.6, deg_to_rad(90)};
+  std::vector<double> position, heading;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    SCOPED_TRACE(seed);
+    ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(seed));
+    const MoveResult r = run_move(rig, target, [&](tread::Chassis& c) { c.move_to_pose(target.x, target.y, target.heading); });
+    EXPECT_EQ(r.exit, MotionExit::settled);
+    EXPECT_LT(r.position_error, 0.01);
+    EXPECT_LT(r.heading_error, 1.0);
+    position.push_back(r.position_error);
+    heading.push_back(r.heading_error);
+  }
+  print_figures("move_to_pose(1.2, 0.6, 90 deg) from rest", position, heading);
+}
+
+TEST(ChassisMoveToPose, ReachesTargetsBehindBesideAndOnTopOfTheRobot) {
+  struct Case {
+    const char* name;
+    Pose2 target;
+    bool forwards;
+  };
+  const Case cases[] = {
+      {"behind, facing away", {-1.0, 0.3, 0.0}, true},
+      {"behind, backwards", {-1.0, 0.3, 0.0}, false},
+      {"behind, facing back", {-0.8, -0.2, tread::kPi}, true},
+      {"beside", {0.0, 0.8, 0.0}, true},
+      {"beside, facing it", {0.0, -0.7, deg_to_rad(-90)}, true},
+      {"on top, turned", {0.0005, 0.0, deg_to_rad(120)}, true},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(2));
+    const MoveResult r = run_move(rig, c.target, [&](tread::Chassis& chassis) {
+      chassis.move_to_pose(c.target.x, c.target.y, c.target.heading, {.forwards = c.forwards});
+    });
+    EXPECT_EQ(r.exit, MotionExit::settled);
+    EXPECT_LT(r.position_error, 0.01);
+    EXPECT_LT(r.heading_error, 1.0);
+    std::printf("[ figures  ] move_to_pose %s: %.2f mm, %.3f deg, exit %.2f s (plan %.2f s)\n", c.name,
+                1e3 * r.position_error, r.heading_error, r.exit_time, r.planned);
+  }
+}
+
+TEST(ChassisMoveToPoint, ReachesPointsAheadBehindAndBeside) {
+  const tread::Vec2 points[] = {{1.0, 0.5}, {-0.8, 0.2}, {0.0, -0.9}};
+  for (const tread::Vec2 p : points) {
+    SCOPED_TRACE(p.x);
+    ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(3));
+    const MoveResult r = run_move(rig, {p.x, p.y, 0.0}, [&](tread::Chassis& c) { c.move_to_point(p.x, p.y); });
+    EXPECT_EQ(r.exit, MotionExit::settled);
+    EXPECT_LT(r.position_error, 0.01);
+  }
+}
+
+TEST(ChassisMoveToPose, PlansFromTheMeasuredSpeedAndChainsAtMinSpeed) {
+  ChassisRig rig;
+  rig.run_for(0.1);
+  rig.chassis.move_to_point(1.0, 0.0, {.min_speed = 0.6, .early_exit_range = 0.03});
+  const std::size_t handoff = rig.run_motion();
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::chained);
+  EXPECT_GE(rig.ticks[handoff].truth.velocity, 0.6);
+  // Planned from the measured speed: the next plan starts at it, not from rest.
+  rig.chassis.move_to_pose(1.8, 0.5, deg_to_rad(60));
+  const auto* move = dynamic_cast<const tread::MoveToMotion*>(rig.chassis.motion());
+  ASSERT_NE(move, nullptr);
+  EXPECT_GT(move->plan().start_velocity, 0.5);
+  double slowest = std::numeric_limits<double>::infinity();
+  const std::size_t first = rig.ticks.size();
+  rig.run_motion();
+  for (std::size_t i = handoff - 10; i < first + 10; ++i) slowest = std::min(slowest, rig.ticks[i].truth.velocity);
+  EXPECT_GE(slowest, 0.6);
+  rig.run_for(0.5);
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::settled);
+  const Pose2 end = rig.ticks.back().truth.pose;
+  EXPECT_LT(std::hypot(end.x - 1.8, end.y - 0.5), 0.01);
+}
+
+TEST(ChassisMoveToPose, MaxSpeedCapsThePlan) {
+  ChassisRig rig;
+  rig.chassis.move_to_pose(1.5, 0.0, 0.0, {.max_speed = 0.5});
+  rig.run_motion();
+  double fastest = 0.0;
+  for (const auto& t : rig.ticks) fastest = std::max(fastest, t.truth.velocity);
+  EXPECT_LT(fastest, 0.55);
+  EXPECT_GT(fastest, 0.45);
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::settled);
+}
+
+TEST(ChassisMoveToPose, BoomerangReachesThePoseChasingTheCarrot) {
+  const Pose2 target{1.2, 0.6, deg_to_rad(90)};
+  ChassisRig rig;
+  const MoveResult r = run_move(rig, target, [&](tread::Chassis& c) {
+    c.move_to_pose(target.x, target.y, target.heading, {.lead = tread::kLemLibDefaultLead, .max_speed = 1.0});
+  });
+  // A proportional chase stalls on friction within millimetres: stopped there is an arrival too.
+  EXPECT_TRUE(r.exit == MotionExit::settled || r.exit == MotionExit::stopped) << static_cast<int>(r.exit);
+  EXPECT_LT(r.position_error, 0.02);
+  EXPECT_LT(r.heading_error, 3.0);
+  std::printf("[ figures  ] boomerang (lead 0.6) to (1.2, 0.6, 90 deg): %.2f mm, %.3f deg, exit %.2f s\n",
+              1e3 * r.position_error, r.heading_error, r.exit_time);
+}
+
+TEST(MoveToMotion, RejectsBadInputNamingTheField) {
+  EXPECT_EQ(message_of([] { tread::move_to_pose({0.0, 0.0, 0.0}, {.lead = 1.5}); }),
+            "lead must be finite and in [0, 1], got 1.5");
+  EXPECT_EQ(message_of([] { tread::move_to_point({0.0, 0.0}, {.lead = 0.5}); }),
+            "lead is for move_to_pose only, not move_to_point");
+  EXPECT_EQ(message_of([] { tread::move_to_point({std::nan(""), 0.0}); }), "x must be finite and in [-1e+06, 1e+06], got nan");
+  EXPECT_EQ(message_of([] { tread::move_to_point({0.0, 0.0}, {.max_speed = 0.5, .min_speed = 0.6}); }),
+            "min_speed must be <= max_speed (0.5), got 0.6");
+}
+
+TEST(MoveToMotion, TicksAllocateNothingAcrossItsSteps) {
+  ChassisRig rig;
+  rig.run_for(0.1);
+  rig.chassis.move_to_pose(-0.6, 0.2, tread::kPi);  // a turn, then a drive: steps start at tick time
+  tread::testing::AllocationCounter counter;
+  for (int i = 0; i < 400 && rig.chassis.is_in_motion(); ++i) rig.tick();
+  EXPECT_EQ(counter.count(), 0u);
+  const auto* move = dynamic_cast<const tread::MoveToMotion*>(rig.chassis.motion());
+  ASSERT_NE(move, nullptr);
+  EXPECT_GE(move->plan().steps.size(), 2u);
+  EXPECT_GE(move->current_step(), 1u);
+}
