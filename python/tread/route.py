@@ -14,6 +14,7 @@ from typing import Any
 
 from . import _core
 from ._checks import loads_json
+from .route_routine import RoutineError, RoutineStep, command_names, parse_routine, precheck, walk
 
 FORMAT = "tread-route"
 VERSION = 1
@@ -125,6 +126,31 @@ class Route:
     """The robot section (inline, or read from the robot file it names), still in file units."""
     robot_units: tuple[float, float] = (1.0, 1.0)
     """Meters per length unit and radians per angle unit of the robot section's file."""
+    routine: "tuple[RoutineStep, ...] | None" = None
+    """The routine section's steps in SI units (tread.route_routine.RoutineStep), None without one."""
+    start: tuple[float, float, float] | None = None
+    """The routine's start pose (m, m, rad) if the file gives one (``start``)."""
+    declared_commands: tuple[str, ...] | None = None
+    """The file's ``commands`` list, None when it has none."""
+
+    @property
+    def commands(self) -> list[str]:
+        """The named commands the robot code registers for this route: the file's ``commands``
+        if given, else the routine's command steps and then the markers' names, each once."""
+        if self.declared_commands is not None:
+            return list(self.declared_commands)
+        return command_names(self.routine, [name for spec in self.paths for name, _, _ in spec.markers])
+
+    def start_pose(self) -> tuple[float, float, float]:
+        """Where the routine starts (m, m, rad): ``start``, else the start of the first path it
+        follows, else the first path's start. Raises RouteError for a path that does not build."""
+        if self.start is not None:
+            return self.start
+        follows = [s.fields["path"] for s in walk(self.routine or ()) if s.step == "follow"]
+        spec = self.path(follows[0]) if follows else self.paths[0]
+        first = spec.build().sample_at_distance(0.0)
+        heading = first.heading + (math.pi if spec.reversed else 0.0)  # the robot's heading
+        return (first.x, first.y, math.atan2(math.sin(heading), math.cos(heading)))
 
     def robot_track_width(self) -> float | None:
         """The robot section's track width (m), or None without a robot section."""
@@ -303,6 +329,11 @@ def parse_route(document: Any, source: str = "<route>") -> Route:
     RouteError naming the field, also for a document over the limits (MAX_PATHS, MAX_POINTS,
     MAX_TOTAL_POINTS, MAX_DEPTH)."""
     _check_limits(document, source)
+    if isinstance(document, dict):
+        try:
+            precheck(document.get("routine"), source)
+        except RoutineError as error:
+            raise RouteError(str(error)) from None
     _validate(document, source)
     units = document.get("units", {})
     to_m = _LENGTH_TO_M[units.get("length", "m")]
@@ -357,7 +388,20 @@ def parse_route(document: Any, source: str = "<route>") -> Route:
     robot_units = (to_m, to_rad)
     if isinstance(robot_config, str):
         robot_config, robot_units = _read_robot_file(robot_config, source)
-    return Route(specs, document.get("description", ""), source, document, robot_config, robot_units)
+    declared = document.get("commands")
+    marker_names = [name for spec in specs for name, _, _ in spec.markers]
+    try:
+        routine = parse_routine(document.get("routine"), source, to_m, to_rad, [s.name for s in specs],
+                                marker_names, declared)
+    except RoutineError as error:
+        raise RouteError(str(error)) from None
+    start = None
+    if "start" in document:
+        _check_finite(document["start"], f"{source}: start")
+        x, y, h = document["start"]
+        start = (x * to_m, y * to_m, h * to_rad)
+    return Route(specs, document.get("description", ""), source, document, robot_config, robot_units,
+                 routine, start, tuple(declared) if declared is not None else None)
 
 
 def robot_file_schema() -> dict[str, Any]:
