@@ -24,7 +24,7 @@ def _real_folder() -> pathlib.Path:
 
 
 REAL = _real_folder()
-ALL_FILES = sorted(p for p in REAL.glob("*/*") if p.name != "SOURCES.md" and p.parent.name not in ("pathplanner-settings", "pathweaver-projects"))
+ALL_FILES = sorted(p for p in REAL.glob("*/*") if p.name != "SOURCES.md" and p.parent.name not in ("pathplanner-settings", "pathweaver-projects", "pathplanner-autos"))
 TRAJECTORY_FILES = [p for p in ALL_FILES if p.name.endswith(".wpilib.json")]
 PATH_FILES = [p for p in ALL_FILES if p not in TRAJECTORY_FILES]
 
@@ -131,7 +131,10 @@ def test_pathplanner_2023_reversals_split_the_path_and_alternate_direction():
         start, end = endpoints(path)
         assert np.hypot(*(start - anchors[first])) < 1e-9 and np.hypot(*(end - anchors[last])) < 1e-9
     assert any("split into 5 paths at 4 stop point(s) (4 reversal(s))" in w for w in result.warnings)
-    assert any(w.startswith("8 markers dropped") for w in result.warnings)
+    names = [[name for name, _, _ in p.markers] for p in result.paths]  # each marker on the piece it falls in
+    assert names == [["intakeFront", "aimAtGamePiece"], ["preAimHighCubeBehind", "preAimHighCubeBehind2"],
+                     ["intakeFront", "aimAtGamePiece"], ["preAimMidCubeBehind", "preAimMidCubeBehind2"], []]
+    assert all(0 <= s <= path.length for spec, path in zip(result.paths, built) for _, _, s in spec.markers)
 
 
 def test_pathplanner_layouts_are_recognized():
@@ -151,7 +154,11 @@ def test_pathplanner_constraints_and_end_states_are_carried_in_si():
     assert constraints["max_angular_velocity"] == pytest.approx(math.radians(glob["maxAngularVelocity"]), rel=1e-15)
     assert constraints["start_velocity"] == 0.0 and constraints["end_velocity"] == 0.0
     assert result.raw["units"] == {"length": "m", "angle": "deg"}
-    assert any("2 eventMarkers dropped ('ZoneMarker', 'Marker')" in w for w in result.warnings)
+    # markers carried at the arc length of their waypoint-relative place ('Marker' sits on waypoint 1)
+    path = result.build()[result.paths[0].name]
+    markers = {name: s for name, anchor, s in result.paths[0].markers}
+    assert list(markers) == ["ZoneMarker", "Marker"] and markers["Marker"] == pytest.approx(path.knot_s[1], abs=1e-9)
+    assert any("a zoned marker (positions 0.5 to 1.5): fired once at its start" in w for w in result.warnings)
     assert any("goalEndState and idealStartingState rotation dropped" in w for w in result.warnings)
 
 

@@ -40,11 +40,17 @@ def refuse(tmp_path, name, content, binary=False):
     return message
 
 
-def test_a_pathplanner_auto_names_its_paths_and_says_to_import_them(tmp_path):
+def test_a_pathplanner_auto_without_its_paths_folder_names_the_missing_path(tmp_path):
     message = refuse(tmp_path, "Two Piece.auto", AUTO_2025)
-    assert "a PathPlanner auto (.auto, version '2025.0')" in message
+    assert "command.data.commands[0].data.pathName: cannot read the path 'Start to Reef'" in message
+    assert "an auto's paths are in deploy/pathplanner/paths beside its autos folder" in message
+
+
+def test_a_choreo_auto_is_refused_naming_its_trajectories(tmp_path):
+    message = refuse(tmp_path, "Choreo Two.auto", {**AUTO_2025, "choreoAuto": True})
+    assert "a Choreo auto (PathPlanner .auto with choreoAuto true, version '2025.0')" in message
     assert "'Reef to Station', 'Start to Reef'" in message
-    assert "Import each path's file (deploy/pathplanner/paths/<name>.path)" in message
+    assert "import each trajectory (deploy/choreo/<name>.traj)" in message
 
 
 def test_a_choreo_project_says_to_import_its_traj_files(tmp_path):

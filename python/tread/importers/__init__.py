@@ -29,7 +29,7 @@ import pathlib
 import sys
 from typing import Callable, Union
 
-from . import choreo, jerryio, pathplanner, pathweaver, refusals, wpilib_json
+from . import choreo, jerryio, pathplanner, pathplanner_auto, pathweaver, refusals, wpilib_json
 from ._common import ImportedRoute, ImportFileError, Samples, bezier_arc_length_at, parse_json
 
 __all__ = ["ImportedRoute", "ImportFileError", "Samples", "bezier_arc_length_at", "detect_format", "load",
@@ -39,6 +39,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 
 FORMATS = {
     "pathplanner": "PathPlanner .path (2025, 2024 version 1.0, 2023, 2022)",
+    "pathplanner-auto": "PathPlanner .auto (2025, 2024 version 1.0): its paths and a routine",
     "jerryio": "path.jerryio LemLib v0.4 / v0.5, LemLib Tarball v0.5, path.jerryio v0.1 (.txt) and LemLib v1.0 (binary)",
     "choreo": "Choreo .traj versions 1 to 3 (2025, 2026; differential)",
     "pathweaver": "WPILib PathWeaver path CSV (2020 and later)",
@@ -67,7 +68,7 @@ def _read(file: PathLike) -> tuple[pathlib.Path, str, str | bytes]:
 
 def _stem(path: pathlib.Path) -> str:
     name = path.name
-    for suffix in (".wpilib.json", ".path", ".traj", ".txt", ".json", ".csv"):
+    for suffix in (".wpilib.json", ".path", ".auto", ".traj", ".txt", ".json", ".csv"):
         if name.lower().endswith(suffix) and len(name) > len(suffix):
             return name[: -len(suffix)]
     return name
@@ -85,6 +86,8 @@ def _detect(text: str, source: str):
         if wpilib_json.looks_like(document):
             return "wpilib-trajectory", document
         refusals.check_json(document, source)
+        if pathplanner_auto.looks_like(document):
+            return "pathplanner-auto", document
         if choreo.looks_like(document):
             return "choreo", document
         if pathplanner.looks_like(document):
@@ -110,7 +113,7 @@ def detect_format(file: PathLike) -> str:
 
 def load(file: PathLike, *, field_height: float | None = None, length_unit: str | None = None,
          knot_spacing: float | None = None, full_speed: float | None = None) -> ImportedRoute:
-    """Read a PathPlanner, path.jerryio, Choreo or PathWeaver file as a tread route.
+    """Read a PathPlanner (path or auto), path.jerryio, Choreo or PathWeaver file as a tread route.
 
     field_height, length_unit: PathWeaver only (see tread.importers.pathweaver.import_pathweaver).
     knot_spacing: Choreo only (see tread.importers.choreo.import_choreo).
@@ -124,6 +127,8 @@ def load(file: PathLike, *, field_height: float | None = None, length_unit: str 
     stem = _stem(path)
     if kind == "pathplanner":
         return pathplanner.import_pathplanner(document, source, stem, file=path)
+    if kind == "pathplanner-auto":
+        return pathplanner_auto.import_auto(document, source, stem, file=path)
     if kind == "choreo":
         return choreo.import_choreo(document, source, stem, knot_spacing=knot_spacing)
     if kind == "jerryio":

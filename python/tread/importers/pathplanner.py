@@ -129,6 +129,7 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str, *, file
 
     from .. import _core
 
+    markers = event_markers(fields, document, kind, count, warnings)
     paths = []
     for number, (first, last, piece_reversed) in enumerate(pieces):
         points = [anchors[first]]
@@ -166,6 +167,10 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str, *, file
             if piece_zones:
                 path_constraints["velocity_zones"] = piece_zones
         entry["constraints"] = path_constraints
+        piece_markers = [(name_, bezier_arc_length_at(np.array(points), built.knot_s, position - first))
+                         for name_, position in markers if _in_piece(position, first, last, count)]
+        if piece_markers:
+            entry["markers"] = [{"name": name_, "s": min(max(s, 0.0), built.length)} for name_, s in piece_markers]
         paths.append(entry)
 
     if breaks:
@@ -188,6 +193,67 @@ def import_pathplanner(document: dict[str, Any], source: str, name: str, *, file
     if linked:
         metadata["linked_names"] = linked
     return finish(document_out, source, label, warnings, metadata=metadata)
+
+
+def named_commands(command: Any) -> tuple[list[str], bool]:
+    """(the named commands of a PathPlanner command tree, in order; whether the tree also holds
+    a wait, a path or a sequence of several commands, which firing them together loses)."""
+    if not isinstance(command, dict):
+        return [], False
+    kind, data = command.get("type"), command.get("data")
+    data = data if isinstance(data, dict) else {}
+    if kind == "named":
+        name = data.get("name")
+        return ([name] if isinstance(name, str) and name else []), False
+    children = data.get("commands") if isinstance(data.get("commands"), list) else []
+    names: list[str] = []
+    lost = kind in ("wait", "path") or (kind == "sequential" and len(children) > 1)
+    for child in children:
+        child_names, child_lost = named_commands(child)
+        names += child_names
+        lost = lost or child_lost
+    return names, lost
+
+
+def event_markers(fields: Fields, document: dict, kind: str, count: int, warnings: list[str]) -> list[tuple[str, float]]:
+    """(name, waypoint-relative position) of each event marker: one per named command it runs
+    (2024+ ``eventMarkers[].command``), its own name when it runs none (a 2025 event trigger), or
+    one per name (2023 ``markers[].names``). Positions are clamped to [0, count - 1]."""
+    key = "markers" if kind in ("2022", "2023") else "eventMarkers"
+    raw = document.get(key) or []
+    found: list[tuple[str, float]] = []
+    for i, marker in enumerate(fields.array(raw, key)):
+        at = [key, i]
+        if not isinstance(marker, dict):
+            fields.fail(at, f"must be an object, got {type(marker).__name__}")
+        position = fields.field_number(marker, "position" if key == "markers" else "waypointRelativePos", at)
+        if key == "markers":
+            names = [n for n in fields.array(marker.get("names") or [], [*at, "names"]) if isinstance(n, str) and n]
+        else:
+            names, lost = named_commands(marker.get("command"))
+            label = marker.get("name") if isinstance(marker.get("name"), str) else ""
+            if lost:
+                warnings.append(f"{key}[{i}] ({label!r}): its command group (with waits, paths or an order) is carried "
+                                f"as its named commands {names} fired together at its start")
+            if not names and label:
+                names = [label]  # an event trigger: the marker's own name
+            if marker.get("endWaypointRelativePos") is not None:
+                warnings.append(f"{key}[{i}] ({label!r}): a zoned marker (positions {position:g} to "
+                                f"{marker['endWaypointRelativePos']:g}): fired once at its start; the zone's end is not "
+                                "carried")
+        clamped = min(max(position, 0.0), float(count - 1))
+        if clamped != position:
+            warnings.append(f"{key}[{i}]: position {position:g} clamped to the path [0, {count - 1}]")
+        found += [(name, clamped) for name in names]
+        if not names:
+            warnings.append(f"{key}[{i}]: a marker with no name and no named command: dropped")
+    return found
+
+
+def _in_piece(position: float, first: int, last: int, count: int) -> bool:
+    """Whether a marker at a waypoint-relative position goes to the piece first..last (a marker at
+    a split waypoint starts the next piece; one at the end stays on the last)."""
+    return first <= position < last or (position == last == count - 1)
 
 
 def _control(fields: Fields, waypoint: dict, key: str, at, required: bool):
@@ -380,11 +446,6 @@ def _dropped(document: dict, kind: str, warnings: list[str]) -> None:
     if count("pointTowardsZones"):
         warnings.append(f"{count('pointTowardsZones')} pointTowardsZones dropped: holonomic rotation, not applicable "
                         "to a differential drive")
-    for key in ("eventMarkers", "markers"):
-        if count(key):
-            names = [m.get("name") or ",".join(m.get("names") or []) for m in document[key] if isinstance(m, dict)]
-            warnings.append(f"{count(key)} {key} dropped ({', '.join(repr(n) for n in names)}): tread routes hold "
-                            "geometry and limits, not commands")
     rotations = [key for key in ("goalEndState", "idealStartingState")
                  if isinstance(document.get(key), dict) and document[key].get("rotation") is not None]
     if rotations:

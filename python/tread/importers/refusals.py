@@ -1,8 +1,8 @@
 """Files that are not paths, recognized so the error says what the file is and what to do.
 
 Each check raises ImportFileError naming the file, the format and version detected, and the way
-forward (which file to import instead). They run before the importers, so a PathPlanner auto or
-a Choreo project never reaches the path readers and fails there with a field error.
+forward (which file to import instead). They run before the importers, so a Choreo auto or a
+Choreo project never reaches the path readers and fails there with a field error.
 """
 
 from __future__ import annotations
@@ -45,13 +45,13 @@ def check_json(document: Any, source: str) -> None:
     if not isinstance(document, dict):
         return
     version = document.get("version")
-    if "command" in document and "waypoints" not in document:
+    if "command" in document and "waypoints" not in document and document.get("choreoAuto") is True:
         names = sorted(set(_auto_paths(document.get("command"))))
-        listed = (f"; it names {len(names)} path(s): " + ", ".join(repr(n) for n in names)) if names else ""
-        tool = "Choreo auto" if document.get("choreoAuto") else "PathPlanner auto"
-        raise ImportFileError(f"{source}: a {tool} (.auto, version {version!r}): a routine of commands and paths, "
-                              f"not a path{listed}. Import each path's file (deploy/pathplanner/paths/<name>.path); "
-                              "tread routes cannot hold a routine's commands yet")
+        listed = (f"; it names {len(names)} trajector(ies): " + ", ".join(repr(n) for n in names)) if names else ""
+        raise ImportFileError(f"{source}: a Choreo auto (PathPlanner .auto with choreoAuto true, version {version!r}): "
+                              f"a routine over Choreo trajectories{listed}. tread imports PathPlanner autos of "
+                              "PathPlanner paths; import each trajectory (deploy/choreo/<name>.traj) and write the "
+                              "routine in the route's routine section")
     if "config" in document and "type" in document and "trajectory" not in document and "waypoints" not in document:
         raise ImportFileError(f"{source}: a Choreo project (.chor, version {version!r}, {document.get('type')!r} "
                               "drive): the robot config and variables, not a trajectory. Import the project's .traj "
