@@ -56,13 +56,48 @@ def _check_count(where: str, duration: float, dt: float, what: str) -> None:
                            f"{MAX_SAMPLES} (use a larger --dt)")
 
 
-def _write_route_paths(route_file: pathlib.Path, out: pathlib.Path, fmt: str, only: str | None,
-                       plot: bool, outputs) -> list[pathlib.Path]:
-    """Build every path of a route file; stage samples (and a plot) in outputs. Returns the files."""
-    from .path_export import path_to_csv, path_to_json
+def _field_size(option: str, text: str):
+    """The tread.FieldSize of a LENGTH,WIDTH option value (meters). Raises CommandError."""
+    from . import _core
+
+    parts = text.split(",")
+    try:
+        length, width = (float(p) for p in parts)
+    except ValueError:
+        raise CommandError(f"{option} must be LENGTH,WIDTH of the field in meters (e.g. 16.54,8.07), "
+                           f"got {text!r}") from None
+    try:
+        return _core.FieldSize(length, width)
+    except ValueError as error:
+        raise CommandError(f"{option}: {error}") from None
+
+
+def _load_route(args, route_file):
+    """The route of route_file, on the other alliance's side with --mirror or --flip."""
     from .route import load_route
 
     route = load_route(route_file)
+    if getattr(args, "mirror", None):
+        return route.mirrored(_field_size("--mirror", args.mirror))
+    if getattr(args, "flip", None):
+        return route.flipped(_field_size("--flip", args.flip))
+    return route
+
+
+def _add_symmetry(parser) -> None:
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--mirror", metavar="LENGTH,WIDTH", help="the route on the other alliance's side, mirrored "
+                       "about the field's centre line x = LENGTH/2 (field size in meters, origin in a corner)")
+    group.add_argument("--flip", metavar="LENGTH,WIDTH", help="the route on the other alliance's side, rotated 180 "
+                       "degrees about the field's centre (field size in meters, origin in a corner)")
+
+
+def _write_route_paths(route_file: pathlib.Path, out: pathlib.Path, fmt: str, only: str | None,
+                       plot: bool, outputs, args=None) -> list[pathlib.Path]:
+    """Build every path of a route file; stage samples (and a plot) in outputs. Returns the files."""
+    from .path_export import path_to_csv, path_to_json
+
+    route = _load_route(args, route_file)
     specs = [route.path(only)] if only else route.paths
     built = {spec.name: spec.build() for spec in specs}  # build all before writing anything
     stem = _safe_name(route_file.stem)
@@ -82,12 +117,11 @@ def _write_route_paths(route_file: pathlib.Path, out: pathlib.Path, fmt: str, on
 
 
 def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: list[str], only: str | None,
-                       dt: float, plot: bool, outputs) -> tuple[list[pathlib.Path], dict]:
+                       dt: float, plot: bool, outputs, args=None) -> tuple[list[pathlib.Path], dict]:
     """Plan every path of a route file; stage trajectory files and a plot per path in outputs."""
-    from .route import load_route
     from .trajectory_export import to_csv, to_json, to_wpilib_json
 
-    route = load_route(route_file)
+    route = _load_route(args, route_file)
     specs = [route.path(only)] if only else route.paths
     track_width = route.robot_track_width()
     planned = {}
@@ -124,7 +158,7 @@ def _cmd_plan(args) -> int:
     formats = args.format or ["csv", "json", "wpilib"]
     with Outputs() as outputs:
         _, planned = _write_route_plans(pathlib.Path(args.route), pathlib.Path(args.out), formats,
-                                        args.path, args.dt, not args.no_plot, outputs)
+                                        args.path, args.dt, not args.no_plot, outputs, args)
         written = outputs.commit()
     for name, (path, trajectory) in planned.items():
         _note(f"{name}: {path.length:.3f} m in {trajectory.duration:.3f} s")
@@ -176,12 +210,11 @@ def marker_firings(markers, telemetry) -> list[tuple[str, float, float, float]]:
 
 
 def _simulate_route(route_file: pathlib.Path, out: pathlib.Path, only: str | None, dt: float,
-                    plot: bool, outputs) -> tuple[list[pathlib.Path], dict]:
+                    plot: bool, outputs, args=None) -> tuple[list[pathlib.Path], dict]:
     """Plan and simulate every path of a route with its robot; stage telemetry CSVs and plots."""
-    from .route import load_route
     from .simulate import simulate, telemetry_to_csv
 
-    route = load_route(route_file)
+    route = _load_route(args, route_file)
     robot = route.robot()
     specs = [route.path(only)] if only else route.paths
     planned = []
@@ -219,7 +252,7 @@ def _cmd_sim(args) -> int:
     _check_range("--dt", args.dt, DT_RANGE, "s")
     with Outputs() as outputs:
         _simulate_route(pathlib.Path(args.route), pathlib.Path(args.out), args.path, args.dt,
-                        not args.no_plot, outputs)
+                        not args.no_plot, outputs, args)
         written = outputs.commit()
     for file in written:
         print(file)
@@ -231,7 +264,7 @@ def _cmd_path(args) -> int:
 
     with Outputs() as outputs:
         _write_route_paths(pathlib.Path(args.route), pathlib.Path(args.out), args.format, args.path,
-                           not args.no_plot, outputs)
+                           not args.no_plot, outputs, args)
         written = outputs.commit()
     for file in written:
         print(file)
@@ -283,12 +316,11 @@ def _cmd_export(args) -> int:
     from .cpp_export import export_cpp, identifier
     from .io import Outputs
     from .lemlib_export import export_lemlib
-    from .route import load_route
 
     if not args.cpp and not args.jerryio:
         raise CommandError("--cpp FILE.hpp or --jerryio FILE.txt must be given (the format to export)")
     route_file = pathlib.Path(args.route)
-    route = load_route(route_file)
+    route = _load_route(args, route_file)
     texts = {}  # everything is made before anything is written
     if args.cpp:
         texts[args.cpp] = export_cpp(route, args.namespace or identifier(route_file.stem))
@@ -339,6 +371,7 @@ def _parser() -> argparse.ArgumentParser:
     path.add_argument("--format", choices=("csv", "json"), default="csv", help="sample file format")
     path.add_argument("--path", help="only the path with this name")
     path.add_argument("--no-plot", action="store_true", help="skip the PNG")
+    _add_symmetry(path)
     path.set_defaults(run=_cmd_path)
 
     plan = commands.add_parser("plan", help="plan a route file's time-optimal trajectories; write them and plots")
@@ -349,6 +382,7 @@ def _parser() -> argparse.ArgumentParser:
     plan.add_argument("--dt", type=float, default=0.01, help="sample period of the files, s, 1e-4 to 1 (default 0.01)")
     plan.add_argument("--path", help="only the path with this name")
     plan.add_argument("--no-plot", action="store_true", help="skip the PNGs")
+    _add_symmetry(plan)
     plan.set_defaults(run=_cmd_plan)
 
     sim = commands.add_parser("sim", help="plan and simulate a route file with its robot; write telemetry and plots")
@@ -357,6 +391,7 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("--dt", type=float, default=0.01, help="controller period, s, 1e-4 to 1 (default 0.01)")
     sim.add_argument("--path", help="only the path with this name")
     sim.add_argument("--no-plot", action="store_true", help="skip the PNGs")
+    _add_symmetry(sim)
     sim.set_defaults(run=_cmd_sim)
 
     demo = commands.add_parser("demo", help="plan, simulate and plot the built-in routes; print tracking figures")
@@ -385,6 +420,7 @@ def _parser() -> argparse.ArgumentParser:
     export.add_argument("--namespace", help="C++ namespace of the data (default: from the route file's name)")
     export.add_argument("--jerryio", metavar="FILE.txt", help="LemLib path text of one bezier path (atomically)")
     export.add_argument("--path", help="--jerryio: the path to write (default: the route's only path)")
+    _add_symmetry(export)
     export.set_defaults(run=_cmd_export)
 
     edit = commands.add_parser("edit", help="edit a route in the browser: live plan, simulate, save, import")

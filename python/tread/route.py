@@ -172,6 +172,28 @@ class Route:
         _check_follower_config(robot, where)
         return robot
 
+    def mirrored(self, field: "_core.FieldSize") -> "Route":
+        """This route on the other alliance's side of a mirrored field (about the centre line
+        x = field.length / 2, eq. S1 of docs/routines.md): every waypoint, control point, routine
+        target, heading and the start mapped by tread.Pose2.mirrored; a swing's side and a turn's
+        direction swapped; arc lengths, times, zones and markers kept. Returns a new Route."""
+        return self._mapped("mirrored", field)
+
+    def flipped(self, field: "_core.FieldSize") -> "Route":
+        """This route on the other alliance's side of a rotationally symmetric field (rotated 180°
+        about the field's centre, eq. S2 of docs/routines.md): as mirrored(), by
+        tread.Pose2.flipped, sides and directions kept. Returns a new Route."""
+        return self._mapped("flipped", field)
+
+    def _mapped(self, kind: str, field) -> "Route":
+        from .route_symmetry import mapped_document
+
+        units = self.raw.get("units", {})
+        document = mapped_document(self.raw, kind, field, _LENGTH_TO_M[units.get("length", "m")],
+                                   _ANGLE_TO_RAD[units.get("angle", "rad")])
+        mapped = parse_route(document, self.source)
+        return dataclasses.replace(self, **{f.name: getattr(mapped, f.name) for f in dataclasses.fields(Route)})
+
     def path(self, name: str) -> PathSpec:
         """The path called name. Raises KeyError listing the names there are."""
         for spec in self.paths:
