@@ -58,7 +58,7 @@ target_compile_options(tread PRIVATE $<TARGET_PROPERTY:tread_warnings,INTERFACE_
 set_target_properties(tread PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME tread)
 
 # Explicit source lists, one file per layer so each layer owns its list.
-set(TREAD_LAYERS geometry path profile trajectory control kinematics odometry pursuit follow motion chassis sim)
+set(TREAD_LAYERS geometry path profile trajectory control kinematics odometry pursuit follow motion chassis routine sim)
 foreach(layer IN LISTS TREAD_LAYERS)
   include(src/tread/${layer}/sources.cmake)
 endforeach()

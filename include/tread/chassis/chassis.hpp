@@ -70,6 +70,8 @@ struct ChassisRecord {
   /** The number of the motion this tick ran (1 for the first started), 0 when none ran. */
   std::uint32_t motion = 0;
   double motion_time = 0.0;  ///< s since that motion started
+  /** m driven along that motion, or rad turned for a turn or swing (MotionProgress::travel). */
+  double motion_travel = 0.0;
   MotionCommand command;     ///< its wheel targets, what was left to go, and its exit (none while running)
   double left_feedforward = 0.0;   ///< V
   double right_feedforward = 0.0;  ///< V
@@ -82,6 +84,25 @@ struct ChassisRecord {
   bool sensor_lost = false;
   /** dt was outside tick.hpp's range: nothing advanced and the last voltages were held. */
   bool dt_rejected = false;
+};
+
+/**
+ * How far the running (or the last) motion has got: what a routine's waits compare with
+ * (wait_until distance, time or fraction; docs/routines.md, "Routines").
+ */
+struct MotionProgress {
+  std::uint32_t motion = 0;  ///< its number (Chassis::motion_count()); 0 before any motion
+  bool running = false;      ///< it is still running
+  double time = 0.0;         ///< s since it started (the sum of its ticks' dt)
+  /**
+   * m driven along it: the magnitude of the pose estimate's net forward displacement (each
+   * tick's displacement along the mean heading, summed, so noise at rest does not add up);
+   * for a turn or swing (unit radians) the magnitude of the net heading turned, rad.
+   */
+  double travel = 0.0;
+  TravelUnit unit = TravelUnit::meters;  ///< what travel measures (Motion::travel_unit)
+  /** time / its planned duration (1 once started when the plan has no duration); may exceed 1. */
+  double fraction = 0.0;
 };
 
 /**
@@ -172,6 +193,11 @@ class Chassis {
   const PurePursuitConfig& pursuit_config() const noexcept { return config_.drive.pursuit; }
   /** The running or last motion, or nullptr before any. */
   const Motion* motion() const noexcept { return motion_.get(); }
+  /**
+   * The running or last motion's time, travel and fraction of its plan (noexcept, no
+   * allocation): what wait_until(distance | time | fraction) waits on.
+   */
+  MotionProgress progress() const noexcept;
 
   /** Moves the pose estimate (a field fix); false (nothing changes) if not finite. */
   bool set_pose(const Pose2& pose) noexcept;
@@ -197,6 +223,7 @@ class Chassis {
  private:
   void finish(MotionExit exit) noexcept;
   MotionState measured() const noexcept;
+  void accumulate_travel(const Pose2& pose) noexcept;
 
   ChassisConfig config_;
   MotionContext context_;
@@ -211,6 +238,11 @@ class Chassis {
   std::uint32_t motion_count_ = 0;
   double time_ = 0.0;
   double motion_time_ = 0.0;
+  // The running motion's travel: net forward displacement (m) and net heading turned (rad)
+  // since it started, and the pose they were last accumulated from.
+  double forward_travel_ = 0.0;
+  double heading_travel_ = 0.0;
+  Pose2 travel_pose_;
 };
 
 }  // namespace tread

@@ -30,6 +30,12 @@ enum class MotionExit : std::uint8_t {
   fault,      ///< the sensors were lost or the plan could not be made (see Chassis::last())
 };
 
+/** What a motion's travel (Chassis::progress().travel) measures. */
+enum class TravelUnit : std::uint8_t {
+  meters,   ///< the distance driven along the motion (drives, follows, moves to a point or pose)
+  radians,  ///< the heading turned (turns and swings, as LemLib's waitUntil)
+};
+
 /** Which way a turn or swing goes round. */
 enum class TurnDirection : std::uint8_t {
   shortest,           ///< the smaller angle (at most half a turn)
@@ -205,6 +211,8 @@ class Motion {
   virtual MotionCommand update(const MotionInput& input) noexcept = 0;
   /** s: when the motion's plan ends (its profile's duration), once started. */
   virtual double planned_duration() const noexcept = 0;
+  /** What the Chassis measures as this motion's travel: meters driven unless it turns in place or swings. */
+  virtual TravelUnit travel_unit() const noexcept { return TravelUnit::meters; }
 
  protected:
   Motion() = default;

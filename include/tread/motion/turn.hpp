@@ -74,6 +74,8 @@ class TurnMotion final : public Motion {
   bool start(const MotionState& state, const MotionContext& context) noexcept override;
   MotionCommand update(const MotionInput& input) noexcept override;
   double planned_duration() const noexcept override { return profile_ ? profile_->duration() : 0.0; }
+  /** A turn's or swing's travel is the heading turned, rad. */
+  TravelUnit travel_unit() const noexcept override { return TravelUnit::radians; }
 
   /** rad, the heading the turn ends at (after start). */
   double target_heading() const noexcept { return target_heading_; }

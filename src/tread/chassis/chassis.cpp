@@ -107,12 +107,43 @@ void Chassis::finish(MotionExit exit) noexcept {
   last_exit_ = exit;
 }
 
+void Chassis::accumulate_travel(const Pose2& pose) noexcept {
+  // Along the mean heading of the step, so a drive backwards counts as travel and sideways
+  // jitter of the estimate does not.
+  const double dx = pose.x - travel_pose_.x;
+  const double dy = pose.y - travel_pose_.y;
+  const double turned = angle_difference(pose.heading, travel_pose_.heading);
+  const double mid = travel_pose_.heading + 0.5 * turned;
+  const double forward = dx * std::cos(mid) + dy * std::sin(mid);
+  if (std::isfinite(forward) && std::isfinite(turned)) {
+    forward_travel_ += forward;
+    heading_travel_ += turned;
+  }
+  travel_pose_ = pose;
+}
+
+MotionProgress Chassis::progress() const noexcept {
+  MotionProgress p;
+  p.motion = motion_count_;
+  p.running = active_;
+  if (!motion_) return p;
+  p.time = motion_time_;
+  p.unit = motion_->travel_unit();
+  p.travel = std::abs(p.unit == TravelUnit::radians ? heading_travel_ : forward_travel_);
+  const double duration = motion_->planned_duration();
+  p.fraction = duration > 0.0 ? motion_time_ / duration : 1.0;
+  return p;
+}
+
 void Chassis::start(std::unique_ptr<Motion> motion) {
   if (!motion) throw_invalid_message("motion must not be null");
   if (active_) finish(MotionExit::cancelled);
   motion_ = std::move(motion);
   ++motion_count_;
   motion_time_ = 0.0;
+  forward_travel_ = 0.0;
+  heading_travel_ = 0.0;
+  travel_pose_ = last_.estimate.pose;
   last_exit_ = MotionExit::none;
   active_ = motion_->start(measured(), context_);
   if (!active_) last_exit_ = MotionExit::fault;
@@ -152,6 +183,7 @@ void Chassis::cancel() noexcept {
 bool Chassis::set_pose(const Pose2& pose) noexcept {
   if (!pose_source_->set_pose(pose)) return false;
   last_.estimate.pose = pose_source_->output().pose;
+  travel_pose_ = last_.estimate.pose;  // a fix is not travel
   return true;
 }
 
@@ -159,6 +191,7 @@ std::optional<MeasurementFault> Chassis::add_pose_measurement(const Pose2& pose,
                                                              const PoseStdDevs& std_devs) noexcept {
   const std::optional<MeasurementFault> fault = pose_source_->add_measurement(pose, timestamp, std_devs);
   last_.estimate.pose = pose_source_->output().pose;
+  travel_pose_ = last_.estimate.pose;  // a correction is not travel
   return fault;
 }
 
@@ -194,6 +227,7 @@ const ChassisRecord& Chassis::tick(const ChassisReadings& readings, double dt) n
   WheelDriveOutput w;
   if (active_) {
     motion_time_ += dt;
+    accumulate_travel(rec.estimate.pose);
     MotionCommand cmd = motion_->update({.state = measured(), .time = motion_time_, .dt = dt});
     // Never a non-finite target to the wheel loops: a motion that gives one ends on a fault.
     const bool finite = std::isfinite(cmd.left_velocity) && std::isfinite(cmd.right_velocity) &&
@@ -203,6 +237,7 @@ const ChassisRecord& Chassis::tick(const ChassisReadings& readings, double dt) n
     }
     rec.motion = motion_count_;
     rec.motion_time = motion_time_;
+    rec.motion_travel = std::abs(motion_->travel_unit() == TravelUnit::radians ? heading_travel_ : forward_travel_);
     rec.command = cmd;
     w = wheels_.update(cmd.left_velocity, cmd.right_velocity, cmd.left_acceleration, cmd.right_acceleration,
                        rec.left_measured_velocity, rec.right_measured_velocity, dt);

@@ -1,0 +1,4 @@
+# Sources of the routine layer (Routine, RoutineRunner, NamedCommands).
+target_sources(tread PRIVATE
+  src/tread/routine/routine.cpp
+  src/tread/routine/routine_runner.cpp)
