@@ -94,7 +94,7 @@ if(TREAD_BUILD_PYTHON)
     bindings/control.cpp bindings/kinematics.cpp bindings/odometry.cpp bindings/pursuit.cpp
     bindings/follow.cpp bindings/sim.cpp bindings/sim_model.cpp bindings/tracking.cpp
     bindings/symmetry.cpp bindings/chassis.cpp bindings/pose_estimator.cpp bindings/motion.cpp
-    bindings/event_markers.cpp)
+    bindings/event_markers.cpp bindings/routine.cpp)
   target_link_libraries(_core PRIVATE tread)
   target_compile_definitions(_core PRIVATE TREAD_VERSION_STRING="${PROJECT_VERSION}")
   if(SKBUILD)

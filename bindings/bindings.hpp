@@ -21,4 +21,5 @@ void bind_chassis(nanobind::module_& m);
 void bind_motion(nanobind::module_& m);
 void bind_planning(nanobind::module_& m);
 void bind_event_markers(nanobind::module_& m);
+void bind_routine(nanobind::module_& m);
 }  // namespace tread::bindings

@@ -50,4 +50,5 @@ NB_MODULE(_core, m) {
   bind_motion(m);
   bind_planning(m);
   bind_event_markers(m);
+  bind_routine(m);
 }

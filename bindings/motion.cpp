@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "motion_options.hpp"   // direction_from, side_from, point_from, turn_options, readings
 #include "pursuit_support.hpp"  // to_pose2, enum_from
 #include "tread/chassis/chassis.hpp"
 #include "tread/error.hpp"
@@ -24,45 +25,6 @@ using namespace nb::literals;
 
 namespace tread::bindings {
 namespace {
-
-TurnDirection direction_from(nb::handle value) {
-  return enum_from<TurnDirection>(value, "direction",
-                                  {{"shortest", TurnDirection::shortest},
-                                   {"clockwise", TurnDirection::clockwise},
-                                   {"counter_clockwise", TurnDirection::counter_clockwise}});
-}
-
-SwingSide side_from(nb::handle value) {
-  return enum_from<SwingSide>(value, "side", {{"left", SwingSide::left}, {"right", SwingSide::right}});
-}
-
-Vec2 point_from(nb::handle value) {
-  if (nb::isinstance<Vec2>(value)) return nb::cast<Vec2>(value);
-  const nb::sequence s = nb::borrow<nb::sequence>(value);
-  if (!is_sequence(value) || nb::len(s) != 2) throw_type("point", "a tread.Vec2 or (x, y)", value);
-  return {to_double(s[0], "point.x"), to_double(s[1], "point.y")};
-}
-
-TurnOptions turn_options(nb::handle direction, double max_speed, double min_speed, double early_exit_range,
-                         bool forwards, double settle_error, double settle_time, double stop_speed, double stop_time,
-                         std::optional<double> timeout) {
-  return {direction_from(direction), max_speed, min_speed, early_exit_range, forwards, settle_error, settle_time,
-          stop_speed, stop_time, timeout};
-}
-
-const TurnOptions kTurn{};
-const DriveOptions kDrive{};
-
-#define TREAD_TURN_ARGS                                                                                       \
-  "direction"_a = "shortest", "max_speed"_a = kTurn.max_speed, "min_speed"_a = kTurn.min_speed,                \
-  "early_exit_range"_a = kTurn.early_exit_range, "forwards"_a = kTurn.forwards,                               \
-  "settle_error"_a = kTurn.settle_error, "settle_time"_a = kTurn.settle_time, "stop_speed"_a = kTurn.stop_speed, \
-  "stop_time"_a = kTurn.stop_time, "timeout"_a = nb::none()
-
-ChassisReadings readings(double left, double right, std::optional<double> heading, std::optional<double> left_velocity,
-                         std::optional<double> right_velocity, TrackingWheelDistances wheels = {}) {
-  return ChassisReadings{left, right, heading, left_velocity, right_velocity, wheels};
-}
 
 // A tread.PoseStdDevs or an (x, y, heading) sequence of numbers.
 PoseStdDevs std_devs_from(nb::handle value) {
@@ -109,6 +71,7 @@ nb::dict telemetry_arrays(const detail::RingBuffer<ChassisRecord>& log) {
   d["angular_velocity"] = column<double>(log, [](const R& r) { return r.estimate.angular_velocity; });
   d["motion"] = column<std::int64_t>(log, [](const R& r) { return r.motion; });
   d["motion_time"] = column<double>(log, [](const R& r) { return r.motion_time; });
+  d["motion_travel"] = column<double>(log, [](const R& r) { return r.motion_travel; });
   d["remaining"] = column<double>(log, [](const R& r) { return r.command.remaining; });
   d["exit"] = column<std::int64_t>(log, [](const R& r) { return static_cast<int>(r.command.exit); });
   d["left_target_velocity"] = column<double>(log, [](const R& r) { return r.command.left_velocity; });
@@ -161,6 +124,7 @@ void bind_records(nb::module_& m) {
       .def_ro("wheel_velocity_rejected", &ChassisRecord::wheel_velocity_rejected)
       .def_ro("motion", &ChassisRecord::motion, "number of the motion ticked (1 = first), 0 = none")
       .def_ro("motion_time", &ChassisRecord::motion_time, "s since that motion started")
+      .def_ro("motion_travel", &ChassisRecord::motion_travel, "m driven along that motion (rad turned for a turn)")
       .def_ro("command", &ChassisRecord::command)
       .def_ro("left_feedforward", &ChassisRecord::left_feedforward)
       .def_ro("right_feedforward", &ChassisRecord::right_feedforward)
@@ -338,6 +302,9 @@ void bind_motion(nb::module_& m) {
       .def_prop_ro("is_in_motion", &Chassis::is_in_motion)
       .def_prop_ro("last_exit", &Chassis::last_exit, "how the last finished motion ended")
       .def_prop_ro("motion_count", &Chassis::motion_count, "motions started so far")
+      .def_prop_ro("progress", &Chassis::progress,
+                   "MotionProgress of the running or last motion: time (s), travel (m, or rad turned\n"
+                   "for a turn or swing), fraction of its planned duration; what wait_until waits on")
       .def_prop_ro("planned_duration",
                    [](const Chassis& self) { return self.motion() ? self.motion()->planned_duration() : 0.0; },
                    "s, the running or last motion's profile duration")

@@ -43,6 +43,10 @@ class NamedCommands:
         """The registered names, sorted."""
         return sorted(self._commands)
 
+    def items(self) -> list[tuple[str, Callable[[], object]]]:
+        """(name, command) pairs, sorted by name: what tread.RoutineRunner and tread.run_routine read."""
+        return sorted(self._commands.items())
+
     def run(self, schedule, fired: Iterable[int]) -> list[str]:
         """Run the command of each fired marker of schedule (indices from its update or finish),
         in order; returns the names run. Raises KeyError naming a marker with no command."""
