@@ -25,16 +25,24 @@ struct Speed {
   double operator()(double u) const noexcept { return curve->speed(segment, u); }
 };
 
-/** The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9). */
+constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.9061798459386639927976269;
+
+/**
+ * |r'| at the 5 Gauss-Legendre nodes of one step, in order along it (u = mid - half kNode2,
+ * mid - half kNode1, mid, mid + half kNode1, mid + half kNode2), kept so that the step's midpoint
+ * arc length can be estimated without new evaluations (eq. A4).
+ */
+using NodeSpeeds = std::array<double, 5>;
+
+/** The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9); the speeds at its nodes land in kept. */
 template <class Curve>
-double gauss_legendre_5(const Speed<Curve>& f, double a, double b) {
-  constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.9061798459386639927976269;
+double gauss_legendre_5(const Speed<Curve>& f, double a, double b, NodeSpeeds& kept) {
   constexpr double kWeight0 = 0.5688888888888888888888889, kWeight1 = 0.4786286704993664680412915,
                    kWeight2 = 0.2369268850561890875142640;
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
-  return half * (kWeight0 * f(mid) + kWeight1 * (f(mid - half * kNode1) + f(mid + half * kNode1)) +
-                 kWeight2 * (f(mid - half * kNode2) + f(mid + half * kNode2)));
+  kept = {f(mid - half * kNode2), f(mid - half * kNode1), f(mid), f(mid + half * kNode1), f(mid + half * kNode2)};
+  return half * (kWeight0 * kept[2] + kWeight1 * (kept[1] + kept[3]) + kWeight2 * (kept[0] + kept[4]));
 }
 
 /**
@@ -43,18 +51,43 @@ double gauss_legendre_5(const Speed<Curve>& f, double a, double b) {
  * rule (9e-15), longer ones the adaptive rule.
  */
 template <class Curve>
-double step_length(const Speed<Curve>& speed, double a, double b) {
-  if (b - a <= 1.0 / 32.0) return gauss_legendre_5(speed, a, b);
+double step_length(const Speed<Curve>& speed, double a, double b, NodeSpeeds* kept = nullptr) {
+  NodeSpeeds unused;
+  if (b - a <= 1.0 / 32.0) return gauss_legendre_5(speed, a, b, kept != nullptr ? *kept : unused);
+  if (kept != nullptr) (*kept)[0] = -1.0;  // none kept
   if (b - a <= 1.0 / 8.0) return gauss_legendre_8(speed, a, b);
   return integrate_gauss_legendre(speed, a, b);
+}
+
+/**
+ * The arc length over the first half of a step, estimated from speeds already known: |r'| at
+ * the step's ends and at its Gauss-Legendre nodes (7 points, u even in [0, 1] across the step).
+ * The integral over [0, 1/2] of the polynomial through all 7 (degree 6), and `error`, its
+ * difference from the one through 5 of them (degree 4), which bounds how far it may be from the
+ * quadrature of the half (eq. A4). du: the step's length in u.
+ */
+double estimate_first_half(double start, const NodeSpeeds& v, double end, double du, double& error) noexcept {
+  // ∫_0^{1/2} of each Lagrange basis polynomial (nodes 0, (1 - kNode2)/2, (1 - kNode1)/2, 1/2,
+  // (1 + kNode1)/2, (1 + kNode2)/2, 1; then 0, (1 - kNode2)/2, 1/2, (1 + kNode2)/2, 1).
+  constexpr double kW7[7] = {1.5625e-02, 9.0728641327685544126779860e-02, 2.6977366323965218386504716e-01,
+                             1.4222222222222222209886411e-01, -3.0459327989968976169166126e-02,
+                             2.7734801200409005261793283e-02, -1.5625e-02};
+  constexpr double kW5[5] = {-3.2753313135712225356854788e-01, 6.1264211685292635500843517e-01,
+                             2.5214755791414006358408528e-01, -1.5867967034472049703275331e-01,
+                             1.2142312693477634588656855e-01};
+  const double fine = kW7[0] * start + kW7[1] * v[0] + kW7[2] * v[1] + kW7[3] * v[2] + kW7[4] * v[3] +
+                      kW7[5] * v[4] + kW7[6] * end;
+  const double coarse = kW5[0] * start + kW5[1] * v[0] + kW5[2] * v[2] + kW5[3] * v[4] + kW5[4] * end;
+  error = std::abs(fine - coarse) * du;
+  return fine * du;
 }
 
 }  // namespace
 
 namespace {
 
-/** κ and dκ/ds of curve_geometry() (docs/derivations/quintic_hermite.md, eq. 12-13), heading left as it is. */
-void set_curvature(const CurveDerivatives& d, CurveGeometry& g) noexcept {
+/** κ and dκ/ds of curve_geometry() (docs/derivations/quintic_hermite.md, eq. 12-13), heading left as it is; returns |r'|. */
+double set_curvature(const CurveDerivatives& d, CurveGeometry& g) noexcept {
   const double speed_squared = d.d1.squared_norm();
   const double speed = std::sqrt(speed_squared);
   const double cross12 = d.d1.cross(d.d2);
@@ -62,6 +95,7 @@ void set_curvature(const CurveDerivatives& d, CurveGeometry& g) noexcept {
   const double dot12 = d.d1.dot(d.d2);
   g.curvature = cross12 / (speed_squared * speed);
   g.dcurvature = (cross13 * speed_squared - 3.0 * cross12 * dot12) / (speed_squared * speed_squared * speed_squared);
+  return speed;
 }
 
 }  // namespace
@@ -99,6 +133,7 @@ struct Node {
   double s = 0.0;
   Vec2 position;
   Vec2 d1;  // dr/du here
+  double speed = 0.0;  // |dr/du| here (0 at a stalled end)
   CurveGeometry g;
   bool stalled = false;        // |r'| vanishes here (a control point on its anchor)
   bool heading_known = true;   // g.heading is set (a step's middle gets it only when needed)
@@ -134,7 +169,7 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
   n.d1 = d.d1;
   n.stalled = !(d.d1.squared_norm() > stall * stall);
   if (!n.stalled) {
-    set_curvature(d, n.g);
+    n.speed = set_curvature(d, n.g);
     n.heading_known = false;
     if (with_heading) n.know_heading();
     return n;
@@ -152,21 +187,21 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
   return n;
 }
 
-/** What the sampler needs besides the curve: limits and the output arrays. */
+/** One output sample, as the sampler collects them (one append each; the arrays come at the end). */
+struct SampleRow {
+  double s, x, y, heading, curvature, dcurvature;
+};
+
+/** What the sampler needs besides the curve: limits and the output. */
 struct Sampler {
   double spacing = 0.0;
   double tolerance = 0.0;
   double stall = 0.0;       // |r'| below this is a stalled end, m per unit u
   double stall_zone = 0.0;  // the step at a stalled end, m
-  PathSamples* out = nullptr;
+  std::vector<SampleRow>* out = nullptr;
 
   void put(const Node& n) const {
-    out->s.push_back(n.s);
-    out->x.push_back(n.position.x);
-    out->y.push_back(n.position.y);
-    out->heading.push_back(n.g.heading);
-    out->curvature.push_back(n.g.curvature);
-    out->dcurvature.push_back(n.g.dcurvature);
+    out->push_back({n.s, n.position.x, n.position.y, n.g.heading, n.g.curvature, n.g.dcurvature});
   }
 
   /**
@@ -190,6 +225,45 @@ struct Sampler {
     }
     const double k = basis(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature).value;
     return std::abs(k - m.g.curvature) <= kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature));
+  }
+
+  /**
+   * True when close_enough() would be true for every arc length of m within slack of m.s (eq.
+   * A4): each goal holds with room for how far a shift of m.s by slack can move the Path's
+   * interpolation at m (the chord by at most slack, the heading and the curvature by their
+   * slopes times slack, doubled). False says nothing: the caller then decides as before.
+   */
+  static bool surely_close(const Node& a, const Node& m, const Node& b, double spacing, double tolerance,
+                           double slack) noexcept {
+    const double ds = b.s - a.s;
+    if (!(ds <= spacing * (1.0 + 1e-12)) || a.stalled || m.stalled || b.stalled) return false;
+    const double f = (m.s - a.s) / ds;
+    const Vec2 chord = a.position + (b.position - a.position) * f;
+    const double room = tolerance - 2.0 * slack;
+    if (!(room > 0.0 && (chord - m.position).squared_norm() <= room * room)) return false;
+    const HermiteBasis basis(ds, f);
+    const double turn = angle_difference(b.g.heading, a.g.heading);
+    const CubicAt rise = basis(0.0, a.g.curvature, turn, b.g.curvature);  // heading change a -> m
+    // The angle from r'(a) rotated by rise to r'(m) is atan2(across, along), at most
+    // |across| / along (as in heading_within()); 1e-12 rad of room for rounding.
+    if (!(std::abs(rise.value) <= 0.5)) return false;
+    const double r2 = rise.value * rise.value;
+    const double sin_rise =
+        rise.value * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+                      r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0)))))));
+    const double cos_rise =
+        1.0 + r2 * (-1.0 / 2 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
+              r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0)))))));
+    const double cross = a.d1.cross(m.d1);
+    const double dot = a.d1.dot(m.d1);
+    const double along = dot * cos_rise + cross * sin_rise;
+    const double across = cross * cos_rise - dot * sin_rise;
+    const double heading_room = kHeadingTolerance - 1e-12 - 2.0 * std::abs(rise.slope) * slack;
+    if (!(along > 0.0 && std::abs(across) <= heading_room * along)) return false;
+    const CubicAt k = basis(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature);
+    const double curvature_room = kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature)) * (1.0 - 1e-9) -
+                                  2.0 * std::abs(k.slope) * slack;
+    return std::abs(k.value - m.g.curvature) <= curvature_room;
   }
 
   /**
@@ -219,12 +293,34 @@ struct Sampler {
     return -1;
   }
 
-  /** Emits the samples after a up to and including b, halving the step in u until it is close enough. */
+  /**
+   * Emits the samples after a up to and including b, halving the step in u until it is close
+   * enough. kept: |r'| at the Gauss-Legendre nodes of the step, when its length came from them.
+   */
   template <class Curve>
-  void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth) const {
+  void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth, const NodeSpeeds* kept) const {
+    const bool at_stall = (a.stalled || b.stalled) && b.s - a.s <= 2.0 * stall_zone;
+    if (depth >= kMaxDepth || b.s - a.s <= kMinStep || at_stall) {
+      put(b);
+      return;
+    }
     const Speed<Curve> speed{&curve, k};
     const double um = 0.5 * (a.u + b.u);
-    const double left = step_length(speed, a.u, um);
+    Node m = node_at(curve, k, um, 0.0, stall, stall_zone, false);
+    if (kept != nullptr && m.speed == (*kept)[2]) {
+      // Most steps pass at once: decide with the midpoint's arc length estimated from the speeds
+      // already known, when the decision cannot depend on its error (eq. A4).
+      double error = 0.0;
+      const double estimate = estimate_first_half(a.speed, *kept, b.speed, b.u - a.u, error);
+      const double slack = 4.0 * error + 1e-12 * (b.s - a.s);
+      m.s = a.s + estimate;
+      if (m.s > a.s && m.s < b.s && surely_close(a, m, b, spacing, tolerance, slack)) {
+        put(b);
+        return;
+      }
+    }
+    NodeSpeeds left_kept;
+    const double left = step_length(speed, a.u, um, &left_kept);
     double sm = a.s + left;
     if (!(sm > a.s && sm < b.s)) {
       // The quadrature of the half disagrees with the whole's (only near a stalled end or a
@@ -232,16 +328,15 @@ struct Sampler {
       const double right = step_length(speed, um, b.u);
       sm = left > 0.0 && right > 0.0 ? a.s + (b.s - a.s) * left / (left + right) : 0.5 * (a.s + b.s);
     }
-    Node m = node_at(curve, k, um, sm, stall, stall_zone, false);
-    const bool at_stall = (a.stalled || b.stalled) && b.s - a.s <= 2.0 * stall_zone;
-    if (depth >= kMaxDepth || b.s - a.s <= kMinStep || at_stall || close_enough(a, m, b, spacing, tolerance)) {
+    m.s = sm;
+    if (close_enough(a, m, b, spacing, tolerance)) {
       put(b);
       return;
     }
     m.know_heading();  // m ends and starts the halves
     // The halves' arc lengths: the midpoint's from a, and b's end kept as it was.
-    emit(curve, k, a, m, depth + 1);
-    emit(curve, k, m, b, depth + 1);
+    emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr);
+    emit(curve, k, m, b, depth + 1, nullptr);
   }
 };
 
@@ -269,27 +364,31 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
                   spacing);
   }
 
-  PathSamples out;
-  const std::size_t expected = static_cast<std::size_t>(total / spacing) + 4 * segments + 2;
-  for (std::vector<double>* v : {&out.s, &out.x, &out.y, &out.heading, &out.curvature, &out.dcurvature}) {
-    v->reserve(expected);
+  // Initial steps even in u, enough that the fastest part of each segment (|r'| at 9 points,
+  // +10 %) takes steps of at most spacing, then halved as needed.
+  std::vector<std::size_t> initial_steps(segments);
+  std::size_t expected = 2 * segments + 8;
+  for (std::size_t k = 0; k < segments; ++k) {
+    const Speed<Curve> speed{&curve, k};
+    double fastest = 0.0;
+    for (int q = 0; q <= 8; ++q) fastest = std::max(fastest, speed(q / 8.0));
+    initial_steps[k] = static_cast<std::size_t>(
+        std::clamp(std::ceil(1.1 * fastest / spacing), 1.0, std::ceil(4.0 * segment_length[k] / spacing) + 1.0));
+    expected += initial_steps[k];
   }
-  Sampler sampler{spacing, tolerance, 0.0, 0.0, &out};
+  std::vector<SampleRow> rows;
+  rows.reserve(expected + expected / 2);  // room for the halved steps of bends
+  Sampler sampler{spacing, tolerance, 0.0, 0.0, &rows};
   for (std::size_t k = 0; k < segments; ++k) {
     sampler.stall = 1e-9 * std::max(segment_length[k], 1e-300);
     sampler.stall_zone = kStallZone * segment_length[k];
     const Speed<Curve> speed{&curve, k};
-    // Initial steps even in u, enough that the fastest part of the segment (|r'| at 9 points,
-    // +10 %) takes steps of at most spacing, then halved as needed.
-    double fastest = 0.0;
-    for (int q = 0; q <= 8; ++q) fastest = std::max(fastest, speed(q / 8.0));
-    const auto steps = static_cast<std::size_t>(
-        std::clamp(std::ceil(1.1 * fastest / spacing), 1.0, std::ceil(4.0 * segment_length[k] / spacing) + 1.0));
+    const std::size_t steps = initial_steps[k];
     Node a = node_at(curve, k, 0.0, knot_s[k], sampler.stall, sampler.stall_zone);
     if (k == 0) {
       sampler.put(a);
-    } else if (std::abs(angle_difference(a.g.heading, out.heading.back())) > kHeadingTolerance ||
-               std::abs(a.g.curvature - out.curvature.back()) >
+    } else if (std::abs(angle_difference(a.g.heading, rows.back().heading)) > kHeadingTolerance ||
+               std::abs(a.g.curvature - rows.back().curvature) >
                    kPathCurvatureTolerance * (1.0 + std::abs(a.g.curvature))) {
       // A kink or a curvature jump at the joint (a Bezier chain is only G1 where its handles are
       // collinear): the stored joint keeps the previous segment's end, and this segment's start
@@ -306,11 +405,26 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
     for (std::size_t j = 1; j <= steps; ++j) {
       const double u = j == steps ? 1.0
                                   : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
-      const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u), sampler.stall, sampler.stall_zone);
-      sampler.emit(curve, k, a, b, 0);
+      NodeSpeeds kept;
+      const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone);
+      sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr);
       a = b;
     }
     knot_s[k + 1] = a.s;
+  }
+  PathSamples out;
+  const std::size_t n = rows.size();
+  for (std::vector<double>* v : {&out.s, &out.x, &out.y, &out.heading, &out.curvature, &out.dcurvature}) {
+    v->resize(n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const SampleRow& r = rows[i];
+    out.s[i] = r.s;
+    out.x[i] = r.x;
+    out.y[i] = r.y;
+    out.heading[i] = r.heading;
+    out.curvature[i] = r.curvature;
+    out.dcurvature[i] = r.dcurvature;
   }
   return Path::from_samples(std::move(out), std::move(knot_s), reversed, kPathCurvatureTolerance);
 }

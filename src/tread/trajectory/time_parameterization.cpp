@@ -51,7 +51,9 @@ struct Chord {
   double end = kInf;
 };
 
-Chord chord(double c, double h0, double h1, int p) noexcept {
+// (p a template argument, so that the hot loop of segment_bounds() inlines it.)
+template <int p>
+Chord chord(double c, double h0, double h1) noexcept {
   if (!(c < kInf)) return {};
   const double hmax = std::max(h0, h1);
   if (hmax <= 0.0) return {};
@@ -100,10 +102,10 @@ SegmentLimits limits_of_segment(const Grid& g, const Constraints& c, std::size_t
   SegmentLimits out;
   const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);
   out.max_velocity = {c.max_velocity * c.max_velocity, c.max_velocity * c.max_velocity};
-  out.centripetal = chord(c.max_centripetal_acceleration, h0, h1, 1);
-  out.angular = chord(c.max_angular_velocity * c.max_angular_velocity, h0, h1, 2);
+  out.centripetal = chord<1>(c.max_centripetal_acceleration, h0, h1);
+  out.angular = chord<2>(c.max_angular_velocity * c.max_angular_velocity, h0, h1);
   const double half = c.track_width / 2.0;
-  out.wheel_speed = chord(c.max_wheel_speed * c.max_wheel_speed, 1.0 + h0 * half, 1.0 + h1 * half, 2);
+  out.wheel_speed = chord<2>(c.max_wheel_speed * c.max_wheel_speed, 1.0 + h0 * half, 1.0 + h1 * half);
   const double mid = 0.5 * (g.s(j) + g.s(j + 1));
   for (std::size_t z = 0; z < c.velocity_zones.size(); ++z) {
     const VelocityZone& zone = c.velocity_zones[z];
@@ -442,14 +444,19 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       total += count + 1;
     }
   }
+  // The wheel rows' margins (eq. 11b, 12b) are read only with a wheel acceleration limit
+  // (segment_rows) or a jerk limit (jerk_limited.cpp); otherwise they stay empty.
+  const bool wheel_margins = std::isfinite(c.max_wheel_acceleration) || std::isfinite(c.max_jerk);
   Grid g;
   g.points.reserve(total);
   g.margin.reserve(total);
   g.joint.reserve(total);
-  g.wmargin.reserve(total);
-  g.dmargin.reserve(total);
-  g.wcurve.reserve(total);
-  g.wslope.reserve(total);
+  if (wheel_margins) {
+    g.wmargin.reserve(total);
+    g.dmargin.reserve(total);
+    g.wcurve.reserve(total);
+    g.wslope.reserve(total);
+  }
   std::size_t k = 0;
   {
     const PathPiece& first = segments.front();
@@ -462,7 +469,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     // Where the builder's curve itself jumps in curvature (beyond its curvature goal), its wheel
     // speeds step at the joint: with a wheel acceleration limit the robot stops there (eq. 12c).
     if (jump > model * (1.0 + std::max(std::abs(piece.k0), std::abs(piece.k1)))) g.stops.push_back(g.size() - 1);
-    const double third = std::abs(piece.second1 - piece.second0) / piece.ds;  // |d³κ/ds³| of the cubic
+    const double third = wheel_margins ? std::abs(piece.second1 - piece.second0) / piece.ds : 0.0;  // |d³κ/ds³| of the cubic
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
     const std::size_t pieces = counts[i];
@@ -479,9 +486,15 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       const double kb = p.curvature;
       const double moved = forced + forced_prev;
       const double builder = model * (1.0 + std::max(std::abs(ka), std::abs(kb)));
-      const double bend = std::max(std::abs(k2_prev), std::abs(k2));
       g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder);
       g.joint.push_back(joint ? 1 : 0);
+      g.points.push_back(p);
+      const double k2_before = k2_prev;
+      f_prev = f;
+      k2_prev = k2;
+      forced_prev = forced;
+      if (!wheel_margins) return;
+      const double bend = std::max(std::abs(k2_before), std::abs(k2));
       // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
       g.wmargin.push_back(d * d / 8.0 * bend + moved + builder + jump);
       // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
@@ -493,10 +506,6 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       // zero and a joint step's jump add their curvature and slope errors.
       g.wcurve.push_back(0.625 * d * d * bend + moved + builder + jump);
       g.wslope.push_back(d * d / 8.0 * third + kSlopeFactor * builder / piece.ds);
-      g.points.push_back(p);
-      f_prev = f;
-      k2_prev = k2;
-      forced_prev = forced;
     };
     // Where the curvature changes sign |κ| is not linear: a node at its zero keeps each side
     // one-signed (eq. 14). Bisection on the cubic, then κ = 0 exactly.
@@ -551,15 +560,21 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   const double omega2 = c.max_angular_velocity * c.max_angular_velocity;
   const double wheel2 = c.max_wheel_speed * c.max_wheel_speed;
   const double half = c.track_width / 2.0;
-  // The same chords as limits_of_segment(), without its zones and names (eq. 10, 10a).
+  // The same chords as limits_of_segment(), without its zones and names (eq. 10, 10a); a limit
+  // left infinite gives an infinite chord, so it is skipped.
+  const bool with_lateral = lateral < kInf;
+  const bool with_omega = omega2 < kInf;
+  const bool with_wheel = wheel2 < kInf;
   for (std::size_t j = 0; j < segments; ++j) {
     const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);  // eq. 11
     Chord bound{u_max, u_max};
-    for (const Chord& limit : {chord(lateral, h0, h1, 1), chord(omega2, h0, h1, 2),
-                               chord(wheel2, 1.0 + h0 * half, 1.0 + h1 * half, 2)}) {
+    const auto take = [&bound](const Chord& limit) {
       bound.start = std::min(bound.start, limit.start);
       bound.end = std::min(bound.end, limit.end);
-    }
+    };
+    if (with_lateral) take(chord<1>(lateral, h0, h1));
+    if (with_omega) take(chord<2>(omega2, h0, h1));
+    if (with_wheel) take(chord<2>(wheel2, 1.0 + h0 * half, 1.0 + h1 * half));
     out.start[j] = bound.start;
     out.end[j] = bound.end;
   }

@@ -16,6 +16,8 @@ struct Grid {
   std::vector<Trajectory::GridPoint> points;  // the path's interpolation at each node
   std::vector<double> margin;   // per segment: how far |κ| may rise above the chord of its node values, 1/m (eq. 11)
   std::vector<unsigned char> joint;  // per segment: a joint step, whose curve has the far end's κ (eq. 11c)
+  // wmargin, dmargin, wcurve, wslope: filled only when the constraints have a wheel acceleration
+  // or a jerk limit (their only readers: segment_rows() and the jerk-limited mode), else empty.
   std::vector<double> wmargin;  // per segment: |κ - chord of the node values| bound (both sides), 1/m (eq. 11b)
   std::vector<double> dmargin;  // per segment: |dκ/ds - chord slope| bound, 1/m² (eq. 11b)
   // Per segment, for the wheel rows (eq. 12b): the wheel acceleration of the curve leaves the line
