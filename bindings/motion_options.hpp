@@ -8,6 +8,7 @@
 #include "convert_support.hpp"
 #include "pursuit_support.hpp"  // enum_from
 #include "tread/chassis/chassis.hpp"
+#include "tread/motion/move_to.hpp"
 
 namespace tread::bindings {
 
@@ -41,6 +42,20 @@ inline TurnOptions turn_options(nb::handle direction, double max_speed, double m
 
 inline const TurnOptions kTurn{};
 inline const DriveOptions kDrive{};
+inline const MoveOptions kMove{};
+
+inline MoveOptions move_options(bool forwards, std::optional<double> lead, double max_speed, double min_speed,
+                                double early_exit_range, double settle_error, double settle_heading_error,
+                                double settle_time, double stop_speed, double stop_time, std::optional<double> timeout) {
+  return {forwards, lead, max_speed, min_speed, early_exit_range, settle_error, settle_heading_error, settle_time,
+          stop_speed, stop_time, timeout};
+}
+
+#define TREAD_MOVE_ARGS                                                                                         \
+  "forwards"_a = kMove.forwards, "max_speed"_a = kMove.max_speed, "min_speed"_a = kMove.min_speed,              \
+  "early_exit_range"_a = kMove.early_exit_range, "settle_error"_a = kMove.settle_error,                          \
+  "settle_heading_error"_a = kMove.settle_heading_error, "settle_time"_a = kMove.settle_time,                    \
+  "stop_speed"_a = kMove.stop_speed, "stop_time"_a = kMove.stop_time, "timeout"_a = nb::none()
 
 #define TREAD_TURN_ARGS                                                                                       \
   "direction"_a = "shortest", "max_speed"_a = kTurn.max_speed, "min_speed"_a = kTurn.min_speed,                \
