@@ -1,7 +1,7 @@
 # The numbered C++ examples: one executable per file, linked to tread with the project's
 # warnings (errors), each registered as a test so the suite runs them and fails if one does not
 # exit 0. Their Python twins are run by tests/python/test_examples.py.
-set(TREAD_EXAMPLES 01_path 02_trajectory 03_pid 04_odometry 05_follow 06_routine)
+set(TREAD_EXAMPLES 01_path 02_trajectory 03_pid 04_odometry 05_follow 06_routine 07_routine_queue)
 foreach(example IN LISTS TREAD_EXAMPLES)
   add_executable(example_${example} ${CMAKE_CURRENT_LIST_DIR}/${example}.cpp)
   target_link_libraries(example_${example} PRIVATE tread tread_warnings)

@@ -18,7 +18,7 @@ import tread
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
-NAMES = ["01_path", "02_trajectory", "03_pid", "04_odometry", "05_follow", "06_routine"]
+NAMES = ["01_path", "02_trajectory", "03_pid", "04_odometry", "05_follow", "06_routine", "07_routine_queue"]
 NUMBER = r"([-+]?\d+(?:\.\d+)?)"
 
 
@@ -144,6 +144,27 @@ def test_routine_example_settles_each_motion_and_chains_without_stopping(outputs
     assert math.hypot(x - 0.8, y - 0.2) < 0.03  # the followed path's end
     total, = figures(rf"routine: 7 motions in {NUMBER} s", text)
     assert total == pytest.approx(sum(float(row[1]) for row in rows), abs=0.02)
+
+
+def test_routine_queue_example_runs_its_steps_in_order_and_fires_each_event_once(outputs):
+    text = outputs["07_routine_queue"]
+    steps = re.findall(rf"^step (\d+) +(\w+): {NUMBER} s to {NUMBER} s ?(\w*)$", text, re.MULTILINE)
+    assert [name for _, name, *_ in steps] == [
+        "drive_distance", "wait_until", "command", "turn_to_heading", "parallel", "move_to_pose", "wait", "command",
+        "follow", "wait_until", "command", "swing_to_heading", "wait_until_done"]
+    rows = {int(i): (name, float(start), float(end), exit_name) for i, name, start, end, exit_name in steps}
+    assert rows[0][3] == "chained" and rows[3][1] == rows[0][2]  # the turn starts as the drive chains out
+    assert rows[5][1] == rows[3][2]  # the parallel's motion waits for the turn
+    assert rows[8][1] == rows[4][2] == rows[5][2]  # the follow starts when the group has ended
+    assert all(rows[i][3] == "settled" for i in (3, 5, 8, 11))
+    events = re.findall(rf"^event (\w+) at {NUMBER} s, motion (\d+), travel {NUMBER}$", text, re.MULTILINE)
+    assert [e[0] for e in events] == ["intake_on", "lift_up", "intake_off", "score"]
+    assert 0.3 <= float(events[0][3]) < 0.3 + 0.014  # within one tick's travel of 0.3 m
+    assert 0.4 <= float(events[2][3]) < 0.4 + 0.014 and events[3][1] == events[2][1]
+    total, x, y, heading = figures(rf"routine: 13 steps in {NUMBER} s, true pose \({NUMBER}, {NUMBER}, {NUMBER} deg\)",
+                                   text)
+    assert total == rows[12][2] and math.hypot(x - 1.4, y - 1.2) < 0.1 and abs(heading) < 1.0
+    assert text.rstrip().endswith("commands intake_on lift_up intake_off score")
 
 
 @pytest.mark.parametrize("name", NAMES)
