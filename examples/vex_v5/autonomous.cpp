@@ -34,7 +34,8 @@ tread::ChassisConfig chassis_config() {
   config.drive.feedforward = {.ks = 0.12, .kv_linear = 6.17, .ka_linear = 0.62, .kv_angular = 0.93,
                               .ka_angular = 0.10, .track_width = kTrackWidth};
   config.drive.wheel_pid = {.kp = 2.0};       // volts per m/s of wheel speed error
-  config.drive.telemetry_capacity = 0;         // no ring on the brain here (a 40 s log is 3.6 MB)
+  config.drive.telemetry_capacity = 0;         // no ring on the brain here (a 40 s log is 1.5 MB)
+  config.drive.pursuit.settle_heading = true;  // a followed curve ends on its goal's heading too
   config.max_wheel_speed = 1.4;                // m/s, headroom under the 1.93 m/s top speed
   config.max_wheel_acceleration = 5.0;         // m/s²
   config.max_wheel_jerk = 60.0;                // m/s³
@@ -94,6 +95,7 @@ class TaskChassis {
     if (!chassis_) return;
     const tread::ChassisRecord& tick = chassis_->tick(read_sensors(), kTickSeconds);
     robot_io::set_drive_voltages(tick.left_voltage, tick.right_voltage);
+    g_report.estimate = tick.estimate.pose;
     previous_progress_ = progress_;
     progress_ = progress_of(tick);
     if (markers_ && tick.motion == marker_motion_) {
@@ -345,12 +347,12 @@ void skills(TaskChassis& chassis) {
   chassis.drive_distance(0.45, {.min_speed = 0.5, .early_exit_range = 0.03});  // 1: a chained pair ...
   chassis.drive_distance(0.35);                                                // 2: ... that never stops
   chassis.wait_until(0.10);                                                    //    10 cm into it:
-  intake(12.0);                                                                //    intake on
+  intake(6.0);                                                                 //    intake on, slowly
   chassis.turn_to_heading(deg(0));                                             // 3
   chassis.move_to_pose({sweep_start.x, sweep_start.y, sweep_heading});         // 4: onto the path's start
   chassis.follow(sweep);                                                       // 5: the jerryio path
-  chassis.wait_until_event("intake_on");                                       //    its markers
-  intake(12.0);
+  chassis.wait_until_event("intake_on");                                       //    its markers:
+  intake(12.0);                                                                //    full speed, then off
   chassis.wait_until_event("intake_off");
   intake(0.0);
   chassis.swing_to_heading(deg(100), tread::SwingSide::left);                  // 6

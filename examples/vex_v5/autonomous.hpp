@@ -43,6 +43,7 @@ struct SkillsReport {
   std::array<EventLog, 8> events{};
   std::size_t event_count = 0;
   bool planned = false;  ///< the routine's plans were made (false: it stayed put)
+  tread::Pose2 estimate;  ///< the chassis's pose estimate after its last tick
 };
 
 /** The report of the last autonomous() run. */

@@ -61,6 +61,7 @@ struct IntakeSwitch {
 std::array<IntakeSwitch, 16> g_intake{};
 std::size_t g_intake_count = 0;
 
+std::array<tread::DrivetrainState, 8000> g_truth{};  // the true state after each period's world step
 std::array<double, 8000> g_period_us{};  // each period's work, µs (fixed storage: no allocation here)
 std::size_t g_periods = 0;
 std::size_t g_period_allocations = 0;
@@ -79,7 +80,9 @@ void run_period() {
 
 // One 10 ms period of the world, then the chassis task's tick.
 void advance_one_period() {
-  g_sensors = sim().step(g_left, g_right, kPeriod).sensors;
+  const tread::SimStepResult step = sim().step(g_left, g_right, kPeriod);
+  g_sensors = step.sensors;
+  if (g_periods < g_truth.size()) g_truth[g_periods] = step.state;
   if (g_period != nullptr) run_period();
   if (sim().time() > kMaxSimTime) {
     std::fprintf(stderr, "autonomous() did not finish in %.0f s of simulated time\n", kMaxSimTime);
@@ -134,20 +137,31 @@ int main(int argc, char** argv) {
   if (argc > 1) g_seed = std::stoull(argv[1]);
   g_sensors = sim().step(0.0, 0.0, 0.0).sensors;
   g_burst_start = Clock::now();
+  const std::size_t allocations_before = tread::testing::allocations_so_far();
   autonomous();
+  const std::size_t autonomous_allocations =
+      tread::testing::allocations_so_far() - allocations_before - g_period_allocations;
   const std::size_t routine_periods = g_periods;
   const double routine_time = sim().time();
   for (int i = 0; i < 50; ++i) advance_one_period();  // the chassis task goes on: 0 V, the robot at rest
 
   const SkillsReport& report = skills_report();
   bool ok = report.planned && !g_lock_misuse;
-  std::printf("%-36s %-9s %8s %8s %8s\n", "motion", "exit", "start s", "took s", "plan s");
+  std::printf("%-36s %-8s %7s %7s %7s  %s\n", "motion", "exit", "start s", "took s", "plan s",
+              "true pose and speed at its exit");
   for (std::size_t i = 0; i < report.motion_count; ++i) {
     const MotionLog& m = report.motions[i];
     const bool as_expected = m.exit == m.expected;
-    ok = ok && as_expected;
-    std::printf("%-36s %-9s %8.2f %8.2f %8.2f%s\n", m.name.data(), exit_name(m.exit), m.start_time,
-                m.end_time - m.start_time, m.planned_duration, as_expected ? "" : "  <- expected another exit");
+    // The exit tick's world state: the chassis's tick k (time k x 10 ms) follows world step k - 1.
+    const auto tick = static_cast<std::size_t>(std::lround(m.end_time / kPeriod));
+    const tread::DrivetrainState truth = g_truth[std::min(tick, g_truth.size()) - 1];
+    // A chain's first motion hands over at speed: at least the 0.5 m/s min_speed it was given.
+    const bool kept_speed = m.expected != tread::MotionExit::chained || truth.velocity >= 0.5;
+    ok = ok && as_expected && kept_speed;
+    std::printf("%-36s %-8s %7.2f %7.2f %7.2f  (%.3f, %.3f, %.1f deg) %.2f m/s%s\n", m.name.data(), exit_name(m.exit),
+                m.start_time, m.end_time - m.start_time, m.planned_duration, truth.pose.x, truth.pose.y,
+                tread::rad_to_deg(truth.pose.heading), truth.velocity,
+                !as_expected ? "  <- expected another exit" : (kept_speed ? "" : "  <- under min_speed"));
   }
   ok = ok && report.motion_count >= 10;
 
@@ -175,12 +189,21 @@ int main(int argc, char** argv) {
               tread::rad_to_deg(heading_miss), goal.x, goal.y, tread::rad_to_deg(goal.heading),
               static_cast<unsigned long long>(g_seed));
 
+  const tread::Pose2& estimate = report.estimate;
+  std::printf("its estimate there: %.1f mm and %.2f deg from the planned end, %.1f mm and %.2f deg from the truth\n",
+              1000.0 * std::hypot(estimate.x - goal.x, estimate.y - goal.y),
+              tread::rad_to_deg(std::abs(tread::wrap_angle(estimate.heading - goal.heading))),
+              1000.0 * std::hypot(estimate.x - end.x, estimate.y - end.y),
+              tread::rad_to_deg(std::abs(tread::wrap_angle(estimate.heading - end.heading))));
+
   const std::size_t timed = std::min(g_periods, g_period_us.size());
   std::sort(g_period_us.begin(), g_period_us.begin() + static_cast<std::ptrdiff_t>(timed));
-  std::printf("on this computer: a chassis tick median %.1f us, worst %.1f us over %zu ticks; the autonomous "
-              "task's longest run between sleeps (a plan and its start) %.2f ms\n",
-              g_period_us[timed / 2], g_period_us[timed - 1], timed, g_longest_burst_ms);
-  std::printf("heap allocations in the %zu chassis ticks: %zu\n", g_periods, g_period_allocations);
+  std::printf("on this computer: a chassis tick median %.1f us, 99th percentile %.1f us, worst %.1f us over %zu "
+              "ticks; the autonomous task's longest run between sleeps (a plan and its start) %.2f ms\n",
+              g_period_us[timed / 2], g_period_us[timed * 99 / 100], g_period_us[timed - 1], timed,
+              g_longest_burst_ms);
+  std::printf("heap allocations in the %zu chassis ticks: %zu (in the autonomous task's plans and starts: %zu)\n",
+              g_periods, g_period_allocations, autonomous_allocations);
   ok = ok && g_period_allocations == 0;
   if (g_lock_misuse) std::printf("the chassis mutex was misused (taken twice, or held in a sleep)\n");
   std::printf("%s\n", ok ? "ok" : "FAILED");
