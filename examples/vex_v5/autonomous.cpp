@@ -18,7 +18,6 @@
 #include "tread/chassis/chassis.hpp"
 #include "tread/geometry/angle.hpp"
 #include "tread/route/route_data.hpp"
-#include "tread/trajectory/plan_to_pose.hpp"
 
 namespace {
 
@@ -35,18 +34,11 @@ tread::ChassisConfig chassis_config() {
                               .ka_angular = 0.10, .track_width = kTrackWidth};
   config.drive.wheel_pid = {.kp = 2.0};       // volts per m/s of wheel speed error
   config.drive.telemetry_capacity = 0;         // no ring on the brain here (a 40 s log is 1.5 MB)
-  config.drive.pursuit.settle_heading = true;  // a followed curve ends on its goal's heading too
   config.max_wheel_speed = 1.4;                // m/s, headroom under the 1.93 m/s top speed
   config.max_wheel_acceleration = 5.0;         // m/s²
   config.max_wheel_jerk = 60.0;                // m/s³
   config.sensor_latency = 0.010;               // s, the IMU's and motors' reading age
   return config;
-}
-
-// The limits of a move's on-the-fly plan (tread::plan_to_pose).
-tread::Constraints move_constraints() {
-  return {.max_velocity = 1.2, .max_acceleration = 2.5, .max_centripetal_acceleration = 2.0,
-          .track_width = kTrackWidth, .max_wheel_speed = 1.4};
 }
 
 double deg(double degrees) noexcept { return tread::deg_to_rad(degrees); }
@@ -99,9 +91,11 @@ class TaskChassis {
     previous_progress_ = progress_;
     progress_ = progress_of(tick);
     if (markers_ && tick.motion == marker_motion_) {
-      for (const std::size_t i : markers_->update(progress_, tick.motion_time).fired) {
-        if (i < fired_.size()) fired_[i] = {true, progress_, previous_progress_, tick.time};
+      const double along = path_progress();
+      for (const std::size_t i : markers_->update(along, tick.motion_time).fired) {
+        if (i < fired_.size()) fired_[i] = {true, along, previous_path_progress_, tick.time};
       }
+      previous_path_progress_ = along;
     }
     if (tick.motion != 0 && tick.command.exit != tread::MotionExit::none) log_end(tick.motion, tick.command.exit, tick.time);
   }
@@ -109,33 +103,31 @@ class TaskChassis {
   // The motions (LemLib: turnToHeading, turnToPoint, swingToHeading, moveToPoint, moveToPose,
   // follow; EZ-Template: pid_drive_set). Headings rad, points m.
   void turn_to_heading(double heading, const tread::TurnOptions& options = {}) {
-    start(Kind::turn, "turn_to_heading(%.0f deg)", tread::rad_to_deg(heading), options.min_speed > 0.0,
+    start(Kind::turn, "turn_to_heading(%.0f deg)", tread::rad_to_deg(heading), 0.0, 0.0, options.min_speed > 0.0,
           [&](tread::Chassis& c) { c.turn_to_heading(heading, options); });
   }
   void turn_to_point(tread::Vec2 point, const tread::TurnOptions& options = {}) {
     start(Kind::turn, options.forwards ? "turn_to_point(%.2f, %.2f)" : "turn_to_point(%.2f, %.2f, back)", point.x,
-          point.y, options.min_speed > 0.0, [&](tread::Chassis& c) { c.turn_to_point(point, options); });
+          point.y, 0.0, options.min_speed > 0.0, [&](tread::Chassis& c) { c.turn_to_point(point, options); });
   }
   void swing_to_heading(double heading, tread::SwingSide side, const tread::TurnOptions& options = {}) {
     start(Kind::turn, side == tread::SwingSide::left ? "swing_to_heading(%.0f deg, left)" : "swing_to_heading(%.0f deg, right)",
-          tread::rad_to_deg(heading), options.min_speed > 0.0,
+          tread::rad_to_deg(heading), 0.0, 0.0, options.min_speed > 0.0,
           [&](tread::Chassis& c) { c.swing_to_heading(heading, side, options); });
   }
   void drive_distance(double distance, const tread::DriveOptions& options = {}) {
     start(Kind::drive, options.min_speed > 0.0 ? "drive_distance(%.2f m, chained)" : "drive_distance(%.2f m)", distance,
-          options.min_speed > 0.0, [&](tread::Chassis& c) { c.drive_distance(distance, options); });
+          0.0, 0.0, options.min_speed > 0.0, [&](tread::Chassis& c) { c.drive_distance(distance, options); });
   }
-  /** Moves to a pose on an on-the-fly plan from the measured pose and speed (turns and curves). */
-  void move_to_pose(const tread::Pose2& target) {
-    run_plan("move_to_pose", [&](const tread::Pose2& pose, double speed) {
-      return tread::plan_to_pose(pose, speed, target, move_constraints());
-    });
+  /** Moves to a pose, planned on the fly from the measured pose and speed (turns and curves). */
+  void move_to_pose(const tread::Pose2& target, const tread::MoveOptions& options = {}) {
+    start(Kind::move, "move_to_pose(%.2f, %.2f, %.0f deg)", target.x, target.y, tread::rad_to_deg(target.heading),
+          options.min_speed > 0.0, [&](tread::Chassis& c) { c.move_to_pose(target.x, target.y, target.heading, options); });
   }
   /** Moves to a point, the end heading free. */
-  void move_to_point(tread::Vec2 target) {
-    run_plan("move_to_point", [&](const tread::Pose2& pose, double speed) {
-      return tread::plan_to_point(pose, speed, target, move_constraints());
-    });
+  void move_to_point(tread::Vec2 target, const tread::MoveOptions& options = {}) {
+    start(Kind::move, "move_to_point(%.2f, %.2f)", target.x, target.y, 0.0, options.min_speed > 0.0,
+          [&](tread::Chassis& c) { c.move_to_point(target.x, target.y, options); });
   }
   /** Follows an exported path (skills_route.hpp) with adaptive pure pursuit; its markers fire. */
   void follow(const tread::route::PathData& data) {
@@ -148,6 +140,7 @@ class TaskChassis {
     fired_ = {};
     chassis_->follow(std::move(path), std::move(trajectory));
     marker_motion_ = chassis_->motion_count();
+    previous_path_progress_ = 0.0;
     began(Kind::follow, tread::MotionExit::settled);
     name_motion("follow(%.*s)", static_cast<int>(data.name.size()),
                   data.name.data());
@@ -200,82 +193,40 @@ class TaskChassis {
   }
 
  private:
-  enum class Kind { turn, drive, follow };
+  enum class Kind { turn, drive, move, follow };
   struct Fired {
     bool fired = false;
     double progress = 0.0, previous_progress = 0.0, time = 0.0;
   };
 
-  // m (rad for a turn) the running motion has gone, from its last command.
-  double progress_of(const tread::ChassisRecord& tick) const noexcept {
+  // m the running motion has driven (the estimate's path length since it started), rad for a turn.
+  double progress_of(const tread::ChassisRecord& tick) noexcept {
     const tread::Motion* motion = chassis_->motion();
+    const tread::Vec2 here = tick.estimate.pose.translation();
+    const double step = (here - last_position_).norm();
+    last_position_ = here;
     if (tick.motion == 0 || motion == nullptr) return progress_;
-    switch (kind_) {
-      case Kind::turn: {
-        const auto& turn = static_cast<const tread::TurnMotion&>(*motion);
-        return std::abs(turn.planned_angle() - tick.command.remaining);
-      }
-      case Kind::drive: {
-        const auto& drive = static_cast<const tread::DriveDistance&>(*motion);
-        return std::abs(drive.distance() - tick.command.remaining);
-      }
-      case Kind::follow:
-      default: {
-        const auto& follow = static_cast<const tread::FollowMotion&>(*motion);
-        const auto* pursuit = std::get_if<tread::PursuitTracker>(&follow.tracker());
-        return pursuit ? pursuit->pursuit().output().closest.s : progress_;
-      }
+    if (kind_ == Kind::turn) {
+      const auto& turn = static_cast<const tread::TurnMotion&>(*motion);
+      return std::abs(turn.planned_angle() - tick.command.remaining);
     }
+    return progress_ + step;
+  }
+  // m along the followed path (its closest point), for its markers.
+  double path_progress() const noexcept {
+    const auto& follow = static_cast<const tread::FollowMotion&>(*chassis_->motion());
+    const auto* pursuit = std::get_if<tread::PursuitTracker>(&follow.tracker());
+    return pursuit ? pursuit->pursuit().output().closest.s : 0.0;
   }
 
+  // Waits for the running motion to end, then starts one (begin_motion) and logs it by name.
   template <class Start>
-  void start(Kind kind, const char* format, double value, bool chains, Start&& begin_motion) {
+  void start(Kind kind, const char* format, double a, double b, double c, bool chains, Start&& begin_motion) {
     wait_until_done();
     ChassisLock lock;
     begin_motion(*chassis_);
     began(kind, chains ? tread::MotionExit::chained : tread::MotionExit::settled);
-    name_motion(format, value);
-  }
-  template <class Start>
-  void start(Kind kind, const char* format, double x, double y, bool chains, Start&& begin_motion) {
-    wait_until_done();
-    ChassisLock lock;
-    begin_motion(*chassis_);
-    began(kind, chains ? tread::MotionExit::chained : tread::MotionExit::settled);
-    name_motion(format, x, y);
-  }
-
-  // A move: planned once from the measured pose and speed, its steps (turns in place, curves
-  // followed with pure pursuit) run one after another.
-  template <class Plan>
-  void run_plan(const char* what, Plan&& make_plan) {
-    wait_until_done();
-    tread::PosePlan plan;
-    {
-      ChassisLock lock;
-      const tread::ChassisRecord& last = chassis_->last();
-      // From the measured speed after a chained exit; at rest after any other (a settled turn's
-      // wheels read a few mm/s of noise, which would plan a braking step first).
-      const double speed = chassis_->last_exit() == tread::MotionExit::chained
-                               ? 0.5 * (last.left_measured_velocity + last.right_measured_velocity)
-                               : 0.0;
-      plan = make_plan(chassis_->pose(), speed);
-    }
-    const std::size_t steps = plan.steps.size();
-    for (std::size_t i = 0; i < steps; ++i) {
-      tread::PlanStep& step = plan.steps[i];
-      wait_until_done();
-      ChassisLock lock;
-      if (step.kind == tread::PlanStepKind::turn) {
-        chassis_->turn_to_heading(step.end.heading);
-        began(Kind::turn, tread::MotionExit::settled);
-      } else {
-        chassis_->follow(std::move(*step.trajectory));
-        began(Kind::follow, tread::MotionExit::settled);
-      }
-      name_motion("%s(%.2f, %.2f) %s %zu/%zu", what, plan.steps.back().end.x,
-                    plan.steps.back().end.y, step.kind == tread::PlanStepKind::turn ? "turn" : "curve", i + 1, steps);
-    }
+    name_motion(format, a, b, c);
   }
 
   void began(Kind kind, tread::MotionExit expected) noexcept {
@@ -326,6 +277,8 @@ class TaskChassis {
   std::uint32_t number_ = 0;          // the chassis's number of the logged motion
   double progress_ = 0.0;             // m or rad along the running motion, at the last tick
   double previous_progress_ = 0.0;    // at the tick before
+  tread::Vec2 last_position_;         // m, the estimate at the last tick
+  double previous_path_progress_ = 0.0;  // m along the followed path at the last tick
   std::optional<tread::EventMarkerSchedule> markers_;  // of the path being followed
   std::uint32_t marker_motion_ = 0;
   std::array<Fired, 8> fired_{};
