@@ -28,21 +28,24 @@ struct MotionLog {
 
 /** One intake event: where it was planned and the motion's progress at the tick it fired. */
 struct EventLog {
-  const char* name = "";
-  std::uint32_t motion = 0;       ///< the chassis's number of the motion it belongs to
-  double place = 0.0;             ///< m along that motion (a wait's distance or a marker's arc length)
-  double progress = 0.0;          ///< m along it at the tick the event fired
-  double previous_progress = 0.0; ///< m along it at the tick before
+  std::array<char, 24> name{};    ///< the event ("intake_slow", a marker's name)
+  std::size_t event = 0;          ///< its index in the routine record's events
+  std::uint32_t motion = 0;       ///< the chassis's number of the motion it fired in
+  double place = 0.0;             ///< m along that motion where it was planned (a wait's distance, a marker's)
+  double progress = 0.0;          ///< m the motion had driven at the tick it fired (Chassis::progress)
+  double previous_progress = 0.0; ///< m at the tick before
   double time = 0.0;              ///< s, chassis clock
 };
 
-/** What autonomous() did, for the desktop run's checks (fixed storage: nothing allocates). */
+/** What autonomous() did, for the desktop run's checks (fixed storage, filled without allocating in ticks). */
 struct SkillsReport {
   std::array<MotionLog, 24> motions{};
   std::size_t motion_count = 0;
   std::array<EventLog, 8> events{};
   std::size_t event_count = 0;
-  bool planned = false;  ///< the routine's plans were made (false: it stayed put)
+  std::array<double, 24> planned_durations{};  ///< s, by chassis motion number - 1
+  bool planned = false;   ///< the routine was built and started (false: it stayed put)
+  bool fault = false;     ///< a motion step could not start (the routine record's fault)
   tread::Pose2 estimate;  ///< the chassis's pose estimate after its last tick
 };
 

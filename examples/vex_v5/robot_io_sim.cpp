@@ -62,19 +62,30 @@ std::array<IntakeSwitch, 16> g_intake{};
 std::size_t g_intake_count = 0;
 
 std::array<tread::DrivetrainState, 8000> g_truth{};  // the true state after each period's world step
-std::array<double, 8000> g_period_us{};  // each period's work, µs (fixed storage: no allocation here)
+std::array<double, 8000> g_tick_us{};  // each period's chassis tick (to the voltages), µs (fixed storage)
 std::size_t g_periods = 0;
-std::size_t g_period_allocations = 0;
+std::size_t g_tick_allocations = 0;     // in the chassis ticks (period start to set_drive_voltages)
+std::size_t g_advance_allocations = 0;  // in the routine's advances (the rest of the period)
+double g_longest_advance_ms = 0.0;
+std::size_t g_period_start_allocations = 0;
+Clock::time_point g_period_start{};
+bool g_voltages_set = false;
 double g_longest_burst_ms = 0.0;  // the autonomous task's longest run between sleeps (planning)
 Clock::time_point g_burst_start{};
 
+// One period of the chassis task, timed and counted in two parts: from its start to
+// set_drive_voltages() (reading the sensors and the Chassis tick) and from there to its end (the
+// routine's advance: markers, waits, commands, and the start of a motion step, which allocates).
 void run_period() {
-  const std::size_t before = tread::testing::allocations_so_far();
-  const Clock::time_point start = Clock::now();
+  g_voltages_set = false;
+  g_period_start_allocations = tread::testing::allocations_so_far();
+  g_period_start = Clock::now();
   g_period();
-  const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-  g_period_allocations += tread::testing::allocations_so_far() - before;
-  if (g_periods < g_period_us.size()) g_period_us[g_periods] = us;
+  if (g_voltages_set) {
+    g_advance_allocations += tread::testing::allocations_so_far() - g_period_start_allocations;
+    g_longest_advance_ms = std::max(
+        g_longest_advance_ms, std::chrono::duration<double, std::milli>(Clock::now() - g_period_start).count());
+  }
   ++g_periods;
 }
 
@@ -104,6 +115,14 @@ double robot_io::right_velocity() noexcept { return g_sensors.right_velocity; }
 double robot_io::heading() noexcept { return g_sensors.heading; }
 
 void robot_io::set_drive_voltages(double left, double right) noexcept {
+  if (g_period != nullptr && !g_voltages_set) {  // the end of a chassis tick
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - g_period_start).count();
+    if (g_periods < g_tick_us.size()) g_tick_us[g_periods] = us;
+    g_tick_allocations += tread::testing::allocations_so_far() - g_period_start_allocations;
+    g_voltages_set = true;
+    g_period_start_allocations = tread::testing::allocations_so_far();
+    g_period_start = Clock::now();
+  }
   g_left = left;
   g_right = right;
 }
@@ -140,13 +159,13 @@ int main(int argc, char** argv) {
   const std::size_t allocations_before = tread::testing::allocations_so_far();
   autonomous();
   const std::size_t autonomous_allocations =
-      tread::testing::allocations_so_far() - allocations_before - g_period_allocations;
+      tread::testing::allocations_so_far() - allocations_before - g_tick_allocations - g_advance_allocations;
   const std::size_t routine_periods = g_periods;
   const double routine_time = sim().time();
   for (int i = 0; i < 50; ++i) advance_one_period();  // the chassis task goes on: 0 V, the robot at rest
 
   const SkillsReport& report = skills_report();
-  bool ok = report.planned && !g_lock_misuse;
+  bool ok = report.planned && !report.fault && !g_lock_misuse;
   std::printf("%-36s %-8s %7s %7s %7s  %s\n", "motion", "exit", "start s", "took s", "plan s",
               "true pose and speed at its exit");
   for (std::size_t i = 0; i < report.motion_count; ++i) {
@@ -173,7 +192,7 @@ int main(int argc, char** argv) {
     bool switched = false;
     for (std::size_t j = 0; j < g_intake_count; ++j) switched = switched || std::abs(g_intake[j].time - e.time) < 1e-9;
     ok = ok && on_time && switched;
-    std::printf("%-18s %6u %8.3f %11.3f %14.3f  %s%s\n", e.name, e.motion, e.place, e.progress, e.previous_progress,
+    std::printf("%-18s %6u %8.3f %11.3f %14.3f  %s%s\n", e.name.data(), e.motion, e.place, e.progress, e.previous_progress,
                 switched ? "at once" : "NO", on_time ? "" : "  <- not on the first tick past its place");
   }
   ok = ok && report.event_count == 3 && g_intake_count == 3;
@@ -196,15 +215,17 @@ int main(int argc, char** argv) {
               1000.0 * std::hypot(estimate.x - end.x, estimate.y - end.y),
               tread::rad_to_deg(std::abs(tread::wrap_angle(estimate.heading - end.heading))));
 
-  const std::size_t timed = std::min(g_periods, g_period_us.size());
-  std::sort(g_period_us.begin(), g_period_us.begin() + static_cast<std::ptrdiff_t>(timed));
+  const std::size_t timed = std::min(g_periods, g_tick_us.size());
+  std::sort(g_tick_us.begin(), g_tick_us.begin() + static_cast<std::ptrdiff_t>(timed));
   std::printf("on this computer: a chassis tick median %.1f us, 99th percentile %.1f us, worst %.1f us over %zu "
-              "ticks; the autonomous task's longest run between sleeps (a plan and its start) %.2f ms\n",
-              g_period_us[timed / 2], g_period_us[timed * 99 / 100], g_period_us[timed - 1], timed,
+              "ticks; the routine's longest advance (starting a motion: its plan) %.2f ms; the autonomous task's "
+              "longest run between sleeps (building the routine and starting it) %.2f ms\n",
+              g_tick_us[timed / 2], g_tick_us[timed * 99 / 100], g_tick_us[timed - 1], timed, g_longest_advance_ms,
               g_longest_burst_ms);
-  std::printf("heap allocations in the %zu chassis ticks: %zu (in the autonomous task's plans and starts: %zu)\n",
-              g_periods, g_period_allocations, autonomous_allocations);
-  ok = ok && g_period_allocations == 0;
+  std::printf("heap allocations: %zu in the %zu chassis ticks, %zu in the routine's advances (the motions it "
+              "started), %zu in the autonomous task (the chassis, the routine, the first plan)\n",
+              g_tick_allocations, g_periods, g_advance_allocations, autonomous_allocations);
+  ok = ok && g_tick_allocations == 0;
   if (g_lock_misuse) std::printf("the chassis mutex was misused (taken twice, or held in a sleep)\n");
   std::printf("%s\n", ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
