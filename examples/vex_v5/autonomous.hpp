@@ -18,7 +18,7 @@ tread::Pose2 skills_planned_end();
 
 /** One motion of the routine as it ran (chassis clock, s). */
 struct MotionLog {
-  std::array<char, 48> name{};  ///< what the routine called, e.g. "turn_to_heading(90 deg)"
+  std::array<char, 48> name{};  ///< the routine step's name ("drive_distance", "move_to_pose", ...)
   tread::MotionExit expected = tread::MotionExit::settled;  ///< settled, or chained for a chain's first
   tread::MotionExit exit = tread::MotionExit::none;
   double start_time = 0.0;

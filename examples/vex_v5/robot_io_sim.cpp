@@ -4,9 +4,9 @@
 // runs them: time advances only while autonomous() sleeps; every 10 ms of it the world moves
 // 10 ms and then the chassis task's period runs (its priority is the higher one, so the
 // autonomous task, waking at the same instant, sees that tick). Real threads would interleave
-// differently on every run (a motion started just before or just after a tick), so the checks
-// below could not be exact, and the allocation counter, which counts the whole process, could
-// not tell a tick's allocations from the autonomous task's planning.
+// differently on every run (the autonomous task's checks just before or just after a tick), so
+// the checks below could not be exact, and the allocation counter, which counts the whole
+// process, could not tell a tick's allocations from the autonomous task's.
 //
 // The simulated robot is the six-motor blue V5 drive the routine was characterized on, with
 // quantized encoders, a noisy drifting IMU and 10 ms of sensor latency. The program checks that
