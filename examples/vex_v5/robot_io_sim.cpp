@@ -66,6 +66,7 @@ std::array<double, 8000> g_tick_us{};  // each period's chassis tick (to the vol
 std::size_t g_periods = 0;
 std::size_t g_tick_allocations = 0;     // in the chassis ticks (period start to set_drive_voltages)
 std::size_t g_advance_allocations = 0;  // in the routine's advances (the rest of the period)
+std::size_t g_allocating_advances = 0;  // the periods whose advance allocated
 double g_longest_advance_ms = 0.0;
 std::size_t g_period_start_allocations = 0;
 Clock::time_point g_period_start{};
@@ -82,7 +83,9 @@ void run_period() {
   g_period_start = Clock::now();
   g_period();
   if (g_voltages_set) {
-    g_advance_allocations += tread::testing::allocations_so_far() - g_period_start_allocations;
+    const std::size_t allocations = tread::testing::allocations_so_far() - g_period_start_allocations;
+    g_advance_allocations += allocations;
+    if (allocations > 0) ++g_allocating_advances;
     g_longest_advance_ms = std::max(
         g_longest_advance_ms, std::chrono::duration<double, std::milli>(Clock::now() - g_period_start).count());
   }
@@ -222,9 +225,9 @@ int main(int argc, char** argv) {
               "longest run between sleeps (building the routine and starting it) %.2f ms\n",
               g_tick_us[timed / 2], g_tick_us[timed * 99 / 100], g_tick_us[timed - 1], timed, g_longest_advance_ms,
               g_longest_burst_ms);
-  std::printf("heap allocations: %zu in the %zu chassis ticks, %zu in the routine's advances (the motions it "
-              "started), %zu in the autonomous task (the chassis, the routine, the first plan)\n",
-              g_tick_allocations, g_periods, g_advance_allocations, autonomous_allocations);
+  std::printf("heap allocations: %zu in the %zu chassis ticks, %zu in the routine's advances (in %zu periods: "
+              "the motions it started), %zu in the autonomous task (the chassis, the routine, the first plan)\n",
+              g_tick_allocations, g_periods, g_advance_allocations, g_allocating_advances, autonomous_allocations);
   ok = ok && g_tick_allocations == 0;
   if (g_lock_misuse) std::printf("the chassis mutex was misused (taken twice, or held in a sleep)\n");
   std::printf("%s\n", ok ? "ok" : "FAILED");
