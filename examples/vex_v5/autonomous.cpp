@@ -97,15 +97,15 @@ tread::Routine skills_routine() {
       .wait_until({.distance = 0.10})                                          //    10 cm into it:
       .command("intake_slow")                                                  //    intake on, slowly
       .turn_to_heading(deg(0))                                                 // 3
-      .motion(tread::move_to_pose(sweep_start), "move_to_pose")                // 4: onto the path's start
+      .move_to_pose(sweep_start.x, sweep_start.y, sweep_start.heading)        // 4: onto the path's start
       .follow(std::move(path), std::move(trajectory), {}, markers_of(sweep))  // 5: the jerryio path; its
                                                                                //    markers run intake_on, intake_off
       .swing_to_heading(deg(100), tread::SwingSide::left)                      // 6
-      .motion(tread::move_to_point({0.55, 0.35}), "move_to_point")            // 7
+      .move_to_point(0.55, 0.35)                                               // 7
       .turn_to_point({-0.60, 0.40}, {.forwards = false})                       // 8: back towards the goal
       .drive_distance(-0.40)                                                   // 9
       .turn_to_heading(deg(180), {.direction = tread::TurnDirection::clockwise})  // 10
-      .motion(tread::move_to_pose(kEnd), "move_to_pose")                       // 11
+      .move_to_pose(kEnd.x, kEnd.y, kEnd.heading)                              // 11
       .wait_until_done();
   return routine;
 }
