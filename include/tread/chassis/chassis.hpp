@@ -112,9 +112,11 @@ struct MotionProgress {
  * start(motion) plans the motion at once from the last tick's estimate (pose, speed) and returns;
  * each tick(readings, dt) then updates the pose estimate and the wheel speeds, advances the
  * motion, and turns its wheel targets into voltages (feedforward + Pid per wheel, clamped to the
- * battery, never NaN). When a motion ends, its exit is kept (last_exit()); a chained exit's last
- * command keeps the wheels going until the next start(), which, made before the next tick, plans
- * from the measured speed. Idle, the voltages are 0.
+ * battery, never NaN). When a motion ends, its exit is kept (last_exit()). After a chained exit
+ * the wheel loops hold that motion's last wheel-speed targets (no acceleration) until the next
+ * start(), which plans from the measured speed, for at most kChainHoldTime; so a chain started
+ * from another task a sleep later never stops between its motions. Otherwise, idle, the
+ * voltages are 0.
  *
  * No threads and no clock: tick() is noexcept and allocates nothing (telemetry goes to a ring
  * sized at construction); start() allocates the motion once. On PROS, tick in one task and start
@@ -131,6 +133,12 @@ struct MotionProgress {
  */
 class Chassis {
  public:
+  /**
+   * s: how long the wheels keep a chained exit's last wheel-speed targets while no motion has
+   * started; then 0 V, as after any other exit.
+   */
+  static constexpr double kChainHoldTime = 0.5;
+
   /**
    * With encoder odometry (config.drive.odometry) as the pose source.
    * @param initial_pose where the robot starts. @param initial_readings the readings there.
@@ -250,6 +258,10 @@ class Chassis {
   std::uint32_t motion_count_ = 0;
   double time_ = 0.0;
   double motion_time_ = 0.0;
+  // After a chained exit: the wheel-speed targets held (m/s) and for how long so far (s).
+  double hold_left_ = 0.0;
+  double hold_right_ = 0.0;
+  double hold_time_ = kChainHoldTime;
   // The running motion's travel: net forward displacement (m) and net heading turned (rad)
   // since it started, and the pose they were last accumulated from.
   double forward_travel_ = 0.0;

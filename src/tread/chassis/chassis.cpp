@@ -146,6 +146,7 @@ void Chassis::start(std::unique_ptr<Motion> motion) {
   heading_travel_ = 0.0;
   travel_pose_ = last_.estimate.pose;
   last_exit_ = MotionExit::none;
+  hold_time_ = kChainHoldTime;
   active_ = motion_->start(measured(), context_);
   if (!active_) last_exit_ = MotionExit::fault;
 }
@@ -187,6 +188,7 @@ void Chassis::move_to_pose(double x, double y, double heading, const MoveOptions
 
 void Chassis::cancel() noexcept {
   if (active_) finish(MotionExit::cancelled);
+  hold_time_ = kChainHoldTime;  // and no chained hold either
 }
 
 bool Chassis::set_pose(const Pose2& pose) noexcept {
@@ -251,6 +253,14 @@ const ChassisRecord& Chassis::tick(const ChassisReadings& readings, double dt) n
     w = wheels_.update(cmd.left_velocity, cmd.right_velocity, cmd.left_acceleration, cmd.right_acceleration,
                        rec.left_measured_velocity, rec.right_measured_velocity, dt);
     if (cmd.exit != MotionExit::none) finish(cmd.exit);
+    if (cmd.exit == MotionExit::chained) {
+      hold_left_ = cmd.left_velocity;
+      hold_right_ = cmd.right_velocity;
+      hold_time_ = 0.0;
+    }
+  } else if (last_exit_ == MotionExit::chained && hold_time_ < kChainHoldTime && !rec.sensor_lost) {
+    hold_time_ += dt;  // a chain whose next motion starts from another task, a sleep later
+    w = wheels_.update(hold_left_, hold_right_, 0.0, 0.0, rec.left_measured_velocity, rec.right_measured_velocity, dt);
   } else {
     w = wheels_.stop();
   }

@@ -214,6 +214,47 @@ TEST(ChassisChain, AChainedPairKeepsItsMinSpeedAtTheHandOff) {
               "0.1 s of the hand-off >= %.3f m/s\n", min_speed, static_cast<int>(kSeeds), slowest_of_all);
 }
 
+// On PROS the next motion of a chain may start from the autonomous task a sleep after the chained
+// exit: the wheels keep the last targets meanwhile (reproducer: they got 0 V and the robot slowed).
+TEST(ChassisChain, AChainedExitHoldsTheWheelsUntilALateStart) {
+  ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(1));
+  rig.run_for(0.1);
+  const double min_speed = 0.6;
+  rig.chassis.drive_distance(0.8, {.min_speed = min_speed, .early_exit_range = 0.03});
+  const std::size_t handoff = rig.run_motion();
+  ASSERT_EQ(rig.chassis.last_exit(), MotionExit::chained);
+  rig.run_for(0.05);  // five ticks with no motion
+  EXPECT_FALSE(rig.chassis.is_in_motion());
+  for (std::size_t i = handoff; i < rig.ticks.size(); ++i) {
+    EXPECT_GE(rig.ticks[i].truth.velocity, min_speed * 0.95) << "tick " << i - handoff << " after the exit";
+    EXPECT_GT(rig.ticks[i].record.left_voltage, 1.0);
+  }
+  rig.chassis.drive_distance(0.4);
+  EXPECT_GE(rig.chassis.last().estimate.velocity_robot.x, min_speed * 0.95);
+  rig.run_motion();
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::settled);
+
+  // With no next start the hold ends after kChainHoldTime, and cancel() ends it at once.
+  ChassisRig idle(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(2));
+  idle.run_for(0.1);
+  idle.chassis.drive_distance(0.8, {.min_speed = min_speed, .early_exit_range = 0.03});
+  idle.run_motion();
+  ASSERT_EQ(idle.chassis.last_exit(), MotionExit::chained);
+  idle.run_for(tread::Chassis::kChainHoldTime - 0.02);
+  EXPECT_NE(idle.ticks.back().record.left_voltage, 0.0);
+  idle.run_for(0.05);
+  EXPECT_EQ(idle.ticks.back().record.left_voltage, 0.0);
+  EXPECT_EQ(idle.ticks.back().record.right_voltage, 0.0);
+
+  ChassisRig cancelled(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(3));
+  cancelled.run_for(0.1);
+  cancelled.chassis.drive_distance(0.8, {.min_speed = min_speed, .early_exit_range = 0.03});
+  cancelled.run_motion();
+  cancelled.chassis.cancel();
+  cancelled.run_for(0.01);
+  EXPECT_EQ(cancelled.ticks.back().record.left_voltage, 0.0);
+}
+
 TEST(ChassisChain, ATurnChainsIntoADriveWithoutStopping) {
   ChassisRig rig;
   rig.run_for(0.1);
