@@ -73,7 +73,10 @@ class PoseSource {
 
 /**
  * EncoderOdometry as a PoseSource: the drive encoders, and the IMU heading when the readings carry
- * one.
+ * one. Until the encoders first move (the robot waiting at its start pose, or at the pose last
+ * given to set_pose), the IMU's reference is the mean of its readings there rather than the one
+ * reading at construction: a single reading's noise would otherwise offset every heading after it
+ * (docs/routines.md, "The chassis").
  * @code
  * auto odometry = std::make_unique<tread::EncoderPoseSource>(
  *     tread::EncoderOdometryConfig{.track_width = 0.30}, start_pose, first_readings);
@@ -88,12 +91,25 @@ class EncoderPoseSource final : public PoseSource {
    */
   EncoderPoseSource(const EncoderOdometryConfig& config, const Pose2& pose, const ChassisReadings& readings);
   const OdometryOutput& update(const ChassisReadings& readings, double dt) noexcept override;
-  bool set_pose(const Pose2& pose) noexcept override { return odometry_.set_pose(pose); }
+  bool set_pose(const Pose2& pose) noexcept override;
   const OdometryOutput& output() const noexcept override { return odometry_.output(); }
   const EncoderOdometry& odometry() const noexcept { return odometry_; }
 
  private:
+  /** While at rest since the reference: the heading from the mean IMU reading there. */
+  void average_heading_at_rest(const ChassisReadings& readings) noexcept;
+  void restart_reference(const Pose2& pose, double left, double right, std::optional<double> imu) noexcept;
+
   EncoderOdometry odometry_;
+  Pose2 rest_pose_;                 // the pose the robot waits at (start, or the last set_pose)
+  double rest_left_ = 0.0;          // m, the encoder readings there
+  double rest_right_ = 0.0;
+  std::optional<double> rest_imu_;  // rad, the first IMU reading there
+  double imu_sum_ = 0.0;            // rad, the sum of the readings there, relative to rest_imu_
+  double imu_count_ = 0.0;
+  bool at_rest_ = true;             // the encoders have not moved since the reference
+  double last_left_ = 0.0, last_right_ = 0.0;
+  std::optional<double> last_imu_;
 };
 
 /**

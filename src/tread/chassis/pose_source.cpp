@@ -1,6 +1,9 @@
 #include "tread/chassis/pose_source.hpp"
 
+#include <cmath>
+
 #include "tread/error.hpp"
+#include "tread/geometry/angle.hpp"
 
 namespace tread {
 namespace {
@@ -34,11 +37,54 @@ TrackingWheelReading wheel_reading(const ChassisReadings& r) noexcept {
 
 EncoderPoseSource::EncoderPoseSource(const EncoderOdometryConfig& config, const Pose2& pose,
                                      const ChassisReadings& readings)
-    : odometry_(config, pose, checked(readings).left_distance, readings.right_distance, readings.heading) {}
+    : odometry_(config, pose, checked(readings).left_distance, readings.right_distance, readings.heading) {
+  restart_reference(odometry_.output().pose, readings.left_distance, readings.right_distance, readings.heading);
+}
 
 const OdometryOutput& EncoderPoseSource::update(const ChassisReadings& readings, double dt) noexcept {
   odometry_.update(readings.left_distance, readings.right_distance, dt, readings.heading);
+  if (odometry_.output().accepted()) {
+    last_left_ = readings.left_distance;
+    last_right_ = readings.right_distance;
+    if (readings.heading) last_imu_ = readings.heading;
+    average_heading_at_rest(readings);
+  }
   return odometry_.output();
+}
+
+bool EncoderPoseSource::set_pose(const Pose2& pose) noexcept {
+  if (!odometry_.set_pose(pose)) return false;
+  restart_reference(odometry_.output().pose, last_left_, last_right_, last_imu_);
+  return true;
+}
+
+void EncoderPoseSource::restart_reference(const Pose2& pose, double left, double right,
+                                          std::optional<double> imu) noexcept {
+  rest_pose_ = pose;
+  rest_left_ = last_left_ = left;
+  rest_right_ = last_right_ = right;
+  rest_imu_ = last_imu_ = (imu && std::isfinite(*imu)) ? imu : std::nullopt;
+  imu_sum_ = 0.0;
+  imu_count_ = rest_imu_ ? 1.0 : 0.0;
+  at_rest_ = true;
+}
+
+void EncoderPoseSource::average_heading_at_rest(const ChassisReadings& readings) noexcept {
+  if (!at_rest_) return;
+  // Any encoder movement ends the averaging for good: from then on the odometry keeps the
+  // reference it has, as it would have kept the first reading's.
+  if (readings.left_distance != rest_left_ || readings.right_distance != rest_right_) {
+    at_rest_ = false;
+    return;
+  }
+  if (!readings.heading || !rest_imu_) return;
+  // At rest the true heading is rest_pose_.heading on every reading, so their mean is a better
+  // reference than any one of them: the noise of the reference falls as 1/sqrt(n).
+  const double relative = angle_difference(*readings.heading, *rest_imu_);
+  imu_sum_ += relative;
+  imu_count_ += 1.0;
+  const Pose2 here = odometry_.output().pose;
+  odometry_.set_pose({here.x, here.y, wrap_angle(rest_pose_.heading + relative - imu_sum_ / imu_count_)});
 }
 
 EstimatorPoseSource::EstimatorPoseSource(const EncoderOdometryConfig& odometry, const PoseEstimatorConfig& config,

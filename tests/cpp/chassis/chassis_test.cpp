@@ -424,4 +424,33 @@ TEST(Chassis, RejectsABadConfigNamingTheField) {
   EXPECT_EQ(message_of([&] { chassis.start(std::unique_ptr<tread::Motion>()); }), "motion must not be null");
 }
 
+TEST(EncoderPoseSource, AveragesTheImuReferenceWhileAtRestUntilTheEncodersMove) {
+  // The true heading is 0.3 rad throughout the rest; the IMU reads it with noise. One reading as
+  // the reference would offset every later heading by that reading's noise (+0.004 here).
+  const tread::EncoderOdometryConfig odometry{.track_width = 0.3};
+  tread::EncoderPoseSource source(odometry, {1.0, 2.0, 0.3}, {.left_distance = 0.5, .right_distance = 0.5, .heading = 0.004});
+  const double noise[] = {-0.002, 0.001, -0.003};  // readings 2-4 at rest; the mean of all four is 0
+  for (const double n : noise) source.update({.left_distance = 0.5, .right_distance = 0.5, .heading = n}, 0.01);
+  // The estimate is the reference heading plus this reading's offset from the mean reading.
+  EXPECT_NEAR(source.output().pose.heading, 0.3 + (-0.003 - 0.0), 1e-12);
+  EXPECT_NEAR(source.output().pose.x, 1.0, 1e-12);
+  // A reading exactly at the mean reads the true heading.
+  source.update({.left_distance = 0.5, .right_distance = 0.5, .heading = 0.0}, 0.01);
+  EXPECT_NEAR(source.output().pose.heading, 0.3, 1e-12);
+  // Once the encoders move the reference is kept: the heading follows the IMU from there.
+  source.update({.left_distance = 0.5 - 0.006, .right_distance = 0.5 + 0.006, .heading = 0.04}, 0.01);
+  EXPECT_NEAR(source.output().pose.heading, 0.34, 1e-12);
+  source.update({.left_distance = 0.5 - 0.0075, .right_distance = 0.5 + 0.0075, .heading = 0.05}, 0.01);
+  EXPECT_NEAR(source.output().pose.heading, 0.35, 1e-12);
+}
+
+TEST(EncoderPoseSource, SetPoseRestartsTheAveragingAtTheNewPose) {
+  tread::EncoderPoseSource source({.track_width = 0.3}, {}, {.left_distance = 0.0, .right_distance = 0.0, .heading = 0.0});
+  source.update({.left_distance = 0.01, .right_distance = 0.01, .heading = 0.0}, 0.01);  // moved: averaging over
+  ASSERT_TRUE(source.set_pose({0.5, 0.0, 1.0}));  // the robot placed at a known pose, at rest again
+  source.update({.left_distance = 0.01, .right_distance = 0.01, .heading = 0.002}, 0.01);
+  EXPECT_NEAR(source.output().pose.heading, 1.0 + 0.002 - 0.001, 1e-12);  // mean of 0 and 0.002
+  EXPECT_FALSE(source.set_pose({std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0}));
+}
+
 }  // namespace
