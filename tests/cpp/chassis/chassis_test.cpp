@@ -10,6 +10,7 @@
 #include <limits>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "chassis_rig.hpp"
@@ -79,18 +80,26 @@ void expect_turn_targets(const TurnResult& r) {
   EXPECT_LT(r.overshoot, 1.0);
 }
 
-/** The worst of several runs, printed so the figures docs/routines.md quotes can be re-measured. */
+double median_of(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+/** The worst and median of several runs, printed so the figures docs/routines.md quotes can be re-measured. */
 struct Worst {
-  double late_error = 0.0, overshoot = 0.0, exit_after_profile = -1e9;
+  std::vector<double> late_errors, overshoots, exits_after_profile;
   void add(const TurnResult& r) {
-    late_error = std::max(late_error, r.worst_late_error);
-    overshoot = std::max(overshoot, r.overshoot);
-    exit_after_profile = std::max(exit_after_profile, r.exit_time - r.profile_end);
+    late_errors.push_back(r.worst_late_error);
+    overshoots.push_back(r.overshoot);
+    exits_after_profile.push_back(r.exit_time - r.profile_end);
   }
   void print(const char* what) const {
-    std::printf("[ figures  ] %s over %d seeds: true error from 0.25 s after the profile <= %.3f deg, "
-                "overshoot <= %.3f deg, exit <= %.3f s after the profile\n",
-                what, static_cast<int>(kSeeds), late_error, overshoot, exit_after_profile);
+    const auto worst = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
+    std::printf("[ figures  ] %s over %d seeds (worst / median): true error from 0.25 s after the profile %.3f / %.3f deg, "
+                "overshoot %.3f / %.3f deg, exit %.3f / %.3f s after the profile\n",
+                what, static_cast<int>(kSeeds), worst(late_errors), median_of(late_errors), worst(overshoots),
+                median_of(overshoots), worst(exits_after_profile), median_of(exits_after_profile));
   }
 };
 
@@ -185,6 +194,7 @@ TEST(ChassisDrive, DriveDistanceEndsOnTargetHoldingItsHeading) {
 
 TEST(ChassisChain, AChainedPairKeepsItsMinSpeedAtTheHandOff) {
   double slowest_of_all = std::numeric_limits<double>::infinity();
+  std::vector<double> slowest_each;
   const double min_speed = 0.6;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE(seed);
@@ -204,6 +214,7 @@ TEST(ChassisChain, AChainedPairKeepsItsMinSpeedAtTheHandOff) {
     for (std::size_t i = handoff - 10; i <= handoff + 10; ++i) slowest = std::min(slowest, rig.ticks[i].truth.velocity);
     EXPECT_GE(slowest, min_speed) << "hand-off tick " << handoff;
     slowest_of_all = std::min(slowest_of_all, slowest);
+    slowest_each.push_back(slowest);
     // Each drive_distance is relative to where it starts: the second one ends 0.8 m on from the
     // estimate at the hand-off (which lags the truth by the sensors' latency at 0.6 m/s).
     EXPECT_NEAR(handoff_x, 0.8, 0.05);
@@ -211,7 +222,8 @@ TEST(ChassisChain, AChainedPairKeepsItsMinSpeedAtTheHandOff) {
     EXPECT_NEAR(rig.ticks.back().truth.pose.x - handoff_x, 0.8, 0.025);
   }
   std::printf("[ figures  ] chained drive_distance pair (min_speed %.2f m/s) over %d seeds: true speed within "
-              "0.1 s of the hand-off >= %.3f m/s\n", min_speed, static_cast<int>(kSeeds), slowest_of_all);
+              "0.1 s of the hand-off >= %.3f m/s (median of the seeds' slowest %.3f m/s)\n", min_speed,
+              static_cast<int>(kSeeds), slowest_of_all, median_of(slowest_each));
 }
 
 TEST(ChassisChain, ATurnChainsIntoADriveWithoutStopping) {
