@@ -31,7 +31,9 @@ wheel loop with the motor model's feedforward. Gains: each peer runs twice, with
 own template project ("template") and with gains tuned for this robot in this simulator by a grid
 search on other seeds ("tuned": the fastest median exit whose worst true error at rest is within the
 peer's own small exit range; `--tune` re-runs the search). tread runs its defaults (heading kp 12,
-distance kp 6, wheel kp 2) with the chassis settings of docs/routines.md.
+distance kp 6, wheel kp 2) with the chassis settings of docs/routines.md; to a pose, until tread's
+move_to_pose motion lands, it runs what that motion plans: plan_to_pose from the estimate, each
+step run by the chassis (follow for a curve, turn_to_heading for a turn).
 
 Metrics, against the simulator's truth: exit (s from the start until the motion hands back, what
 a routine waits), settled (s until the true error enters the band and stays in it through 1 s after
@@ -363,6 +365,65 @@ def ez_exit(timers: list, error: float, derivative: float, gains: EzDrive) -> bo
     return False
 
 
+def lemlib_move_to_pose(rig: Rig, target, angular: LemLibAngular, lateral: LemLibLateral, lead: float = 0.6,
+                        horizontal_drift: float = 2.0, timeout: float = 4.0) -> tuple[float, list]:
+    """LemLib 0.5 moveToPose (boomerang) to target (x m, y m, heading rad), forwards, min speed 0."""
+    tx, ty, th = target[0] / INCH, target[1] / INCH, target[2]
+    lateral_pid = PeerPid(lateral.kp, lateral.ki, lateral.kd, lateral.windup)
+    angular_pid = PeerPid(angular.kp, angular.ki, angular.kd, angular.windup)
+    lat_small, lat_large = RangeExit(lateral.small_error, lateral.small_time), RangeExit(lateral.large_error, lateral.large_time)
+    ang_small, ang_large = RangeExit(angular.small_error, angular.small_time), RangeExit(angular.large_error, angular.large_time)
+    max_speed, close, lateral_settled = 127.0, False, False
+    previous_lateral = 0.0
+    t0 = rig.time
+    trace = []
+    while rig.time - t0 < timeout and ((not lateral_settled or (not ang_large.done and not ang_small.done)) or not close):
+        rig.read()
+        pose = rig.chassis.pose
+        now = rig.time - t0
+        x, y, theta = pose.x / INCH, pose.y / INCH, pose.heading
+        distance = math.hypot(tx - x, ty - y)
+        if distance < 7.5 and not close:  # settling: head for the target itself
+            close = True
+            max_speed = max(abs(previous_lateral), 60.0)
+        if lat_large.done and lat_small.done:
+            lateral_settled = True
+        cx, cy = (tx, ty) if close else (tx - math.cos(th) * lead * distance, ty - math.sin(th) * lead * distance)
+        to_carrot = math.atan2(cy - y, cx - x)
+        angular_error = tread.angle_difference(theta, th if close else to_carrot)  # robot minus desired
+        lateral_error = math.hypot(cx - x, cy - y)
+        facing = math.cos(tread.angle_difference(theta, to_carrot))
+        lateral_error *= facing if close else (1.0 if facing >= 0 else -1.0)
+        lat_small.update(lateral_error, now)
+        lat_large.update(lateral_error, now)
+        ang_small.update(math.degrees(angular_error), now)
+        ang_large.update(math.degrees(angular_error), now)
+        lateral_out = lateral_pid.update(lateral_error)
+        angular_out = angular_pid.update(math.degrees(angular_error))
+        angular_out = max(-max_speed, min(max_speed, angular_out))
+        lateral_out = max(-max_speed, min(max_speed, lateral_out))
+        if not close:
+            lateral_out = lemlib_slew(lateral_out, previous_lateral, lateral.slew)
+        chord = math.hypot(cx - x, cy - y)
+        curvature = 0.0 if chord == 0.0 else 2.0 * math.sin(tread.angle_difference(to_carrot, theta)) / chord
+        if curvature != 0.0:  # the speed it can turn at without slipping (LemLib's units)
+            slip = math.sqrt(horizontal_drift * (1.0 / abs(curvature)) * 9.8)
+            lateral_out = max(-slip, min(slip, lateral_out))
+        overturn = abs(angular_out) + abs(lateral_out) - max_speed
+        if overturn > 0.0:
+            lateral_out -= overturn if lateral_out > 0 else -overturn
+        if not close:
+            lateral_out = max(lateral_out, 0.0)
+        previous_lateral = lateral_out
+        left, right = lateral_out + angular_out, lateral_out - angular_out
+        ratio = max(abs(left), abs(right)) / max_speed
+        if ratio > 1.0:
+            left, right = left / ratio, right / ratio
+        rig.drive(left * POWER_TO_VOLTS, right * POWER_TO_VOLTS)
+        trace.append(rig.truth)
+    return rig.time - t0, trace
+
+
 # --- the cases ----------------------------------------------------------------------------------
 
 TURN_TARGET = math.radians(90.0)
@@ -408,6 +469,76 @@ def drive_case(method: str, seed: int, gains=None) -> Outcome:
     return measure_drive(trace, t0, exit_time, start, DRIVE_DISTANCE)
 
 
+POSE_TARGET = (24 * INCH, 24 * INCH, math.radians(90.0))  # ahead and to the left, ending facing +y
+POSE_LIMITS = dict(max_velocity=1.2, max_acceleration=2.5, max_centripetal_acceleration=2.0, track_width=0.30,
+                   max_wheel_speed=1.4)
+
+
+def tread_move_to_pose(rig: Rig, target) -> tuple[float, list]:
+    """tread's planned move: plan_to_pose from the estimate at rest, each step run by the chassis
+    (a drive: follow its trajectory; a turn: turn_to_heading its end heading)."""
+    plan = tread.plan_to_pose(rig.chassis.pose, 0.0, target, tread.Constraints(**POSE_LIMITS))
+    t0, trace = rig.time, []
+    for step in plan.steps:
+        if step.kind == tread.PlanStepKind.drive:
+            _, part = run_tread(rig, lambda c, t=step.trajectory: c.follow(t))
+        else:
+            _, part = run_tread(rig, lambda c, h=step.end.heading: c.turn_to_heading(h))
+        trace += part
+    return rig.time - t0, trace
+
+
+@dataclass
+class PoseOutcome:
+    exit: float
+    settled: float        # s until within 1 cm and 1 deg for good (inf: never)
+    position_error: float  # cm, at rest
+    heading_error: float   # deg, at rest
+
+
+def pose_case(method: str, seed: int, gains=None) -> PoseOutcome:
+    rig = settle_rig(seed)
+    t0 = rig.time
+    if method == "tread":
+        exit_time, trace = tread_move_to_pose(rig, POSE_TARGET)
+    else:
+        exit_time, trace = lemlib_move_to_pose(rig, POSE_TARGET, gains["turn"], gains["lateral"])
+    rig.idle(AFTER_EXIT, trace)
+    settled_at, position, heading = 0.0, 0.0, 0.0
+    for s in trace:
+        position = math.hypot(s.pose.x - POSE_TARGET[0], s.pose.y - POSE_TARGET[1])
+        heading = abs(tread.angle_difference(s.pose.heading, POSE_TARGET[2]))
+        if position > DRIVE_BAND or heading > math.radians(1.0):
+            settled_at = s.time - t0 + DT
+    inside = position <= DRIVE_BAND and heading <= math.radians(1.0)
+    return PoseOutcome(exit_time, settled_at if inside else math.inf, 100.0 * position, math.degrees(heading))
+
+
+def pose_case_for_tuning(method: str, seed: int, lateral: LemLibLateral) -> Outcome:
+    """pose_case with the tuned angular gains, as an Outcome for tune() (error at rest in cm)."""
+    o = pose_case(method, seed, {"turn": TUNED["turn"], "lateral": lateral})
+    return Outcome(exit=o.exit, settled=o.settled, error_at_rest=o.position_error, overshoot=0.0)
+
+
+def pose_rows(seeds) -> list[str]:
+    methods = [("tread plan_to_pose, each step run by the chassis", "tread", None),
+               ("LemLib moveToPose (boomerang, lead 0.6), template gains", "peer",
+                {"turn": TEMPLATE["turn"], "lateral": TEMPLATE["lateral"]}),
+               ("LemLib moveToPose (boomerang, lead 0.6), tuned gains", "peer",
+                {"turn": TUNED["turn"], "lateral": TUNED["lateral"]})]
+    results = {name: [pose_case(kind, seed, gains) for seed in seeds] for name, kind, gains in methods}
+    ours = results[methods[0][0]]
+    rows = []
+    for name, _, _ in methods:
+        outs = results[name]
+        exits, settled = [o.exit for o in outs], [o.settled for o in outs]
+        rows.append(f"| {name} | {fmt(exits)} | {fmt(settled)} | {fmt([o.position_error for o in outs])} | "
+                    f"{fmt([o.heading_error for o in outs])} | "
+                    + ("-" if outs is ours else f"{ratio(exits, [o.exit for o in ours])} / {ratio(settled, [o.settled for o in ours])}")
+                    + " |")
+    return rows
+
+
 # The routine: drive 24 in, turn to 90 deg, swing back to 0 deg holding the right side, drive back
 # 24 in; each motion starts the tick its predecessor exits. Its end is judged against where the
 # four motions put a perfect robot (ideal_routine_end).
@@ -443,10 +574,10 @@ def routine_case(method: str, seed: int, gains: dict | None = None) -> tuple[flo
 
 # --- the peers' gains: as published, and tuned here ----------------------------------------------
 
-TEMPLATE = {"turn": LemLibAngular(), "drive": EzDrive()}
+TEMPLATE = {"turn": LemLibAngular(), "lateral": LemLibLateral(), "drive": EzDrive()}
 # Found by `--tune` (a grid on seeds 101-105, none of them reported; each inside its grid): see tune().
 TUNED = {"turn": LemLibAngular(kp=10.0, kd=80.0), "swing": LemLibAngular(kp=8.0, kd=60.0),
-         "drive": EzDrive(kp=30.0, kd=150.0)}
+         "lateral": LemLibLateral(kp=15.0, kd=0.0), "drive": EzDrive(kp=30.0, kd=150.0)}
 
 
 def tune(case, make, grid: dict, band: float, seeds=range(101, 106)):
@@ -514,6 +645,8 @@ def main(argv: list[str]) -> int:
         print("turn:", tune(turn_case, LemLibAngular, {"kp": [2.0, 4.0, 6.0, 8.0, 10.0, 12.0], "kd": [10.0, 30.0, 60.0, 80.0, 100.0, 130.0]}, 1.0))
         print("swing:", tune(swing_case, LemLibAngular, {"kp": [4.0, 6.0, 8.0, 10.0, 12.0, 16.0], "kd": [30.0, 45.0, 60.0, 80.0, 100.0, 130.0]}, 1.0))
         print("drive:", tune(drive_case, EzDrive, {"kp": [10.0, 20.0, 30.0, 40.0, 60.0], "kd": [50.0, 100.0, 150.0, 200.0, 300.0, 400.0]}, 2.54))
+        print("move_to_pose lateral:", tune(pose_case_for_tuning, LemLibLateral,
+                                            {"kp": [5.0, 10.0, 15.0, 20.0, 30.0], "kd": [0.0, 1.0, 3.0, 10.0, 20.0]}, 2.54))
         return 0
 
     print("## Motions: tread against LemLib's and EZ-Template's methods\n")
@@ -551,6 +684,12 @@ def main(argv: list[str]) -> int:
         times = [r[0] for r in runs]
         print(f"| {name} | {fmt(times)} | {fmt([r[1] for r in runs])} | {fmt([r[2] for r in runs])} | "
               + ("-" if name == "tread" else ratio(times, ours)) + " |")
+
+    print("\nTo a pose: from rest at the origin facing +x to (24 in, 24 in) facing +y; settled: within 1 cm "
+          "and 1 deg for good. The peer's angular gains are its turn's (LemLib shares one angular controller).\n")
+    print("| method | exit, s | settled, s | position error at rest, cm | heading error at rest, deg | ratio exit / settled |")
+    print("|---|---|---|---|---|---|")
+    print("\n".join(pose_rows(seeds)))
     return 0
 
 
