@@ -31,9 +31,8 @@ wheel loop with the motor model's feedforward. Gains: each peer runs twice, with
 own template project ("template") and with gains tuned for this robot in this simulator by a grid
 search on other seeds ("tuned": the fastest median exit whose worst true error at rest is within the
 peer's own small exit range; `--tune` re-runs the search). tread runs its defaults (heading kp 12,
-distance kp 6, wheel kp 2) with the chassis settings of docs/routines.md; to a pose, until tread's
-move_to_pose motion lands, it runs what that motion plans: plan_to_pose from the estimate, each
-step run by the chassis (follow for a curve, turn_to_heading for a turn).
+distance kp 6, wheel kp 2) with the chassis settings of docs/routines.md; to a pose, its
+move_to_pose both planned (the default) and as its own boomerang (lead 0.6).
 
 Metrics, against the simulator's truth: exit (s from the start until the motion hands back, what
 a routine waits), settled (s until the true error enters the band and stays in it through 1 s after
@@ -470,22 +469,12 @@ def drive_case(method: str, seed: int, gains=None) -> Outcome:
 
 
 POSE_TARGET = (24 * INCH, 24 * INCH, math.radians(90.0))  # ahead and to the left, ending facing +y
-POSE_LIMITS = dict(max_velocity=1.2, max_acceleration=2.5, max_centripetal_acceleration=2.0, track_width=0.30,
-                   max_wheel_speed=1.4)
 
 
-def tread_move_to_pose(rig: Rig, target) -> tuple[float, list]:
-    """tread's planned move: plan_to_pose from the estimate at rest, each step run by the chassis
-    (a drive: follow its trajectory; a turn: turn_to_heading its end heading)."""
-    plan = tread.plan_to_pose(rig.chassis.pose, 0.0, target, tread.Constraints(**POSE_LIMITS))
-    t0, trace = rig.time, []
-    for step in plan.steps:
-        if step.kind == tread.PlanStepKind.drive:
-            _, part = run_tread(rig, lambda c, t=step.trajectory: c.follow(t))
-        else:
-            _, part = run_tread(rig, lambda c, h=step.end.heading: c.turn_to_heading(h))
-        trace += part
-    return rig.time - t0, trace
+def tread_move_to_pose(rig: Rig, target, lead=None) -> tuple[float, list]:
+    """tread's move_to_pose: planned (plan_to_pose from the measured pose, tracked with pure
+    pursuit, settling onto the heading), or with lead given tread's own boomerang."""
+    return run_tread(rig, lambda c: c.move_to_pose(*target, lead=lead))
 
 
 @dataclass
@@ -501,6 +490,8 @@ def pose_case(method: str, seed: int, gains=None) -> PoseOutcome:
     t0 = rig.time
     if method == "tread":
         exit_time, trace = tread_move_to_pose(rig, POSE_TARGET)
+    elif method == "tread boomerang":
+        exit_time, trace = tread_move_to_pose(rig, POSE_TARGET, lead=0.6)
     else:
         exit_time, trace = lemlib_move_to_pose(rig, POSE_TARGET, gains["turn"], gains["lateral"])
     rig.idle(AFTER_EXIT, trace)
@@ -521,7 +512,8 @@ def pose_case_for_tuning(method: str, seed: int, lateral: LemLibLateral) -> Outc
 
 
 def pose_rows(seeds) -> list[str]:
-    methods = [("tread plan_to_pose, each step run by the chassis", "tread", None),
+    methods = [("tread move_to_pose (planned)", "tread", None),
+               ("tread move_to_pose(lead=0.6) (tread's boomerang)", "tread boomerang", None),
                ("LemLib moveToPose (boomerang, lead 0.6), template gains", "peer",
                 {"turn": TEMPLATE["turn"], "lateral": TEMPLATE["lateral"]}),
                ("LemLib moveToPose (boomerang, lead 0.6), tuned gains", "peer",
