@@ -49,7 +49,7 @@ import itertools
 import math
 import statistics
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import tread
 
@@ -534,9 +534,6 @@ def pose_rows(seeds) -> list[str]:
 # The routine: drive 24 in, turn to 90 deg, swing back to 0 deg holding the right side, drive back
 # 24 in; each motion starts the tick its predecessor exits. Its end is judged against where the
 # four motions put a perfect robot (ideal_routine_end).
-ROUTINE = ("drive", "turn", "swing", "drive back")
-
-
 def ideal_routine_end(track_width: float) -> tuple[float, float, float]:
     """(x, y, heading) after the routine: the swing about the right wheels (w/2 to the right of the
     centre, facing +y) takes the centre from (d, 0) to (d + w/2, w/2); the drive back to (w/2, w/2)."""
