@@ -182,6 +182,7 @@ def _plan_path(index: int, spec: routes.PathSpec, track_width: float | None, to_
                              "s": _round(geometry["s"] / to_m), "curvature": _round(geometry["curvature"] * to_m)}
         entry["length"] = path.length / to_m
         trajectory = spec.plan(path, track_width)
+        schedule = spec.marker_schedule(trajectory)  # a marker past the end is an error, as for tread sim
     except routes.RouteError as error:
         message = str(error)
         entry.update(error=message, waypoint=_waypoint_index(message))
@@ -201,14 +202,20 @@ def _plan_path(index: int, spec: routes.PathSpec, track_width: float | None, to_
         "y": _round(samples["y"] / to_m),
         "binding": _binding(samples, constraints, constraints["track_width"]),
     }
+    entry["markers"] = [_resolved_marker(schedule, i, to_m) for i in range(len(schedule))]
     return entry
 
 
-def simulate(body: Any) -> dict[str, Any]:
-    """Plan body["path"] (a path name; default the first) of body["document"] and run it in the
-    simulator with the route's robot. Returns the summary and the decimated run (route units)."""
-    from ..simulate import simulate as run
+def _resolved_marker(schedule, index: int, to_m: float) -> dict[str, Any]:
+    """Where the core resolved marker index on the plan: its name, arc length (route units) and time."""
+    resolved = schedule.resolved(index)
+    return {"name": schedule.name(index), "s": round(resolved.distance / to_m, 6), "t": round(resolved.time, 6)}
 
+
+def simulate(body: Any) -> dict[str, Any]:
+    """Run body["document"] in the simulator with the route's robot: body["path"] (a path name)
+    alone, or without one the whole route, every path in file order, each started where the
+    robot really ended the one before. Returns the summary and the decimated run (route units)."""
     document = document_of(body)
     name = body.get("path")
     if name is not None and not isinstance(name, str):
@@ -216,65 +223,154 @@ def simulate(body: Any) -> dict[str, Any]:
     route = _parse(document)
     _, to_m, _ = _units(document)
     try:
-        spec = route.path(name) if name is not None else route.paths[0]
+        specs = [route.path(name)] if name is not None else list(route.paths)
     except KeyError as error:
         raise ApiError("path", str(error.args[0])) from None
     try:
         robot = route.robot()
-        path = spec.build()
-        trajectory = spec.plan(path, robot.track_width)
+        plans = [(spec, path, spec.plan(path, robot.track_width)) for spec in specs for path in (spec.build(),)]
     except routes.RouteError as error:
         raise ApiError("document", str(error), waypoint=_waypoint_index(str(error))) from None
-    if trajectory.duration > MAX_SIM_TIME:
-        raise ApiError("path", f"{spec.where}: the plan takes {trajectory.duration:.1f} s; the editor simulates "
-                       f"at most {MAX_SIM_TIME:g} s (use tread sim)")
-    result = run(trajectory, robot, None, SIM_DT, path=path, settle_time=SIM_SETTLE_TIME)
-    telemetry = result.telemetry
-    keep = _decimate(np.arange(len(telemetry["time"])), SIM_SAMPLES)
-    run_out = {"time": _round(telemetry["time"][keep])}
-    for key in ("true_x", "true_y", "x", "y", "lookahead_x", "lookahead_y"):
-        if key in telemetry:
-            run_out[key] = _round(telemetry[key][keep] / to_m)
-    run_out["true_heading"] = _round(telemetry["true_heading"][keep])
-    run_out["cross_track_error"] = _round(telemetry["true_cross_track_error"][keep] / to_m)
+    total = sum(trajectory.duration for _, _, trajectory in plans)
+    if total > MAX_SIM_TIME:
+        raise ApiError("path", f"the plan takes {total:.1f} s; the editor simulates at most {MAX_SIM_TIME:g} s "
+                       "(use tread sim)")
+    legs = _run_legs(plans, robot)
+    return {"path": name, "paths": [spec.name for spec in specs], "summary": _route_summary(legs, to_m),
+            "legs": [_leg_summary(spec.name, leg, to_m) for spec, leg in zip(specs, legs)],
+            "run": _run_out(legs, to_m)}
+
+
+def _run_legs(plans, robot) -> list[Any]:
+    """Simulate each (spec, path, trajectory) in order; leg k + 1 starts from leg k's true end pose
+    (a new drivetrain at rest there: the follower ends each path at rest)."""
+    from .. import _core
+    from ..simulate import simulate as run
+
+    legs = []
+    start = None
+    for _, path, trajectory in plans:
+        result = run(trajectory, robot, None, SIM_DT, path=path, settle_time=SIM_SETTLE_TIME, initial_pose=start)
+        telemetry = result.telemetry
+        start = _core.Pose2(float(telemetry["true_x"][-1]), float(telemetry["true_y"][-1]),
+                            float(telemetry["true_heading"][-1]))
+        legs.append(result)
+    return legs
+
+
+def _leg_summary(name: str, result, to_m: float) -> dict[str, Any]:
     summary = dict(result.summary)
     for key in ("rms_cross_track_error", "max_cross_track_error", "final_position_error"):
         summary[key] /= to_m
-    return {"path": spec.name, "summary": summary, "run": run_out}
+    return {"path": name, **summary}
+
+
+def _route_summary(legs: list[Any], to_m: float) -> dict[str, float]:
+    """The whole run's figures: RMS and max cross-track error over every tick of every leg, the
+    last leg's final errors, the finish time (legs back to back) against the summed plans."""
+    cte = np.concatenate([leg.telemetry["true_cross_track_error"] for leg in legs])
+    ends = [float(leg.telemetry["time"][-1]) for leg in legs]
+    finish = sum(ends[:-1]) + legs[-1].summary["finish_time"]
+    duration = sum(leg.summary["duration"] for leg in legs)
+    last = legs[-1].summary
+    return {"rms_cross_track_error": float(np.sqrt(np.mean(cte**2))) / to_m,
+            "max_cross_track_error": float(np.max(np.abs(cte))) / to_m,
+            "final_position_error": last["final_position_error"] / to_m,
+            "final_heading_error": last["final_heading_error"],
+            "finish_time": finish, "duration": duration, "finish_excess": finish - duration}
+
+
+def _run_out(legs: list[Any], to_m: float) -> dict[str, list[float]]:
+    """The legs' telemetry back to back on one clock, decimated to SIM_SAMPLES ticks; "leg" is
+    the index of the path each tick belongs to."""
+    columns: dict[str, list[np.ndarray]] = {}
+    offset = 0.0
+    for index, leg in enumerate(legs):
+        telemetry = leg.telemetry
+        columns.setdefault("time", []).append(telemetry["time"] + offset)
+        columns.setdefault("leg", []).append(np.full(len(telemetry["time"]), float(index)))
+        for key in ("true_x", "true_y", "x", "y", "lookahead_x", "lookahead_y"):
+            if key in telemetry:
+                columns.setdefault(key, []).append(telemetry[key] / to_m)
+        columns.setdefault("true_heading", []).append(telemetry["true_heading"])
+        columns.setdefault("cross_track_error", []).append(telemetry["true_cross_track_error"] / to_m)
+        offset += float(telemetry["time"][-1])
+    joined = {key: np.concatenate(parts) for key, parts in columns.items() if len(parts) == len(legs)}
+    keep = _decimate(np.arange(len(joined["time"])), SIM_SAMPLES)
+    return {key: _round(values[keep]) for key, values in joined.items()}
 
 
 EXPORT_FORMATS = {"wpilib": ".wpilib.json", "csv": ".trajectory.csv", "json": ".trajectory.json"}
-"""Trajectory exports the editor offers (tread.trajectory_export), by name, with their file suffix."""
+"""Trajectory exports of one path the editor offers (tread.trajectory_export), with their file suffix."""
+ROUTE_EXPORTS = {"cpp": ".hpp", "jerryio": ".txt"}
+"""Exports as tread export writes them: the whole route as a C++ header (tread.cpp_export), one
+bezier path as path.jerryio / LemLib text (tread.lemlib_export)."""
 
 
 def export(body: Any) -> dict[str, Any]:
-    """The plan of body["path"] of body["document"] as a trajectory file (body["format"]: a key
-    of EXPORT_FORMATS), as tread plan writes it: {"file": a file name, "text": its content}."""
-    from .. import trajectory_export
-
+    """body["document"] exported as body["format"] says: a key of EXPORT_FORMATS (the plan of
+    body["path"] as a trajectory file, as tread plan writes it), "cpp" (the route as tread export
+    --cpp writes it; body["file"], the route's file name, names the namespace and the source line)
+    or "jerryio" (body["path"] as tread export --jerryio writes it). Returns {"file", "text"}."""
     document = document_of(body)
     fmt = body.get("format")
-    if fmt not in EXPORT_FORMATS:
-        raise ApiError("format", f"format must be one of {sorted(EXPORT_FORMATS)}, got {routes.short(fmt)}")
+    formats = sorted([*EXPORT_FORMATS, *ROUTE_EXPORTS])
+    if fmt not in formats:
+        raise ApiError("format", f"format must be one of {formats}, got {routes.short(fmt)}")
+    route = _parse(document)
+    if fmt == "cpp":
+        return _export_cpp(route, body.get("file", "route.json"))
     name = body.get("path")
     if not isinstance(name, str):
         raise ApiError("path", f"path must be a path name (a string), got {type(name).__name__}")
-    route = _parse(document)
     try:
         spec = route.path(name)
     except KeyError as error:
         raise ApiError("path", str(error.args[0])) from None
+    safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", spec.name).strip("_") or "path"
+    if fmt == "jerryio":
+        from ..lemlib_export import export_lemlib
+
+        text = _exported(lambda: export_lemlib(route, name))
+        return {"file": safe + ROUTE_EXPORTS[fmt], "text": text}
+    return {"file": safe + EXPORT_FORMATS[fmt], "text": _trajectory_text(spec, route, fmt)}
+
+
+def _exported(make) -> Any:
+    """make()'s text, or the route error it raises (an infeasible path, a marker past the end, a
+    path LemLib text cannot carry) as ApiError naming the document."""
     try:
-        trajectory = spec.plan(None, route.robot_track_width())
+        return make()
     except routes.RouteError as error:
-        raise ApiError("document", str(error), waypoint=_waypoint_index(str(error))) from None
+        raise ApiError("document", str(error), waypoint=_waypoint_index(str(error)),
+                       path=_path_index(str(error))) from None
+
+
+def _export_cpp(route: routes.Route, file: Any) -> dict[str, Any]:
+    import dataclasses
+
+    from ..cpp_export import export_cpp, identifier
+
+    if not isinstance(file, str) or not file.strip():
+        raise ApiError("file", f"file must be the route's file name (a string), got {routes.short(file)}")
+    base = pathlib.PurePath(file.replace("\\", "/")).name
+    stem = base[:-5] if base.endswith(".json") else base
+    named = dataclasses.replace(route, source=base)
+    text = _exported(lambda: export_cpp(named, identifier(stem), generator="tread edit"))
+    return {"file": (re.sub(r"[^A-Za-z0-9_.-]+", "_", stem).strip("_") or "route") + ROUTE_EXPORTS["cpp"],
+            "text": text}
+
+
+def _trajectory_text(spec: routes.PathSpec, route: routes.Route, fmt: str) -> str:
+    from .. import trajectory_export
+
+    trajectory = _exported(lambda: spec.plan(None, route.robot_track_width()))
     if trajectory.duration > MAX_SIM_TIME:
         raise ApiError("path", f"{spec.where}: the plan takes {trajectory.duration:.1f} s; the editor exports "
                        f"at most {MAX_SIM_TIME:g} s (use tread plan)")
     writers = {"wpilib": trajectory_export.to_wpilib_json, "csv": trajectory_export.to_csv,
                "json": trajectory_export.to_json}
-    safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", spec.name).strip("_") or "path"
-    return {"file": safe + EXPORT_FORMATS[fmt], "text": writers[fmt](trajectory)}
+    return writers[fmt](trajectory)
 
 
 def check_savable(document: dict[str, Any]) -> None:
