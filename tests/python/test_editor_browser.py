@@ -344,7 +344,7 @@ def test_add_a_velocity_zone_by_dragging_along_the_path_then_undo_and_redo(page)
     assert slowed > duration
     assert "velocity_zone" in page.inner_text("#binding")
     assert page.locator("#zones li").count() == 1
-    page.fill("#zones li input", "15")  # a slower zone, typed in
+    page.fill("#zones li input.zone-speed", "15")  # a slower zone, typed in
     count = _plan_count(page)
     page.keyboard.press("Tab")
     _wait_planned(page, count)
@@ -440,14 +440,14 @@ def test_tangent_scale_and_reversed_from_the_side_panel(page):
     x, y = _point_on_screen(page, 5)
     page.mouse.click(x, y)  # selects waypoint 5
     assert page.evaluate("window.tread.state().selectedPoint") == 5
-    assert page.input_value("#tangent-scale") == "1"
+    assert page.input_value("#tangent-scale") == "1.2"  # tread's (WPILib's) default where the file gives none
     duration = page.inner_text("#duration")
     count = _plan_count(page)
     page.fill("#tangent-scale", "2.5")
     page.keyboard.press("Tab")
     _wait_planned(page, count)
     scales = page.evaluate("window.tread.state().document.paths[0].tangent_scales")
-    assert scales == [1] * 5 + [2.5] + [1] * 14
+    assert scales == [1.2] * 5 + [2.5] + [1.2] * 14  # the others keep the default they had
     assert page.inner_text("#duration") != duration
     count = _plan_count(page)
     page.check("#reversed")

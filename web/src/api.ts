@@ -25,6 +25,8 @@ export interface PlannedPath {
   geometry?: { x: number[]; y: number[]; s: number[]; curvature: number[] };
   samples?: { t: number[]; s: number[]; velocity: number[]; acceleration: number[]; curvature: number[];
               x: number[]; y: number[]; binding: string[] };
+  /** The path's markers where the core resolved them: arc length (route unit) and time (s). */
+  markers?: { name: string; s: number; t: number }[];
 }
 
 export interface PlanResult {
@@ -34,8 +36,11 @@ export interface PlanResult {
 }
 
 export interface SimResult {
-  path: string;
+  /** The path simulated alone, or null for the whole route (every path in order). */
+  path: string | null;
+  paths: string[];
   summary: Record<string, number>;
+  legs: ({ path: string } & Record<string, number>)[];
   run: Record<string, number[]>;
 }
 
@@ -59,11 +64,12 @@ async function call<T>(url: string, body?: unknown): Promise<T> {
 export const api = {
   route: () => call<RouteInfo>("/api/route"),
   plan: (document: RouteDoc) => call<PlanResult>("/api/plan", { document }),
-  simulate: (document: RouteDoc, path: string) => call<SimResult>("/api/simulate", { document, path }),
+  simulate: (document: RouteDoc, path: string | null) =>
+    call<SimResult>("/api/simulate", path === null ? { document } : { document, path }),
   save: (document: RouteDoc, file: string, version: string | null, force: boolean) =>
     call<{ file: string; version: string }>("/api/save", { document, file, version, force }),
-  export: (document: RouteDoc, path: string, format: string) =>
-    call<{ file: string; text: string }>("/api/export", { document, path, format }),
+  export: (document: RouteDoc, path: string, format: string, file: string) =>
+    call<{ file: string; text: string }>("/api/export", { document, path, format, file }),
   import: (name: string, content: string) =>
     call<{ document: RouteDoc; format: string; warnings: string[] }>("/api/import", { name, content }),
 };

@@ -171,3 +171,54 @@ export function median(values: number[]): number {
   const mid = sorted.length >> 1;
   return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
 }
+
+/** Where a Bezier anchor's other control goes when one is dragged to `dragged`, the way
+ * PathPlanner and path.jerryio keep a smooth joint: on the line from `dragged` through the anchor,
+ * on the far side, at the other control's own distance from the anchor (its length is kept, its
+ * direction follows). null when `dragged` sits on the anchor (no direction to follow). */
+export function mirroredControl(anchor: [number, number], dragged: [number, number],
+                                other: [number, number]): [number, number] | null {
+  const dx = dragged[0] - anchor[0];
+  const dy = dragged[1] - anchor[1];
+  const length = Math.hypot(dx, dy);
+  if (length < 1e-12) return null;
+  const keep = Math.hypot(other[0] - anchor[0], other[1] - anchor[1]);
+  return [anchor[0] - (dx / length) * keep, anchor[1] - (dy / length) * keep];
+}
+
+/** The handles of a Bezier chain (anchor, control, control, anchor, ...) as PathPlanner draws
+ * them: for each control point, the segment from its anchor to it, as [control, anchor] indices. */
+export function bezierHandles(count: number): [number, number][] {
+  const handles: [number, number][] = [];
+  for (let i = 0; i < count; i++) {
+    if (i % 3 === 1) handles.push([i, i - 1]);
+    else if (i % 3 === 2 && i + 1 < count) handles.push([i, i + 1]);
+  }
+  return handles;
+}
+
+/** The index of the control on the other side of the anchor from control i in a chain of count
+ * points, and that anchor's index; null for an anchor or an end control (no twin). */
+export function twinControl(i: number, count: number): { twin: number; anchor: number } | null {
+  if (i % 3 === 1 && i - 2 >= 0) return { twin: i - 2, anchor: i - 1 };
+  if (i % 3 === 2 && i + 2 < count) return { twin: i + 2, anchor: i + 1 };
+  return null;
+}
+
+/** ys at x by linear interpolation over increasing xs (clamped at the ends): a read-out of the
+ * server's samples, e.g. the planned time at an arc length. NaN for no samples. */
+export function interpolate(xs: number[], ys: number[], x: number): number {
+  const n = Math.min(xs.length, ys.length);
+  if (n === 0) return NaN;
+  if (x <= xs[0]) return ys[0];
+  if (x >= xs[n - 1]) return ys[n - 1];
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (xs[mid] <= x) lo = mid;
+    else hi = mid;
+  }
+  const span = xs[hi] - xs[lo];
+  return span > 0 ? ys[lo] + ((ys[hi] - ys[lo]) * (x - xs[lo])) / span : ys[lo];
+}

@@ -5,14 +5,17 @@ import uPlot from "uplot";
 import uplotCss from "uplot/dist/uPlot.min.css";
 import { api, ApiError, PlanResult, PlannedPath, SimResult } from "./api.js";
 import {
-  AngleUnit, FIELDS, LengthUnit, View, curvatureColor, defaultField, fieldBounds, fitView, fromRadians,
-  gridStep, handlePosition, headingFromHandle, pan, screenAngle, snap, snapHeading, toRadians, toScreen, toWorld,
-  zoomAt, METERS_PER,
+  AngleUnit, FIELDS, LengthUnit, View, bezierHandles, curvatureColor, defaultField, fieldBounds, fitView, fromRadians,
+  gridStep, handlePosition, headingFromHandle, interpolate, pan, screenAngle, snap, snapHeading, toRadians, toScreen,
+  toWorld, zoomAt, METERS_PER,
 } from "./geometry.js";
 import {
-  PathDoc, RouteDoc, addZone, appendPoint, defaultZoneSpeed, deletePoint, insertPoint, isAnchor, movePoint,
-  nearestSegment, pointsOf, removeZone, setHeading, zonesOf,
+  MARKER_ANCHORS, MarkerAnchor, PathDoc, RouteDoc, addMarker, addZone, anchorOf, anchorValue, appendPoint,
+  defaultZoneSpeed, deletePoint, insertPoint, isAnchor, markersOf, moveControl, movePoint, nearestSegment, pointsOf,
+  removeMarker, removeZone, setHeading, setMarkerAnchor, setTangentScale, tangentScaleOf, uniqueMarkerName, zonesOf,
 } from "./model.js";
+import { StepContext } from "./routine.js";
+import { RoutinePanel } from "./routine_panel.js";
 import { UndoStack } from "./undo.js";
 
 const LIMIT_COLORS: Record<string, string> = {
@@ -29,11 +32,14 @@ const LIMIT_COLORS: Record<string, string> = {
 const LIMITS = Object.keys(LIMIT_COLORS);
 const POINT_RADIUS = 7; // px
 const HANDLE_PX = 40; // heading handle length, px
+const MARKER_PX = 7; // half the size of an event marker's diamond, px
 
 interface Drag {
-  kind: "point" | "handle" | "pan" | "zone";
+  kind: "point" | "handle" | "pan" | "zone" | "marker";
   zoneStart?: number;
   zoneEnd?: number;
+  /** marker: the arc length it is dragged to (index: the marker, -1 for a new one). */
+  markerS?: number;
   index: number;
   lastX: number;
   lastY: number;
@@ -79,6 +85,7 @@ class Editor {
   canvas = $<HTMLCanvasElement>("field");
   timings: Timing[] = [];
   animation = 0;
+  routine!: RoutinePanel;
 
   get lengthUnit(): LengthUnit {
     return this.doc.units?.length ?? "m";
@@ -100,6 +107,7 @@ class Editor {
     this.file = info.file;
     this.version = info.version;
     $<HTMLInputElement>("file-name").value = info.file;
+    this.routine = new RoutinePanel(this);
     this.load(info.document, true);
     this.bind();
     window.tread = { timings: this.timings, planCount: 0, state: () => this.state() };
@@ -276,7 +284,93 @@ class Editor {
     this.plan?.paths.forEach((p, i) => this.drawGeometry(g, p, i === this.selectedPath));
     this.drawZones(g);
     this.drawPoints(g);
+    this.drawMarkers(g);
+    this.routine.drawTargets(g, this.view);
     this.drawSim(g);
+  }
+
+  /** Screen point of arc length s (route units) on the selected path's drawn samples. */
+  screenAtDistance(s: number): [number, number] | null {
+    const geometry = this.selectedPlan()?.geometry;
+    if (!geometry || geometry.s.length === 0) return null;
+    return toScreen(this.view, interpolate(geometry.s, geometry.x, s), interpolate(geometry.s, geometry.y, s));
+  }
+
+  /** Where the server resolved each marker of the selected path (arc length), the one dragged
+   * where the mouse has it. Indexed as the path's markers; null where the plan has none. */
+  markerPlaces(): (number | null)[] {
+    const resolved = this.selectedPlan()?.markers ?? [];
+    const places: (number | null)[] = markersOf(this.path).map((_, i) => resolved[i]?.s ?? null);
+    const drag = this.drag;
+    if (drag?.kind === "marker") {
+      if (drag.index < 0) places.push(drag.markerS!);
+      else places[drag.index] = drag.markerS!;
+    }
+    return places;
+  }
+
+  /** The selected path's event markers: diamonds on the path with their names. */
+  drawMarkers(g: CanvasRenderingContext2D): void {
+    const markers = markersOf(this.path);
+    g.font = "12px system-ui, sans-serif";
+    g.lineWidth = 1.5;
+    this.markerPlaces().forEach((s, i) => {
+      const at = s === null ? null : this.screenAtDistance(s);
+      if (!at) return;
+      const [x, y] = at;
+      g.fillStyle = "#e040fb";
+      g.strokeStyle = "#000000";
+      g.beginPath();
+      g.moveTo(x, y - MARKER_PX);
+      g.lineTo(x + MARKER_PX, y);
+      g.lineTo(x, y + MARKER_PX);
+      g.lineTo(x - MARKER_PX, y);
+      g.closePath();
+      g.fill();
+      g.stroke();
+      const name = markers[i]?.name ?? uniqueMarkerName(this.path);
+      g.fillStyle = "#ffffff";
+      g.strokeStyle = "#000000";
+      g.lineWidth = 3;
+      g.strokeText(name, x + MARKER_PX + 3, y - MARKER_PX);
+      g.fillText(name, x + MARKER_PX + 3, y - MARKER_PX);
+      g.lineWidth = 1.5;
+    });
+  }
+
+  /** The marker whose diamond is under a screen point, or -1. */
+  hitMarker(sx: number, sy: number): number {
+    const places = this.markerPlaces();
+    for (let i = places.length - 1; i >= 0; i--) {
+      const at = places[i] === null ? null : this.screenAtDistance(places[i]!);
+      if (at && Math.abs(at[0] - sx) + Math.abs(at[1] - sy) <= MARKER_PX + 2) return i;
+    }
+    return -1;
+  }
+
+  /** The planned time (s) at arc length s of the selected path: a read-out of the plan's samples. */
+  timeAtDistance(s: number): number {
+    const samples = this.selectedPlan()?.samples;
+    if (!samples) return 0;
+    return interpolate(samples.s.map(Math.abs), samples.t, s);
+  }
+
+  /** Put marker i (or a new one, i < 0) at arc length s, keeping its anchor kind. */
+  placeMarker(i: number, s: number): void {
+    const entry = this.selectedPlan();
+    const length = entry?.length ?? 0;
+    const duration = entry?.duration ?? 0;
+    const digits = this.lengthUnit === "in" ? 10 : 1000;
+    const clamped = Math.min(Math.max(0, s), length);
+    if (i < 0) {
+      addMarker(this.path, uniqueMarkerName(this.path), Math.round(clamped * digits) / digits);
+      return;
+    }
+    const anchor = anchorOf(markersOf(this.path)[i]);
+    const value = anchorValue(anchor, { s: clamped, t: this.timeAtDistance(clamped) }, length, duration);
+    const scale = anchor.endsWith("t") ? 1000 : digits;
+    const bound = anchor.endsWith("t") ? duration : length;
+    setMarkerAnchor(this.path, i, anchor, Math.min(bound, Math.round(value * scale) / scale));
   }
 
   drawField(g: CanvasRenderingContext2D): void {
@@ -384,12 +478,11 @@ class Editor {
     const bad = entry?.error ? entry.waypoint : (this.planErrorWaypoint ?? null);
     if (path.builder === "bezier") {
       g.strokeStyle = "#ffd54f";
-      g.lineWidth = 1;
-      for (let i = 0; i < points.length; i++) {
-        if (isAnchor(path, i)) continue;
-        const anchor = points[i % 3 === 1 ? i - 1 : i + 1];
+      g.lineWidth = 1.5;
+      for (const [control, anchorIndex] of bezierHandles(points.length)) {
+        const anchor = points[anchorIndex];
         const [ax, ay] = toScreen(this.view, anchor[0], anchor[1]);
-        const [cx, cy] = toScreen(this.view, points[i][0], points[i][1]);
+        const [cx, cy] = toScreen(this.view, points[control][0], points[control][1]);
         g.beginPath();
         g.moveTo(ax, ay);
         g.lineTo(cx, cy);
@@ -506,10 +599,20 @@ class Editor {
     canvas.addEventListener("pointerdown", (event) => {
       const [sx, sy] = this.eventPoint(event);
       canvas.setPointerCapture(event.pointerId);
-      if ($<HTMLSelectElement>("mode").value === "zone") {
+      const mode = $<HTMLSelectElement>("mode").value;
+      const marker = this.hitMarker(sx, sy);
+      if (marker >= 0 && (mode === "marker" || !this.hit(sx, sy))) { // drag a marker along the path
+        this.drag = { kind: "marker", index: marker, lastX: sx, lastY: sy, moved: false,
+                      markerS: this.markerPlaces()[marker]! };
+        return;
+      }
+      if (mode === "zone" || mode === "marker") {
         const near = this.nearestSample(sx, sy);
         if (near && near.pixels <= 15) {
-          this.drag = { kind: "zone", index: -1, lastX: sx, lastY: sy, moved: false, zoneStart: near.s, zoneEnd: near.s };
+          this.drag = mode === "zone"
+            ? { kind: "zone", index: -1, lastX: sx, lastY: sy, moved: false, zoneStart: near.s, zoneEnd: near.s }
+            : { kind: "marker", index: -1, lastX: sx, lastY: sy, moved: false, markerS: near.s };
+          this.draw();
           return;
         }
       }
@@ -531,6 +634,12 @@ class Editor {
         this.draw();
         return;
       }
+      if (drag.kind === "marker") {
+        drag.markerS = this.nearestSample(sx, sy)?.s ?? drag.markerS;
+        drag.moved = true;
+        this.draw();
+        return;
+      }
       if (drag.kind === "pan") {
         this.view = pan(this.view, sx - drag.lastX, sy - drag.lastY);
         drag.lastX = sx;
@@ -543,7 +652,8 @@ class Editor {
       if (drag.kind === "point") {
         const [x, y] = this.snapped(wx, wy);
         if (x === points[drag.index][0] && y === points[drag.index][1]) return;
-        movePoint(this.path, drag.index, x, y);
+        if (isAnchor(this.path, drag.index)) movePoint(this.path, drag.index, x, y);
+        else moveControl(this.path, drag.index, x, y, !event.altKey); // Alt: a corner, the twin stays
       } else {
         const p = points[drag.index];
         const heading = headingFromHandle(p[0], p[1], wx, wy);
@@ -563,6 +673,13 @@ class Editor {
         if (addZone(this.path, round(drag.zoneStart!), round(drag.zoneEnd!), defaultZoneSpeed(this.doc, this.path)) >= 0) {
           this.commit();
           this.changed();
+        } else {
+          this.draw();
+        }
+      } else if (drag?.kind === "marker") {
+        if (drag.index < 0 || drag.moved) {
+          this.placeMarker(drag.index, drag.markerS!);
+          this.edited();
         } else {
           this.draw();
         }
@@ -630,12 +747,9 @@ class Editor {
     });
     $<HTMLInputElement>("tangent-scale").addEventListener("change", (e) => {
       const i = this.selectedPoint;
-      const value = Number((e.target as HTMLInputElement).value);
-      if (i === null || this.path.builder !== "quintic" || !(value > 0)) return;
-      const scales = this.path.tangent_scales ?? pointsOf(this.path).map(() => 1);
-      scales[i] = value;
-      this.path.tangent_scales = scales;
-      this.edited();
+      if (i === null) return;
+      if (setTangentScale(this.path, i, Number((e.target as HTMLInputElement).value))) this.edited();
+      else this.status("a tangent scale is a number > 0, on a quintic path without tangent_lengths", true);
     });
     $("add-path").addEventListener("click", () => this.addPath());
     $("delete-path").addEventListener("click", () => {
@@ -680,32 +794,117 @@ class Editor {
     $<HTMLInputElement>("reversed").checked = path.reversed === true;
     const scale = $<HTMLInputElement>("tangent-scale");
     const i = this.selectedPoint;
-    scale.disabled = path.builder !== "quintic" || i === null;
-    scale.value = i !== null && path.builder === "quintic" ? String(path.tangent_scales?.[i] ?? 1) : "";
+    const scalable = path.builder === "quintic" && !Array.isArray(path.tangent_lengths);
+    scale.disabled = !scalable || i === null;
+    scale.value = i !== null && scalable ? String(tangentScaleOf(path, i)) : "";
+    this.refreshZones(path);
+    this.refreshMarkers(path);
+    this.routine.refresh();
+  }
+
+  numberInput(value: number, onChange: (value: number) => void, size = 6): HTMLInputElement {
+    const input = document.createElement("input");
+    input.type = "number";
+    input.step = "any";
+    input.value = String(value);
+    input.size = size;
+    input.addEventListener("change", () => {
+      const number = Number(input.value);
+      if (input.value.trim() === "" || !Number.isFinite(number)) {
+        this.status(`${input.value || "nothing"} is not a number`, true);
+        input.value = String(value);
+        return;
+      }
+      onChange(number);
+    });
+    return input;
+  }
+
+  removeButton(onClick: () => void): HTMLButtonElement {
+    const remove = document.createElement("button");
+    remove.textContent = "remove";
+    remove.addEventListener("click", onClick);
+    return remove;
+  }
+
+  /** The velocity zones: from, to and speed limit typed in, remove. */
+  refreshZones(path: PathDoc): void {
     const list = $("zones");
     list.innerHTML = "";
+    const unit = this.lengthUnit;
     zonesOf(path).forEach((zone, z) => {
       const item = document.createElement("li");
       item.className = "zone";
-      const unit = this.lengthUnit;
-      const digits = unit === "in" ? 1 : 3;
-      item.append(`${zone.start.toFixed(digits)} to ${zone.end.toFixed(digits)} ${unit}: at most `);
-      const input = document.createElement("input");
-      input.type = "number";
-      input.step = "any";
-      input.value = String(zone.max_velocity);
-      input.size = 6;
-      input.addEventListener("change", () => {
-        zone.max_velocity = Number(input.value);
+      const field = (key: "start" | "end" | "max_velocity") => this.numberInput(zone[key], (value) => {
+        zone[key] = value;
         this.edited();
       });
-      const remove = document.createElement("button");
-      remove.textContent = "remove";
-      remove.addEventListener("click", () => {
+      const start = field("start");
+      start.className = "zone-start";
+      const end = field("end");
+      end.className = "zone-end";
+      const speed = field("max_velocity");
+      speed.className = "zone-speed";
+      item.append(start, " to ", end, ` ${unit}: at most `, speed, ` ${unit}/s `, this.removeButton(() => {
         removeZone(path, z);
         this.edited();
+      }));
+      list.appendChild(item);
+    });
+  }
+
+  /** The event markers: name, anchor (kept in place when it changes) and value, remove. */
+  refreshMarkers(path: PathDoc): void {
+    const list = $("markers");
+    list.innerHTML = "";
+    const units: Record<MarkerAnchor, string> = { s: this.lengthUnit, before_end_s: this.lengthUnit, t: "s", before_end_t: "s" };
+    const labels: Record<MarkerAnchor, string> = { s: "at distance", t: "at time", before_end_s: "distance before the end",
+                                                   before_end_t: "time before the end" };
+    markersOf(path).forEach((marker, m) => {
+      const item = document.createElement("li");
+      item.className = "marker";
+      const name = document.createElement("input");
+      name.className = "marker-name";
+      name.value = marker.name;
+      name.size = 12;
+      name.addEventListener("change", () => {
+        if (name.value.trim() === "") {
+          this.status("a marker's name must not be empty", true);
+          name.value = marker.name;
+          return;
+        }
+        marker.name = name.value.trim();
+        this.edited();
       });
-      item.append(input, ` ${unit}/s `, remove);
+      const anchor = anchorOf(marker);
+      const select = document.createElement("select");
+      select.className = "marker-anchor";
+      for (const a of MARKER_ANCHORS) {
+        const option = document.createElement("option");
+        option.value = a;
+        option.textContent = labels[a];
+        select.appendChild(option);
+      }
+      select.value = anchor;
+      select.addEventListener("change", () => {
+        const next = select.value as MarkerAnchor;
+        const place = this.selectedPlan()?.markers?.[m];
+        const entry = this.selectedPlan();
+        const value = place && entry?.length !== undefined && entry.duration !== undefined
+          ? anchorValue(next, place, entry.length, entry.duration) : (marker[anchor] ?? 0);
+        const digits = next.endsWith("t") || this.lengthUnit === "m" ? 1000 : 10;
+        setMarkerAnchor(path, m, next, Math.round(value * digits) / digits);
+        this.edited();
+      });
+      const value = this.numberInput(marker[anchor] ?? 0, (v) => {
+        setMarkerAnchor(path, m, anchor, v);
+        this.edited();
+      });
+      value.className = "marker-value";
+      item.append(name, " ", select, " ", value, ` ${units[anchor]} `, this.removeButton(() => {
+        removeMarker(path, m);
+        this.edited();
+      }));
       list.appendChild(item);
     });
   }
@@ -713,7 +912,7 @@ class Editor {
   async exportPlan(): Promise<void> {
     const format = $<HTMLSelectElement>("export-format").value;
     try {
-      const result = await api.export(this.doc, this.path.name, format);
+      const result = await api.export(this.doc, this.path.name, format, this.file);
       const link = document.createElement("a");
       link.href = URL.createObjectURL(new Blob([result.text], { type: "text/plain" }));
       link.download = result.file;
@@ -724,6 +923,14 @@ class Editor {
     } catch (error) {
       this.status(error instanceof ApiError ? error.body.error : String(error), true);
     }
+  }
+
+  /** Where a new routine step starts from: the selected waypoint (else the path's last), the path. */
+  stepContext(): StepContext {
+    const points = pointsOf(this.path);
+    const p = points[this.selectedPoint ?? points.length - 1] ?? [0, 0];
+    const commands = Array.isArray(this.doc.commands) ? (this.doc.commands as string[]) : [];
+    return { x: p[0], y: p[1], heading: p.length > 2 ? p[2] : 0, path: this.path.name, command: commands[0] };
   }
 
   headingAt(i: number): number {
@@ -805,21 +1012,36 @@ class Editor {
     }
   }
 
+  /** One line of figures of a simulated run (the whole route or one path). */
+  simFigures(s: Record<string, number>): string {
+    const unit = this.lengthUnit;
+    const digits = unit === "in" ? 2 : 4;
+    return `RMS cross-track ${s.rms_cross_track_error.toFixed(digits)} ${unit}, ` +
+      `max ${s.max_cross_track_error.toFixed(digits)} ${unit}, final ${s.final_position_error.toFixed(digits)} ${unit} / ` +
+      `${((s.final_heading_error * 180) / Math.PI).toFixed(2)} deg, finish ${s.finish_time.toFixed(2)} s ` +
+      `(${s.finish_excess >= 0 ? "+" : ""}${s.finish_excess.toFixed(2)} s against the plan)`;
+  }
+
   async simulate(): Promise<void> {
     this.status("simulating...");
+    const whole = $<HTMLSelectElement>("sim-scope").value === "route";
     try {
-      this.sim = await api.simulate(this.doc, this.path.name);
+      this.sim = await api.simulate(this.doc, whole ? null : this.path.name);
     } catch (error) {
       this.status(error instanceof ApiError ? error.body.error : String(error), true);
       return;
     }
-    const s = this.sim.summary;
-    const unit = this.lengthUnit;
-    const digits = unit === "in" ? 2 : 4;
-    $("summary").textContent = `RMS cross-track ${s.rms_cross_track_error.toFixed(digits)} ${unit}, ` +
-      `max ${s.max_cross_track_error.toFixed(digits)} ${unit}, final ${s.final_position_error.toFixed(digits)} ${unit} / ` +
-      `${((s.final_heading_error * 180) / Math.PI).toFixed(2)} deg, finish ${s.finish_time.toFixed(2)} s ` +
-      `(${s.finish_excess >= 0 ? "+" : ""}${s.finish_excess.toFixed(2)} s against the plan)`;
+    const what = this.sim.path === null ? `the whole route (${this.sim.paths.join(", ")})` : `path ${this.sim.path}`;
+    $("summary").textContent = `${this.simFigures(this.sim.summary)}: ${what}`;
+    const legs = $("legs");
+    legs.innerHTML = "";
+    if (this.sim.path === null) {
+      for (const leg of this.sim.legs) {
+        const item = document.createElement("li");
+        item.textContent = `${leg.path}: ${this.simFigures(leg)}`;
+        legs.appendChild(item);
+      }
+    }
     const scrubber = $<HTMLInputElement>("scrubber");
     const end = this.sim.run.time[this.sim.run.time.length - 1];
     scrubber.max = String(end);

@@ -1,6 +1,7 @@
 // Edits of a tread-route document as the page makes them: the points of a path (quintic
 // waypoints [x, y, heading], Bezier control points and smoothed points [x, y]) in file units.
 // Unit-tested in test/model.test.ts.
+import { mirroredControl, twinControl } from "./geometry.js";
 
 export type Point = number[];
 
@@ -55,6 +56,42 @@ export function movePoint(path: PathDoc, i: number, x: number, y: number): void 
   }
 }
 
+/** Move Bezier control i to (x, y). smooth: the control on the other side of its anchor turns
+ * with it (same length, opposite direction: a smooth joint, as PathPlanner and path.jerryio keep
+ * one); otherwise it moves alone (a corner). */
+export function moveControl(path: PathDoc, i: number, x: number, y: number, smooth: boolean): void {
+  const points = pointsOf(path);
+  points[i][0] = x;
+  points[i][1] = y;
+  const twin = smooth ? twinControl(i, points.length) : null;
+  if (!twin) return;
+  const a = points[twin.anchor];
+  const t = points[twin.twin];
+  const placed = mirroredControl([a[0], a[1]], [x, y], [t[0], t[1]]);
+  if (placed) {
+    t[0] = placed[0];
+    t[1] = placed[1];
+  }
+}
+
+/** WPILib's tangent scale, tread's default where a quintic path gives none (core's kDefaultTangentScale). */
+export const DEFAULT_TANGENT_SCALE = 1.2;
+
+/** Waypoint i's tangent scale (tangent_scales, or the default). */
+export function tangentScaleOf(path: PathDoc, i: number): number {
+  return path.tangent_scales?.[i] ?? DEFAULT_TANGENT_SCALE;
+}
+
+/** Set waypoint i's tangent scale; the others keep theirs (the default filled in). A path that
+ * gives tangent_lengths instead (interior "wpilib") cannot take one: false. */
+export function setTangentScale(path: PathDoc, i: number, value: number): boolean {
+  if (path.builder !== "quintic" || Array.isArray(path.tangent_lengths) || !(value > 0)) return false;
+  const scales = path.tangent_scales ?? pointsOf(path).map(() => DEFAULT_TANGENT_SCALE);
+  scales[i] = value;
+  path.tangent_scales = scales;
+  return true;
+}
+
 /** Set waypoint i's heading (file angle unit); quintic only. */
 export function setHeading(path: PathDoc, i: number, heading: number): void {
   if (path.builder === "quintic") pointsOf(path)[i][2] = heading;
@@ -83,7 +120,7 @@ export function insertPoint(path: PathDoc, after: number, x: number, y: number, 
   }
   const point = path.builder === "quintic" ? [x, y, heading] : [x, y];
   points.splice(after + 1, 0, point);
-  perWaypoint(path, (list) => list.splice(after + 1, 0, list[Math.min(after, list.length - 1)] ?? 1));
+  perWaypoint(path, (list) => list.splice(after + 1, 0, list[Math.min(after, list.length - 1)] ?? DEFAULT_TANGENT_SCALE));
   return after + 1;
 }
 
@@ -97,7 +134,7 @@ export function appendPoint(path: PathDoc, x: number, y: number, heading = 0): n
     return points.length - 1;
   }
   points.push(path.builder === "quintic" ? [x, y, heading] : [x, y]);
-  perWaypoint(path, (list) => list.push(list[list.length - 1] ?? 1));
+  perWaypoint(path, (list) => list.push(list[list.length - 1] ?? DEFAULT_TANGENT_SCALE));
   return points.length - 1;
 }
 
@@ -182,4 +219,71 @@ export function defaultZoneSpeed(route: RouteDoc, path: PathDoc): number {
   const shared = (route.constraints as { max_velocity?: number } | undefined)?.max_velocity;
   const limit = own ?? shared ?? 1;
   return Math.round((limit / 2) * 1000) / 1000;
+}
+
+// --- event markers (docs/formats.md, "Event markers") ------------------------------------------
+
+export type MarkerAnchor = "s" | "t" | "before_end_s" | "before_end_t";
+export const MARKER_ANCHORS: MarkerAnchor[] = ["s", "t", "before_end_s", "before_end_t"];
+
+export interface MarkerDoc {
+  name: string;
+  s?: number;
+  t?: number;
+  before_end_s?: number;
+  before_end_t?: number;
+}
+
+/** Where a marker sits on a plan: arc length (file unit) and time (s), as the server resolved it. */
+export interface PlanPlace {
+  s: number;
+  t: number;
+}
+
+/** The path's markers, [] without any. */
+export function markersOf(path: PathDoc): MarkerDoc[] {
+  return Array.isArray(path.markers) ? (path.markers as MarkerDoc[]) : [];
+}
+
+/** The one anchor field a marker gives ("s" when it gives none yet). */
+export function anchorOf(marker: MarkerDoc): MarkerAnchor {
+  return MARKER_ANCHORS.find((a) => typeof marker[a] === "number") ?? "s";
+}
+
+/** A marker name not used on the path yet: base, then base2, base3, ... */
+export function uniqueMarkerName(path: PathDoc, base = "marker"): string {
+  const names = new Set(markersOf(path).map((m) => m.name));
+  if (!names.has(base)) return base;
+  let n = 2;
+  while (names.has(`${base}${n}`)) n++;
+  return `${base}${n}`;
+}
+
+/** The anchor value that puts a marker at `place` on a plan of `length` and `duration`. */
+export function anchorValue(anchor: MarkerAnchor, place: PlanPlace, length: number, duration: number): number {
+  const value = anchor === "s" ? place.s : anchor === "t" ? place.t
+    : anchor === "before_end_s" ? length - place.s : duration - place.t;
+  return Math.max(0, value);
+}
+
+/** Add a marker named name at arc length s (anchored by distance). Returns its index. */
+export function addMarker(path: PathDoc, name: string, s: number): number {
+  const markers = markersOf(path);
+  markers.push({ name, s: Math.max(0, s) });
+  path.markers = markers;
+  return markers.length - 1;
+}
+
+/** Give marker i the anchor `anchor` with value (the others removed). */
+export function setMarkerAnchor(path: PathDoc, i: number, anchor: MarkerAnchor, value: number): void {
+  const marker = markersOf(path)[i];
+  for (const a of MARKER_ANCHORS) delete marker[a];
+  marker[anchor] = Math.max(0, value);
+}
+
+/** Remove marker i; the markers entry goes when it is left empty. */
+export function removeMarker(path: PathDoc, i: number): void {
+  const markers = markersOf(path);
+  markers.splice(i, 1);
+  if (markers.length === 0) delete path.markers;
 }

@@ -76,3 +76,38 @@ test("velocity zones: added in either drag direction, removed with their empty c
   assert.equal(defaultZoneSpeed({ format: "tread-route", version: 1, paths: [], constraints: { max_velocity: 60 } }, kept), 20);
   assert.equal(defaultZoneSpeed({ format: "tread-route", version: 1, paths: [], constraints: { max_velocity: 60 } }, quintic()), 30);
 });
+
+test("a quintic path without tangent_scales has WPILib's 1.2 at every waypoint; setting one fills the rest", async () => {
+  const { DEFAULT_TANGENT_SCALE, setTangentScale, tangentScaleOf } = await import("../src/model.js");
+  const path: PathDoc = { name: "q", builder: "quintic", waypoints: [[0, 0, 0], [10, 0, 90], [20, 10, 0]] };
+  assert.equal(DEFAULT_TANGENT_SCALE, 1.2);
+  assert.equal(tangentScaleOf(path, 1), 1.2);
+  assert.equal(setTangentScale(path, 1, 2.5), true);
+  assert.deepEqual(path.tangent_scales, [1.2, 2.5, 1.2]);
+  assert.equal(setTangentScale(path, 1, 0), false);
+  const wpilib: PathDoc = { name: "w", builder: "quintic", interior: "wpilib", waypoints: [[0, 0, 0], [1, 0, 0]],
+                            tangent_lengths: [1, 1] };
+  assert.equal(setTangentScale(wpilib, 0, 2), false);
+  assert.equal(wpilib.tangent_scales, undefined);
+  insertPoint(path, 0, 5, 0, 0);
+  assert.deepEqual(path.tangent_scales, [1.2, 1.2, 2.5, 1.2]);
+});
+
+test("markers: add by distance, re-anchor keeping the place, rename, remove", async () => {
+  const m = await import("../src/model.js");
+  const path: PathDoc = { name: "q", builder: "quintic", waypoints: [[0, 0, 0], [10, 0, 0]] };
+  assert.equal(m.uniqueMarkerName(path), "marker");
+  assert.equal(m.addMarker(path, "marker", 4), 0);
+  assert.equal(m.uniqueMarkerName(path), "marker2");
+  assert.deepEqual(path.markers, [{ name: "marker", s: 4 }]);
+  assert.equal(m.anchorOf(m.markersOf(path)[0]), "s");
+  const place = { s: 4, t: 1.5 };
+  m.setMarkerAnchor(path, 0, "before_end_s", m.anchorValue("before_end_s", place, 10, 3));
+  assert.deepEqual(path.markers, [{ name: "marker", before_end_s: 6 }]);
+  m.setMarkerAnchor(path, 0, "before_end_t", m.anchorValue("before_end_t", place, 10, 3));
+  assert.deepEqual(path.markers, [{ name: "marker", before_end_t: 1.5 }]);
+  assert.equal(m.anchorValue("t", place, 10, 3), 1.5);
+  assert.equal(m.anchorValue("before_end_s", { s: 11, t: 0 }, 10, 3), 0); // never negative
+  m.removeMarker(path, 0);
+  assert.equal("markers" in path, false);
+});
