@@ -493,3 +493,235 @@ def test_a_new_user_draws_a_route_saves_it_and_tread_sim_follows_it(browser, new
     assert len(route.raw["paths"][0]["waypoints"]) == 5
     assert main(["sim", str(folder / "route.json"), "--out", str(folder / "out"), "--no-plot"]) == 0
     assert (folder / "out" / "route.path.telemetry.csv").stat().st_size > 1000
+
+
+def _drag_along(page, s0: float, s1: float, steps: int = 10) -> None:
+    """Press the mouse on path 0 at arc length s0 and drag it along the path to s1 (route units)."""
+    x0, y0 = _geometry_point(page, s0)
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    for k in range(1, steps + 1):  # along the drawn path, not straight across
+        page.mouse.move(*_geometry_point(page, s0 + (s1 - s0) * k / steps))
+    page.mouse.up()
+
+
+def _doc_path(page, index: int = 0):
+    return page.evaluate(f"window.tread.state().document.paths[{index}]")
+
+
+def test_add_a_velocity_zone_and_an_event_marker_by_dragging_undo_redo_and_save(page, folder):
+    page.select_option("#mode", "zone")
+    count = _plan_count(page)
+    _drag_along(page, 40, 120)
+    _wait_planned(page, count)
+    page.select_option("#mode", "marker")
+    count = _plan_count(page)
+    _drag_along(page, 60, 150)  # pressed at 60, let go at 150: the marker goes where it is let go
+    _wait_planned(page, count)
+    markers = _doc_path(page)["markers"]
+    assert len(markers) == 1 and markers[0]["name"] == "marker" and set(markers[0]) == {"name", "s"}
+    assert markers[0]["s"] == pytest.approx(150, abs=3) and markers[0]["s"] == round(markers[0]["s"], 1)
+    resolved = page.evaluate("window.tread.state().plan.paths[0].markers")
+    assert resolved[0]["s"] == pytest.approx(markers[0]["s"], abs=1e-6)  # the core's place is the file's
+    count = _plan_count(page)
+    _drag_along(page, markers[0]["s"], 200)  # its diamond, dragged further along
+    _wait_planned(page, count)
+    assert len(_doc_path(page)["markers"]) == 1
+    assert _doc_path(page)["markers"][0]["s"] == pytest.approx(200, abs=3)
+    place = page.evaluate("window.tread.state().plan.paths[0].markers[0]")
+    count = _plan_count(page)
+    page.fill("#markers li input.marker-name", "intake_on")
+    page.keyboard.press("Tab")
+    _wait_planned(page, count)
+    count = _plan_count(page)
+    page.select_option("#markers li select.marker-anchor", "before_end_t")  # re-anchored where it is
+    _wait_planned(page, count)
+    marker = _doc_path(page)["markers"][0]
+    duration = page.evaluate("window.tread.state().plan.paths[0].duration")
+    assert set(marker) == {"name", "before_end_t"} and marker["name"] == "intake_on"
+    assert marker["before_end_t"] == pytest.approx(duration - place["t"], abs=0.002)
+    assert page.evaluate("window.tread.state().plan.paths[0].markers[0].s") == pytest.approx(place["s"], abs=0.5)
+    zones = _doc_path(page)["constraints"]["velocity_zones"]
+    for _ in range(4):  # anchor, name, move, add: the marker is gone, the zone stays
+        page.click("#undo")
+    assert "markers" not in _doc_path(page) and _doc_path(page)["constraints"]["velocity_zones"] == zones
+    page.click("#undo")
+    assert "constraints" not in _doc_path(page)
+    for _ in range(5):
+        page.click("#redo")
+    assert _doc_path(page)["markers"] == [marker] and _doc_path(page)["constraints"]["velocity_zones"] == zones
+    assert page.locator("#redo").is_disabled()
+    _wait_planned(page)
+    assert page.locator("#errors").is_hidden()
+    page.click("#save")
+    page.wait_for_function("document.getElementById('status').textContent.startsWith('saved')")
+    saved = routes.load_route(folder / "weave.json")  # validates against the schema and builds
+    assert saved.raw["paths"][0]["markers"] == [marker]
+    assert saved.raw["paths"][0]["constraints"]["velocity_zones"] == zones
+    spec = saved.paths[0]
+    schedule = spec.marker_schedule(spec.plan(spec.build(), saved.robot_track_width()))
+    assert schedule.name(0) == "intake_on" and schedule.resolved(0).distance / 0.0254 == pytest.approx(200, abs=3.5)
+
+
+def test_export_the_cpp_header_and_the_lemlib_refusal_of_a_quintic_path(page, folder, tmp_path):
+    from tread.cpp_export import export_cpp
+
+    page.select_option("#export-format", "cpp")
+    with page.expect_download() as download:
+        page.click("#export")
+    target = tmp_path / download.value.suggested_filename
+    download.value.save_as(target)
+    assert target.name == "weave.hpp"
+    # the route as the page sends it: JSON text, in which the file's -0.0 is 0
+    document = __import__("json").loads(page.evaluate("JSON.stringify(window.tread.state().document)"))
+    expected = export_cpp(routes.parse_route(document, "weave.json"), "weave", generator="tread edit")
+    assert target.read_text() == expected and "namespace weave {" in expected
+    page.select_option("#export-format", "jerryio")
+    page.click("#export")
+    page.wait_for_function("document.getElementById('status').className === 'error'")
+    assert "only bezier paths export to LemLib" in page.inner_text("#status")
+
+
+@pytest.fixture(scope="module")
+def skills_server(tmp_path_factory):
+    """The editor on a copy of tread's built-in vex_skills route: a bezier, a smoothed and a quintic path."""
+    folder = tmp_path_factory.mktemp("skills")
+    shutil.copy(routes.builtin_routes()["vex_skills"], folder / "skills.json")
+    with _Server(folder / "skills.json") as running:
+        yield running, folder
+
+
+@pytest.fixture()
+def skills_page(browser, skills_server):
+    server, folder = skills_server
+    shutil.copy(routes.builtin_routes()["vex_skills"], folder / "skills.json")
+    context = browser.new_context(viewport={"width": 1400, "height": 860}, device_scale_factor=1)
+    page = context.new_page()
+    errors = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.goto(server.url)
+    _wait_planned(page)
+    yield page
+    context.close()
+    assert errors == [], f"errors on the page: {errors}"
+
+
+def _controls(page):
+    return page.evaluate("window.tread.state().document.paths[0].control_points")
+
+
+def _drag_point(page, index: int, dx: float, dy: float) -> None:
+    x, y = _point_on_screen(page, index)
+    scale = _scale(page)
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + dx * scale, y - dy * scale, steps=6)
+    page.mouse.up()
+
+
+def test_bezier_handles_a_control_turns_its_twin_and_an_anchor_carries_both(skills_page):
+    page = skills_page
+    before = _controls(page)
+    count = _plan_count(page)
+    _drag_point(page, 2, 0, -8)  # the control before the anchor at (0, -12)
+    _wait_planned(page, count)
+    after = _controls(page)
+    anchor, c2, c4 = np.array(after[3]), np.array(after[2]), np.array(after[4])
+    assert after[3] == before[3] and after[2] == [before[2][0], before[2][1] - 8]
+    u, v = c2 - anchor, c4 - anchor
+    assert abs(u[0] * v[1] - u[1] * v[0]) < 1e-6 and u @ v < 0  # a smooth joint: opposite, on one line
+    assert np.linalg.norm(v) == pytest.approx(np.linalg.norm(np.subtract(before[4], before[3])), abs=1e-6)
+    count = _plan_count(page)
+    page.keyboard.down("Alt")  # Alt: a corner, the twin stays
+    _drag_point(page, 4, 0, 6)
+    page.keyboard.up("Alt")
+    _wait_planned(page, count)
+    cornered = _controls(page)
+    assert cornered[2] == after[2]
+    assert cornered[4] == [pytest.approx(after[4][0], abs=0.5), pytest.approx(after[4][1] + 6, abs=0.5)]  # on the grid
+    count = _plan_count(page)
+    _drag_point(page, 3, 4, 4)  # the anchor: both handles move with it
+    _wait_planned(page, count)
+    moved = _controls(page)
+    for i in (2, 3, 4):
+        assert moved[i] == [pytest.approx(cornered[i][0] + 4, abs=1e-9), pytest.approx(cornered[i][1] + 4, abs=1e-9)]
+    assert moved[:2] == cornered[:2] and moved[5:] == cornered[5:]
+    assert page.locator("#errors").is_hidden()
+
+
+def test_jerryio_export_of_a_bezier_path_is_tread_exports_text(skills_page, skills_server, tmp_path):
+    from tread.lemlib_export import export_lemlib
+
+    _, folder = skills_server
+    page = skills_page
+    page.select_option("#export-format", "jerryio")
+    with page.expect_download() as download:
+        page.click("#export")
+    target = tmp_path / download.value.suggested_filename
+    download.value.save_as(target)
+    assert target.name == "sweep.txt"
+    assert target.read_text() == export_lemlib(routes.load_route(folder / "skills.json"), "sweep")
+
+
+def test_simulate_runs_the_whole_route_path_after_path(skills_page):
+    page = skills_page
+    page.select_option("#sim-speed", "20")
+    assert page.input_value("#sim-scope") == "route"
+    page.click("#simulate")
+    page.wait_for_function("document.body.dataset.simulated === 'done'", timeout=90_000)
+    assert page.inner_text("#summary").endswith("the whole route (sweep, smoothed_corner, to_corner)")
+    assert page.locator("#legs li").count() == 3
+    sim = page.evaluate("window.tread.state().sim")
+    planned = page.evaluate("window.tread.state().plan.paths.map(p => p.duration)")
+    assert sim["summary"]["duration"] == pytest.approx(sum(planned), rel=1e-9)
+    assert sorted(set(sim["run"]["leg"])) == [0, 1, 2]
+    assert float(page.input_value("#scrubber")) == pytest.approx(sim["run"]["time"][-1], abs=0.02)
+    page.select_option("#sim-scope", "path")  # the selected path alone
+    page.click("#simulate")
+    page.wait_for_function("document.getElementById('summary').textContent.endsWith('path sweep')", timeout=60_000)
+    assert page.locator("#legs li").count() == 0
+
+
+def _steps(page):
+    return page.evaluate("window.tread.state().document.routine ?? null")
+
+
+def test_routine_steps_added_edited_reordered_by_dragging_deleted_with_undo(page):
+    for kind in ("move_to_point", "turn_to_heading", "wait", "command"):
+        page.select_option("#step-kind", kind)
+        page.click("#add-step")
+    steps = _steps(page)
+    assert [s["step"] for s in steps] == ["move_to_point", "turn_to_heading", "wait", "command"]
+    last = _waypoints(page)[-1]
+    assert steps[0] == {"step": "move_to_point", "x": last[0], "y": last[1]}  # at the path's last waypoint
+    assert page.locator("#routine li.step").count() == 4
+    page.drag_and_drop("#routine li:nth-child(3) .step-grip", "#routine li:nth-child(1)",
+                       target_position={"x": 30, "y": 2})  # the wait, dropped above the first step
+    assert [s["step"] for s in _steps(page)] == ["wait", "move_to_point", "turn_to_heading", "command"]
+    page.drag_and_drop("#routine li:nth-child(1) .step-grip", "#routine li:nth-child(4)",
+                       target_position={"x": 30, "y": 20})  # and below the last
+    order = ["move_to_point", "turn_to_heading", "command", "wait"]
+    assert [s["step"] for s in _steps(page)] == order
+    assert page.locator("#routine li .step-kind").all_inner_texts() == [f"{i + 1}. {k}" for i, k in enumerate(order)]
+    page.fill("#routine li:nth-child(1) .field-x input", "10")
+    page.keyboard.press("Tab")
+    assert _steps(page)[0]["x"] == 10
+    page.fill("#routine li:nth-child(2) .field-heading input", "north")  # refused, said, put back
+    page.keyboard.press("Tab")
+    assert "heading must be a number" in page.inner_text("#status") and _steps(page)[1]["heading"] == steps[1]["heading"]
+    page.select_option("#routine li:nth-child(2) .field-direction select", "clockwise")
+    assert _steps(page)[1]["direction"] == "clockwise"
+    page.click("#routine li:nth-child(4) .step-remove")
+    assert [s["step"] for s in _steps(page)] == order[:3]
+    page.click("#undo")  # the removed wait comes back
+    assert [s["step"] for s in _steps(page)] == order
+    page.click("#undo")
+    page.click("#undo")
+    assert "direction" not in _steps(page)[1] and _steps(page)[0]["x"] == last[0]
+    page.click("#undo")
+    assert [s["step"] for s in _steps(page)] == ["wait", "move_to_point", "turn_to_heading", "command"]
+    page.click("#redo")
+    assert [s["step"] for s in _steps(page)] == order
+    for _ in range(6):
+        page.click("#undo")
+    assert _steps(page) is None  # no steps: no routine section
