@@ -6,6 +6,8 @@ export interface ApiErrorBody {
   field: string | null;
   waypoint?: number | null;
   path?: number | null;
+  /** The routine step (top level) the error names. */
+  step?: number | null;
   conflict?: boolean;
 }
 

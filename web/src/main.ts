@@ -72,6 +72,7 @@ class Editor {
   plan: PlanResult | null = null;
   planError: string | null = null;
   planErrorWaypoint: number | null = null;
+  planErrorStep: number | null = null;
   sim: SimResult | null = null;
   simTime = 0;
   drag: Drag | null = null;
@@ -177,10 +178,12 @@ class Editor {
     api.plan(sent).then((result) => {
       this.plan = result;
       this.planError = null;
+      this.planErrorStep = null;
     }, (error: unknown) => {
       this.plan = null;
       this.planError = error instanceof ApiError ? error.body.error : String(error);
       this.planErrorWaypoint = error instanceof ApiError ? (error.body.waypoint ?? null) : null;
+      this.planErrorStep = error instanceof ApiError ? (error.body.step ?? null) : null;
     }).finally(() => {
       this.planning = false;
       this.showPlan();
@@ -207,6 +210,7 @@ class Editor {
     if (this.planError) errors.push(this.planError);
     for (const p of this.plan?.paths ?? []) if (p.error) errors.push(p.error);
     $("errors").textContent = errors.join("\n");
+    this.routine.markError(this.planErrorStep);
     $("errors").hidden = errors.length === 0;
     const unit = this.lengthUnit;
     if (entry && entry.duration !== undefined) {

@@ -53,6 +53,13 @@ export class RoutinePanel {
     $("routine-empty").hidden = this.steps.length > 0;
   }
 
+  /** Mark the row of the step the server's error names (null: none). */
+  markError(index: number | null): void {
+    document.querySelectorAll<HTMLLIElement>("#routine > li.step").forEach((row, i) => {
+      row.classList.toggle("step-error", i === index);
+    });
+  }
+
   private row(step: Step, index: number): HTMLLIElement {
     const item = document.createElement("li");
     item.className = "step";

@@ -76,7 +76,7 @@ def _parse(document: dict[str, Any]) -> routes.Route:
     except routes.RouteError as error:
         message = str(error)
         raise ApiError(field_of(message), message, waypoint=_waypoint_index(message),
-                       path=_path_index(message)) from None
+                       path=_path_index(message), step=_step_index(message)) from None
 
 
 def field_of(message: str) -> str:
@@ -99,6 +99,12 @@ def _waypoint_index(message: str) -> int | None:
         if match:
             return int(match.group(1))
     return None
+
+
+def _step_index(message: str) -> int | None:
+    """The top-level routine step an error message points at ("routine[3].heading: ..." gives 3)."""
+    match = re.search(r"\broutine\[(\d+)\]", message)
+    return int(match.group(1)) if match else None
 
 
 def _path_index(message: str) -> int | None:
