@@ -278,6 +278,13 @@ def test_screenshots_of_the_main_states_are_not_blank(page, tmp_path):
     field = page.locator("#field").screenshot()
     plots = page.locator("#plots").screenshot()
     assert _variance(field) > 100 and _variance(plots) > 100
+    for mode, s0, s1 in (("zone", 250, 330), ("marker", 100, 110)):  # the README's picture shows both
+        count = _plan_count(page)
+        page.select_option("#mode", mode)
+        _drag_along(page, s0, s1)
+        _wait_planned(page, count)
+    page.select_option("#mode", "points")
+    assert page.locator("#zones li").count() == 1 and page.locator("#markers li").count() == 1
     page.select_option("#sim-speed", "20")
     page.click("#simulate")
     page.wait_for_function("document.body.dataset.simulated === 'done'", timeout=60_000)
