@@ -732,3 +732,39 @@ def test_routine_steps_added_edited_reordered_by_dragging_deleted_with_undo(page
     for _ in range(6):
         page.click("#undo")
     assert _steps(page) is None  # no steps: no routine section
+
+
+def test_a_routine_is_validated_by_the_server_its_bad_step_marked_and_it_saves(page, folder):
+    for kind in ("move_to_point", "turn_to_heading", "follow", "command", "wait_until"):
+        count = _plan_count(page)
+        page.select_option("#step-kind", kind)
+        page.click("#add-step")
+        _wait_planned(page, count)
+    assert page.locator("#errors").is_hidden(), page.inner_text("#errors")
+    count = _plan_count(page)
+    page.select_option("#routine li:nth-child(5) .field-until select", "event")
+    page.fill("#routine li:nth-child(5) .field-until input", "nope")
+    page.keyboard.press("Tab")
+    _wait_planned(page, count)
+    assert _steps(page)[4] == {"step": "wait_until", "event": "nope"}
+    assert "routine[4].event: no marker named 'nope'" in page.inner_text("#errors")  # the loader's message
+    assert page.locator("#routine li.step-error").count() == 1
+    assert page.get_attribute("#routine li:nth-child(5)", "class") == "step step-error"
+    before = (folder / "weave.json").read_bytes()
+    page.click("#save")
+    page.wait_for_function("document.getElementById('status').className === 'error'")
+    assert "routine[4].event" in page.inner_text("#status") and (folder / "weave.json").read_bytes() == before
+    count = _plan_count(page)
+    page.select_option("#routine li:nth-child(5) .field-until select", "fraction")
+    page.fill("#routine li:nth-child(5) .field-until input", "0.25")
+    page.keyboard.press("Tab")
+    _wait_planned(page, count)
+    assert page.locator("#errors").is_hidden() and page.locator("#routine li.step-error").count() == 0
+    page.click("#save")
+    page.wait_for_function("document.getElementById('status').textContent.startsWith('saved')")
+    saved = routes.load_route(folder / "weave.json")  # validates the routine section too
+    assert saved.raw["routine"] == _steps(page)
+    assert [step.step for step in saved.routine] == ["move_to_point", "turn_to_heading", "follow", "command", "wait_until"]
+    assert saved.routine[2].fields["path"] == "weave" and saved.routine[4].fields["fraction"] == 0.25
+    last = _waypoints(page)[-1]
+    assert saved.routine[0].fields["x"] == pytest.approx(last[0] * 0.0254)  # inches in the file, SI loaded
