@@ -768,3 +768,24 @@ def test_a_routine_is_validated_by_the_server_its_bad_step_marked_and_it_saves(p
     assert saved.routine[2].fields["path"] == "weave" and saved.routine[4].fields["fraction"] == 0.25
     last = _waypoints(page)[-1]
     assert saved.routine[0].fields["x"] == pytest.approx(last[0] * 0.0254)  # inches in the file, SI loaded
+
+
+def test_drag_an_end_of_a_velocity_zone_along_the_path(page):
+    page.select_option("#mode", "zone")
+    count = _plan_count(page)
+    _drag_along(page, 40, 120)
+    _wait_planned(page, count)
+    first = _doc_path(page)["constraints"]["velocity_zones"]
+    count = _plan_count(page)
+    _drag_along(page, first[0]["end"], 170)  # its end, grabbed and dragged further: the start stays
+    _wait_planned(page, count)
+    zones = _doc_path(page)["constraints"]["velocity_zones"]
+    assert len(zones) == 1 and zones[0]["start"] == first[0]["start"] and zones[0]["end"] == pytest.approx(170, abs=3)
+    count = _plan_count(page)
+    _drag_along(page, zones[0]["start"], 10)  # and its start back
+    _wait_planned(page, count)
+    moved = _doc_path(page)["constraints"]["velocity_zones"]
+    assert len(moved) == 1 and moved[0]["start"] == pytest.approx(10, abs=3) and moved[0]["end"] == zones[0]["end"]
+    page.click("#undo")
+    page.click("#undo")
+    assert _doc_path(page)["constraints"]["velocity_zones"] == first

@@ -342,6 +342,19 @@ class Editor {
     });
   }
 
+  /** The end of a velocity zone of the selected path under a screen point: the zone, the arc
+   * length of the end grabbed and of the one that stays. */
+  hitZoneEnd(sx: number, sy: number): { zone: number; grabbed: number; fixed: number } | null {
+    const zones = zonesOf(this.path);
+    for (let z = zones.length - 1; z >= 0; z--) {
+      for (const [grabbed, fixed] of [[zones[z].end, zones[z].start], [zones[z].start, zones[z].end]]) {
+        const at = this.screenAtDistance(grabbed);
+        if (at && Math.hypot(at[0] - sx, at[1] - sy) <= 8) return { zone: z, grabbed, fixed };
+      }
+    }
+    return null;
+  }
+
   /** The marker whose diamond is under a screen point, or -1. */
   hitMarker(sx: number, sy: number): number {
     const places = this.markerPlaces();
@@ -440,7 +453,8 @@ class Editor {
   drawZones(g: CanvasRenderingContext2D): void {
     const geometry = this.selectedPlan()?.geometry;
     if (!geometry) return;
-    const ranges = zonesOf(this.path).map((z) => [z.start, z.end]);
+    const moving = this.drag?.kind === "zone" ? this.drag.index : -1; // an existing zone being resized
+    const ranges = zonesOf(this.path).filter((_, z) => z !== moving).map((z) => [z.start, z.end]);
     if (this.drag?.kind === "zone") ranges.push([Math.min(this.drag.zoneStart!, this.drag.zoneEnd!),
                                                   Math.max(this.drag.zoneStart!, this.drag.zoneEnd!)]);
     g.strokeStyle = "rgba(0, 188, 212, 0.55)";
@@ -459,6 +473,20 @@ class Editor {
       g.stroke();
     }
     g.lineCap = "butt";
+    if ($<HTMLSelectElement>("mode").value !== "zone") return;
+    g.fillStyle = "#00bcd4"; // the ends a drag can grab
+    g.strokeStyle = "#000000";
+    g.lineWidth = 1;
+    for (const [a, b] of ranges) {
+      for (const s of [a, b]) {
+        const at = this.screenAtDistance(s);
+        if (!at) continue;
+        g.beginPath();
+        g.arc(at[0], at[1], 4, 0, 2 * Math.PI);
+        g.fill();
+        g.stroke();
+      }
+    }
   }
 
   /** The arc length (route units) of the drawn path sample nearest to a screen point, and its
@@ -610,6 +638,13 @@ class Editor {
                       markerS: this.markerPlaces()[marker]! };
         return;
       }
+      const zoneEnd = mode === "zone" ? this.hitZoneEnd(sx, sy) : null;
+      if (zoneEnd) { // grab an end of an existing zone: the other end stays
+        this.drag = { kind: "zone", index: zoneEnd.zone, lastX: sx, lastY: sy, moved: false,
+                      zoneStart: zoneEnd.fixed, zoneEnd: zoneEnd.grabbed };
+        this.draw();
+        return;
+      }
       if (mode === "zone" || mode === "marker") {
         const near = this.nearestSample(sx, sy);
         if (near && near.pixels <= 15) {
@@ -674,9 +709,14 @@ class Editor {
       if (drag?.kind === "zone") {
         const digits = this.lengthUnit === "in" ? 10 : 1000;
         const round = (v: number) => Math.round(v * digits) / digits;
-        if (addZone(this.path, round(drag.zoneStart!), round(drag.zoneEnd!), defaultZoneSpeed(this.doc, this.path)) >= 0) {
-          this.commit();
-          this.changed();
+        const [a, b] = [round(drag.zoneStart!), round(drag.zoneEnd!)];
+        const zone = zonesOf(this.path)[drag.index];
+        if (zone && drag.moved && a !== b) { // an end of an existing zone, dragged along the path
+          zone.start = Math.max(0, Math.min(a, b));
+          zone.end = Math.max(a, b);
+          this.edited();
+        } else if (!zone && addZone(this.path, a, b, defaultZoneSpeed(this.doc, this.path)) >= 0) {
+          this.edited();
         } else {
           this.draw();
         }
@@ -723,6 +763,7 @@ class Editor {
     $("fit").addEventListener("click", () => this.fit());
     $("save").addEventListener("click", () => void this.save(false));
     $("simulate").addEventListener("click", () => void this.simulate());
+    $<HTMLSelectElement>("mode").addEventListener("change", () => this.draw());
     $<HTMLInputElement>("snap").addEventListener("change", (e) => { this.snapping = (e.target as HTMLInputElement).checked; });
     $<HTMLInputElement>("mirror").addEventListener("change", (e) => {
       this.view = { ...this.view, mirror: (e.target as HTMLInputElement).checked };
