@@ -789,3 +789,31 @@ def test_drag_an_end_of_a_velocity_zone_along_the_path(page):
     page.click("#undo")
     page.click("#undo")
     assert _doc_path(page)["constraints"]["velocity_zones"] == first
+
+
+def test_drag_a_tangent_control_sets_the_waypoints_heading_and_tangent_scale(page):
+    before = _waypoints(page)
+    j = 7
+    p, q = np.array(before[j][:2]), np.array(before[j + 1][:2])
+    chord = float(np.linalg.norm(q - p))
+    heading = np.radians(before[j][2])
+    direction = np.array([np.cos(heading), np.sin(heading)])
+    x, y = _point_on_screen(page, j)
+    scale = _scale(page)
+    reach = 1.2 * chord / 5  # the control after the waypoint: tangent scale 1.2 (default) x chord / 5
+    cx, cy = x + reach * scale * direction[0], y - reach * scale * direction[1]
+    target = np.radians(60)
+    count = _plan_count(page)
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    page.mouse.move(x + 2 * reach * scale * np.cos(target), y - 2 * reach * scale * np.sin(target), steps=6)
+    page.mouse.up()  # twice as far, at 60 degrees
+    _wait_planned(page, count)
+    after = _waypoints(page)
+    assert after[j][2] == pytest.approx(60, abs=1e-9) and after[j][:2] == before[j][:2]
+    scales = page.evaluate("window.tread.state().document.paths[0].tangent_scales")
+    assert scales[j] == pytest.approx(2.4, abs=0.05) and scales[:j] + scales[j + 1:] == [1.2] * 19
+    assert page.input_value("#tangent-scale") == str(scales[j])  # the waypoint is selected, its scale shown
+    page.click("#undo")
+    assert _waypoints(page) == before
+    assert "tangent_scales" not in _doc_path(page)

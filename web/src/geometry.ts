@@ -222,3 +222,23 @@ export function interpolate(xs: number[], ys: number[], x: number): number {
   const span = xs[hi] - xs[lo];
   return span > 0 ? ys[lo] + ((ys[hi] - ys[lo]) * (x - xs[lo])) / span : ys[lo];
 }
+
+/** Where a quintic waypoint's tangent is drawn the way PathPlanner draws a waypoint's control
+ * points: the first control point of the quintic Bezier of the segment after (side 1) or before
+ * (side -1) the waypoint, at magnitude / 5 along the heading (a degree-5 Bezier's end derivative
+ * is 5 times its first leg). magnitude: |dr/du| of that segment at the waypoint (route units). */
+export function tangentControl(x: number, y: number, heading: number, magnitude: number, side: 1 | -1): [number, number] {
+  const d = (side * magnitude) / 5;
+  return [x + d * Math.cos(heading), y + d * Math.sin(heading)];
+}
+
+/** The heading (rad) and tangent magnitude a tangent control dragged to (cx, cy) gives the
+ * waypoint at (x, y); the inverse of tangentControl. null on the waypoint (no direction). */
+export function tangentFromControl(x: number, y: number, cx: number, cy: number,
+                                   side: 1 | -1): { heading: number; magnitude: number } | null {
+  const dx = (cx - x) * side;
+  const dy = (cy - y) * side;
+  const length = Math.hypot(dx, dy);
+  if (length < 1e-12) return null;
+  return { heading: Math.atan2(dy, dx), magnitude: 5 * length };
+}

@@ -6,13 +6,14 @@ import uplotCss from "uplot/dist/uPlot.min.css";
 import { api, ApiError, PlanResult, PlannedPath, SimResult } from "./api.js";
 import {
   AngleUnit, FIELDS, LengthUnit, View, bezierHandles, curvatureColor, defaultField, fieldBounds, fitView, fromRadians,
-  gridStep, handlePosition, headingFromHandle, interpolate, pan, screenAngle, snap, snapHeading, toRadians, toScreen,
-  toWorld, zoomAt, METERS_PER,
+  gridStep, handlePosition, headingFromHandle, interpolate, pan, screenAngle, snap, snapHeading, tangentControl,
+  tangentFromControl, toRadians, toScreen, toWorld, zoomAt, METERS_PER,
 } from "./geometry.js";
 import {
   MARKER_ANCHORS, MarkerAnchor, PathDoc, RouteDoc, addMarker, addZone, anchorOf, anchorValue, appendPoint,
   defaultZoneSpeed, deletePoint, insertPoint, isAnchor, markersOf, moveControl, movePoint, nearestSegment, pointsOf,
-  removeMarker, removeZone, setHeading, setMarkerAnchor, setTangentScale, tangentScaleOf, uniqueMarkerName, zonesOf,
+  removeMarker, removeZone, setHeading, setMarkerAnchor, setTangentMagnitude, setTangentScale, tangentMagnitude,
+  tangentScaleOf, uniqueMarkerName, zonesOf,
 } from "./model.js";
 import { StepContext } from "./routine.js";
 import { RoutinePanel } from "./routine_panel.js";
@@ -35,7 +36,9 @@ const HANDLE_PX = 40; // heading handle length, px
 const MARKER_PX = 7; // half the size of an event marker's diamond, px
 
 interface Drag {
-  kind: "point" | "handle" | "pan" | "zone" | "marker";
+  kind: "point" | "handle" | "tangent" | "pan" | "zone" | "marker";
+  /** tangent: the side of the waypoint its control is on (1 after, -1 before). */
+  side?: 1 | -1;
   zoneStart?: number;
   zoneEnd?: number;
   /** marker: the arc length it is dragged to (index: the marker, -1 for a new one). */
@@ -521,6 +524,19 @@ class Editor {
         g.stroke();
       }
     }
+    g.lineWidth = 1;
+    for (const control of this.tangentControls()) { // thin lines to small squares, as PathPlanner shows them
+      const [px, py] = toScreen(this.view, control.wx, control.wy);
+      g.strokeStyle = "rgba(255, 255, 255, 0.7)";
+      g.beginPath();
+      g.moveTo(px, py);
+      g.lineTo(control.x, control.y);
+      g.stroke();
+      g.fillStyle = "#e0e0e0";
+      g.strokeStyle = "#000000";
+      g.fillRect(control.x - 3, control.y - 3, 6, 6);
+      g.strokeRect(control.x - 3, control.y - 3, 6, 6);
+    }
     points.forEach((p, i) => {
       const [sx, sy] = toScreen(this.view, p[0], p[1]);
       if (path.builder === "quintic") {
@@ -605,7 +621,7 @@ class Editor {
     return [event.clientX - rect.left, event.clientY - rect.top];
   }
 
-  hit(sx: number, sy: number): { kind: "point" | "handle"; index: number } | null {
+  hit(sx: number, sy: number): { kind: "point" | "handle" | "tangent"; index: number; side?: 1 | -1 } | null {
     const points = pointsOf(this.path);
     if (this.path.builder === "quintic") {
       for (let i = points.length - 1; i >= 0; i--) {
@@ -617,7 +633,28 @@ class Editor {
       const [px, py] = toScreen(this.view, points[i][0], points[i][1]);
       if (Math.hypot(px - sx, py - sy) <= POINT_RADIUS + 2) return { kind: "point", index: i };
     }
+    for (const control of this.tangentControls()) {
+      if (Math.abs(control.x - sx) <= 5 && Math.abs(control.y - sy) <= 5) {
+        return { kind: "tangent", index: control.index, side: control.side };
+      }
+    }
     return null;
+  }
+
+  /** The selected quintic path's tangent controls on the screen, both sides of every waypoint. */
+  tangentControls(): { index: number; side: 1 | -1; x: number; y: number; wx: number; wy: number }[] {
+    if (this.path.builder !== "quintic") return [];
+    const out: { index: number; side: 1 | -1; x: number; y: number; wx: number; wy: number }[] = [];
+    pointsOf(this.path).forEach((p, i) => {
+      for (const side of [1, -1] as const) {
+        const magnitude = tangentMagnitude(this.path, i, side);
+        if (magnitude === null) continue;
+        const [cx, cy] = tangentControl(p[0], p[1], toRadians(p[2], this.angleUnit), magnitude, side);
+        const [x, y] = toScreen(this.view, cx, cy);
+        out.push({ index: i, side, x, y, wx: p[0], wy: p[1] });
+      }
+    });
+    return out;
   }
 
   snapped(x: number, y: number): [number, number] {
@@ -660,7 +697,8 @@ class Editor {
         this.selectedPoint = hit.index;
         this.refreshPathPanel();
       }
-      this.drag = { kind: hit ? hit.kind : "pan", index: hit ? hit.index : -1, lastX: sx, lastY: sy, moved: false };
+      this.drag = { kind: hit ? hit.kind : "pan", index: hit ? hit.index : -1, side: hit?.side, lastX: sx, lastY: sy,
+                    moved: false };
       this.draw();
     });
     canvas.addEventListener("pointermove", (event) => {
@@ -693,6 +731,13 @@ class Editor {
         if (x === points[drag.index][0] && y === points[drag.index][1]) return;
         if (isAnchor(this.path, drag.index)) movePoint(this.path, drag.index, x, y);
         else moveControl(this.path, drag.index, x, y, !event.altKey); // Alt: a corner, the twin stays
+      } else if (drag.kind === "tangent") { // heading and tangent magnitude, as a PathPlanner control point
+        const p = points[drag.index];
+        const tangent = tangentFromControl(p[0], p[1], wx, wy, drag.side!);
+        if (tangent === null) return;
+        const heading = this.snapping ? snapHeading(tangent.heading, 15) : tangent.heading;
+        setHeading(this.path, drag.index, Math.round(fromRadians(heading, this.angleUnit) * 1e6) / 1e6);
+        setTangentMagnitude(this.path, drag.index, drag.side!, tangent.magnitude);
       } else {
         const p = points[drag.index];
         const heading = headingFromHandle(p[0], p[1], wx, wy);

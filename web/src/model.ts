@@ -92,6 +92,32 @@ export function setTangentScale(path: PathDoc, i: number, value: number): boolea
   return true;
 }
 
+/** |dr/du| of quintic waypoint j's tangent on the segment after it (side 1) or before it (-1), in
+ * the core's terms: tangent scale times that segment's chord, or the waypoint's tangent_length
+ * (interior "wpilib"). null where there is no such segment. */
+export function tangentMagnitude(path: PathDoc, j: number, side: 1 | -1): number | null {
+  const points = pointsOf(path);
+  const k = side > 0 ? j : j - 1;
+  if (path.builder !== "quintic" || k < 0 || k + 1 >= points.length) return null;
+  if (Array.isArray(path.tangent_lengths)) return path.tangent_lengths[j] ?? null;
+  return tangentScaleOf(path, j) * Math.hypot(points[k + 1][0] - points[k][0], points[k + 1][1] - points[k][1]);
+}
+
+/** Give waypoint j the tangent magnitude `magnitude` on the segment at side: its tangent scale
+ * (magnitude over the chord, to 0.001) or its tangent_length (to 0.001). False when it cannot. */
+export function setTangentMagnitude(path: PathDoc, j: number, side: 1 | -1, magnitude: number): boolean {
+  const points = pointsOf(path);
+  const k = side > 0 ? j : j - 1;
+  if (path.builder !== "quintic" || k < 0 || k + 1 >= points.length || !(magnitude > 0)) return false;
+  const round = (v: number) => Math.max(0.001, Math.round(v * 1000) / 1000);
+  if (Array.isArray(path.tangent_lengths)) {
+    path.tangent_lengths[j] = round(magnitude);
+    return true;
+  }
+  const chord = Math.hypot(points[k + 1][0] - points[k][0], points[k + 1][1] - points[k][1]);
+  return chord > 0 && setTangentScale(path, j, round(magnitude / chord));
+}
+
 /** Set waypoint i's heading (file angle unit); quintic only. */
 export function setHeading(path: PathDoc, i: number, heading: number): void {
   if (path.builder === "quintic") pointsOf(path)[i][2] = heading;

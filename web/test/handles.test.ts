@@ -72,3 +72,31 @@ test("interpolate reads a sampled curve between and beyond its samples", () => {
   assert.equal(interpolate([0, 1, 3], [0, 10, 30], 4), 30);
   assert.ok(Number.isNaN(interpolate([], [], 1)));
 });
+
+test("a quintic waypoint's tangent controls sit at scale x chord / 5 along its heading, both sides", async () => {
+  const { tangentControl, tangentFromControl } = await import("../src/geometry.js");
+  const { setTangentMagnitude, tangentMagnitude } = await import("../src/model.js");
+  const path: PathDoc = { name: "q", builder: "quintic", waypoints: [[0, 0, 0], [10, 0, 90], [10, 20, 90]] };
+  assert.equal(tangentMagnitude(path, 1, 1), 1.2 * 20); // the segment after: chord 20
+  assert.equal(tangentMagnitude(path, 1, -1), 1.2 * 10); // the one before: chord 10
+  assert.equal(tangentMagnitude(path, 0, -1), null);
+  assert.equal(tangentMagnitude(path, 2, 1), null);
+  const heading = Math.PI / 2;
+  close(tangentControl(10, 0, heading, 24, 1), [10, 4.8]);
+  close(tangentControl(10, 0, heading, 12, -1), [10, -2.4]);
+  // dragging the control before the waypoint to (7, -4): heading along (3, 4), magnitude 5 x 5
+  const back = tangentFromControl(10, 0, 7, -4, -1)!;
+  close([back.heading, back.magnitude], [Math.atan2(4, 3), 25]);
+  const ahead = tangentFromControl(10, 0, 13, 4, 1)!;
+  close([ahead.heading, ahead.magnitude], [Math.atan2(4, 3), 25]);
+  assert.equal(tangentFromControl(1, 1, 1, 1, 1), null);
+  assert.equal(setTangentMagnitude(path, 1, -1, 25), true); // 25 over the chord 10
+  assert.deepEqual(path.tangent_scales, [1.2, 2.5, 1.2]);
+  assert.equal(tangentMagnitude(path, 1, 1), 2.5 * 20);
+  const wpilib: PathDoc = { name: "w", builder: "quintic", interior: "wpilib", waypoints: [[0, 0, 0], [10, 0, 0]],
+                            tangent_lengths: [8, 8] };
+  assert.equal(tangentMagnitude(wpilib, 0, 1), 8);
+  assert.equal(setTangentMagnitude(wpilib, 1, -1, 12.3456), true);
+  assert.deepEqual(wpilib.tangent_lengths, [8, 12.346]);
+  assert.equal(wpilib.tangent_scales, undefined);
+});
