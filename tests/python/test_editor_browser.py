@@ -817,3 +817,35 @@ def test_drag_a_tangent_control_sets_the_waypoints_heading_and_tangent_scale(pag
     page.click("#undo")
     assert _waypoints(page) == before
     assert "tangent_scales" not in _doc_path(page)
+
+
+def _world_on_screen(page, x: float, y: float) -> tuple[float, float]:
+    """Page coordinates of field point (x, y) in route units (the view unmirrored)."""
+    return tuple(page.evaluate("""([x, y]) => {
+        const s = window.tread.state();
+        const rect = document.getElementById('field').getBoundingClientRect();
+        return [rect.left + s.view.offsetX + s.view.scale * x, rect.top + s.view.offsetY - s.view.scale * y];
+    }""", [x, y]))
+
+
+def test_a_move_steps_target_is_dragged_on_the_field(page):
+    page.select_option("#step-kind", "move_to_point")
+    page.click("#add-step")
+    page.fill("#routine li:nth-child(1) .field-x input", "0")
+    page.keyboard.press("Tab")
+    page.fill("#routine li:nth-child(1) .field-y input", "60")
+    page.keyboard.press("Tab")
+    assert _steps(page) == [{"step": "move_to_point", "x": 0, "y": 60}]
+    count = _plan_count(page)
+    x0, y0 = _world_on_screen(page, 0, 60)
+    x1, y1 = _world_on_screen(page, 24, 48)
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    page.mouse.move(x1, y1, steps=6)
+    page.mouse.up()
+    _wait_planned(page, count)
+    assert _steps(page) == [{"step": "move_to_point", "x": 24, "y": 48}]  # snapped to the grid
+    assert page.input_value("#routine li:nth-child(1) .field-x input") == "24"
+    assert page.locator("#errors").is_hidden()
+    page.click("#undo")
+    assert _steps(page) == [{"step": "move_to_point", "x": 0, "y": 60}]

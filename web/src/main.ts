@@ -36,7 +36,7 @@ const HANDLE_PX = 40; // heading handle length, px
 const MARKER_PX = 7; // half the size of an event marker's diamond, px
 
 interface Drag {
-  kind: "point" | "handle" | "tangent" | "pan" | "zone" | "marker";
+  kind: "point" | "handle" | "tangent" | "pan" | "zone" | "marker" | "target";
   /** tangent: the side of the waypoint its control is on (1 after, -1 before). */
   side?: 1 | -1;
   zoneStart?: number;
@@ -693,6 +693,11 @@ class Editor {
         }
       }
       const hit = this.hit(sx, sy);
+      const target = hit ? -1 : this.routine.targetAt(this.view, sx, sy);
+      if (target >= 0) { // a routine step's target square: drag it on the field
+        this.drag = { kind: "target", index: target, lastX: sx, lastY: sy, moved: false };
+        return;
+      }
       if (hit) {
         this.selectedPoint = hit.index;
         this.refreshPathPanel();
@@ -725,6 +730,12 @@ class Editor {
         return;
       }
       const [wx, wy] = toWorld(this.view, sx, sy);
+      if (drag.kind === "target") {
+        if (!this.routine.moveTarget(drag.index, ...this.snapped(wx, wy))) return;
+        drag.moved = true;
+        this.changed();
+        return;
+      }
       const points = pointsOf(this.path);
       if (drag.kind === "point") {
         const [x, y] = this.snapped(wx, wy);

@@ -201,6 +201,28 @@ export class RoutinePanel {
     return span;
   }
 
+  /** The top-level step whose target square is under screen point (sx, sy), or -1. */
+  targetAt(view: View, sx: number, sy: number): number {
+    const steps = this.steps;
+    for (let i = steps.length - 1; i >= 0; i--) {
+      const target = stepTarget(steps[i]);
+      if (!target) continue;
+      const [x, y] = toScreen(view, target[0], target[1]);
+      if (Math.abs(x - sx) <= 8 && Math.abs(y - sy) <= 8) return i;
+    }
+    return -1;
+  }
+
+  /** Move step i's target to (x, y) (route units, to 0.001). False when nothing changes. */
+  moveTarget(i: number, x: number, y: number): boolean {
+    const step = this.steps[i];
+    const round = (v: number) => Math.round(v * 1000) / 1000;
+    if (!step || !stepTarget(step) || (step.x === round(x) && step.y === round(y))) return false;
+    step.x = round(x);
+    step.y = round(y);
+    return true;
+  }
+
   /** The steps' targets on the field: numbered squares where a move goes or a turn faces. */
   drawTargets(g: CanvasRenderingContext2D, view: View): void {
     g.font = "bold 11px system-ui, sans-serif";

@@ -234,7 +234,10 @@ def simulate(body: Any) -> dict[str, Any]:
         raise ApiError("path", str(error.args[0])) from None
     try:
         robot = route.robot()
-        plans = [(spec, path, spec.plan(path, robot.track_width)) for spec in specs for path in (spec.build(),)]
+        plans = []
+        for spec in specs:
+            path = spec.build()
+            plans.append((spec, path, spec.plan(path, robot.track_width)))
     except routes.RouteError as error:
         raise ApiError("document", str(error), waypoint=_waypoint_index(str(error))) from None
     total = sum(trajectory.duration for _, _, trajectory in plans)
