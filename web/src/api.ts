@@ -41,8 +41,11 @@ export interface SimResult {
   /** The path simulated alone, or null for the whole route (every path in order). */
   path: string | null;
   paths: string[];
-  summary: Record<string, number>;
+  summary: Record<string, number | boolean | string>;
   legs: ({ path: string } & Record<string, number>)[];
+  /** The route's routine was run (its RoutineRunner on the simulator): lines, one per step and event. */
+  routine: boolean;
+  lines?: string[];
   run: Record<string, number[]>;
 }
 

@@ -1114,13 +1114,24 @@ class Editor {
   }
 
   /** One line of figures of a simulated run (the whole route or one path). */
-  simFigures(s: Record<string, number>): string {
+  simFigures(s: Record<string, number | boolean | string>): string {
+    const n = (key: string) => Number(s[key]);
     const unit = this.lengthUnit;
     const digits = unit === "in" ? 2 : 4;
-    return `RMS cross-track ${s.rms_cross_track_error.toFixed(digits)} ${unit}, ` +
-      `max ${s.max_cross_track_error.toFixed(digits)} ${unit}, final ${s.final_position_error.toFixed(digits)} ${unit} / ` +
-      `${((s.final_heading_error * 180) / Math.PI).toFixed(2)} deg, finish ${s.finish_time.toFixed(2)} s ` +
-      `(${s.finish_excess >= 0 ? "+" : ""}${s.finish_excess.toFixed(2)} s against the plan)`;
+    return `RMS cross-track ${n("rms_cross_track_error").toFixed(digits)} ${unit}, ` +
+      `max ${n("max_cross_track_error").toFixed(digits)} ${unit}, final ${n("final_position_error").toFixed(digits)} ${unit} / ` +
+      `${((n("final_heading_error") * 180) / Math.PI).toFixed(2)} deg, finish ${n("finish_time").toFixed(2)} s ` +
+      `(${n("finish_excess") >= 0 ? "+" : ""}${n("finish_excess").toFixed(2)} s against the plan)`;
+  }
+
+  /** One line of a routine's run: when it was done, its steps and events, where it ended. */
+  routineFigures(s: Record<string, number | boolean | string>): string {
+    const unit = this.lengthUnit;
+    const digits = unit === "in" ? 1 : 3;
+    const how = s.done ? `done at ${Number(s.finish_time).toFixed(2)} s` : `not done after ${s.timeout} s`;
+    return `routine ${how}${s.cancelled ? ", cancelled" : ""}${s.fault ? `, fault: ${s.fault}` : ""}; ` +
+      `${s.steps} steps, ${s.events} events; ends at (${Number(s.final_x).toFixed(digits)}, ` +
+      `${Number(s.final_y).toFixed(digits)}) ${unit}`;
   }
 
   async simulate(): Promise<void> {
@@ -1133,10 +1144,16 @@ class Editor {
       return;
     }
     const what = this.sim.path === null ? `the whole route (${this.sim.paths.join(", ")})` : `path ${this.sim.path}`;
-    $("summary").textContent = `${this.simFigures(this.sim.summary)}: ${what}`;
+    $("summary").textContent = this.sim.routine ? this.routineFigures(this.sim.summary)
+      : `${this.simFigures(this.sim.summary)}: ${what}`;
     const legs = $("legs");
     legs.innerHTML = "";
-    if (this.sim.path === null) {
+    for (const line of this.sim.lines ?? []) {
+      const item = document.createElement("li");
+      item.textContent = line.trim();
+      legs.appendChild(item);
+    }
+    if (this.sim.path === null && !this.sim.routine) {
       for (const leg of this.sim.legs) {
         const item = document.createElement("li");
         item.textContent = `${leg.path}: ${this.simFigures(leg)}`;

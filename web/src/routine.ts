@@ -33,6 +33,9 @@ const EXITS: FieldSpec[] = [
   { name: "stop_speed", kind: "speed" }, { name: "stop_time", kind: "time" },
 ];
 
+/** The exit options' names: the step editor folds them away under "options". */
+export const EXIT_OPTION_NAMES = new Set(EXITS.map((f) => f.name));
+
 /** The fields of each step, required first, as the routine contract names them. */
 export const STEP_FIELDS: Record<StepKind, FieldSpec[]> = {
   move_to_point: [{ name: "x", kind: "length", required: true }, { name: "y", kind: "length", required: true },

@@ -3,7 +3,7 @@
 // step and is planned and validated by the server like any other edit.
 import { View, toScreen } from "./geometry.js";
 import {
-  FieldSpec, STEP_FIELDS, STEP_KINDS, Step, StepContext, StepKind, WAIT_UNTIL_KEYS, WaitUntilKey, dropIndex, moveStep,
+  EXIT_OPTION_NAMES, FieldSpec, STEP_FIELDS, STEP_KINDS, Step, StepContext, StepKind, WAIT_UNTIL_KEYS, WaitUntilKey, dropIndex, moveStep,
   newStep, setField, setSteps, setWaitUntil, stepTarget, stepsOf, waitUntilKey,
 } from "./routine.js";
 
@@ -96,7 +96,18 @@ export class RoutinePanel {
     label.textContent = `${index + 1}. ${step.step}`;
     item.append(grip, " ", label, " ");
     if (step.step === "wait_until") item.append(this.waitUntilEditor(step));
-    for (const spec of STEP_FIELDS[step.step] ?? []) item.append(this.fieldEditor(step, spec));
+    const specs = STEP_FIELDS[step.step] ?? [];
+    for (const spec of specs.filter((f) => !EXIT_OPTION_NAMES.has(f.name))) item.append(this.fieldEditor(step, spec));
+    const exits = specs.filter((f) => EXIT_OPTION_NAMES.has(f.name));
+    if (exits.length > 0) { // the exit options, folded unless one is set
+      const details = document.createElement("details");
+      details.className = "step-options";
+      details.open = exits.some((f) => f.name in step);
+      const summary = document.createElement("summary");
+      summary.textContent = "options";
+      details.append(summary, ...exits.map((spec) => this.fieldEditor(step, spec)));
+      item.append(details);
+    }
     const remove = document.createElement("button");
     remove.className = "step-remove";
     remove.textContent = "remove";
