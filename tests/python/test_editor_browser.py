@@ -530,6 +530,7 @@ def test_add_a_velocity_zone_and_an_event_marker_by_dragging_undo_redo_and_save(
     assert markers[0]["s"] == pytest.approx(150, abs=3) and markers[0]["s"] == round(markers[0]["s"], 1)
     resolved = page.evaluate("window.tread.state().plan.paths[0].markers")
     assert resolved[0]["s"] == pytest.approx(markers[0]["s"], abs=1e-6)  # the core's place is the file's
+    assert page.inner_text("#markers li .marker-place") == f"({resolved[0]['s']:.1f} in, {resolved[0]['t']:.2f} s)"
     count = _plan_count(page)
     _drag_along(page, markers[0]["s"], 200)  # its diamond, dragged further along
     _wait_planned(page, count)
@@ -849,3 +850,4 @@ def test_a_move_steps_target_is_dragged_on_the_field(page):
     assert page.locator("#errors").is_hidden()
     page.click("#undo")
     assert _steps(page) == [{"step": "move_to_point", "x": 0, "y": 60}]
+

@@ -214,6 +214,7 @@ class Editor {
     for (const p of this.plan?.paths ?? []) if (p.error) errors.push(p.error);
     $("errors").textContent = errors.join("\n");
     this.routine.markError(this.planErrorStep);
+    this.showMarkerPlaces();
     $("errors").hidden = errors.length === 0;
     const unit = this.lengthUnit;
     if (entry && entry.duration !== undefined) {
@@ -1002,11 +1003,24 @@ class Editor {
         this.edited();
       });
       value.className = "marker-value";
-      item.append(name, " ", select, " ", value, ` ${units[anchor]} `, this.removeButton(() => {
+      const place = document.createElement("span");
+      place.className = "marker-place";
+      item.append(name, " ", select, " ", value, ` ${units[anchor]} `, place, " ", this.removeButton(() => {
         removeMarker(path, m);
         this.edited();
       }));
       list.appendChild(item);
+    });
+    this.showMarkerPlaces();
+  }
+
+  /** Beside each marker, where the core resolved it on the plan (distance and time). */
+  showMarkerPlaces(): void {
+    const resolved = this.selectedPlan()?.markers ?? [];
+    const digits = this.lengthUnit === "in" ? 1 : 3;
+    document.querySelectorAll<HTMLSpanElement>("#markers li .marker-place").forEach((span, m) => {
+      const place = resolved[m];
+      span.textContent = place ? `(${place.s.toFixed(digits)} ${this.lengthUnit}, ${place.t.toFixed(2)} s)` : "";
     });
   }
 
