@@ -133,6 +133,10 @@ class Routine {
   /** A motion built when its step starts (from the chassis as it is then). @throws InvalidArgument for an empty factory. */
   Routine& motion_factory(MotionFactory factory, std::string name = "motion");
 
+  /** move_to_point(x, y m, options): planned when it starts, from the measured pose and speed. @throws InvalidArgument as MoveToMotion. */
+  Routine& move_to_point(double x, double y, const MoveOptions& options = {});
+  /** move_to_pose(x, y m, heading rad, options): planned, or LemLib's boomerang with options.lead. */
+  Routine& move_to_pose(double x, double y, double heading, const MoveOptions& options = {});
   /** turn_to_heading(heading rad, options). @throws InvalidArgument as TurnMotion. */
   Routine& turn_to_heading(double heading, const TurnOptions& options = {});
   /** turn_to_point(point m, options). */
