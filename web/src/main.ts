@@ -161,6 +161,7 @@ class Editor {
 
   /** The document changed: redraw now, plan soon. */
   changed(): void {
+    document.body.dataset.planned = "no"; // until the plan of this edit is drawn (tests wait on it)
     this.refreshPathPanel();
     this.editSeq += 1;
     this.editTimes.set(this.editSeq, performance.now());
