@@ -425,3 +425,29 @@ def test_simulate_without_a_path_runs_the_whole_route_in_order(client):
     second = [i for i, leg in enumerate(run["leg"]) if leg == 1][0]
     assert math.hypot(run["true_x"][second] - run["true_x"][second - 1],
                       run["true_y"][second] - run["true_y"][second - 1]) < 3
+
+
+def test_simulate_of_a_route_with_a_routine_runs_the_routine_as_tread_sim_does(client):
+    route_run = pytest.importorskip("tread.route_run", reason="tread.route_run comes with branch route-routine")
+    simulate_routine, step_lines = route_run.simulate_routine, route_run.step_lines
+
+    document = _document(client)
+    document["routine"] = [{"step": "follow", "path": "sweep"}, {"step": "turn_to_heading", "heading": 90},
+                           {"step": "command", "name": "intake"}, {"step": "wait", "time": 0.2}]
+    result = client.post("/api/simulate", json={"document": document}).json()
+    run = simulate_routine(routes.parse_route(document, "route"), 0.01, 120.0)
+    assert result["routine"] is True and result["path"] is None
+    assert result["lines"] == step_lines(run)  # the lines tread sim prints
+    assert result["summary"]["done"] is True
+    assert result["summary"]["finish_time"] == pytest.approx(run.record.finished, abs=1e-9)
+    assert result["summary"]["steps"] == 4 and result["summary"]["events"] == len(run.record.events)
+    assert result["summary"]["final_x"] == pytest.approx(run.telemetry["true_x"][-1] / 0.0254, abs=1e-6)
+    assert [name for name, _ in result["commands"]] == [name for name, _ in run.commands]
+    out = result["run"]
+    assert len(out["time"]) == len(out["true_x"]) == len(out["leg"]) > 10
+    assert out["leg"][0] == 0 and out["leg"][-1] == 3 and all(b >= a for a, b in zip(out["leg"], out["leg"][1:]))
+    alone = client.post("/api/simulate", json={"document": document, "path": "sweep"}).json()
+    assert alone["routine"] is False and alone["path"] == "sweep"  # a named path runs alone
+    document["routine"][1]["heading"] = "east"
+    bad = client.post("/api/simulate", json={"document": document})
+    assert bad.status_code == 400 and bad.json()["step"] == 1 and "routine[1]" in bad.json()["error"]

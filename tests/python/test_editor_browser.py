@@ -682,7 +682,8 @@ def test_simulate_runs_the_whole_route_path_after_path(skills_page):
     sim = page.evaluate("window.tread.state().sim")
     planned = page.evaluate("window.tread.state().plan.paths.map(p => p.duration)")
     assert sim["summary"]["duration"] == pytest.approx(sum(planned), rel=1e-9)
-    assert sorted(set(sim["run"]["leg"])) == [0, 1, 2]
+    legs = sim["run"]["leg"]  # the last top-level step started: the command starts with the turn (LemLib's order)
+    assert legs[0] == 0 and legs[-1] == 2 and all(b >= a for a, b in zip(legs, legs[1:]))
     assert float(page.input_value("#scrubber")) == pytest.approx(sim["run"]["time"][-1], abs=0.02)
     page.select_option("#sim-scope", "path")  # the selected path alone
     page.click("#simulate")
@@ -851,3 +852,24 @@ def test_a_move_steps_target_is_dragged_on_the_field(page):
     page.click("#undo")
     assert _steps(page) == [{"step": "move_to_point", "x": 0, "y": 60}]
 
+
+def test_simulate_runs_the_routine_once_the_route_has_one(skills_page):
+    pytest.importorskip("tread.route_run", reason="tread.route_run comes with branch route-routine")
+    page = skills_page
+    for kind in ("follow", "turn_to_heading", "command"):
+        count = _plan_count(page)
+        page.select_option("#step-kind", kind)
+        page.click("#add-step")
+        _wait_planned(page, count)
+    assert page.locator("#errors").is_hidden(), page.inner_text("#errors")
+    page.select_option("#sim-speed", "20")
+    page.click("#simulate")
+    page.wait_for_function("document.body.dataset.simulated === 'done'", timeout=90_000)
+    summary = page.inner_text("#summary")
+    assert summary.startswith("routine done at ") and "3 steps" in summary
+    sim = page.evaluate("window.tread.state().sim")
+    assert sim["routine"] is True and sim["summary"]["done"] is True
+    lines = page.locator("#legs li").all_inner_texts()
+    assert lines == [line.strip() for line in sim["lines"]] and any("step 0 follow" in line for line in lines)
+    legs = sim["run"]["leg"]  # the last top-level step started: the command starts with the turn (LemLib's order)
+    assert legs[0] == 0 and legs[-1] == 2 and all(b >= a for a, b in zip(legs, legs[1:]))

@@ -35,6 +35,8 @@ SIM_SETTLE_TIME = 3.0
 """Time simulated after the plan's end, s (tread sim's default)."""
 MAX_SIM_TIME = 600.0
 """Longest plan the editor simulates, s (60,000 ticks at SIM_DT)."""
+ROUTINE_TIMEOUT = 120.0
+"""Simulated time after which a routine's run stops, s (tread sim's default --timeout)."""
 BINDING_FRACTION = 0.98
 """A limit "binds" at a sample where the plan uses at least this fraction of it."""
 MAX_IMPORT_BYTES = routes.MAX_FILE_BYTES
@@ -220,14 +222,17 @@ def _resolved_marker(schedule, index: int, to_m: float) -> dict[str, Any]:
 
 def simulate(body: Any) -> dict[str, Any]:
     """Run body["document"] in the simulator with the route's robot: body["path"] (a path name)
-    alone, or without one the whole route, every path in file order, each started where the
-    robot really ended the one before. Returns the summary and the decimated run (route units)."""
+    alone, or without one the whole route: its routine if it has one (as tread sim runs it),
+    else every path in file order, each started where the robot really ended the one before.
+    Returns the summary and the decimated run (route units)."""
     document = document_of(body)
     name = body.get("path")
     if name is not None and not isinstance(name, str):
         raise ApiError("path", f"path must be a path name (a string), got {type(name).__name__}")
     route = _parse(document)
     _, to_m, _ = _units(document)
+    if name is None and route.routine is not None and _route_run() is not None:
+        return _simulate_routine(route, to_m)
     try:
         specs = [route.path(name)] if name is not None else list(route.paths)
     except KeyError as error:
@@ -245,9 +250,48 @@ def simulate(body: Any) -> dict[str, Any]:
         raise ApiError("path", f"the plan takes {total:.1f} s; the editor simulates at most {MAX_SIM_TIME:g} s "
                        "(use tread sim)")
     legs = _run_legs(plans, robot)
-    return {"path": name, "paths": [spec.name for spec in specs], "summary": _route_summary(legs, to_m),
+    return {"path": name, "routine": False, "paths": [spec.name for spec in specs], "summary": _route_summary(legs, to_m),
             "legs": [_leg_summary(spec.name, leg, to_m) for spec, leg in zip(specs, legs)],
             "run": _run_out(legs, to_m)}
+
+
+def _route_run():
+    """tread.route_run (a route's routine on the simulator, as tread sim runs it), or None in a
+    package that does not have it yet (branch route-routine): then the paths run in order."""
+    try:
+        from .. import route_run
+    except ImportError:
+        return None
+    return route_run
+
+
+def _simulate_routine(route: routes.Route, to_m: float) -> dict[str, Any]:
+    """The route's routine run on its robot by tread.route_run.simulate_routine (the RoutineRunner
+    on the simulator, as tread sim runs it): the record's figures, one line per step and event,
+    and the decimated run; "leg" is the top-level step running at each tick."""
+    route_run = _route_run()
+    try:
+        run = route_run.simulate_routine(route, SIM_DT, ROUTINE_TIMEOUT)
+    except routes.RouteError as error:
+        raise ApiError("document", str(error), step=_step_index(str(error))) from None
+    record, telemetry = run.record, run.telemetry
+    done = not math.isnan(record.finished)
+    time = telemetry["time"]
+    top = [step for step in record.steps if step.depth == 0]
+    leg = np.zeros(len(time))
+    for number, step in enumerate(top):
+        if not math.isnan(step.started):
+            leg[time >= step.started] = number
+    keep = _decimate(np.arange(len(time)), SIM_SAMPLES)
+    out = {"time": _round(time[keep]), "leg": _round(leg[keep]), "true_heading": _round(telemetry["true_heading"][keep])}
+    for key in ("true_x", "true_y", "x", "y"):
+        out[key] = _round(telemetry[key][keep] / to_m)
+    summary = {"finish_time": float(record.finished) if done else float(time[-1]), "done": done,
+               "cancelled": bool(record.cancelled), "fault": str(record.fault), "steps": len(record.steps),
+               "events": len(record.events), "timeout": ROUTINE_TIMEOUT,
+               "final_x": float(telemetry["true_x"][-1]) / to_m, "final_y": float(telemetry["true_y"][-1]) / to_m}
+    return {"path": None, "routine": True, "paths": list(run.plans), "summary": summary, "legs": [],
+            "lines": route_run.step_lines(run), "commands": [[name, t] for name, t in run.commands], "run": out}
 
 
 def _run_legs(plans, robot) -> list[Any]:
