@@ -278,6 +278,13 @@ def test_screenshots_of_the_main_states_are_not_blank(page, tmp_path):
     field = page.locator("#field").screenshot()
     plots = page.locator("#plots").screenshot()
     assert _variance(field) > 100 and _variance(plots) > 100
+    for mode, s0, s1 in (("zone", 250, 330), ("marker", 100, 110)):  # the README's picture shows both
+        count = _plan_count(page)
+        page.select_option("#mode", mode)
+        _drag_along(page, s0, s1)
+        _wait_planned(page, count)
+    page.select_option("#mode", "points")
+    assert page.locator("#zones li").count() == 1 and page.locator("#markers li").count() == 1
     page.select_option("#sim-speed", "20")
     page.click("#simulate")
     page.wait_for_function("document.body.dataset.simulated === 'done'", timeout=60_000)
@@ -344,7 +351,7 @@ def test_add_a_velocity_zone_by_dragging_along_the_path_then_undo_and_redo(page)
     assert slowed > duration
     assert "velocity_zone" in page.inner_text("#binding")
     assert page.locator("#zones li").count() == 1
-    page.fill("#zones li input", "15")  # a slower zone, typed in
+    page.fill("#zones li input.zone-speed", "15")  # a slower zone, typed in
     count = _plan_count(page)
     page.keyboard.press("Tab")
     _wait_planned(page, count)
@@ -440,14 +447,14 @@ def test_tangent_scale_and_reversed_from_the_side_panel(page):
     x, y = _point_on_screen(page, 5)
     page.mouse.click(x, y)  # selects waypoint 5
     assert page.evaluate("window.tread.state().selectedPoint") == 5
-    assert page.input_value("#tangent-scale") == "1"
+    assert page.input_value("#tangent-scale") == "1.2"  # tread's (WPILib's) default where the file gives none
     duration = page.inner_text("#duration")
     count = _plan_count(page)
     page.fill("#tangent-scale", "2.5")
     page.keyboard.press("Tab")
     _wait_planned(page, count)
     scales = page.evaluate("window.tread.state().document.paths[0].tangent_scales")
-    assert scales == [1] * 5 + [2.5] + [1] * 14
+    assert scales == [1.2] * 5 + [2.5] + [1.2] * 14  # the others keep the default they had
     assert page.inner_text("#duration") != duration
     count = _plan_count(page)
     page.check("#reversed")
@@ -493,3 +500,376 @@ def test_a_new_user_draws_a_route_saves_it_and_tread_sim_follows_it(browser, new
     assert len(route.raw["paths"][0]["waypoints"]) == 5
     assert main(["sim", str(folder / "route.json"), "--out", str(folder / "out"), "--no-plot"]) == 0
     assert (folder / "out" / "route.path.telemetry.csv").stat().st_size > 1000
+
+
+def _drag_along(page, s0: float, s1: float, steps: int = 10) -> None:
+    """Press the mouse on path 0 at arc length s0 and drag it along the path to s1 (route units)."""
+    x0, y0 = _geometry_point(page, s0)
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    for k in range(1, steps + 1):  # along the drawn path, not straight across
+        page.mouse.move(*_geometry_point(page, s0 + (s1 - s0) * k / steps))
+    page.mouse.up()
+
+
+def _doc_path(page, index: int = 0):
+    return page.evaluate(f"window.tread.state().document.paths[{index}]")
+
+
+def test_add_a_velocity_zone_and_an_event_marker_by_dragging_undo_redo_and_save(page, folder):
+    page.select_option("#mode", "zone")
+    count = _plan_count(page)
+    _drag_along(page, 40, 120)
+    _wait_planned(page, count)
+    page.select_option("#mode", "marker")
+    count = _plan_count(page)
+    _drag_along(page, 60, 150)  # pressed at 60, let go at 150: the marker goes where it is let go
+    _wait_planned(page, count)
+    markers = _doc_path(page)["markers"]
+    assert len(markers) == 1 and markers[0]["name"] == "marker" and set(markers[0]) == {"name", "s"}
+    assert markers[0]["s"] == pytest.approx(150, abs=3) and markers[0]["s"] == round(markers[0]["s"], 1)
+    resolved = page.evaluate("window.tread.state().plan.paths[0].markers")
+    assert resolved[0]["s"] == pytest.approx(markers[0]["s"], abs=1e-6)  # the core's place is the file's
+    assert page.inner_text("#markers li .marker-place") == f"({resolved[0]['s']:.1f} in, {resolved[0]['t']:.2f} s)"
+    count = _plan_count(page)
+    _drag_along(page, markers[0]["s"], 200)  # its diamond, dragged further along
+    _wait_planned(page, count)
+    assert len(_doc_path(page)["markers"]) == 1
+    assert _doc_path(page)["markers"][0]["s"] == pytest.approx(200, abs=3)
+    place = page.evaluate("window.tread.state().plan.paths[0].markers[0]")
+    count = _plan_count(page)
+    page.fill("#markers li input.marker-name", "intake_on")
+    page.keyboard.press("Tab")
+    _wait_planned(page, count)
+    count = _plan_count(page)
+    page.select_option("#markers li select.marker-anchor", "before_end_t")  # re-anchored where it is
+    _wait_planned(page, count)
+    marker = _doc_path(page)["markers"][0]
+    duration = page.evaluate("window.tread.state().plan.paths[0].duration")
+    assert set(marker) == {"name", "before_end_t"} and marker["name"] == "intake_on"
+    assert marker["before_end_t"] == pytest.approx(duration - place["t"], abs=0.002)
+    assert page.evaluate("window.tread.state().plan.paths[0].markers[0].s") == pytest.approx(place["s"], abs=0.5)
+    zones = _doc_path(page)["constraints"]["velocity_zones"]
+    for _ in range(4):  # anchor, name, move, add: the marker is gone, the zone stays
+        page.click("#undo")
+    assert "markers" not in _doc_path(page) and _doc_path(page)["constraints"]["velocity_zones"] == zones
+    page.click("#undo")
+    assert "constraints" not in _doc_path(page)
+    for _ in range(5):
+        page.click("#redo")
+    assert _doc_path(page)["markers"] == [marker] and _doc_path(page)["constraints"]["velocity_zones"] == zones
+    assert page.locator("#redo").is_disabled()
+    _wait_planned(page)
+    assert page.locator("#errors").is_hidden()
+    page.click("#save")
+    page.wait_for_function("document.getElementById('status').textContent.startsWith('saved')")
+    saved = routes.load_route(folder / "weave.json")  # validates against the schema and builds
+    assert saved.raw["paths"][0]["markers"] == [marker]
+    assert saved.raw["paths"][0]["constraints"]["velocity_zones"] == zones
+    spec = saved.paths[0]
+    schedule = spec.marker_schedule(spec.plan(spec.build(), saved.robot_track_width()))
+    assert schedule.name(0) == "intake_on" and schedule.resolved(0).distance / 0.0254 == pytest.approx(200, abs=3.5)
+
+
+def test_export_the_cpp_header_and_the_lemlib_refusal_of_a_quintic_path(page, folder, tmp_path):
+    from tread.cpp_export import export_cpp
+
+    page.select_option("#export-format", "cpp")
+    with page.expect_download() as download:
+        page.click("#export")
+    target = tmp_path / download.value.suggested_filename
+    download.value.save_as(target)
+    assert target.name == "weave.hpp"
+    # the route as the page sends it: JSON text, in which the file's -0.0 is 0
+    document = __import__("json").loads(page.evaluate("JSON.stringify(window.tread.state().document)"))
+    expected = export_cpp(routes.parse_route(document, "weave.json"), "weave", generator="tread edit")
+    assert target.read_text() == expected and "namespace weave {" in expected
+    page.select_option("#export-format", "jerryio")
+    page.click("#export")
+    page.wait_for_function("document.getElementById('status').className === 'error'")
+    assert "only bezier paths export to LemLib" in page.inner_text("#status")
+
+
+@pytest.fixture(scope="module")
+def skills_server(tmp_path_factory):
+    """The editor on a copy of tread's built-in vex_skills route: a bezier, a smoothed and a quintic path."""
+    folder = tmp_path_factory.mktemp("skills")
+    shutil.copy(routes.builtin_routes()["vex_skills"], folder / "skills.json")
+    with _Server(folder / "skills.json") as running:
+        yield running, folder
+
+
+@pytest.fixture()
+def skills_page(browser, skills_server):
+    server, folder = skills_server
+    shutil.copy(routes.builtin_routes()["vex_skills"], folder / "skills.json")
+    context = browser.new_context(viewport={"width": 1400, "height": 860}, device_scale_factor=1)
+    page = context.new_page()
+    errors = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.goto(server.url)
+    _wait_planned(page)
+    yield page
+    context.close()
+    assert errors == [], f"errors on the page: {errors}"
+
+
+def _controls(page):
+    return page.evaluate("window.tread.state().document.paths[0].control_points")
+
+
+def _drag_point(page, index: int, dx: float, dy: float) -> None:
+    x, y = _point_on_screen(page, index)
+    scale = _scale(page)
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + dx * scale, y - dy * scale, steps=6)
+    page.mouse.up()
+
+
+def test_bezier_handles_a_control_turns_its_twin_and_an_anchor_carries_both(skills_page):
+    page = skills_page
+    before = _controls(page)
+    count = _plan_count(page)
+    _drag_point(page, 2, 0, -8)  # the control before the anchor at (0, -12)
+    _wait_planned(page, count)
+    after = _controls(page)
+    anchor, c2, c4 = np.array(after[3]), np.array(after[2]), np.array(after[4])
+    assert after[3] == before[3] and after[2] == [before[2][0], before[2][1] - 8]
+    u, v = c2 - anchor, c4 - anchor
+    assert abs(u[0] * v[1] - u[1] * v[0]) < 1e-6 and u @ v < 0  # a smooth joint: opposite, on one line
+    assert np.linalg.norm(v) == pytest.approx(np.linalg.norm(np.subtract(before[4], before[3])), abs=1e-6)
+    count = _plan_count(page)
+    page.keyboard.down("Alt")  # Alt: a corner, the twin stays
+    _drag_point(page, 4, 0, 6)
+    page.keyboard.up("Alt")
+    _wait_planned(page, count)
+    cornered = _controls(page)
+    assert cornered[2] == after[2]
+    assert cornered[4] == [pytest.approx(after[4][0], abs=0.5), pytest.approx(after[4][1] + 6, abs=0.5)]  # on the grid
+    count = _plan_count(page)
+    _drag_point(page, 3, 4, 4)  # the anchor: both handles move with it
+    _wait_planned(page, count)
+    moved = _controls(page)
+    for i in (2, 3, 4):
+        assert moved[i] == [pytest.approx(cornered[i][0] + 4, abs=1e-9), pytest.approx(cornered[i][1] + 4, abs=1e-9)]
+    assert moved[:2] == cornered[:2] and moved[5:] == cornered[5:]
+    assert page.locator("#errors").is_hidden()
+
+
+def test_jerryio_export_of_a_bezier_path_is_tread_exports_text(skills_page, skills_server, tmp_path):
+    from tread.lemlib_export import export_lemlib
+
+    _, folder = skills_server
+    page = skills_page
+    page.select_option("#export-format", "jerryio")
+    with page.expect_download() as download:
+        page.click("#export")
+    target = tmp_path / download.value.suggested_filename
+    download.value.save_as(target)
+    assert target.name == "sweep.txt"
+    assert target.read_text() == export_lemlib(routes.load_route(folder / "skills.json"), "sweep")
+
+
+def test_simulate_runs_the_whole_route_path_after_path(skills_page):
+    page = skills_page
+    page.select_option("#sim-speed", "20")
+    assert page.input_value("#sim-scope") == "route"
+    page.click("#simulate")
+    page.wait_for_function("document.body.dataset.simulated === 'done'", timeout=90_000)
+    assert page.inner_text("#summary").endswith("the whole route (sweep, smoothed_corner, to_corner)")
+    assert page.locator("#legs li").count() == 3
+    sim = page.evaluate("window.tread.state().sim")
+    planned = page.evaluate("window.tread.state().plan.paths.map(p => p.duration)")
+    assert sim["summary"]["duration"] == pytest.approx(sum(planned), rel=1e-9)
+    legs = sim["run"]["leg"]  # the last top-level step started: the command starts with the turn (LemLib's order)
+    assert legs[0] == 0 and legs[-1] == 2 and all(b >= a for a, b in zip(legs, legs[1:]))
+    assert float(page.input_value("#scrubber")) == pytest.approx(sim["run"]["time"][-1], abs=0.02)
+    page.select_option("#sim-scope", "path")  # the selected path alone
+    page.click("#simulate")
+    page.wait_for_function("document.getElementById('summary').textContent.endsWith('path sweep')", timeout=60_000)
+    assert page.locator("#legs li").count() == 0
+
+
+def _steps(page):
+    return page.evaluate("window.tread.state().document.routine ?? null")
+
+
+def test_routine_steps_added_edited_reordered_by_dragging_deleted_with_undo(page):
+    for kind in ("move_to_point", "turn_to_heading", "wait", "command"):
+        page.select_option("#step-kind", kind)
+        page.click("#add-step")
+    steps = _steps(page)
+    assert [s["step"] for s in steps] == ["move_to_point", "turn_to_heading", "wait", "command"]
+    last = _waypoints(page)[-1]
+    assert steps[0] == {"step": "move_to_point", "x": last[0], "y": last[1]}  # at the path's last waypoint
+    assert page.locator("#routine li.step").count() == 4
+    page.drag_and_drop("#routine li:nth-child(3) .step-grip", "#routine li:nth-child(1)",
+                       target_position={"x": 30, "y": 2})  # the wait, dropped above the first step
+    assert [s["step"] for s in _steps(page)] == ["wait", "move_to_point", "turn_to_heading", "command"]
+    page.drag_and_drop("#routine li:nth-child(1) .step-grip", "#routine li:nth-child(4)",
+                       target_position={"x": 30, "y": 20})  # and below the last
+    order = ["move_to_point", "turn_to_heading", "command", "wait"]
+    assert [s["step"] for s in _steps(page)] == order
+    assert page.locator("#routine li .step-kind").all_inner_texts() == [f"{i + 1}. {k}" for i, k in enumerate(order)]
+    page.fill("#routine li:nth-child(1) .field-x input", "10")
+    page.keyboard.press("Tab")
+    assert _steps(page)[0]["x"] == 10
+    page.fill("#routine li:nth-child(2) .field-heading input", "north")  # refused, said, put back
+    page.keyboard.press("Tab")
+    assert "heading must be a number" in page.inner_text("#status") and _steps(page)[1]["heading"] == steps[1]["heading"]
+    page.select_option("#routine li:nth-child(2) .field-direction select", "clockwise")
+    assert _steps(page)[1]["direction"] == "clockwise"
+    page.click("#routine li:nth-child(4) .step-remove")
+    assert [s["step"] for s in _steps(page)] == order[:3]
+    page.click("#undo")  # the removed wait comes back
+    assert [s["step"] for s in _steps(page)] == order
+    page.click("#undo")
+    page.click("#undo")
+    assert "direction" not in _steps(page)[1] and _steps(page)[0]["x"] == last[0]
+    page.click("#undo")
+    assert [s["step"] for s in _steps(page)] == ["wait", "move_to_point", "turn_to_heading", "command"]
+    page.click("#redo")
+    assert [s["step"] for s in _steps(page)] == order
+    for _ in range(6):
+        page.click("#undo")
+    assert _steps(page) is None  # no steps: no routine section
+
+
+def test_a_routine_is_validated_by_the_server_its_bad_step_marked_and_it_saves(page, folder):
+    for kind in ("move_to_point", "turn_to_heading", "follow", "command", "wait_until"):
+        count = _plan_count(page)
+        page.select_option("#step-kind", kind)
+        page.click("#add-step")
+        _wait_planned(page, count)
+    assert page.locator("#errors").is_hidden(), page.inner_text("#errors")
+    count = _plan_count(page)
+    page.select_option("#routine li:nth-child(5) .field-until select", "event")
+    page.fill("#routine li:nth-child(5) .field-until input", "nope")
+    page.keyboard.press("Tab")
+    _wait_planned(page, count)
+    assert _steps(page)[4] == {"step": "wait_until", "event": "nope"}
+    assert "routine[4].event: no marker named 'nope'" in page.inner_text("#errors")  # the loader's message
+    assert page.locator("#routine li.step-error").count() == 1
+    assert page.get_attribute("#routine li:nth-child(5)", "class") == "step step-error"
+    before = (folder / "weave.json").read_bytes()
+    page.click("#save")
+    page.wait_for_function("document.getElementById('status').className === 'error'")
+    assert "routine[4].event" in page.inner_text("#status") and (folder / "weave.json").read_bytes() == before
+    count = _plan_count(page)
+    page.select_option("#routine li:nth-child(5) .field-until select", "fraction")
+    page.fill("#routine li:nth-child(5) .field-until input", "0.25")
+    page.keyboard.press("Tab")
+    _wait_planned(page, count)
+    assert page.locator("#errors").is_hidden() and page.locator("#routine li.step-error").count() == 0
+    page.click("#save")
+    page.wait_for_function("document.getElementById('status').textContent.startsWith('saved')")
+    saved = routes.load_route(folder / "weave.json")  # validates the routine section too
+    assert saved.raw["routine"] == _steps(page)
+    assert [step.step for step in saved.routine] == ["move_to_point", "turn_to_heading", "follow", "command", "wait_until"]
+    assert saved.routine[2].fields["path"] == "weave" and saved.routine[4].fields["fraction"] == 0.25
+    last = _waypoints(page)[-1]
+    assert saved.routine[0].fields["x"] == pytest.approx(last[0] * 0.0254)  # inches in the file, SI loaded
+
+
+def test_drag_an_end_of_a_velocity_zone_along_the_path(page):
+    page.select_option("#mode", "zone")
+    count = _plan_count(page)
+    _drag_along(page, 40, 120)
+    _wait_planned(page, count)
+    first = _doc_path(page)["constraints"]["velocity_zones"]
+    count = _plan_count(page)
+    _drag_along(page, first[0]["end"], 170)  # its end, grabbed and dragged further: the start stays
+    _wait_planned(page, count)
+    zones = _doc_path(page)["constraints"]["velocity_zones"]
+    assert len(zones) == 1 and zones[0]["start"] == first[0]["start"] and zones[0]["end"] == pytest.approx(170, abs=3)
+    count = _plan_count(page)
+    _drag_along(page, zones[0]["start"], 10)  # and its start back
+    _wait_planned(page, count)
+    moved = _doc_path(page)["constraints"]["velocity_zones"]
+    assert len(moved) == 1 and moved[0]["start"] == pytest.approx(10, abs=3) and moved[0]["end"] == zones[0]["end"]
+    page.click("#undo")
+    page.click("#undo")
+    assert _doc_path(page)["constraints"]["velocity_zones"] == first
+
+
+def test_drag_a_tangent_control_sets_the_waypoints_heading_and_tangent_scale(page):
+    before = _waypoints(page)
+    j = 7
+    p, q = np.array(before[j][:2]), np.array(before[j + 1][:2])
+    chord = float(np.linalg.norm(q - p))
+    heading = np.radians(before[j][2])
+    direction = np.array([np.cos(heading), np.sin(heading)])
+    x, y = _point_on_screen(page, j)
+    scale = _scale(page)
+    reach = 1.2 * chord / 5  # the control after the waypoint: tangent scale 1.2 (default) x chord / 5
+    cx, cy = x + reach * scale * direction[0], y - reach * scale * direction[1]
+    target = np.radians(60)
+    count = _plan_count(page)
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    page.mouse.move(x + 2 * reach * scale * np.cos(target), y - 2 * reach * scale * np.sin(target), steps=6)
+    page.mouse.up()  # twice as far, at 60 degrees
+    _wait_planned(page, count)
+    after = _waypoints(page)
+    assert after[j][2] == pytest.approx(60, abs=1e-9) and after[j][:2] == before[j][:2]
+    scales = page.evaluate("window.tread.state().document.paths[0].tangent_scales")
+    assert scales[j] == pytest.approx(2.4, abs=0.05) and scales[:j] + scales[j + 1:] == [1.2] * 19
+    assert page.input_value("#tangent-scale") == str(scales[j])  # the waypoint is selected, its scale shown
+    page.click("#undo")
+    assert _waypoints(page) == before
+    assert "tangent_scales" not in _doc_path(page)
+
+
+def _world_on_screen(page, x: float, y: float) -> tuple[float, float]:
+    """Page coordinates of field point (x, y) in route units (the view unmirrored)."""
+    return tuple(page.evaluate("""([x, y]) => {
+        const s = window.tread.state();
+        const rect = document.getElementById('field').getBoundingClientRect();
+        return [rect.left + s.view.offsetX + s.view.scale * x, rect.top + s.view.offsetY - s.view.scale * y];
+    }""", [x, y]))
+
+
+def test_a_move_steps_target_is_dragged_on_the_field(page):
+    page.select_option("#step-kind", "move_to_point")
+    page.click("#add-step")
+    page.fill("#routine li:nth-child(1) .field-x input", "0")
+    page.keyboard.press("Tab")
+    page.fill("#routine li:nth-child(1) .field-y input", "60")
+    page.keyboard.press("Tab")
+    assert _steps(page) == [{"step": "move_to_point", "x": 0, "y": 60}]
+    count = _plan_count(page)
+    x0, y0 = _world_on_screen(page, 0, 60)
+    x1, y1 = _world_on_screen(page, 24, 48)
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    page.mouse.move(x1, y1, steps=6)
+    page.mouse.up()
+    _wait_planned(page, count)
+    assert _steps(page) == [{"step": "move_to_point", "x": 24, "y": 48}]  # snapped to the grid
+    assert page.input_value("#routine li:nth-child(1) .field-x input") == "24"
+    assert page.locator("#errors").is_hidden()
+    page.click("#undo")
+    assert _steps(page) == [{"step": "move_to_point", "x": 0, "y": 60}]
+
+
+def test_simulate_runs_the_routine_once_the_route_has_one(skills_page):
+    pytest.importorskip("tread.route_run", reason="tread.route_run comes with branch route-routine")
+    page = skills_page
+    for kind in ("follow", "turn_to_heading", "command"):
+        count = _plan_count(page)
+        page.select_option("#step-kind", kind)
+        page.click("#add-step")
+        _wait_planned(page, count)
+    assert page.locator("#errors").is_hidden(), page.inner_text("#errors")
+    page.select_option("#sim-speed", "20")
+    page.click("#simulate")
+    page.wait_for_function("document.body.dataset.simulated === 'done'", timeout=90_000)
+    summary = page.inner_text("#summary")
+    assert summary.startswith("routine done at ") and "3 steps" in summary
+    sim = page.evaluate("window.tread.state().sim")
+    assert sim["routine"] is True and sim["summary"]["done"] is True
+    lines = page.locator("#legs li").all_inner_texts()
+    assert lines == [line.strip() for line in sim["lines"]] and any("step 0 follow" in line for line in lines)
+    legs = sim["run"]["leg"]  # the last top-level step started: the command starts with the turn (LemLib's order)
+    assert legs[0] == 0 and legs[-1] == 2 and all(b >= a for a, b in zip(legs, legs[1:]))

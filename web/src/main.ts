@@ -5,14 +5,18 @@ import uPlot from "uplot";
 import uplotCss from "uplot/dist/uPlot.min.css";
 import { api, ApiError, PlanResult, PlannedPath, SimResult } from "./api.js";
 import {
-  AngleUnit, FIELDS, LengthUnit, View, curvatureColor, defaultField, fieldBounds, fitView, fromRadians,
-  gridStep, handlePosition, headingFromHandle, pan, screenAngle, snap, snapHeading, toRadians, toScreen, toWorld,
-  zoomAt, METERS_PER,
+  AngleUnit, FIELDS, LengthUnit, View, bezierHandles, curvatureColor, defaultField, fieldBounds, fitView, fromRadians,
+  gridStep, handlePosition, headingFromHandle, interpolate, pan, screenAngle, snap, snapHeading, tangentControl,
+  tangentFromControl, toRadians, toScreen, toWorld, zoomAt, METERS_PER,
 } from "./geometry.js";
 import {
-  PathDoc, RouteDoc, addZone, appendPoint, defaultZoneSpeed, deletePoint, insertPoint, isAnchor, movePoint,
-  nearestSegment, pointsOf, removeZone, setHeading, zonesOf,
+  MARKER_ANCHORS, MarkerAnchor, PathDoc, RouteDoc, addMarker, addZone, anchorOf, anchorValue, appendPoint,
+  defaultZoneSpeed, deletePoint, insertPoint, isAnchor, markersOf, moveControl, movePoint, nearestSegment, pointsOf,
+  removeMarker, removeZone, setHeading, setMarkerAnchor, setTangentMagnitude, setTangentScale, tangentMagnitude,
+  tangentScaleOf, uniqueMarkerName, zonesOf,
 } from "./model.js";
+import { StepContext } from "./routine.js";
+import { RoutinePanel } from "./routine_panel.js";
 import { UndoStack } from "./undo.js";
 
 const LIMIT_COLORS: Record<string, string> = {
@@ -29,11 +33,16 @@ const LIMIT_COLORS: Record<string, string> = {
 const LIMITS = Object.keys(LIMIT_COLORS);
 const POINT_RADIUS = 7; // px
 const HANDLE_PX = 40; // heading handle length, px
+const MARKER_PX = 7; // half the size of an event marker's diamond, px
 
 interface Drag {
-  kind: "point" | "handle" | "pan" | "zone";
+  kind: "point" | "handle" | "tangent" | "pan" | "zone" | "marker" | "target";
+  /** tangent: the side of the waypoint its control is on (1 after, -1 before). */
+  side?: 1 | -1;
   zoneStart?: number;
   zoneEnd?: number;
+  /** marker: the arc length it is dragged to (index: the marker, -1 for a new one). */
+  markerS?: number;
   index: number;
   lastX: number;
   lastY: number;
@@ -66,6 +75,7 @@ class Editor {
   plan: PlanResult | null = null;
   planError: string | null = null;
   planErrorWaypoint: number | null = null;
+  planErrorStep: number | null = null;
   sim: SimResult | null = null;
   simTime = 0;
   drag: Drag | null = null;
@@ -79,6 +89,7 @@ class Editor {
   canvas = $<HTMLCanvasElement>("field");
   timings: Timing[] = [];
   animation = 0;
+  routine!: RoutinePanel;
 
   get lengthUnit(): LengthUnit {
     return this.doc.units?.length ?? "m";
@@ -100,6 +111,7 @@ class Editor {
     this.file = info.file;
     this.version = info.version;
     $<HTMLInputElement>("file-name").value = info.file;
+    this.routine = new RoutinePanel(this);
     this.load(info.document, true);
     this.bind();
     window.tread = { timings: this.timings, planCount: 0, state: () => this.state() };
@@ -149,6 +161,7 @@ class Editor {
 
   /** The document changed: redraw now, plan soon. */
   changed(): void {
+    document.body.dataset.planned = "no"; // until the plan of this edit is drawn (tests wait on it)
     this.refreshPathPanel();
     this.editSeq += 1;
     this.editTimes.set(this.editSeq, performance.now());
@@ -169,10 +182,12 @@ class Editor {
     api.plan(sent).then((result) => {
       this.plan = result;
       this.planError = null;
+      this.planErrorStep = null;
     }, (error: unknown) => {
       this.plan = null;
       this.planError = error instanceof ApiError ? error.body.error : String(error);
       this.planErrorWaypoint = error instanceof ApiError ? (error.body.waypoint ?? null) : null;
+      this.planErrorStep = error instanceof ApiError ? (error.body.step ?? null) : null;
     }).finally(() => {
       this.planning = false;
       this.showPlan();
@@ -199,6 +214,8 @@ class Editor {
     if (this.planError) errors.push(this.planError);
     for (const p of this.plan?.paths ?? []) if (p.error) errors.push(p.error);
     $("errors").textContent = errors.join("\n");
+    this.routine.markError(this.planErrorStep);
+    this.showMarkerPlaces();
     $("errors").hidden = errors.length === 0;
     const unit = this.lengthUnit;
     if (entry && entry.duration !== undefined) {
@@ -276,7 +293,106 @@ class Editor {
     this.plan?.paths.forEach((p, i) => this.drawGeometry(g, p, i === this.selectedPath));
     this.drawZones(g);
     this.drawPoints(g);
+    this.drawMarkers(g);
+    this.routine.drawTargets(g, this.view);
     this.drawSim(g);
+  }
+
+  /** Screen point of arc length s (route units) on the selected path's drawn samples. */
+  screenAtDistance(s: number): [number, number] | null {
+    const geometry = this.selectedPlan()?.geometry;
+    if (!geometry || geometry.s.length === 0) return null;
+    return toScreen(this.view, interpolate(geometry.s, geometry.x, s), interpolate(geometry.s, geometry.y, s));
+  }
+
+  /** Where the server resolved each marker of the selected path (arc length), the one dragged
+   * where the mouse has it. Indexed as the path's markers; null where the plan has none. */
+  markerPlaces(): (number | null)[] {
+    const resolved = this.selectedPlan()?.markers ?? [];
+    const places: (number | null)[] = markersOf(this.path).map((_, i) => resolved[i]?.s ?? null);
+    const drag = this.drag;
+    if (drag?.kind === "marker") {
+      if (drag.index < 0) places.push(drag.markerS!);
+      else places[drag.index] = drag.markerS!;
+    }
+    return places;
+  }
+
+  /** The selected path's event markers: diamonds on the path with their names. */
+  drawMarkers(g: CanvasRenderingContext2D): void {
+    const markers = markersOf(this.path);
+    g.font = "12px system-ui, sans-serif";
+    g.lineWidth = 1.5;
+    this.markerPlaces().forEach((s, i) => {
+      const at = s === null ? null : this.screenAtDistance(s);
+      if (!at) return;
+      const [x, y] = at;
+      g.fillStyle = "#e040fb";
+      g.strokeStyle = "#000000";
+      g.beginPath();
+      g.moveTo(x, y - MARKER_PX);
+      g.lineTo(x + MARKER_PX, y);
+      g.lineTo(x, y + MARKER_PX);
+      g.lineTo(x - MARKER_PX, y);
+      g.closePath();
+      g.fill();
+      g.stroke();
+      const name = markers[i]?.name ?? uniqueMarkerName(this.path);
+      g.fillStyle = "#ffffff";
+      g.strokeStyle = "#000000";
+      g.lineWidth = 3;
+      g.strokeText(name, x + MARKER_PX + 3, y - MARKER_PX);
+      g.fillText(name, x + MARKER_PX + 3, y - MARKER_PX);
+      g.lineWidth = 1.5;
+    });
+  }
+
+  /** The end of a velocity zone of the selected path under a screen point: the zone, the arc
+   * length of the end grabbed and of the one that stays. */
+  hitZoneEnd(sx: number, sy: number): { zone: number; grabbed: number; fixed: number } | null {
+    const zones = zonesOf(this.path);
+    for (let z = zones.length - 1; z >= 0; z--) {
+      for (const [grabbed, fixed] of [[zones[z].end, zones[z].start], [zones[z].start, zones[z].end]]) {
+        const at = this.screenAtDistance(grabbed);
+        if (at && Math.hypot(at[0] - sx, at[1] - sy) <= 8) return { zone: z, grabbed, fixed };
+      }
+    }
+    return null;
+  }
+
+  /** The marker whose diamond is under a screen point, or -1. */
+  hitMarker(sx: number, sy: number): number {
+    const places = this.markerPlaces();
+    for (let i = places.length - 1; i >= 0; i--) {
+      const at = places[i] === null ? null : this.screenAtDistance(places[i]!);
+      if (at && Math.abs(at[0] - sx) + Math.abs(at[1] - sy) <= MARKER_PX + 2) return i;
+    }
+    return -1;
+  }
+
+  /** The planned time (s) at arc length s of the selected path: a read-out of the plan's samples. */
+  timeAtDistance(s: number): number {
+    const samples = this.selectedPlan()?.samples;
+    if (!samples) return 0;
+    return interpolate(samples.s.map(Math.abs), samples.t, s);
+  }
+
+  /** Put marker i (or a new one, i < 0) at arc length s, keeping its anchor kind. */
+  placeMarker(i: number, s: number): void {
+    const entry = this.selectedPlan();
+    const length = entry?.length ?? 0;
+    const duration = entry?.duration ?? 0;
+    const digits = this.lengthUnit === "in" ? 10 : 1000;
+    const clamped = Math.min(Math.max(0, s), length);
+    if (i < 0) {
+      addMarker(this.path, uniqueMarkerName(this.path), Math.round(clamped * digits) / digits);
+      return;
+    }
+    const anchor = anchorOf(markersOf(this.path)[i]);
+    const value = anchorValue(anchor, { s: clamped, t: this.timeAtDistance(clamped) }, length, duration);
+    const scale = anchor.endsWith("t") ? 1000 : digits;
+    const bound = anchor.endsWith("t") ? duration : length;
+    setMarkerAnchor(this.path, i, anchor, Math.min(bound, Math.round(value * scale) / scale));
   }
 
   drawField(g: CanvasRenderingContext2D): void {
@@ -342,7 +458,8 @@ class Editor {
   drawZones(g: CanvasRenderingContext2D): void {
     const geometry = this.selectedPlan()?.geometry;
     if (!geometry) return;
-    const ranges = zonesOf(this.path).map((z) => [z.start, z.end]);
+    const moving = this.drag?.kind === "zone" ? this.drag.index : -1; // an existing zone being resized
+    const ranges = zonesOf(this.path).filter((_, z) => z !== moving).map((z) => [z.start, z.end]);
     if (this.drag?.kind === "zone") ranges.push([Math.min(this.drag.zoneStart!, this.drag.zoneEnd!),
                                                   Math.max(this.drag.zoneStart!, this.drag.zoneEnd!)]);
     g.strokeStyle = "rgba(0, 188, 212, 0.55)";
@@ -361,6 +478,20 @@ class Editor {
       g.stroke();
     }
     g.lineCap = "butt";
+    if ($<HTMLSelectElement>("mode").value !== "zone") return;
+    g.fillStyle = "#00bcd4"; // the ends a drag can grab
+    g.strokeStyle = "#000000";
+    g.lineWidth = 1;
+    for (const [a, b] of ranges) {
+      for (const s of [a, b]) {
+        const at = this.screenAtDistance(s);
+        if (!at) continue;
+        g.beginPath();
+        g.arc(at[0], at[1], 4, 0, 2 * Math.PI);
+        g.fill();
+        g.stroke();
+      }
+    }
   }
 
   /** The arc length (route units) of the drawn path sample nearest to a screen point, and its
@@ -384,17 +515,29 @@ class Editor {
     const bad = entry?.error ? entry.waypoint : (this.planErrorWaypoint ?? null);
     if (path.builder === "bezier") {
       g.strokeStyle = "#ffd54f";
-      g.lineWidth = 1;
-      for (let i = 0; i < points.length; i++) {
-        if (isAnchor(path, i)) continue;
-        const anchor = points[i % 3 === 1 ? i - 1 : i + 1];
+      g.lineWidth = 1.5;
+      for (const [control, anchorIndex] of bezierHandles(points.length)) {
+        const anchor = points[anchorIndex];
         const [ax, ay] = toScreen(this.view, anchor[0], anchor[1]);
-        const [cx, cy] = toScreen(this.view, points[i][0], points[i][1]);
+        const [cx, cy] = toScreen(this.view, points[control][0], points[control][1]);
         g.beginPath();
         g.moveTo(ax, ay);
         g.lineTo(cx, cy);
         g.stroke();
       }
+    }
+    g.lineWidth = 1;
+    for (const control of this.tangentControls()) { // thin lines to small squares, as PathPlanner shows them
+      const [px, py] = toScreen(this.view, control.wx, control.wy);
+      g.strokeStyle = "rgba(255, 255, 255, 0.7)";
+      g.beginPath();
+      g.moveTo(px, py);
+      g.lineTo(control.x, control.y);
+      g.stroke();
+      g.fillStyle = "#e0e0e0";
+      g.strokeStyle = "#000000";
+      g.fillRect(control.x - 3, control.y - 3, 6, 6);
+      g.strokeRect(control.x - 3, control.y - 3, 6, 6);
     }
     points.forEach((p, i) => {
       const [sx, sy] = toScreen(this.view, p[0], p[1]);
@@ -480,7 +623,7 @@ class Editor {
     return [event.clientX - rect.left, event.clientY - rect.top];
   }
 
-  hit(sx: number, sy: number): { kind: "point" | "handle"; index: number } | null {
+  hit(sx: number, sy: number): { kind: "point" | "handle" | "tangent"; index: number; side?: 1 | -1 } | null {
     const points = pointsOf(this.path);
     if (this.path.builder === "quintic") {
       for (let i = points.length - 1; i >= 0; i--) {
@@ -492,7 +635,28 @@ class Editor {
       const [px, py] = toScreen(this.view, points[i][0], points[i][1]);
       if (Math.hypot(px - sx, py - sy) <= POINT_RADIUS + 2) return { kind: "point", index: i };
     }
+    for (const control of this.tangentControls()) {
+      if (Math.abs(control.x - sx) <= 5 && Math.abs(control.y - sy) <= 5) {
+        return { kind: "tangent", index: control.index, side: control.side };
+      }
+    }
     return null;
+  }
+
+  /** The selected quintic path's tangent controls on the screen, both sides of every waypoint. */
+  tangentControls(): { index: number; side: 1 | -1; x: number; y: number; wx: number; wy: number }[] {
+    if (this.path.builder !== "quintic") return [];
+    const out: { index: number; side: 1 | -1; x: number; y: number; wx: number; wy: number }[] = [];
+    pointsOf(this.path).forEach((p, i) => {
+      for (const side of [1, -1] as const) {
+        const magnitude = tangentMagnitude(this.path, i, side);
+        if (magnitude === null) continue;
+        const [cx, cy] = tangentControl(p[0], p[1], toRadians(p[2], this.angleUnit), magnitude, side);
+        const [x, y] = toScreen(this.view, cx, cy);
+        out.push({ index: i, side, x, y, wx: p[0], wy: p[1] });
+      }
+    });
+    return out;
   }
 
   snapped(x: number, y: number): [number, number] {
@@ -506,19 +670,42 @@ class Editor {
     canvas.addEventListener("pointerdown", (event) => {
       const [sx, sy] = this.eventPoint(event);
       canvas.setPointerCapture(event.pointerId);
-      if ($<HTMLSelectElement>("mode").value === "zone") {
+      const mode = $<HTMLSelectElement>("mode").value;
+      const marker = this.hitMarker(sx, sy);
+      if (marker >= 0 && (mode === "marker" || !this.hit(sx, sy))) { // drag a marker along the path
+        this.drag = { kind: "marker", index: marker, lastX: sx, lastY: sy, moved: false,
+                      markerS: this.markerPlaces()[marker]! };
+        return;
+      }
+      const zoneEnd = mode === "zone" ? this.hitZoneEnd(sx, sy) : null;
+      if (zoneEnd) { // grab an end of an existing zone: the other end stays
+        this.drag = { kind: "zone", index: zoneEnd.zone, lastX: sx, lastY: sy, moved: false,
+                      zoneStart: zoneEnd.fixed, zoneEnd: zoneEnd.grabbed };
+        this.draw();
+        return;
+      }
+      if (mode === "zone" || mode === "marker") {
         const near = this.nearestSample(sx, sy);
         if (near && near.pixels <= 15) {
-          this.drag = { kind: "zone", index: -1, lastX: sx, lastY: sy, moved: false, zoneStart: near.s, zoneEnd: near.s };
+          this.drag = mode === "zone"
+            ? { kind: "zone", index: -1, lastX: sx, lastY: sy, moved: false, zoneStart: near.s, zoneEnd: near.s }
+            : { kind: "marker", index: -1, lastX: sx, lastY: sy, moved: false, markerS: near.s };
+          this.draw();
           return;
         }
       }
       const hit = this.hit(sx, sy);
+      const target = hit ? -1 : this.routine.targetAt(this.view, sx, sy);
+      if (target >= 0) { // a routine step's target square: drag it on the field
+        this.drag = { kind: "target", index: target, lastX: sx, lastY: sy, moved: false };
+        return;
+      }
       if (hit) {
         this.selectedPoint = hit.index;
         this.refreshPathPanel();
       }
-      this.drag = { kind: hit ? hit.kind : "pan", index: hit ? hit.index : -1, lastX: sx, lastY: sy, moved: false };
+      this.drag = { kind: hit ? hit.kind : "pan", index: hit ? hit.index : -1, side: hit?.side, lastX: sx, lastY: sy,
+                    moved: false };
       this.draw();
     });
     canvas.addEventListener("pointermove", (event) => {
@@ -531,6 +718,12 @@ class Editor {
         this.draw();
         return;
       }
+      if (drag.kind === "marker") {
+        drag.markerS = this.nearestSample(sx, sy)?.s ?? drag.markerS;
+        drag.moved = true;
+        this.draw();
+        return;
+      }
       if (drag.kind === "pan") {
         this.view = pan(this.view, sx - drag.lastX, sy - drag.lastY);
         drag.lastX = sx;
@@ -539,11 +732,25 @@ class Editor {
         return;
       }
       const [wx, wy] = toWorld(this.view, sx, sy);
+      if (drag.kind === "target") {
+        if (!this.routine.moveTarget(drag.index, ...this.snapped(wx, wy))) return;
+        drag.moved = true;
+        this.changed();
+        return;
+      }
       const points = pointsOf(this.path);
       if (drag.kind === "point") {
         const [x, y] = this.snapped(wx, wy);
         if (x === points[drag.index][0] && y === points[drag.index][1]) return;
-        movePoint(this.path, drag.index, x, y);
+        if (isAnchor(this.path, drag.index)) movePoint(this.path, drag.index, x, y);
+        else moveControl(this.path, drag.index, x, y, !event.altKey); // Alt: a corner, the twin stays
+      } else if (drag.kind === "tangent") { // heading and tangent magnitude, as a PathPlanner control point
+        const p = points[drag.index];
+        const tangent = tangentFromControl(p[0], p[1], wx, wy, drag.side!);
+        if (tangent === null) return;
+        const heading = this.snapping ? snapHeading(tangent.heading, 15) : tangent.heading;
+        setHeading(this.path, drag.index, Math.round(fromRadians(heading, this.angleUnit) * 1e6) / 1e6);
+        setTangentMagnitude(this.path, drag.index, drag.side!, tangent.magnitude);
       } else {
         const p = points[drag.index];
         const heading = headingFromHandle(p[0], p[1], wx, wy);
@@ -560,9 +767,21 @@ class Editor {
       if (drag?.kind === "zone") {
         const digits = this.lengthUnit === "in" ? 10 : 1000;
         const round = (v: number) => Math.round(v * digits) / digits;
-        if (addZone(this.path, round(drag.zoneStart!), round(drag.zoneEnd!), defaultZoneSpeed(this.doc, this.path)) >= 0) {
-          this.commit();
-          this.changed();
+        const [a, b] = [round(drag.zoneStart!), round(drag.zoneEnd!)];
+        const zone = zonesOf(this.path)[drag.index];
+        if (zone && drag.moved && a !== b) { // an end of an existing zone, dragged along the path
+          zone.start = Math.max(0, Math.min(a, b));
+          zone.end = Math.max(a, b);
+          this.edited();
+        } else if (!zone && addZone(this.path, a, b, defaultZoneSpeed(this.doc, this.path)) >= 0) {
+          this.edited();
+        } else {
+          this.draw();
+        }
+      } else if (drag?.kind === "marker") {
+        if (drag.index < 0 || drag.moved) {
+          this.placeMarker(drag.index, drag.markerS!);
+          this.edited();
         } else {
           this.draw();
         }
@@ -602,6 +821,7 @@ class Editor {
     $("fit").addEventListener("click", () => this.fit());
     $("save").addEventListener("click", () => void this.save(false));
     $("simulate").addEventListener("click", () => void this.simulate());
+    $<HTMLSelectElement>("mode").addEventListener("change", () => this.draw());
     $<HTMLInputElement>("snap").addEventListener("change", (e) => { this.snapping = (e.target as HTMLInputElement).checked; });
     $<HTMLInputElement>("mirror").addEventListener("change", (e) => {
       this.view = { ...this.view, mirror: (e.target as HTMLInputElement).checked };
@@ -630,12 +850,9 @@ class Editor {
     });
     $<HTMLInputElement>("tangent-scale").addEventListener("change", (e) => {
       const i = this.selectedPoint;
-      const value = Number((e.target as HTMLInputElement).value);
-      if (i === null || this.path.builder !== "quintic" || !(value > 0)) return;
-      const scales = this.path.tangent_scales ?? pointsOf(this.path).map(() => 1);
-      scales[i] = value;
-      this.path.tangent_scales = scales;
-      this.edited();
+      if (i === null) return;
+      if (setTangentScale(this.path, i, Number((e.target as HTMLInputElement).value))) this.edited();
+      else this.status("a tangent scale is a number > 0, on a quintic path without tangent_lengths", true);
     });
     $("add-path").addEventListener("click", () => this.addPath());
     $("delete-path").addEventListener("click", () => {
@@ -680,40 +897,138 @@ class Editor {
     $<HTMLInputElement>("reversed").checked = path.reversed === true;
     const scale = $<HTMLInputElement>("tangent-scale");
     const i = this.selectedPoint;
-    scale.disabled = path.builder !== "quintic" || i === null;
-    scale.value = i !== null && path.builder === "quintic" ? String(path.tangent_scales?.[i] ?? 1) : "";
+    const scalable = path.builder === "quintic" && !Array.isArray(path.tangent_lengths);
+    scale.disabled = !scalable || i === null;
+    scale.value = i !== null && scalable ? String(tangentScaleOf(path, i)) : "";
+    this.refreshZones(path);
+    this.refreshMarkers(path);
+    this.routine.refresh();
+  }
+
+  numberInput(value: number, onChange: (value: number) => void, size = 6): HTMLInputElement {
+    const input = document.createElement("input");
+    input.type = "number";
+    input.step = "any";
+    input.value = String(value);
+    input.size = size;
+    input.addEventListener("change", () => {
+      const number = Number(input.value);
+      if (input.value.trim() === "" || !Number.isFinite(number)) {
+        this.status(`${input.value || "nothing"} is not a number`, true);
+        input.value = String(value);
+        return;
+      }
+      onChange(number);
+    });
+    return input;
+  }
+
+  removeButton(onClick: () => void): HTMLButtonElement {
+    const remove = document.createElement("button");
+    remove.textContent = "remove";
+    remove.addEventListener("click", onClick);
+    return remove;
+  }
+
+  /** The velocity zones: from, to and speed limit typed in, remove. */
+  refreshZones(path: PathDoc): void {
     const list = $("zones");
     list.innerHTML = "";
+    const unit = this.lengthUnit;
     zonesOf(path).forEach((zone, z) => {
       const item = document.createElement("li");
       item.className = "zone";
-      const unit = this.lengthUnit;
-      const digits = unit === "in" ? 1 : 3;
-      item.append(`${zone.start.toFixed(digits)} to ${zone.end.toFixed(digits)} ${unit}: at most `);
-      const input = document.createElement("input");
-      input.type = "number";
-      input.step = "any";
-      input.value = String(zone.max_velocity);
-      input.size = 6;
-      input.addEventListener("change", () => {
-        zone.max_velocity = Number(input.value);
+      const field = (key: "start" | "end" | "max_velocity") => this.numberInput(zone[key], (value) => {
+        zone[key] = value;
         this.edited();
       });
-      const remove = document.createElement("button");
-      remove.textContent = "remove";
-      remove.addEventListener("click", () => {
+      const start = field("start");
+      start.className = "zone-start";
+      const end = field("end");
+      end.className = "zone-end";
+      const speed = field("max_velocity");
+      speed.className = "zone-speed";
+      item.append(start, " to ", end, ` ${unit}: at most `, speed, ` ${unit}/s `, this.removeButton(() => {
         removeZone(path, z);
         this.edited();
-      });
-      item.append(input, ` ${unit}/s `, remove);
+      }));
       list.appendChild(item);
+    });
+  }
+
+  /** The event markers: name, anchor (kept in place when it changes) and value, remove. */
+  refreshMarkers(path: PathDoc): void {
+    const list = $("markers");
+    list.innerHTML = "";
+    const units: Record<MarkerAnchor, string> = { s: this.lengthUnit, before_end_s: this.lengthUnit, t: "s", before_end_t: "s" };
+    const labels: Record<MarkerAnchor, string> = { s: "at distance", t: "at time", before_end_s: "distance before the end",
+                                                   before_end_t: "time before the end" };
+    markersOf(path).forEach((marker, m) => {
+      const item = document.createElement("li");
+      item.className = "marker";
+      const name = document.createElement("input");
+      name.className = "marker-name";
+      name.value = marker.name;
+      name.size = 12;
+      name.addEventListener("change", () => {
+        if (name.value.trim() === "") {
+          this.status("a marker's name must not be empty", true);
+          name.value = marker.name;
+          return;
+        }
+        marker.name = name.value.trim();
+        this.edited();
+      });
+      const anchor = anchorOf(marker);
+      const select = document.createElement("select");
+      select.className = "marker-anchor";
+      for (const a of MARKER_ANCHORS) {
+        const option = document.createElement("option");
+        option.value = a;
+        option.textContent = labels[a];
+        select.appendChild(option);
+      }
+      select.value = anchor;
+      select.addEventListener("change", () => {
+        const next = select.value as MarkerAnchor;
+        const place = this.selectedPlan()?.markers?.[m];
+        const entry = this.selectedPlan();
+        const value = place && entry?.length !== undefined && entry.duration !== undefined
+          ? anchorValue(next, place, entry.length, entry.duration) : (marker[anchor] ?? 0);
+        const digits = next.endsWith("t") || this.lengthUnit === "m" ? 1000 : 10;
+        setMarkerAnchor(path, m, next, Math.round(value * digits) / digits);
+        this.edited();
+      });
+      const value = this.numberInput(marker[anchor] ?? 0, (v) => {
+        setMarkerAnchor(path, m, anchor, v);
+        this.edited();
+      });
+      value.className = "marker-value";
+      const place = document.createElement("span");
+      place.className = "marker-place";
+      item.append(name, " ", select, " ", value, ` ${units[anchor]} `, place, " ", this.removeButton(() => {
+        removeMarker(path, m);
+        this.edited();
+      }));
+      list.appendChild(item);
+    });
+    this.showMarkerPlaces();
+  }
+
+  /** Beside each marker, where the core resolved it on the plan (distance and time). */
+  showMarkerPlaces(): void {
+    const resolved = this.selectedPlan()?.markers ?? [];
+    const digits = this.lengthUnit === "in" ? 1 : 3;
+    document.querySelectorAll<HTMLSpanElement>("#markers li .marker-place").forEach((span, m) => {
+      const place = resolved[m];
+      span.textContent = place ? `(${place.s.toFixed(digits)} ${this.lengthUnit}, ${place.t.toFixed(2)} s)` : "";
     });
   }
 
   async exportPlan(): Promise<void> {
     const format = $<HTMLSelectElement>("export-format").value;
     try {
-      const result = await api.export(this.doc, this.path.name, format);
+      const result = await api.export(this.doc, this.path.name, format, this.file);
       const link = document.createElement("a");
       link.href = URL.createObjectURL(new Blob([result.text], { type: "text/plain" }));
       link.download = result.file;
@@ -724,6 +1039,14 @@ class Editor {
     } catch (error) {
       this.status(error instanceof ApiError ? error.body.error : String(error), true);
     }
+  }
+
+  /** Where a new routine step starts from: the selected waypoint (else the path's last), the path. */
+  stepContext(): StepContext {
+    const points = pointsOf(this.path);
+    const p = points[this.selectedPoint ?? points.length - 1] ?? [0, 0];
+    const commands = Array.isArray(this.doc.commands) ? (this.doc.commands as string[]) : [];
+    return { x: p[0], y: p[1], heading: p.length > 2 ? p[2] : 0, path: this.path.name, command: commands[0] };
   }
 
   headingAt(i: number): number {
@@ -805,21 +1128,53 @@ class Editor {
     }
   }
 
+  /** One line of figures of a simulated run (the whole route or one path). */
+  simFigures(s: Record<string, number | boolean | string>): string {
+    const n = (key: string) => Number(s[key]);
+    const unit = this.lengthUnit;
+    const digits = unit === "in" ? 2 : 4;
+    return `RMS cross-track ${n("rms_cross_track_error").toFixed(digits)} ${unit}, ` +
+      `max ${n("max_cross_track_error").toFixed(digits)} ${unit}, final ${n("final_position_error").toFixed(digits)} ${unit} / ` +
+      `${((n("final_heading_error") * 180) / Math.PI).toFixed(2)} deg, finish ${n("finish_time").toFixed(2)} s ` +
+      `(${n("finish_excess") >= 0 ? "+" : ""}${n("finish_excess").toFixed(2)} s against the plan)`;
+  }
+
+  /** One line of a routine's run: when it was done, its steps and events, where it ended. */
+  routineFigures(s: Record<string, number | boolean | string>): string {
+    const unit = this.lengthUnit;
+    const digits = unit === "in" ? 1 : 3;
+    const how = s.done ? `done at ${Number(s.finish_time).toFixed(2)} s` : `not done after ${s.timeout} s`;
+    return `routine ${how}${s.cancelled ? ", cancelled" : ""}${s.fault ? `, fault: ${s.fault}` : ""}; ` +
+      `${s.steps} steps, ${s.events} events; ends at (${Number(s.final_x).toFixed(digits)}, ` +
+      `${Number(s.final_y).toFixed(digits)}) ${unit}`;
+  }
+
   async simulate(): Promise<void> {
     this.status("simulating...");
+    const whole = $<HTMLSelectElement>("sim-scope").value === "route";
     try {
-      this.sim = await api.simulate(this.doc, this.path.name);
+      this.sim = await api.simulate(this.doc, whole ? null : this.path.name);
     } catch (error) {
       this.status(error instanceof ApiError ? error.body.error : String(error), true);
       return;
     }
-    const s = this.sim.summary;
-    const unit = this.lengthUnit;
-    const digits = unit === "in" ? 2 : 4;
-    $("summary").textContent = `RMS cross-track ${s.rms_cross_track_error.toFixed(digits)} ${unit}, ` +
-      `max ${s.max_cross_track_error.toFixed(digits)} ${unit}, final ${s.final_position_error.toFixed(digits)} ${unit} / ` +
-      `${((s.final_heading_error * 180) / Math.PI).toFixed(2)} deg, finish ${s.finish_time.toFixed(2)} s ` +
-      `(${s.finish_excess >= 0 ? "+" : ""}${s.finish_excess.toFixed(2)} s against the plan)`;
+    const what = this.sim.path === null ? `the whole route (${this.sim.paths.join(", ")})` : `path ${this.sim.path}`;
+    $("summary").textContent = this.sim.routine ? this.routineFigures(this.sim.summary)
+      : `${this.simFigures(this.sim.summary)}: ${what}`;
+    const legs = $("legs");
+    legs.innerHTML = "";
+    for (const line of this.sim.lines ?? []) {
+      const item = document.createElement("li");
+      item.textContent = line.trim();
+      legs.appendChild(item);
+    }
+    if (this.sim.path === null && !this.sim.routine) {
+      for (const leg of this.sim.legs) {
+        const item = document.createElement("li");
+        item.textContent = `${leg.path}: ${this.simFigures(leg)}`;
+        legs.appendChild(item);
+      }
+    }
     const scrubber = $<HTMLInputElement>("scrubber");
     const end = this.sim.run.time[this.sim.run.time.length - 1];
     scrubber.max = String(end);
