@@ -123,6 +123,93 @@ def _path_block(index: int, spec, trajectory) -> tuple[str, str]:
     return "".join(arrays), "    {" + ",\n     ".join(fields) + "}"
 
 
+_STEP_KINDS = {"move_to_point": "kMoveToPoint", "move_to_pose": "kMoveToPose", "turn_to_heading": "kTurnToHeading",
+               "turn_to_point": "kTurnToPoint", "swing_to_heading": "kSwingToHeading",
+               "drive_distance": "kDriveDistance", "follow": "kFollow", "wait_until": "kWaitUntil",
+               "wait_until_done": "kWaitUntilDone", "wait": "kWait", "command": "kCommand", "parallel": "kParallel",
+               "cancel_all": "kCancelAll"}
+_WAITS = {"distance": "kDistance", "time": "kTime", "fraction": "kFraction", "event": "kEvent"}
+_WORDS = {"direction": ("StepDirection", {"shortest": "kShortest", "clockwise": "kClockwise",
+                                          "counter_clockwise": "kCounterClockwise"}),
+          "side": ("StepSide", {"left": "kLeft", "right": "kRight"}),
+          "until": ("StepUntil", {"all": "kAll", "any": "kAny", "first": "kFirst"})}
+_NUMBERS = ("x", "y", "heading", "distance", "lead", "timeout", "max_speed", "min_speed", "early_exit_range",
+            "settle_error", "settle_time", "stop_speed", "stop_time")
+
+
+def _flatten(routine) -> tuple[list, list[tuple[int, int]], dict[int, tuple[int, int]]]:
+    """(every step, top-level first and each parallel step's branches after; the branches as
+    (first step, count); each parallel step's (first branch, count) by its index)."""
+    steps = list(routine)
+    branches: list[tuple[int, int]] = []
+    groups: dict[int, tuple[int, int]] = {}
+    index = 0
+    while index < len(steps):
+        step = steps[index]
+        if step.step == "parallel":
+            groups[index] = (len(branches), len(step.branches))
+            for branch in step.branches:
+                branches.append((len(steps), len(branch)))
+                steps.extend(branch)
+        index += 1
+    return steps, branches, groups
+
+
+def _step_row(index: int, step, groups) -> str:
+    """A StepData initializer (designated, in the struct's field order)."""
+    fields = step.fields
+    out = [f".kind = tread::route::StepKind::{_STEP_KINDS[step.step]}"]
+    for key in ("x", "y", "heading", "distance"):
+        if key in fields and step.step != "wait_until":  # a wait's distance is its value
+            out.append(f".{key} = {_number(fields[key])}")
+    if "forwards" in fields:
+        out.append(f".forwards = {'true' if fields['forwards'] else 'false'}")
+    if "lead" in fields:
+        out.append(f".lead = {_number(fields['lead'])}")
+    for key in ("direction", "side"):
+        if key in fields:
+            kind, words = _WORDS[key]
+            out.append(f".{key} = tread::route::{kind}::{words[fields[key]]}")
+    for key in ("path", "name", "event"):
+        if key in fields:
+            out.append(f".name = {_string(fields[key])}")
+    if step.step == "wait_until":
+        condition = next(key for key in _WAITS if key in fields)
+        out.append(f".wait = tread::route::WaitKind::{_WAITS[condition]}")
+        if condition != "event":
+            out.append(f".value = {_number(fields[condition])}")
+    if step.step == "wait":
+        out.append(f".value = {_number(fields['time'])}")
+    if step.step == "parallel":
+        out.append(f".until = tread::route::StepUntil::{_WORDS['until'][1][fields.get('until', 'all')]}")
+        first, count = groups[index]
+        out += [f".first_branch = {first}", f".branch_count = {count}"]
+    for key in _NUMBERS[5:]:
+        if key in fields:
+            out.append(f".{key} = {_number(fields[key])}")
+    return "{" + ", ".join(out) + "}"
+
+
+def _routine_block(route) -> tuple[str, str]:
+    """(the arrays of the routine and the commands, the RouteData fields that name them)."""
+    arrays, fields = [], []
+    if route.routine:
+        steps, branches, groups = _flatten(route.routine)
+        arrays.append(_array("tread::route::StepData", "kSteps", [_step_row(i, s, groups) for i, s in enumerate(steps)]))
+        routine = [f".step_count = {len(route.routine)}", ".steps = kSteps"]
+        if branches:
+            arrays.append(_array("tread::route::BranchData", "kBranches", [f"{{{a}, {n}}}" for a, n in branches]))
+            routine.append(".branches = kBranches")
+        x, y, heading = route.start_pose()
+        routine.append(f".start = {{{_number(x)}, {_number(y)}, {_number(heading)}}}")
+        fields.append("    .routine = {" + ", ".join(routine) + "}")
+    commands = route.commands
+    if commands:
+        arrays.append(_array("std::string_view", "kCommands", [_string(name) for name in commands]))
+        fields.append("    .commands = kCommands")
+    return "".join(arrays), "".join(f",\n{field}" for field in fields)
+
+
 class _Resolved:
     """A PathSpec with its constraints as planned (track width filled in from the robot)."""
 
@@ -158,6 +245,7 @@ def export_cpp(route: Route, namespace: str, generator: str = "tread export") ->
                     f".wheel_kp = {_number(robot.wheel_kp)}", f".wheel_ki = {_number(robot.wheel_ki)}",
                     f".wheel_kd = {_number(robot.wheel_kd)}"]
     source = route.source.replace("\\", "/").rsplit("/", 1)[-1]
+    routine_arrays, routine_fields = _routine_block(route)
     return (
         f"// Generated by {generator} from {source}: do not edit (regenerate instead).\n"
         "// The route as constant data in SI units (meters, radians, seconds); see\n"
@@ -167,8 +255,9 @@ def export_cpp(route: Route, namespace: str, generator: str = "tread export") ->
         f"namespace {namespace} {{\n\n"
         + "\n".join(arrays)
         + "\ninline constexpr tread::route::PathData kPaths[] = {\n" + ",\n".join(paths) + "};\n\n"
-        "inline constexpr tread::route::RouteData kRoute{\n"
+        + (routine_arrays + "\n" if routine_arrays else "")
+        + "inline constexpr tread::route::RouteData kRoute{\n"
         f"    .source = {_string(source)},\n"
         "    .paths = kPaths,\n"
-        "    .robot = {" + ", ".join(robot_fields) + "}};\n\n"
+        "    .robot = {" + ", ".join(robot_fields) + "}" + routine_fields + "};\n\n"
         f"}}  // namespace {namespace}\n")

@@ -33,6 +33,18 @@ def test_the_feature_route_uses_every_field_the_exporter_writes():
                   "Builder::kSmoothed", "MarkerAnchor::distance,", "MarkerAnchor::time,",
                   "MarkerAnchor::distance_before_end,", "MarkerAnchor::time_before_end,"):
         assert field in text, field
+    from tread import route_routine
+
+    for kind in route_routine.STEP_FIELDS:  # every routine step, and every field a step can have
+        name = "StepKind::k" + "".join(part.title() for part in kind.split("_"))
+        assert f"{name}," in text or f"{name}}}" in text, kind
+    for field in (".lead =", ".forwards = false", ".side = tread::route::StepSide::kRight", "WaitKind::kEvent",
+                  "WaitKind::kFraction", "WaitKind::kDistance", "WaitKind::kTime", "StepUntil::kAny",
+                  "StepUntil::kFirst", ".timeout =", ".max_speed =", ".min_speed =", ".early_exit_range =",
+                  ".settle_error =", ".settle_time =", ".stop_speed =", ".stop_time =",
+                  "StepDirection::kClockwise", "StepDirection::kCounterClockwise", "StepDirection::kShortest",
+                  ".branches = kBranches", ".commands = kCommands"):
+        assert field in text, field
 
 
 def test_the_header_carries_every_path_in_si_with_its_plan_duration():

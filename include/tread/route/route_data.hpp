@@ -105,11 +105,80 @@ struct RobotData {
   double wheel_kp = 0.0, wheel_ki = 0.0, wheel_kd = 0.0;  ///< wheel velocity PID, V per m/s ...
 };
 
+/** The step of a routine (the routine contract's names; docs/formats.md, "Routines"). */
+enum class StepKind {
+  kMoveToPoint, kMoveToPose, kTurnToHeading, kTurnToPoint, kSwingToHeading, kDriveDistance, kFollow,
+  kWaitUntil, kWaitUntilDone, kWait, kCommand, kParallel, kCancelAll
+};
+
+/** What a wait_until step waits for: distance (m, rad for a turn), time (s), fraction, event. */
+enum class WaitKind { kDistance, kTime, kFraction, kEvent };
+
+/** A turn's way round. */
+enum class StepDirection { kShortest, kClockwise, kCounterClockwise };
+
+/** The side a swing holds. */
+enum class StepSide { kLeft, kRight };
+
+/** When a parallel group ends: every branch ended (all), one (any), the first (first). */
+enum class StepUntil { kAll, kAny, kFirst };
+
+/**
+ * One routine step, SI (m, rad, s; a turn's distances and speeds in rad and rad/s). The fields a
+ * step does not use keep their defaults; the optional exit options are unset where the route
+ * file leaves them out (the motion's defaults apply).
+ */
+struct StepData {
+  StepKind kind = StepKind::kWaitUntilDone;
+  double x = 0.0, y = 0.0;                    ///< m: move_to_point, move_to_pose, turn_to_point
+  std::optional<double> heading = std::nullopt;  ///< rad: move_to_pose, turn/swing target, drive_distance's held heading
+  double distance = 0.0;                      ///< m: drive_distance (negative: backwards)
+  std::optional<bool> forwards = std::nullopt;
+  std::optional<double> lead = std::nullopt;  ///< move_to_pose: boomerang lead in [0, 1]; unset: planned
+  std::optional<StepDirection> direction = std::nullopt;
+  StepSide side = StepSide::kLeft;            ///< swing_to_heading
+  std::string_view name = {};  ///< follow: the path; command: the command; wait_until kEvent: the marker
+  WaitKind wait = WaitKind::kTime;            ///< wait_until's condition
+  double value = 0.0;      ///< wait_until: its condition's value; wait: the time, s
+  StepUntil until = StepUntil::kAll;          ///< parallel
+  std::size_t first_branch = 0;  ///< parallel: its branches are RoutineData::branches[first_branch, + branch_count)
+  std::size_t branch_count = 0;
+  std::optional<double> timeout = std::nullopt, max_speed = std::nullopt, min_speed = std::nullopt,
+                        early_exit_range = std::nullopt, settle_error = std::nullopt, settle_time = std::nullopt,
+                        stop_speed = std::nullopt, stop_time = std::nullopt;
+};
+
+/** One branch of a parallel step: RoutineData::steps[first_step, first_step + step_count). */
+struct BranchData {
+  std::size_t first_step = 0, step_count = 0;
+};
+
+/** A route's routine: its top-level steps are steps[0, step_count); branch steps follow them. */
+struct RoutineData {
+  std::size_t step_count = 0;
+  std::span<const StepData> steps = {};
+  std::span<const BranchData> branches = {};
+  /** The routine's start pose (m, m, rad; the robot's heading): the route's start or its first follow's start. */
+  PoseData start = {};
+
+  /** True when the route has a routine section. */
+  constexpr bool empty() const { return steps.empty(); }
+  /** The top-level steps. */
+  constexpr std::span<const StepData> top() const { return steps.first(step_count); }
+  /** The steps of branch b of a parallel step. */
+  constexpr std::span<const StepData> branch(const StepData& step, std::size_t b) const {
+    const BranchData& data = branches[step.first_branch + b];
+    return steps.subspan(data.first_step, data.step_count);
+  }
+};
+
 /** A whole route. */
 struct RouteData {
   std::string_view source;  ///< the route file it was exported from
   std::span<const PathData> paths;
   RobotData robot = {};
+  RoutineData routine = {};                       ///< empty without a routine section
+  std::span<const std::string_view> commands = {};  ///< the named commands the robot code registers
 
   /** The path called name. @throws InvalidArgument naming it when there is none. */
   const PathData& path(std::string_view name) const {

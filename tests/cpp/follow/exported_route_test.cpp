@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -63,6 +64,45 @@ TEST(ExportedRoute, PlansEveryFieldOfTheFeatureRouteAsThePythonPlanDid) {
   EXPECT_DOUBLE_EQ(markers.resolved(3).time, trajectory.duration());
   EXPECT_EQ(features::kRoute.path("wpilib_back").interior, tread::QuinticInterior::kWpilib);
   EXPECT_EQ(features::kRoute.path("smooth").max_iterations, std::optional<std::size_t>{500});
+}
+
+// features.json's routine uses every step of the contract, nested parallel groups included.
+TEST(ExportedRoute, CarriesTheRoutineStepsInSiAndTheCommandsToRegister) {
+  using tread::route::StepKind;
+  const tread::route::RoutineData& routine = features::kRoute.routine;
+  ASSERT_FALSE(routine.empty());
+  ASSERT_EQ(routine.top().size(), 14u);
+  EXPECT_TRUE(vex_skills::kRoute.routine.empty());
+  const tread::route::StepData& follow = routine.top()[0];
+  EXPECT_EQ(follow.kind, StepKind::kFollow);
+  EXPECT_EQ(follow.name, "scaled");
+  EXPECT_EQ(follow.timeout, std::optional<double>{6.0});
+  EXPECT_DOUBLE_EQ(*follow.early_exit_range, 0.0254);
+  const tread::route::StepData& turn = routine.top()[4];
+  EXPECT_EQ(turn.kind, StepKind::kTurnToHeading);
+  EXPECT_DOUBLE_EQ(*turn.heading, std::numbers::pi);
+  EXPECT_EQ(turn.direction, tread::route::StepDirection::kCounterClockwise);
+  EXPECT_NEAR(*turn.max_speed, 300 * std::numbers::pi / 180, 1e-15);  // deg/s in the file: a turn's speed is angular
+  const tread::route::StepData& group = routine.top()[7];
+  ASSERT_EQ(group.kind, StepKind::kParallel);
+  EXPECT_EQ(group.until, tread::route::StepUntil::kFirst);
+  ASSERT_EQ(group.branch_count, 2u);
+  const auto drive = routine.branch(group, 0);
+  ASSERT_EQ(drive.size(), 3u);
+  EXPECT_EQ(drive[0].kind, StepKind::kDriveDistance);
+  EXPECT_DOUBLE_EQ(drive[0].distance, -10 * 0.0254);
+  EXPECT_EQ(drive[1].wait, tread::route::WaitKind::kDistance);
+  EXPECT_DOUBLE_EQ(drive[1].value, 5 * 0.0254);
+  const auto mechanism = routine.branch(group, 1);
+  ASSERT_EQ(mechanism.size(), 3u);
+  EXPECT_EQ(mechanism[1].name, "score");
+  ASSERT_EQ(mechanism[2].kind, StepKind::kParallel);
+  EXPECT_EQ(mechanism[2].until, tread::route::StepUntil::kAny);
+  EXPECT_EQ(routine.branch(mechanism[2], 0).size(), 1u);
+  EXPECT_TRUE(routine.branch(mechanism[2], 1).empty());
+  EXPECT_EQ(routine.top().back().kind, StepKind::kCancelAll);
+  ASSERT_EQ(features::kRoute.commands.size(), 7u);
+  EXPECT_EQ(features::kRoute.commands[5], "clamp");
 }
 
 TEST(ExportedRoute, FindsPathsByNameAndRefusesAMissingOne) {

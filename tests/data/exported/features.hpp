@@ -88,9 +88,50 @@ inline constexpr tread::route::PathData kPaths[] = {
      .markers = kPath3Markers,
      .planned_duration = 2.195793964760363}};
 
+inline constexpr tread::route::StepData kSteps[] = {
+    {.kind = tread::route::StepKind::kFollow, .name = "scaled", .timeout = 6.0, .early_exit_range = 0.0254},
+    {.kind = tread::route::StepKind::kWaitUntil, .name = "b", .wait = tread::route::WaitKind::kEvent},
+    {.kind = tread::route::StepKind::kCommand, .name = "clamp"},
+    {.kind = tread::route::StepKind::kWaitUntilDone},
+    {.kind = tread::route::StepKind::kTurnToHeading, .heading = 3.141592653589793, .direction = tread::route::StepDirection::kCounterClockwise, .max_speed = 5.235987755982989, .settle_error = 0.017453292519943295, .settle_time = 0.1},
+    {.kind = tread::route::StepKind::kWaitUntil, .wait = tread::route::WaitKind::kFraction, .value = 0.5},
+    {.kind = tread::route::StepKind::kSwingToHeading, .heading = 1.5707963267948966, .direction = tread::route::StepDirection::kClockwise, .side = tread::route::StepSide::kRight, .min_speed = 0.0},
+    {.kind = tread::route::StepKind::kParallel, .until = tread::route::StepUntil::kFirst, .first_branch = 0, .branch_count = 2},
+    {.kind = tread::route::StepKind::kMoveToPoint, .x = 0.508, .y = 0.254, .forwards = true, .min_speed = 0.254, .early_exit_range = 0.0508},
+    {.kind = tread::route::StepKind::kMoveToPose, .x = 1.016, .y = 0.508, .heading = 0.0, .forwards = true, .lead = 0.6, .timeout = 4.0},
+    {.kind = tread::route::StepKind::kWaitUntil, .wait = tread::route::WaitKind::kTime, .value = 0.5},
+    {.kind = tread::route::StepKind::kTurnToPoint, .x = 0.0, .y = 0.0, .forwards = false, .direction = tread::route::StepDirection::kShortest},
+    {.kind = tread::route::StepKind::kWaitUntilDone},
+    {.kind = tread::route::StepKind::kCancelAll},
+    {.kind = tread::route::StepKind::kDriveDistance, .heading = 1.5707963267948966, .distance = -0.254, .max_speed = 0.762, .stop_speed = 0.0254, .stop_time = 0.2},
+    {.kind = tread::route::StepKind::kWaitUntil, .wait = tread::route::WaitKind::kDistance, .value = 0.127},
+    {.kind = tread::route::StepKind::kWaitUntilDone},
+    {.kind = tread::route::StepKind::kWait, .value = 0.3},
+    {.kind = tread::route::StepKind::kCommand, .name = "score"},
+    {.kind = tread::route::StepKind::kParallel, .until = tread::route::StepUntil::kAny, .first_branch = 2, .branch_count = 2},
+    {.kind = tread::route::StepKind::kWait, .value = 0.1},
+};
+inline constexpr tread::route::BranchData kBranches[] = {
+    {14, 3},
+    {17, 3},
+    {20, 1},
+    {21, 0},
+};
+inline constexpr std::string_view kCommands[] = {
+    "a",
+    "b",
+    "c",
+    "d",
+    "corner",
+    "clamp",
+    "score",
+};
+
 inline constexpr tread::route::RouteData kRoute{
     .source = "features.json",
     .paths = kPaths,
-    .robot = {.track_width = 0.56, .wheel_radius = 0.07619999999999999, .gear_ratio = 10.71, .motors_per_side = 2, .mass = 54.0, .moment_of_inertia = 5.0, .battery_voltage = 12.0, .max_wheel_speed = 3.9248585198012265, .wheel_kp = 2.0, .wheel_ki = 0.0, .wheel_kd = 0.0}};
+    .robot = {.track_width = 0.56, .wheel_radius = 0.07619999999999999, .gear_ratio = 10.71, .motors_per_side = 2, .mass = 54.0, .moment_of_inertia = 5.0, .battery_voltage = 12.0, .max_wheel_speed = 3.9248585198012265, .wheel_kp = 2.0, .wheel_ki = 0.0, .wheel_kd = 0.0},
+    .routine = {.step_count = 14, .steps = kSteps, .branches = kBranches, .start = {0.0, 0.0, 0.0}},
+    .commands = kCommands};
 
 }  // namespace features

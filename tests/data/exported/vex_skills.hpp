@@ -63,9 +63,16 @@ inline constexpr tread::route::PathData kPaths[] = {
      .markers = kPath2Markers,
      .planned_duration = 1.7073785730344082}};
 
+inline constexpr std::string_view kCommands[] = {
+    "intake_on",
+    "intake_off",
+    "clamp",
+};
+
 inline constexpr tread::route::RouteData kRoute{
     .source = "vex_skills.json",
     .paths = kPaths,
-    .robot = {.track_width = 0.30479999999999996, .wheel_radius = 0.041275, .gear_ratio = 1.3333333333333333, .motors_per_side = 3, .mass = 6.8, .moment_of_inertia = 0.16, .battery_voltage = 12.0, .max_wheel_speed = 1.9259262899112917, .wheel_kp = 2.0, .wheel_ki = 0.0, .wheel_kd = 0.0}};
+    .robot = {.track_width = 0.30479999999999996, .wheel_radius = 0.041275, .gear_ratio = 1.3333333333333333, .motors_per_side = 3, .mass = 6.8, .moment_of_inertia = 0.16, .battery_voltage = 12.0, .max_wheel_speed = 1.9259262899112917, .wheel_kp = 2.0, .wheel_ki = 0.0, .wheel_kd = 0.0},
+    .commands = kCommands};
 
 }  // namespace vex_skills
