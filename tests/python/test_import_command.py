@@ -61,7 +61,9 @@ def test_detect_format_names_each_kind(tmp_path):
     (tmp_path / "c.wpilib.json").write_text('[{"time": 0, "pose": {}}]')
     (tmp_path / "d.traj").write_text('{"trajectory": {}}')
     (tmp_path / "e.txt").write_text("0, 0, 1\nendData\n")
-    kinds = {name: importers.detect_format(tmp_path / name) for name in ("a", "b.path", "c.wpilib.json", "d.traj", "e.txt")}
+    (tmp_path / "f.auto").write_text('{"version": "2025.0", "command": {"type": "sequential"}, "choreoAuto": false}')
+    names = ("a", "b.path", "c.wpilib.json", "d.traj", "e.txt", "f.auto")
+    kinds = {name: importers.detect_format(tmp_path / name) for name in names}
     assert kinds == {"a": "pathweaver", "b.path": "pathplanner", "c.wpilib.json": "wpilib-trajectory",
-                     "d.traj": "choreo", "e.txt": "jerryio"}
+                     "d.traj": "choreo", "e.txt": "jerryio", "f.auto": "pathplanner-auto"}
     assert set(kinds.values()) == set(importers.FORMATS)
