@@ -16,6 +16,7 @@
 #include "tread/control/pid_gains.hpp"
 #include "tread/geometry/pose2.hpp"
 #include "tread/profile/scurve_profile.hpp"
+#include "tread/pursuit/pure_pursuit.hpp"
 
 namespace tread {
 
@@ -28,6 +29,12 @@ enum class MotionExit : std::uint8_t {
   chained,    ///< early exit at min_speed within early_exit_range: the next motion takes the speed over
   cancelled,  ///< Chassis::cancel() or a new start() ended it
   fault,      ///< the sensors were lost or the plan could not be made (see Chassis::last())
+};
+
+/** What a motion's travel (Chassis::progress().travel) measures. */
+enum class TravelUnit : std::uint8_t {
+  meters,   ///< the distance driven along the motion (drives, follows, moves to a point or pose)
+  radians,  ///< the heading turned (turns and swings, as LemLib's waitUntil)
 };
 
 /** Which way a turn or swing goes round. */
@@ -58,6 +65,11 @@ struct MotionContext {
    * TrackingLoop does with pursuit.max_wheel_speed; inf: no cap.
    */
   double wheel_speed_cap = std::numeric_limits<double>::infinity();
+  /**
+   * The pursuit settings of the motions that plan a path and track it (move_to_point,
+   * move_to_pose): ChassisConfig::drive.pursuit with its track width filled in.
+   */
+  PurePursuitConfig pursuit = {.track_width = 0.3};
 };
 
 /**
@@ -205,6 +217,8 @@ class Motion {
   virtual MotionCommand update(const MotionInput& input) noexcept = 0;
   /** s: when the motion's plan ends (its profile's duration), once started. */
   virtual double planned_duration() const noexcept = 0;
+  /** What the Chassis measures as this motion's travel: meters driven unless it turns in place or swings. */
+  virtual TravelUnit travel_unit() const noexcept { return TravelUnit::meters; }
 
  protected:
   Motion() = default;
