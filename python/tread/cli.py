@@ -27,6 +27,8 @@ FIELD_HEIGHT_RANGE = (1e-3, 1e3)
 FULL_SPEED_RANGE = (1e-3, 100.0)
 """The range of import --full-speed, m/s."""
 _SETTLE_TIME = 3.0  # s simulated after the trajectory's end (tread.simulate's default)
+ROUTINE_TIMEOUT = 120.0
+"""Default --timeout of tread sim for a route's routine, s of simulated time."""
 
 
 class CommandError(Exception):
@@ -129,10 +131,13 @@ def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: lis
         path = spec.build()
         planned[spec.name] = (path, spec.plan(path, track_width))
         _check_count(spec.where, planned[spec.name][1].duration, dt, "samples")
+    routine_plot = []
+    if route.routine is not None and plot and not only:
+        routine_plot.append(_stage_routine_plans(route, route_file, out, track_width, outputs))
     writers = {"csv": (".csv", lambda tr: to_csv(tr, dt)), "json": (".json", lambda tr: to_json(tr, dt)),
                "wpilib": (".wpilib.json", lambda tr: to_wpilib_json(tr, dt))}
     stem = _safe_name(route_file.stem)
-    written = []
+    written = list(routine_plot)
     for name, (path, trajectory) in planned.items():
         base = f"{stem}.{_safe_name(name)}"
         for fmt in formats:
@@ -149,6 +154,20 @@ def _write_route_plans(route_file: pathlib.Path, out: pathlib.Path, formats: lis
             written.append(outputs.save_figure(fig, out / f"{base}.trajectory.png", dpi=100))
             plots.close(fig)
     return written, planned
+
+
+def _stage_routine_plans(route, route_file: pathlib.Path, out: pathlib.Path, track_width, outputs) -> pathlib.Path:
+    """Stage the plot of a routine's plans: its followed paths in order and its motions' targets."""
+    from . import plot as plots
+    from .route_run import follow_plans
+
+    plans = follow_plans(route, track_width)
+    unit = route.raw.get("units", {}).get("length", "m")
+    fig = plots.plot_routine_plans(plans, route.routine, route.start_pose(),
+                                   title=f"{route_file.name}: routine plans", length_unit=unit)
+    written = outputs.save_figure(fig, out / f"{_safe_name(route_file.stem)}.routine.plan.png", dpi=100)
+    plots.close(fig)
+    return written
 
 
 def _cmd_plan(args) -> int:
@@ -215,6 +234,9 @@ def _simulate_route(route_file: pathlib.Path, out: pathlib.Path, only: str | Non
     from .simulate import simulate, telemetry_to_csv
 
     route = _load_route(args, route_file)
+    if route.routine is not None and not only:
+        timeout = getattr(args, "timeout", None) or ROUTINE_TIMEOUT
+        return _simulate_routine(route, route_file, out, dt, timeout, plot, outputs)
     robot = route.robot()
     specs = [route.path(only)] if only else route.paths
     planned = []
@@ -244,6 +266,43 @@ def _simulate_route(route_file: pathlib.Path, out: pathlib.Path, only: str | Non
             written.append(outputs.save_figure(fig, f"{base}.sim.png", dpi=100))
             plots.close(fig)
     return written, summaries
+
+
+def _simulate_routine(route, route_file: pathlib.Path, out: pathlib.Path, dt: float, timeout: float, plot: bool,
+                      outputs) -> tuple[list[pathlib.Path], dict]:
+    """Run a route's routine on its robot in the simulator; print each step and event; stage the
+    telemetry CSV and the routine's plot."""
+    from .route_run import simulate_routine, step_lines
+    from .simulate import telemetry_to_csv
+
+    _check_count(f"{route.source}: routine", timeout, dt, "ticks")
+    progress = _Progress(f"{route_file.stem}: routine"[:60])
+    run = simulate_routine(route, dt, timeout, progress=progress)
+    record = run.record
+    done = record.finished == record.finished  # not NaN
+    how = (f"done at {record.finished:.2f} s" if done else f"not done after {timeout:g} s (--timeout)")
+    if record.cancelled:
+        how += ", cancelled"
+    if record.fault:
+        how += f", fault: {record.fault}"
+    end = (float(run.telemetry["true_x"][-1]), float(run.telemetry["true_y"][-1]))
+    progress.finish(f"{how}; {len(record.steps)} steps, {len(record.events)} events; ends at "
+                    f"({end[0]:.3f}, {end[1]:.3f}) m")
+    for line in step_lines(run):
+        _note(line)
+    base = out / f"{_safe_name(route_file.stem)}.routine"
+    written = [outputs.write_text(f"{base}.telemetry.csv", telemetry_to_csv(run.telemetry))]
+    if plot:
+        from . import plot as plots
+
+        unit = route.raw.get("units", {}).get("length", "m")
+        fig = plots.plot_routine_run(run, route.routine, title=f"{route_file.name}: routine ({how})", length_unit=unit)
+        written.append(outputs.save_figure(fig, f"{base}.sim.png", dpi=100))
+        plots.close(fig)
+    summary = {"finished": record.finished, "cancelled": record.cancelled, "fault": record.fault,
+               "steps": len(record.steps), "events": [(record.event_name(e), e.time) for e in record.events],
+               "commands": run.commands}
+    return written, {"routine": summary}
 
 
 def _cmd_sim(args) -> int:
@@ -389,7 +448,10 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("route", help="route file with constraints (and optionally a robot section)")
     sim.add_argument("--out", default="tread-out", help="output folder (default: tread-out)")
     sim.add_argument("--dt", type=float, default=0.01, help="controller period, s, 1e-4 to 1 (default 0.01)")
-    sim.add_argument("--path", help="only the path with this name")
+    sim.add_argument("--path", help="only the path with this name (a route with a routine: simulate that path "
+                     "alone instead of the routine)")
+    sim.add_argument("--timeout", type=float, help=f"a routine: stop after this many s of simulated time "
+                     f"(default {ROUTINE_TIMEOUT:g})")
     sim.add_argument("--no-plot", action="store_true", help="skip the PNGs")
     _add_symmetry(sim)
     sim.set_defaults(run=_cmd_sim)

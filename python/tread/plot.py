@@ -143,3 +143,132 @@ def plot_simulation(path, telemetry: dict, title: str = "", lookahead_every: int
     fig.suptitle(title or "simulation")
     fig.tight_layout()
     return fig
+
+
+_TARGET_STEPS = ("move_to_point", "move_to_pose", "turn_to_point")
+
+
+def _routine_targets(ax, steps, scale: float) -> None:
+    """Number each motion step's target where it is on the field (points, poses with an arrow)."""
+    import math
+
+    from .route_routine import walk
+
+    for index, step in enumerate(walk(steps)):
+        fields = step.fields
+        if step.step not in _TARGET_STEPS:
+            continue
+        x, y = fields["x"] * scale, fields["y"] * scale
+        ax.plot([x], [y], "x" if step.step == "turn_to_point" else "o", color="tab:purple", ms=6)
+        if "heading" in fields:
+            length = 0.15 * scale
+            ax.annotate("", (x + length * math.cos(fields["heading"]), y + length * math.sin(fields["heading"])),
+                        (x, y), arrowprops={"arrowstyle": "->", "color": "tab:purple"})
+        ax.annotate(f"{index} {step.step}", (x, y), textcoords="offset points", xytext=(5, -10), fontsize=7,
+                    color="tab:purple")
+
+
+def plot_routine_plans(plans: dict, steps, start, title: str = "", length_unit: str = "m"):
+    """A routine's plans on the field: each followed path's trajectory in routine order, colored
+    by planned speed and labelled with its order, the start pose, and the targets of the motions
+    planned when they start (move_to_point, move_to_pose, turn_to_point), numbered by step
+    (depth first, as RoutineRecord.steps). plans: name -> tread.route_run.FollowPlan. Returns the Figure."""
+    import math
+
+    from matplotlib.collections import LineCollection
+
+    plt = _pyplot()
+    scale = 1.0 if length_unit == "m" else 1.0 / 0.0254
+    fig, ax = plt.subplots(figsize=(9.0, 7.5))
+    sampled = {name: plan.trajectory.sample_many(np.linspace(0.0, plan.trajectory.duration, 400))
+               for name, plan in plans.items()}
+    top = max([float(np.max(np.abs(s["velocity"]))) for s in sampled.values()] + [1e-6])
+    norm = plt.Normalize(0.0, top)
+    line = None
+    for order, (name, plan) in enumerate(plans.items(), start=1):
+        samples = sampled[name]
+        x, y, v = samples["x"] * scale, samples["y"] * scale, np.abs(samples["velocity"])
+        segments = np.stack([np.column_stack([x[:-1], y[:-1]]), np.column_stack([x[1:], y[1:]])], axis=1)
+        line = LineCollection(segments, cmap="viridis", norm=norm, linewidths=3)
+        line.set_array(0.5 * (v[:-1] + v[1:]))
+        ax.add_collection(line)
+        ax.annotate(f"{order}. {name} ({plan.trajectory.duration:.2f} s)", (x[0], y[0]), textcoords="offset points",
+                    xytext=(4, 6), fontsize=8)
+    sx, sy, sh = start
+    ax.plot([sx * scale], [sy * scale], "s", color="black", ms=7, label="start")
+    ax.annotate("", (sx * scale + 0.2 * scale * math.cos(sh), sy * scale + 0.2 * scale * math.sin(sh)),
+                (sx * scale, sy * scale), arrowprops={"arrowstyle": "->", "color": "black"})
+    _routine_targets(ax, steps, scale)
+    ax.autoscale()
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(f"x ({length_unit})")
+    ax.set_ylabel(f"y ({length_unit})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    if line is not None:
+        fig.colorbar(line, ax=ax, label="planned speed (m/s)", shrink=0.8)
+    fig.suptitle(title or "routine plans")
+    fig.tight_layout()
+    return fig
+
+
+def plot_routine_run(run, steps, title: str = "", length_unit: str = "m"):
+    """A simulated routine (tread.route_run.RoutineRun): the followed paths, the driven trace
+    (truth) and the estimate with each event where it fired (top); each step's span in time by
+    depth with the events (middle); the wheel voltages (bottom). Returns the Figure."""
+    import math
+
+    plt = _pyplot()
+    scale = 1.0 if length_unit == "m" else 1.0 / 0.0254
+    telemetry, record = run.telemetry, run.record
+    fig = plt.figure(figsize=(9.0, 11.0))
+    grid = fig.add_gridspec(3, 1, height_ratios=[2.4, 1.1, 0.9])
+    ax = fig.add_subplot(grid[0])
+    for k, plan in enumerate(run.plans.values()):
+        ax.plot(np.asarray(plan.path.x) * scale, np.asarray(plan.path.y) * scale, color="0.6", lw=5, alpha=0.5,
+                label="followed paths" if k == 0 else None)
+    ax.plot(telemetry["true_x"] * scale, telemetry["true_y"] * scale, color="tab:red", lw=1.3, label="driven (truth)")
+    ax.plot(telemetry["x"] * scale, telemetry["y"] * scale, color="tab:blue", lw=0.8, ls="--", label="estimate")
+    ax.plot([run.start[0] * scale], [run.start[1] * scale], "s", color="black", ms=6, label="start")
+    times = telemetry["time"]
+    for k, event in enumerate(record.events):
+        tick = min(int(np.searchsorted(times, event.time)), len(times) - 1) if len(times) else 0
+        if not len(times):
+            break
+        x, y = telemetry["true_x"][tick] * scale, telemetry["true_y"][tick] * scale
+        ax.plot([x], [y], "D", color="tab:orange", ms=5, label="events" if k == 0 else None)
+        ax.annotate(record.event_name(event), (x, y), textcoords="offset points", xytext=(5, 5), fontsize=7,
+                    color="tab:orange")
+    _routine_targets(ax, steps, scale)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(f"x ({length_unit})")
+    ax.set_ylabel(f"y ({length_unit})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax_steps = fig.add_subplot(grid[1])
+    end = float(times[-1]) if len(times) else 0.0
+    for row, step in enumerate(record.steps):
+        if math.isnan(step.started):
+            continue
+        finished = end if math.isnan(step.finished) else step.finished
+        ax_steps.barh(row, max(finished - step.started, end * 0.003), left=step.started, height=0.7,
+                      color="tab:green" if step.name not in ("wait", "wait_until", "wait_until_done", "command",
+                                                             "parallel", "cancel_all") else "0.7")
+        ax_steps.annotate("  " * step.depth + f"{step.index} {step.name}", (step.started, row), fontsize=6,
+                          va="center", xytext=(2, 0), textcoords="offset points")
+    for event in record.events:
+        ax_steps.axvline(event.time, color="tab:orange", lw=0.8, ls=":")
+    ax_steps.invert_yaxis()
+    ax_steps.set_yticks([])
+    ax_steps.set_ylabel("steps")
+    ax_steps.grid(alpha=0.3, axis="x")
+    ax_v = fig.add_subplot(grid[2], sharex=ax_steps)
+    ax_v.plot(times, telemetry["left_voltage"], color="tab:blue", lw=0.8, label="left")
+    ax_v.plot(times, telemetry["right_voltage"], color="tab:green", lw=0.8, label="right")
+    ax_v.set_ylabel("voltage (V)")
+    ax_v.set_xlabel("time (s)")
+    ax_v.grid(alpha=0.3)
+    ax_v.legend(fontsize=7)
+    fig.suptitle(title or "routine")
+    fig.tight_layout()
+    return fig

@@ -18,7 +18,8 @@ CHECKED_IN = DATA / "exported" / "vex_skills.hpp"
 
 
 @pytest.mark.parametrize("route, header", [(builtin_routes()["vex_skills"], CHECKED_IN),
-                                           (DATA / "exported" / "features.json", DATA / "exported" / "features.hpp")])
+                                           (DATA / "exported" / "features.json", DATA / "exported" / "features.hpp"),
+                                           (DATA / "exported" / "routine.json", DATA / "exported" / "routine.hpp")])
 def test_the_checked_in_headers_are_what_tread_export_writes_today(tmp_path, route, header):
     out = tmp_path / header.name
     assert main(["export", str(route), "--cpp", str(out)]) == 0

@@ -12,6 +12,7 @@
  * tread::Path path = tread::route::build_path(sweep);
  * tread::Trajectory trajectory = tread::route::plan(sweep, path);
  * tread::EventMarkerSchedule markers = tread::route::marker_schedule(sweep, trajectory);
+ * tread::Routine routine = tread::route::build_routine(my_route::kRoute);  // its routine section
  * @endcode
  */
 #include <cstddef>
@@ -26,6 +27,7 @@
 #include "tread/path/params.hpp"
 #include "tread/path/path.hpp"
 #include "tread/trajectory/constraints.hpp"
+#include "tread/routine/routine.hpp"
 #include "tread/trajectory/trajectory.hpp"
 
 namespace tread::route {
@@ -258,6 +260,111 @@ inline EventMarkerSchedule marker_schedule(const PathData& data, const Trajector
   markers.reserve(data.markers.size());
   for (const MarkerData& m : data.markers) markers.push_back({std::string(m.name), m.anchor, m.value});
   return EventMarkerSchedule(std::move(markers), trajectory);
+}
+
+namespace detail {
+
+inline TurnOptions turn_options(const StepData& s) {
+  TurnOptions o;
+  if (s.direction) {
+    o.direction = *s.direction == StepDirection::kClockwise          ? TurnDirection::clockwise
+                  : *s.direction == StepDirection::kCounterClockwise ? TurnDirection::counter_clockwise
+                                                                     : TurnDirection::shortest;
+  }
+  if (s.max_speed) o.max_speed = *s.max_speed;
+  if (s.min_speed) o.min_speed = *s.min_speed;
+  if (s.early_exit_range) o.early_exit_range = *s.early_exit_range;
+  if (s.forwards) o.forwards = *s.forwards;
+  if (s.settle_error) o.settle_error = *s.settle_error;
+  if (s.settle_time) o.settle_time = *s.settle_time;
+  if (s.stop_speed) o.stop_speed = *s.stop_speed;
+  if (s.stop_time) o.stop_time = *s.stop_time;
+  o.timeout = s.timeout;
+  return o;
+}
+
+inline DriveOptions drive_options(const StepData& s) {
+  DriveOptions o;
+  if (s.max_speed) o.max_speed = *s.max_speed;
+  if (s.min_speed) o.min_speed = *s.min_speed;
+  if (s.early_exit_range) o.early_exit_range = *s.early_exit_range;
+  o.heading = s.heading;
+  if (s.settle_error) o.settle_error = *s.settle_error;
+  if (s.settle_time) o.settle_time = *s.settle_time;
+  if (s.stop_speed) o.stop_speed = *s.stop_speed;
+  if (s.stop_time) o.stop_time = *s.stop_time;
+  o.timeout = s.timeout;
+  return o;
+}
+
+inline WaitUntil wait_condition(const StepData& s) {
+  switch (s.wait) {
+    case WaitKind::kDistance: return {.distance = s.value};
+    case WaitKind::kFraction: return {.fraction = s.value};
+    case WaitKind::kEvent: return {.event = std::string(s.name)};
+    case WaitKind::kTime:
+    default: return {.time = s.value};
+  }
+}
+
+inline Routine build_steps(const RouteData& route, std::span<const StepData> steps) {
+  Routine routine;
+  for (const StepData& s : steps) {
+    switch (s.kind) {
+      case StepKind::kTurnToHeading: routine.turn_to_heading(s.heading.value_or(0.0), turn_options(s)); break;
+      case StepKind::kTurnToPoint: routine.turn_to_point({s.x, s.y}, turn_options(s)); break;
+      case StepKind::kSwingToHeading:
+        routine.swing_to_heading(s.heading.value_or(0.0), s.side == StepSide::kLeft ? SwingSide::left : SwingSide::right,
+                                 turn_options(s));
+        break;
+      case StepKind::kDriveDistance: routine.drive_distance(s.distance, drive_options(s)); break;
+      case StepKind::kFollow: {
+        const PathData& data = route.path(s.name);
+        Path path = build_path(data);
+        Trajectory trajectory = plan(data, path);
+        std::vector<EventMarker> markers;
+        for (const MarkerData& m : data.markers) markers.push_back({std::string(m.name), m.anchor, m.value});
+        routine.follow(std::move(path), std::move(trajectory), {s.timeout, s.early_exit_range.value_or(0.0)},
+                       std::move(markers));
+        break;
+      }
+      case StepKind::kWaitUntil: routine.wait_until(wait_condition(s)); break;
+      case StepKind::kWaitUntilDone: routine.wait_until_done(); break;
+      case StepKind::kWait: routine.wait(s.value); break;
+      case StepKind::kCommand: routine.command(std::string(s.name)); break;
+      case StepKind::kParallel: {
+        std::vector<Routine> branches;
+        for (std::size_t b = 0; b < s.branch_count; ++b) branches.push_back(build_steps(route, route.routine.branch(s, b)));
+        routine.parallel(std::move(branches), s.until == StepUntil::kAny     ? ParallelUntil::any
+                                              : s.until == StepUntil::kFirst ? ParallelUntil::first
+                                                                             : ParallelUntil::all);
+        break;
+      }
+      case StepKind::kCancelAll: routine.cancel_all(); break;
+      case StepKind::kMoveToPoint:
+      case StepKind::kMoveToPose:
+      default:
+        throw_invalid_message(std::string("routine step ") +
+                              (s.kind == StepKind::kMoveToPose ? "move_to_pose" : "move_to_point") +
+                              ": tread::Routine has no builder call for it yet (use the route's paths or a "
+                              "motion step the builder has)");
+    }
+  }
+  return routine;
+}
+
+}  // namespace detail
+
+/**
+ * The tread::Routine of route's routine section: one builder call per step with its options (the
+ * routine contract; docs/formats.md, "Routines"); each follow step's path built and planned as
+ * build_path and plan do, with its markers. Run it with a RoutineRunner, starting the chassis at
+ * route.routine.start. @throws InvalidArgument from a builder call or a path, or for a route
+ * without a routine.
+ */
+inline Routine build_routine(const RouteData& route) {
+  if (route.routine.empty()) throw_invalid_message("route has no routine section");
+  return detail::build_steps(route, route.routine.top());
 }
 
 }  // namespace tread::route

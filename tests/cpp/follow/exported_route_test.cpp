@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "../../data/exported/features.hpp"
+#include "../../data/exported/routine.hpp"
 #include "../../data/exported/vex_skills.hpp"
 #include "tread/follow/follower.hpp"
 #include "tread/route/route_data.hpp"
+#include "tread/routine/run_routine.hpp"
 #include "tread/sim/drivetrain_sim.hpp"
 #include "tread/sim/model_feedforward.hpp"
 
@@ -149,6 +151,54 @@ TEST(ExportedRoute, EachPathRunsToItsEndInTheSimulatorWithEveryMarkerFiredOnce) 
     EXPECT_LT(std::hypot(end.x - goal.x, end.y - goal.y), 0.05) << data.name;
     for (std::size_t i = 0; i < count.size(); ++i) EXPECT_EQ(count[i], 1u) << data.name << " " << markers.name(i);
   }
+}
+
+// routine.hpp (tests/data/exported/routine.json): the routine as the robot runs it, built from
+// the header's constant data by build_routine and run by a RoutineRunner on the simulated V5 drive.
+TEST(ExportedRoute, TheRoutineRunsToItsEndWithEveryEventOnce) {
+  const tread::route::RouteData& route = routine::kRoute;
+  const tread::Routine built = tread::route::build_routine(route);
+  ASSERT_EQ(built.size(), route.routine.top().size());
+  ASSERT_EQ(built.step_count(), route.routine.steps.size());
+  const tread::DrivetrainParams params = drivetrain(route.robot);
+  tread::FollowerConfig drive{.track_width = route.robot.track_width};
+  drive.feedforward = tread::model_feedforward(params);
+  drive.wheel_pid = {.kp = route.robot.wheel_kp, .ki = route.robot.wheel_ki, .kd = route.robot.wheel_kd};
+  drive.pursuit.max_wheel_speed = route.robot.max_wheel_speed;
+  const tread::ChassisConfig config{.drive = drive, .max_wheel_speed = route.robot.max_wheel_speed};
+  const tread::route::PoseData& s = route.routine.start;
+  const tread::Pose2 start{s.x, s.y, s.heading};
+  tread::DrivetrainSim sim(params, {}, start);
+  const tread::SensorReadings first = sim.step(0.0, 0.0, 0.0).sensors;
+  tread::Chassis chassis(config, start,
+                         {.left_distance = first.left_distance, .right_distance = first.right_distance,
+                          .heading = first.heading});
+  std::vector<std::string> ran;
+  tread::NamedCommands commands;
+  for (std::string_view name : route.commands) {
+    commands.register_command(std::string(name), [&ran, name] { ran.emplace_back(name); });
+  }
+  tread::RoutineRunner runner(built, commands);
+  const tread::RoutineRunResult result = tread::run_routine(runner, chassis, sim, 0.01, 60.0);
+  const tread::RoutineRecord& record = runner.record();
+  ASSERT_TRUE(result.done) << "not done after " << result.time << " s; fault: " << record.fault;
+  EXPECT_TRUE(record.fault.empty()) << record.fault;
+  EXPECT_FALSE(record.cancelled);
+  for (const tread::StepRecord& step : record.steps) {
+    EXPECT_FALSE(std::isnan(step.started)) << "step " << step.index << " " << step.name << " never ran";
+  }
+  for (const char* name : {"intake_on", "intake_off", "arm_up", "score", "park"}) {
+    EXPECT_EQ(record.fired_count(name), 1u) << name;
+  }
+  EXPECT_EQ(ran, (std::vector<std::string>{"intake_on", "arm_up", "intake_off", "score", "park"}));
+  // The last motion turned to face (0, 0): the true heading points at it.
+  const tread::Pose2 end = sim.state().pose;
+  const double facing = std::atan2(-end.y, -end.x);
+  EXPECT_LT(std::abs(tread::angle_difference(end.heading, facing)), tread::deg_to_rad(1.0));
+}
+
+TEST(ExportedRoute, BuildRoutineRefusesARouteWithoutOne) {
+  EXPECT_THROW((void)tread::route::build_routine(vex_skills::kRoute), tread::InvalidArgument);
 }
 
 }  // namespace
