@@ -134,7 +134,7 @@ _WORDS = {"direction": ("StepDirection", {"shortest": "kShortest", "clockwise": 
           "side": ("StepSide", {"left": "kLeft", "right": "kRight"}),
           "until": ("StepUntil", {"all": "kAll", "any": "kAny", "first": "kFirst"})}
 _NUMBERS = ("x", "y", "heading", "distance", "lead", "timeout", "max_speed", "min_speed", "early_exit_range",
-            "settle_error", "settle_time", "stop_speed", "stop_time")
+            "settle_error", "settle_heading_error", "settle_time", "stop_speed", "stop_time")
 
 
 def _flatten(routine) -> tuple[list, list[tuple[int, int]], dict[int, tuple[int, int]]]:

@@ -29,9 +29,10 @@ UNTIL = ("all", "any", "first")
 _EXIT_OPTIONS = {"timeout": "time", "max_speed": "rate", "min_speed": "rate", "early_exit_range": "extent",
                  "settle_error": "extent", "settle_time": "time", "stop_speed": "rate", "stop_time": "time"}
 STEP_FIELDS: dict[str, dict[str, Any]] = {
-    "move_to_point": {"x": "length", "y": "length", "forwards": "bool", **_EXIT_OPTIONS},
+    "move_to_point": {"x": "length", "y": "length", "forwards": "bool", **_EXIT_OPTIONS,
+                      "settle_heading_error": "angle"},
     "move_to_pose": {"x": "length", "y": "length", "heading": "angle", "forwards": "bool", "lead": "number",
-                     **_EXIT_OPTIONS},
+                     **_EXIT_OPTIONS, "settle_heading_error": "angle"},
     "turn_to_heading": {"heading": "angle", "direction": DIRECTIONS, **_EXIT_OPTIONS},
     "turn_to_point": {"x": "length", "y": "length", "forwards": "bool", "direction": DIRECTIONS, **_EXIT_OPTIONS},
     "swing_to_heading": {"heading": "angle", "side": SIDES, "direction": DIRECTIONS, **_EXIT_OPTIONS},
@@ -214,7 +215,8 @@ def step_schema() -> dict[str, Any]:
     bounds = {"timeout": {"exclusiveMinimum": 0}, "max_speed": {"exclusiveMinimum": 0}, "min_speed": {"minimum": 0},
               "early_exit_range": {"minimum": 0}, "settle_error": {"exclusiveMinimum": 0},
               "settle_time": {"minimum": 0}, "stop_speed": {"exclusiveMinimum": 0}, "stop_time": {"minimum": 0},
-              "lead": {"minimum": 0, "maximum": 1}, "fraction": {"minimum": 0, "maximum": 1}}
+              "lead": {"minimum": 0, "maximum": 1}, "fraction": {"minimum": 0, "maximum": 1},
+              "settle_heading_error": {"exclusiveMinimum": 0}}
     branches = []
     for name, fields in STEP_FIELDS.items():
         properties: dict[str, Any] = {"step": True, "description": True}

@@ -29,8 +29,8 @@ _POSITIONAL: dict[str, Callable[[dict[str, Any]], tuple]] = {
     "turn_to_point": lambda f: ((f.pop("x"), f.pop("y")),),
     "swing_to_heading": lambda f: (f.pop("heading"), f.pop("side")),
     "drive_distance": lambda f: (f.pop("distance"),),
-    "move_to_point": lambda f: ((f.pop("x"), f.pop("y")),),
-    "move_to_pose": lambda f: ((f.pop("x"), f.pop("y"), f.pop("heading")),),
+    "move_to_point": lambda f: (f.pop("x"), f.pop("y")),
+    "move_to_pose": lambda f: (f.pop("x"), f.pop("y"), f.pop("heading")),
 }
 
 

@@ -42,7 +42,7 @@ def test_the_feature_route_uses_every_field_the_exporter_writes():
     for field in (".lead =", ".forwards = false", ".side = tread::route::StepSide::kRight", "WaitKind::kEvent",
                   "WaitKind::kFraction", "WaitKind::kDistance", "WaitKind::kTime", "StepUntil::kAny",
                   "StepUntil::kFirst", ".timeout =", ".max_speed =", ".min_speed =", ".early_exit_range =",
-                  ".settle_error =", ".settle_time =", ".stop_speed =", ".stop_time =",
+                  ".settle_error =", ".settle_heading_error =", ".settle_time =", ".stop_speed =", ".stop_time =",
                   "StepDirection::kClockwise", "StepDirection::kCounterClockwise", "StepDirection::kShortest",
                   ".branches = kBranches", ".commands = kCommands"):
         assert field in text, field

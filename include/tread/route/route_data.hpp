@@ -27,6 +27,7 @@
 #include "tread/path/params.hpp"
 #include "tread/path/path.hpp"
 #include "tread/trajectory/constraints.hpp"
+#include "tread/motion/move_to.hpp"
 #include "tread/routine/routine.hpp"
 #include "tread/trajectory/trajectory.hpp"
 
@@ -146,8 +147,9 @@ struct StepData {
   std::size_t first_branch = 0;  ///< parallel: its branches are RoutineData::branches[first_branch, + branch_count)
   std::size_t branch_count = 0;
   std::optional<double> timeout = std::nullopt, max_speed = std::nullopt, min_speed = std::nullopt,
-                        early_exit_range = std::nullopt, settle_error = std::nullopt, settle_time = std::nullopt,
-                        stop_speed = std::nullopt, stop_time = std::nullopt;
+                        early_exit_range = std::nullopt, settle_error = std::nullopt,
+                        settle_heading_error = std::nullopt,  ///< rad: move_to_point, move_to_pose
+                        settle_time = std::nullopt, stop_speed = std::nullopt, stop_time = std::nullopt;
 };
 
 /** One branch of a parallel step: RoutineData::steps[first_step, first_step + step_count). */
@@ -297,6 +299,22 @@ inline DriveOptions drive_options(const StepData& s) {
   return o;
 }
 
+inline MoveOptions move_options(const StepData& s) {
+  MoveOptions o;
+  if (s.forwards) o.forwards = *s.forwards;
+  o.lead = s.lead;
+  if (s.max_speed) o.max_speed = *s.max_speed;
+  if (s.min_speed) o.min_speed = *s.min_speed;
+  if (s.early_exit_range) o.early_exit_range = *s.early_exit_range;
+  if (s.settle_error) o.settle_error = *s.settle_error;
+  if (s.settle_heading_error) o.settle_heading_error = *s.settle_heading_error;
+  if (s.settle_time) o.settle_time = *s.settle_time;
+  if (s.stop_speed) o.stop_speed = *s.stop_speed;
+  if (s.stop_time) o.stop_time = *s.stop_time;
+  o.timeout = s.timeout;
+  return o;
+}
+
 inline WaitUntil wait_condition(const StepData& s) {
   switch (s.wait) {
     case WaitKind::kDistance: return {.distance = s.value};
@@ -341,13 +359,10 @@ inline Routine build_steps(const RouteData& route, std::span<const StepData> ste
         break;
       }
       case StepKind::kCancelAll: routine.cancel_all(); break;
-      case StepKind::kMoveToPoint:
+      case StepKind::kMoveToPoint: routine.motion(move_to_point({s.x, s.y}, move_options(s)), "move_to_point"); break;
       case StepKind::kMoveToPose:
-      default:
-        throw_invalid_message(std::string("routine step ") +
-                              (s.kind == StepKind::kMoveToPose ? "move_to_pose" : "move_to_point") +
-                              ": tread::Routine has no builder call for it yet (use the route's paths or a "
-                              "motion step the builder has)");
+        routine.motion(move_to_pose({s.x, s.y, s.heading.value_or(0.0)}, move_options(s)), "move_to_pose");
+        break;
     }
   }
   return routine;

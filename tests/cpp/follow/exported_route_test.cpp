@@ -105,6 +105,15 @@ TEST(ExportedRoute, CarriesTheRoutineStepsInSiAndTheCommandsToRegister) {
   EXPECT_EQ(routine.top().back().kind, StepKind::kCancelAll);
   ASSERT_EQ(features::kRoute.commands.size(), 7u);
   EXPECT_EQ(features::kRoute.commands[5], "clamp");
+  // build_routine makes one builder call per step, with the contract's names
+  const tread::Routine built = tread::route::build_routine(features::kRoute);
+  EXPECT_EQ(built.step_count(), routine.steps.size());
+  std::vector<std::string> names;
+  for (const tread::Routine::Step& step : built.steps()) names.push_back(step.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"follow", "wait_until", "command", "wait_until_done", "turn_to_heading",
+                                             "wait_until", "swing_to_heading", "parallel", "move_to_point",
+                                             "move_to_pose", "wait_until", "turn_to_point", "wait_until_done",
+                                             "cancel_all"}));
 }
 
 TEST(ExportedRoute, FindsPathsByNameAndRefusesAMissingOne) {

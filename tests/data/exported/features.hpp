@@ -98,7 +98,7 @@ inline constexpr tread::route::StepData kSteps[] = {
     {.kind = tread::route::StepKind::kSwingToHeading, .heading = 1.5707963267948966, .direction = tread::route::StepDirection::kClockwise, .side = tread::route::StepSide::kRight, .min_speed = 0.0},
     {.kind = tread::route::StepKind::kParallel, .until = tread::route::StepUntil::kFirst, .first_branch = 0, .branch_count = 2},
     {.kind = tread::route::StepKind::kMoveToPoint, .x = 0.508, .y = 0.254, .forwards = true, .min_speed = 0.254, .early_exit_range = 0.0508},
-    {.kind = tread::route::StepKind::kMoveToPose, .x = 1.016, .y = 0.508, .heading = 0.0, .forwards = true, .lead = 0.6, .timeout = 4.0},
+    {.kind = tread::route::StepKind::kMoveToPose, .x = 1.016, .y = 0.508, .heading = 0.0, .forwards = true, .lead = 0.6, .timeout = 4.0, .settle_heading_error = 0.017453292519943295},
     {.kind = tread::route::StepKind::kWaitUntil, .wait = tread::route::WaitKind::kTime, .value = 0.5},
     {.kind = tread::route::StepKind::kTurnToPoint, .x = 0.0, .y = 0.0, .forwards = false, .direction = tread::route::StepDirection::kShortest},
     {.kind = tread::route::StepKind::kWaitUntilDone},
