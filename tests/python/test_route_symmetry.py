@@ -106,3 +106,21 @@ def test_tread_export_mirror_writes_the_mirrored_route(tmp_path):
 
     assert out.read_text() == export_cpp(load_route(file).mirrored(FRC), identifier(file.stem))
     assert cli.main(["export", str(file), "--cpp", str(out), "--mirror", "16.54"]) == 1
+
+
+@pytest.mark.parametrize("kind", ["mirrored", "flipped"])
+def test_a_mapped_routine_drives_the_mapped_run_in_the_simulator(kind):
+    from data_dir import DATA
+    from tread.route_run import simulate_routine
+
+    field = tread.FieldSize(3.6576, 3.6576)
+    route = load_route(DATA / "exported" / "routine.json")
+    blue, red = simulate_routine(route), simulate_routine(getattr(route, kind)(field))
+    end = tread.Pose2(*(float(blue.telemetry[k][-1]) for k in ("true_x", "true_y", "true_heading")))
+    expected = getattr(end, kind)(field)
+    x, y, heading = (float(red.telemetry[k][-1]) for k in ("true_x", "true_y", "true_heading"))
+    # the same routine on the other side (the sensor noise is not mirrored, so not exactly)
+    assert math.hypot(x - expected.x, y - expected.y) < 0.01
+    assert abs(wrap(heading - expected.heading)) < math.radians(0.5)
+    assert [r.name for r in red.record.steps] == [r.name for r in blue.record.steps]
+    assert [red.record.event_name(e) for e in red.record.events] == [blue.record.event_name(e) for e in blue.record.events]
