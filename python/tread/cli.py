@@ -461,8 +461,9 @@ def _parser() -> argparse.ArgumentParser:
     demo.set_defaults(run=_cmd_demo)
 
     imp = commands.add_parser("import", help="convert a PathPlanner, path.jerryio, Choreo or PathWeaver file "
-                              "to a route file")
-    imp.add_argument("file", help="the other tool's path file (format detected from its content)")
+                              "to a route file (a PathPlanner .auto: its paths and a routine)")
+    imp.add_argument("file", help="the other tool's path file, or a PathPlanner .auto (format detected from its "
+                     "content; an auto's paths are read from ../paths/)")
     imp.add_argument("--out", help="route file to write (atomically); default: stdout")
     imp.add_argument("--field-height", type=float,
                      help="PathWeaver: field height (m, 0.001 to 1000) added to y (default: from pathweaver.json's game)")
