@@ -8,6 +8,7 @@
 #include "convert_support.hpp"
 #include "pursuit_support.hpp"  // enum_from
 #include "tread/chassis/chassis.hpp"
+#include "tread/motion/move_to.hpp"
 
 namespace tread::bindings {
 

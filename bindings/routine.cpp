@@ -115,7 +115,33 @@ void bind_records(nb::module_& m) {
 }
 
 void bind_builder_motions(nb::class_<Routine>& r) {
-  r.def("turn_to_heading",
+  r.def("move_to_point",
+        [](Routine& self, double x, double y, bool forwards, double max_speed, double min_speed,
+           double early_exit_range, double settle_error, double settle_heading_error, double settle_time,
+           double stop_speed, double stop_time, std::optional<double> timeout) -> Routine& {
+          return self.move_to_point(x, y, move_options(forwards, std::nullopt, max_speed, min_speed, early_exit_range,
+                                                       settle_error, settle_heading_error, settle_time, stop_speed,
+                                                       stop_time, timeout));
+        },
+        "x"_a, "y"_a, nb::kw_only(), TREAD_MOVE_ARGS, kSelf,
+        "A move_to_point step (m), planned when it starts; options as Chassis.move_to_point.")
+      .def("move_to_pose",
+           [](Routine& self, double x, double y, double heading, bool forwards, std::optional<double> lead,
+              double max_speed, double min_speed, double early_exit_range, double settle_error,
+              double settle_heading_error, double settle_time, double stop_speed, double stop_time,
+              std::optional<double> timeout) -> Routine& {
+             return self.move_to_pose(x, y, heading,
+                                      move_options(forwards, lead, max_speed, min_speed, early_exit_range, settle_error,
+                                                   settle_heading_error, settle_time, stop_speed, stop_time, timeout));
+           },
+           "x"_a, "y"_a, "heading"_a, nb::kw_only(), "forwards"_a = kMove.forwards, "lead"_a = nb::none(),
+           "max_speed"_a = kMove.max_speed, "min_speed"_a = kMove.min_speed,
+           "early_exit_range"_a = kMove.early_exit_range, "settle_error"_a = kMove.settle_error,
+           "settle_heading_error"_a = kMove.settle_heading_error, "settle_time"_a = kMove.settle_time,
+           "stop_speed"_a = kMove.stop_speed, "stop_time"_a = kMove.stop_time, "timeout"_a = nb::none(), kSelf,
+           "A move_to_pose step (m, m, rad): planned, or LemLib's boomerang with lead; options as\n"
+           "Chassis.move_to_pose.")
+      .def("turn_to_heading",
         [](Routine& self, double heading, nb::handle direction, double max_speed, double min_speed,
            double early_exit_range, bool forwards, double settle_error, double settle_time, double stop_speed,
            double stop_time, std::optional<double> timeout) -> Routine& {

@@ -119,6 +119,19 @@ def test_run_routine_sequences_motions_and_waits_at_the_right_place():
     assert abs(sim.pose.x - 1.0) < 0.02
 
 
+def test_move_to_steps_plan_when_they_start():
+    chassis, sim = make_rig()
+    routine = (tread.Routine().move_to_point(0.8, 0.3).move_to_pose(0.2, 0.6, math.pi)
+               .move_to_pose(0.6, 0.9, 0.0, lead=0.6))
+    record = tread.run_routine(chassis, routine, sim)
+    assert [s.name for s in record.steps] == ["move_to_point", "move_to_pose", "move_to_pose"]
+    assert [s.exit for s in record.steps[:2]] == [tread.MotionExit.settled] * 2
+    assert record.steps[2].exit in (tread.MotionExit.settled, tread.MotionExit.stopped)  # the boomerang
+    assert math.hypot(sim.pose.x - 0.6, sim.pose.y - 0.9) < 0.05
+    with pytest.raises(ValueError, match=r"^move_to_pose.lead"):
+        tread.Routine().move_to_pose(0.0, 0.0, 0.0, lead=2.0)
+
+
 def test_parallel_groups_end_as_their_until_says():
     def run(until, branches):
         chassis, sim = make_rig()

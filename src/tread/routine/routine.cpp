@@ -83,6 +83,17 @@ Routine& Routine::motion_factory(MotionFactory factory, std::string name) {
   return add(std::move(step));
 }
 
+Routine& Routine::move_to_point(double x, double y, const MoveOptions& options) {
+  return motion_factory(copy_factory(prefixed("move_to_point.", [&] { return tread::move_to_point({x, y}, options); })),
+                        "move_to_point");
+}
+
+Routine& Routine::move_to_pose(double x, double y, double heading, const MoveOptions& options) {
+  return motion_factory(
+      copy_factory(prefixed("move_to_pose.", [&] { return tread::move_to_pose({x, y, heading}, options); })),
+      "move_to_pose");
+}
+
 Routine& Routine::turn_to_heading(double heading, const TurnOptions& options) {
   return motion_factory(copy_factory(prefixed("turn_to_heading.", [&] { return tread::turn_to_heading(heading, options); })),
                         "turn_to_heading");

@@ -151,6 +151,8 @@ TEST(RoutineBuilder, RejectsBadStepsByName) {
   EXPECT_EQ(message_of([&] { r.turn_to_heading(0.0, {.settle_time = -1.0}); }),
             "turn_to_heading.settle_time must be finite and in [0, 1e+06], got -1");
   EXPECT_EQ(message_of([&] { r.drive_distance(kNaN); }).rfind("drive_distance.distance", 0), 0u);
+  EXPECT_EQ(message_of([&] { r.move_to_point(0.0, 1.0, {.lead = 0.5}); }).rfind("move_to_point.", 0), 0u);
+  EXPECT_EQ(message_of([&] { r.move_to_pose(0.0, 1.0, 0.0, {.lead = 2.0}); }).rfind("move_to_pose.lead", 0), 0u);
   EXPECT_EQ(message_of([&] { r.parallel({}); }), "parallel.branches must not be empty");
   EXPECT_EQ(message_of([&] {
               r.parallel({Routine().drive_distance(0.5), Routine().wait(0.1), Routine().wait(0.1).turn_to_heading(1.0)});
@@ -222,6 +224,32 @@ TEST(RoutineRunner, RunsMotionsInOrderEachStartingWhenThePreviousEnds) {
   EXPECT_NEAR(end.y, 0.3, 0.03);
   EXPECT_FALSE(runner.record().cancelled);
   EXPECT_TRUE(runner.record().fault.empty());
+}
+
+TEST(RoutineRunner, RunsMoveToPointAndMoveToPosePlannedWhenTheirStepsStart) {
+  RoutineRig rig;
+  Log log;
+  RoutineRunner runner(Routine()
+                           .move_to_point(0.8, 0.3)
+                           .wait_until({.distance = 0.4})
+                           .command("half")
+                           .move_to_pose(0.2, 0.6, deg_to_rad(180))
+                           .move_to_pose(0.6, 0.9, deg_to_rad(0), {.lead = 0.6}),
+                       log.commands({"half"}));
+  rig.run(runner, 30.0);
+  ASSERT_TRUE(runner.done());
+  const auto& steps = runner.record().steps;
+  EXPECT_EQ(steps[0].name, "move_to_point");
+  EXPECT_EQ(steps[3].name, "move_to_pose");
+  EXPECT_EQ(steps[0].exit, MotionExit::settled);
+  EXPECT_EQ(steps[3].exit, MotionExit::settled);
+  // The boomerang settles on position and heading or stops within the stop band; either way it ends.
+  EXPECT_TRUE(steps[4].exit == MotionExit::settled || steps[4].exit == MotionExit::stopped);
+  EXPECT_GE(event(runner, "half").travel, 0.4);
+  EXPECT_EQ(event(runner, "half").motion, 1u);
+  EXPECT_DOUBLE_EQ(steps[3].started, steps[0].finished);
+  const tread::Pose2 end = rig.ticks.back().truth.pose;
+  EXPECT_LT(std::hypot(end.x - 0.6, end.y - 0.9), 0.05);
 }
 
 TEST(RoutineRunner, GoesOnAtOnceAfterStartingAMotionAndIsDoneOnlyWhenItEnds) {
