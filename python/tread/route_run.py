@@ -83,11 +83,7 @@ def _build(route: Route, steps, plans) -> "_core.Routine":
                 plan = plans[fields.pop("path")]
                 routine.follow(plan.trajectory, path=plan.path, markers=plan.markers, **fields)
             elif step.step in _POSITIONAL:
-                builder = getattr(routine, step.step, None)
-                if builder is None:
-                    raise RouteError(f"{route.source}: {step.where}: this build of tread has no {step.step} "
-                                     "routine step")
-                builder(*_POSITIONAL[step.step](fields), **fields)
+                getattr(routine, step.step)(*_POSITIONAL[step.step](fields), **fields)
             elif step.step == "parallel":
                 branches = [_build(route, branch, plans) for branch in step.branches]
                 routine.parallel(branches, until=fields.get("until", "all"))

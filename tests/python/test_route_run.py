@@ -20,6 +20,13 @@ def test_each_step_is_the_builder_call_of_its_name():
     assert routine.step_count == 17 and routine.holds_motions
 
 
+def test_every_step_of_the_contract_becomes_its_builder_call():
+    route = load_route(DATA / "exported" / "features.json")
+    routine = routine_from_route(route)
+    assert routine.step_names == [step.step for step in route.routine]
+    assert {s.step for s in route.routine} >= {"move_to_point", "move_to_pose", "turn_to_point", "cancel_all"}
+
+
 def test_the_routine_runs_to_its_end_on_the_route_s_robot_with_every_event_once():
     run = simulate_routine(load_route(ROUTINE))
     record = run.record

@@ -359,10 +359,8 @@ inline Routine build_steps(const RouteData& route, std::span<const StepData> ste
         break;
       }
       case StepKind::kCancelAll: routine.cancel_all(); break;
-      case StepKind::kMoveToPoint: routine.motion(move_to_point({s.x, s.y}, move_options(s)), "move_to_point"); break;
-      case StepKind::kMoveToPose:
-        routine.motion(move_to_pose({s.x, s.y, s.heading.value_or(0.0)}, move_options(s)), "move_to_pose");
-        break;
+      case StepKind::kMoveToPoint: routine.move_to_point(s.x, s.y, move_options(s)); break;
+      case StepKind::kMoveToPose: routine.move_to_pose(s.x, s.y, s.heading.value_or(0.0), move_options(s)); break;
     }
   }
   return routine;
