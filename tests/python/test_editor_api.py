@@ -428,7 +428,7 @@ def test_simulate_without_a_path_runs_the_whole_route_in_order(client):
 
 
 def test_simulate_of_a_route_with_a_routine_runs_the_routine_as_tread_sim_does(client):
-    route_run = pytest.importorskip("tread.route_run", reason="tread.route_run comes with branch route-routine")
+    from tread import route_run
     simulate_routine, step_lines = route_run.simulate_routine, route_run.step_lines
 
     document = _document(client)

@@ -854,7 +854,6 @@ def test_a_move_steps_target_is_dragged_on_the_field(page):
 
 
 def test_simulate_runs_the_routine_once_the_route_has_one(skills_page):
-    pytest.importorskip("tread.route_run", reason="tread.route_run comes with branch route-routine")
     page = skills_page
     for kind in ("follow", "turn_to_heading", "command"):
         count = _plan_count(page)

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from .. import route as routes
+from .. import route_run
 
 PLAN_SAMPLES = 240
 """Samples of each plan sent to the page (uniform in time)."""
@@ -231,7 +232,7 @@ def simulate(body: Any) -> dict[str, Any]:
         raise ApiError("path", f"path must be a path name (a string), got {type(name).__name__}")
     route = _parse(document)
     _, to_m, _ = _units(document)
-    if name is None and route.routine is not None and _route_run() is not None:
+    if name is None and route.routine is not None:
         return _simulate_routine(route, to_m)
     try:
         specs = [route.path(name)] if name is not None else list(route.paths)
@@ -255,21 +256,10 @@ def simulate(body: Any) -> dict[str, Any]:
             "run": _run_out(legs, to_m)}
 
 
-def _route_run():
-    """tread.route_run (a route's routine on the simulator, as tread sim runs it), or None in a
-    package that does not have it yet (branch route-routine): then the paths run in order."""
-    try:
-        from .. import route_run
-    except ImportError:
-        return None
-    return route_run
-
-
 def _simulate_routine(route: routes.Route, to_m: float) -> dict[str, Any]:
     """The route's routine run on its robot by tread.route_run.simulate_routine (the RoutineRunner
     on the simulator, as tread sim runs it): the record's figures, one line per step and event,
     and the decimated run; "leg" is the top-level step running at each tick."""
-    route_run = _route_run()
     try:
         run = route_run.simulate_routine(route, SIM_DT, ROUTINE_TIMEOUT)
     except routes.RouteError as error:
