@@ -211,7 +211,11 @@ void bind_config(nb::module_& m) {
       .def_rw("heading_pid", &ChassisConfig::heading_pid, "PidGains, rad/s per rad")
       .def_rw("distance_pid", &ChassisConfig::distance_pid, "PidGains, m/s per m")
       .def_rw("sensor_latency", &ChassisConfig::sensor_latency, "s")
-      .def("validate", &ChassisConfig::validate, "Raise ValueError naming the first invalid field.");
+      .def("validate", &ChassisConfig::validate, "Raise ValueError naming the first invalid field.")
+      .def_prop_ro("plan_wheel_acceleration", &ChassisConfig::plan_wheel_acceleration,
+                   "m/s^2: the wheel acceleration limit of move_to_point/move_to_pose plans, from the\n"
+                   "motor model with 10 % of the battery to spare, at most max_wheel_acceleration\n"
+                   "(docs/routines.md, eq. A1).");
 }
 
 void bind_motions(nb::class_<Chassis>& c) {

@@ -83,3 +83,17 @@ def test_bad_options_raise_value_error_naming_the_field():
         chassis.move_to_point(1.0, 0.0, max_speed=0.5, min_speed=0.6)
     with pytest.raises(TypeError):
         chassis.move_to_point("a", 0.0)
+
+
+def test_plan_wheel_acceleration_comes_from_the_motor_model():
+    robot = tread.DrivetrainParams.vex_v5("blue")
+    ff = tread.model_feedforward(robot)
+    config = tread.ChassisConfig(drive=tread.FollowerConfig(track_width=robot.track_width, feedforward=ff),
+                                 max_wheel_speed=1.4, max_wheel_acceleration=5.0)
+    w = robot.track_width
+    kv = max(ff["kv_linear"], 2 * ff["kv_angular"] / w)
+    ka = max(ff["ka_linear"], 2 * ff["ka_angular"] / w)
+    expected = (0.9 * 12.0 - ff["ks"] - kv * 1.4) / ka          # docs/routines.md eq. A1
+    assert config.plan_wheel_acceleration == pytest.approx(expected, rel=1e-12)
+    config.max_wheel_acceleration = 2.0
+    assert config.plan_wheel_acceleration == 2.0

@@ -55,7 +55,22 @@ struct ChassisConfig {
   void validate() const;
   /** What a motion plans within (the config validated). @throws InvalidArgument naming the field. */
   MotionContext context() const;
+  /**
+   * The wheel acceleration limit of the trajectories the chassis plans (move_to_point,
+   * move_to_pose), m/s², from the drive's motor model (docs/routines.md, eq. A1): the largest A
+   * such that the feedforward's voltage for any pair of wheel speeds within max_wheel_speed and
+   * wheel accelerations within A stays within (1 - kPlanVoltageHeadroom) of the battery,
+   *     A = ((1 - h) V - ks - max_wheel_speed · max(kv_linear, 2 kv_angular / w))
+   *         / max(ka_linear, 2 ka_angular / w),
+   * and never above max_wheel_acceleration. A feedforward without acceleration gains (ka 0), or
+   * a max_wheel_speed the motors cannot hold with that headroom, gives max_wheel_acceleration.
+   * @throws InvalidArgument naming the field.
+   */
+  double plan_wheel_acceleration() const;
 };
+
+/** The fraction of the battery voltage a chassis plan leaves to the feedback loops (eq. A1). */
+inline constexpr double kPlanVoltageHeadroom = 0.1;
 
 /** Everything one Chassis tick read, estimated and commanded. */
 struct ChassisRecord {

@@ -47,6 +47,12 @@ struct MotionContext {
   double max_wheel_speed = 1.0;          ///< m/s, the profiles' wheel speed limit
   double max_wheel_acceleration = 4.0;   ///< m/s²
   double max_wheel_jerk = 40.0;          ///< m/s³
+  /**
+   * m/s², the wheel acceleration limit of the trajectories a motion plans (move_to_point,
+   * move_to_pose): ChassisConfig::plan_wheel_acceleration(), what the motors can give at the top
+   * wheel speed with voltage to spare, so a curvature jump never asks for a step in wheel speed.
+   */
+  double plan_wheel_acceleration = 4.0;
   PidGains heading_pid = {.kp = 12.0};    ///< rad/s of turn per rad of heading error
   PidGains distance_pid = {.kp = 6.0};   ///< m/s per m of distance error
   /**

@@ -1,5 +1,6 @@
 #include "tread/chassis/chassis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -59,11 +60,27 @@ MotionContext ChassisConfig::context() const {
           .max_wheel_speed = max_wheel_speed,
           .max_wheel_acceleration = max_wheel_acceleration,
           .max_wheel_jerk = max_wheel_jerk,
+          .plan_wheel_acceleration = plan_wheel_acceleration(),
           .heading_pid = heading_pid,
           .distance_pid = distance_pid,
           .sensor_latency = sensor_latency,
           .wheel_speed_cap = normalized.pursuit.max_wheel_speed,
           .pursuit = normalized.pursuit};
+}
+
+double ChassisConfig::plan_wheel_acceleration() const {
+  const FollowerConfig normalized = normalized_drive(drive);
+  validate();
+  // docs/routines.md eq. A1: a wheel's feedforward is
+  //   V_left = L (kv_lin/2 + kv_ang/w) + R (kv_lin/2 - kv_ang/w) (+ the same in accelerations),
+  // whose largest magnitude over |L|, |R| <= v is v max(kv_lin, 2 kv_ang / w).
+  const DifferentialFeedforwardConfig& ff = normalized.feedforward;
+  const double w = ff.track_width;
+  const double kv = std::max(ff.kv_linear, 2.0 * ff.kv_angular / w);
+  const double ka = std::max(ff.ka_linear, 2.0 * ff.ka_angular / w);
+  const double spare = (1.0 - kPlanVoltageHeadroom) * normalized.battery_voltage - ff.ks - kv * max_wheel_speed;
+  if (ka <= 0.0 || spare <= 0.0) return max_wheel_acceleration;
+  return std::min(max_wheel_acceleration, spare / ka);
 }
 
 Chassis::Chassis(const ChassisConfig& config, const Pose2& initial_pose, const ChassisReadings& initial_readings)

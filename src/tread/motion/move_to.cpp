@@ -65,8 +65,9 @@ bool MoveToMotion::start_planned(const MotionState& state) {
   limits.max_acceleration = context_.max_wheel_acceleration;
   limits.track_width = context_.track_width;
   limits.max_wheel_speed = context_.max_wheel_speed;
-  // A Bezier-like curvature change would step the wheel speeds: bound their acceleration too.
-  limits.max_wheel_acceleration = context_.max_wheel_acceleration;
+  // Without a wheel acceleration limit the wheel-speed targets step at a curvature jump; the
+  // chassis's comes from the motor model (ChassisConfig::plan_wheel_acceleration, eq. A1).
+  limits.max_wheel_acceleration = context_.plan_wheel_acceleration;
   limits.end_velocity = std::min(options_.min_speed, limits.max_velocity);
   const PlanToPoseOptions plan_options{.direction = options_.forwards ? PlanDirection::forward : PlanDirection::backward};
   plan_ = with_heading_ ? plan_to_pose(state.pose, state.velocity, target_, limits, plan_options)

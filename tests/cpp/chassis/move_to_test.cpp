@@ -37,6 +37,7 @@ struct MoveResult {
   MotionExit exit = MotionExit::none;
   double position_error = 0.0;  // m, true distance to the target 0.5 s after the exit
   double heading_error = 0.0;   // deg, true |heading error| then
+  double estimate_error = 0.0;  // m, the chassis's own estimate's distance to the target then
   double exit_time = 0.0;       // s from the start
   double planned = 0.0;         // s, the plan's duration
 };
@@ -55,6 +56,8 @@ MoveResult run_move(ChassisRig& rig, const Pose2& target, Begin begin) {
   const Pose2 end = rig.ticks.back().truth.pose;
   r.position_error = std::hypot(end.x - target.x, end.y - target.y);
   r.heading_error = std::abs(rad_to_deg(tread::angle_difference(end.heading, target.heading)));
+  const Pose2 estimate = rig.chassis.pose();
+  r.estimate_error = std::hypot(estimate.x - target.x, estimate.y - target.y);
   return r;
 }
 
@@ -64,18 +67,20 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void print_figures(const char* what, const std::vector<double>& position, const std::vector<double>& heading) {
-  std::printf("[ figures  ] %s over %d seeds: position error worst %.2f mm, median %.2f mm; heading error "
-              "worst %.3f deg, median %.3f deg\n",
+void print_figures(const char* what, const std::vector<double>& position, const std::vector<double>& heading,
+                   const std::vector<double>& estimate) {
+  std::printf("[ figures  ] %s over %d seeds: true position error worst %.2f mm, median %.2f mm; heading error "
+              "worst %.3f deg, median %.3f deg; the estimate's own position error worst %.2f mm\n",
               what, static_cast<int>(position.size()), 1e3 * *std::max_element(position.begin(), position.end()),
-              1e3 * median(position), *std::max_element(heading.begin(), heading.end()), median(heading));
+              1e3 * median(position), *std::max_element(heading.begin(), heading.end()), median(heading),
+              1e3 * *std::max_element(estimate.begin(), estimate.end()));
 }
 
 }  // namespace
 
 TEST(ChassisMoveToPose, FromRestEndsWithinOneCentimetreAndOneDegree) {
   const Pose2 target{1.2, 0.6, deg_to_rad(90)};
-  std::vector<double> position, heading;
+  std::vector<double> position, heading, estimate;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE(seed);
     ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(seed));
@@ -85,8 +90,9 @@ TEST(ChassisMoveToPose, FromRestEndsWithinOneCentimetreAndOneDegree) {
     EXPECT_LT(r.heading_error, 1.0);
     position.push_back(r.position_error);
     heading.push_back(r.heading_error);
+    estimate.push_back(r.estimate_error);
   }
-  print_figures("move_to_pose(1.2, 0.6, 90 deg) from rest", position, heading);
+  print_figures("move_to_pose(1.2, 0.6, 90 deg) from rest", position, heading, estimate);
 }
 
 TEST(ChassisMoveToPose, ReachesTargetsBehindBesideAndOnTopOfTheRobot) {
@@ -197,4 +203,67 @@ TEST(MoveToMotion, TicksAllocateNothingAcrossItsSteps) {
   ASSERT_NE(move, nullptr);
   EXPECT_GE(move->plan().steps.size(), 2u);
   EXPECT_GE(move->current_step(), 1u);
+}
+
+// The default wheel acceleration bound of the chassis's plans (eq. A1), checked against the
+// feedforward itself: at every corner of the box |wheel speed| <= max_wheel_speed,
+// |wheel acceleration| <= A the side voltages stay within 90 % of the battery, and one corner
+// reaches it (A is the largest such bound).
+TEST(ChassisConfig, PlanWheelAccelerationKeepsTheFeedforwardWithinTheHeadroom) {
+  const tread::ChassisConfig config = tread::testing::v5_chassis_config();
+  const double a = config.plan_wheel_acceleration();
+  EXPECT_GT(a, 1.0);
+  EXPECT_LT(a, config.max_wheel_acceleration);
+  tread::DifferentialFeedforwardConfig f = config.drive.feedforward;
+  f.track_width = config.drive.track_width;
+  const tread::DifferentialFeedforward ff(f);
+  const double v = config.max_wheel_speed;
+  const double budget = (1.0 - tread::kPlanVoltageHeadroom) * config.drive.battery_voltage;
+  double largest = 0.0;
+  for (const double left : {-v, v}) {
+    for (const double right : {-v, v}) {
+      for (const double left_a : {-a, a}) {
+        for (const double right_a : {-a, a}) {
+          const tread::WheelVoltages volts = ff.calculate_wheels(left, right, left_a, right_a);
+          largest = std::max({largest, std::abs(volts.left), std::abs(volts.right)});
+        }
+      }
+    }
+  }
+  EXPECT_LE(largest, budget + 1e-9);
+  EXPECT_NEAR(largest, budget, 1e-9);
+  // Without acceleration gains, or with a top speed the motors cannot hold, the config's bound.
+  tread::ChassisConfig no_ka = config;
+  no_ka.drive.feedforward.ka_linear = no_ka.drive.feedforward.ka_angular = 0.0;
+  EXPECT_EQ(no_ka.plan_wheel_acceleration(), config.max_wheel_acceleration);
+  tread::ChassisConfig too_fast = config;
+  too_fast.max_wheel_speed = 2.5;
+  EXPECT_EQ(too_fast.plan_wheel_acceleration(), config.max_wheel_acceleration);
+}
+
+// Every plan a move makes keeps its wheel accelerations within that bound (sampled every 1 ms,
+// the trajectory's own wheel accelerations against a finite difference of its wheel speeds).
+TEST(MoveToMotion, PlansBoundTheWheelAccelerationByTheMotorModel) {
+  ChassisRig rig;
+  const double bound = rig.chassis.context().plan_wheel_acceleration;
+  EXPECT_DOUBLE_EQ(bound, rig.chassis.config().plan_wheel_acceleration());
+  rig.chassis.move_to_pose(1.0, 0.8, deg_to_rad(150));
+  const auto* move = dynamic_cast<const tread::MoveToMotion*>(rig.chassis.motion());
+  ASSERT_NE(move, nullptr);
+  int drives = 0;
+  for (const tread::PlanStep& step : move->plan().steps) {
+    if (!step.trajectory) continue;
+    ++drives;
+    const tread::Trajectory& t = *step.trajectory;
+    double worst = 0.0;
+    tread::TrajectoryState last = t.sample(0.0);
+    for (double time = 1e-3; time <= t.duration(); time += 1e-3) {
+      const tread::TrajectoryState now = t.sample(time);
+      worst = std::max({worst, std::abs(now.left_velocity - last.left_velocity) / 1e-3,
+                        std::abs(now.right_velocity - last.right_velocity) / 1e-3});
+      last = now;
+    }
+    EXPECT_LE(worst, bound * 1.01);
+  }
+  EXPECT_GE(drives, 1);
 }
