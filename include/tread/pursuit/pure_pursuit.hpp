@@ -54,7 +54,13 @@ enum class PursuitTiming {
   /**
    * The trajectory's speed at the elapsed time + time_lead, plus along_track_gain times the
    * along-track error (how far the robot is behind the planned arc length): the robot keeps to
-   * the schedule and finishes on time. The default.
+   * the schedule and finishes on time. The catch-up never exceeds the plan's limits (eq. 6b): the
+   * command stays within the plan's peak speed, its peak wheel speed on this curvature and its
+   * speed at the robot's place, and its rise over the plan's speed is limited to the plan's
+   * largest (wheel) acceleration; a robot held back (more than settle_distance behind) speeds up
+   * from its measured speed at that rate. A robot more than 0.25 s behind its schedule (held or
+   * pushed back) re-times it: the schedule, and its timeout, move back (by at most the plan's
+   * duration in all) instead of being raced. The default.
    */
   temporal,
 };
@@ -180,7 +186,10 @@ struct PurePursuitConfig {
   /** Settling: a robot slower than this (m/s, finite, >= 0) for stop_time (s, finite, >= 0) is done. */
   double stop_speed = 0.005;
   double stop_time = 0.5;  ///< s, see stop_speed
-  /** Time allowed after the trajectory's duration before ExitReason::timeout, s, finite and > 0. */
+  /**
+   * Time allowed after the trajectory's duration before ExitReason::timeout, s, finite and > 0;
+   * with temporal timing, after the re-timed end (eq. 6b: at most the duration later).
+   */
   double settle_timeout = 2.0;
 
   /**
@@ -302,6 +311,16 @@ class PurePursuit {
 
  private:
   void finish(ExitReason reason) noexcept;
+  /** What the temporal timing's catch-up is computed from (eq. 6, 6b). */
+  struct CatchUpInput {
+    double planned_speed = 0.0;      // m/s, the schedule's speed (virtual frame)
+    double along_track_error = 0.0;  // m, positive behind schedule
+    double curvature = 0.0;          // 1/m, the path's at the robot (0 off the path)
+    double place_speed = 0.0;        // m/s, the plan's speed where the robot is
+  };
+  /** The temporal timing's speed, its catch-up within the plan's limits (eq. 6, 6b). */
+  double catch_up_speed(const CatchUpInput& in, double& planned_acceleration, std::optional<double> measured_speed,
+                        double dt) const noexcept;
   void settle(const Pose2& virtual_pose, double dt, double speed_for_exit) noexcept;
 
   Path path_;
@@ -318,7 +337,12 @@ class PurePursuit {
   double sign_ = 1.0;     // -1 when reversed
   double start_speed_ = 0.0;
   double end_speed_ = 0.0;
+  double plan_peak_speed_ = 0.0;          // the plan's largest |v|, m/s
+  double plan_peak_wheel_speed_ = 0.0;    // its largest |wheel speed|, m/s
+  double plan_acceleration_ = 0.0;        // its largest |tangential acceleration|, m/s²
+  double plan_wheel_acceleration_ = 0.0;  // its largest |wheel acceleration|, m/s²
   double time_ = 0.0;
+  double delay_ = 0.0;  // s the temporal schedule was moved back by re-timing (eq. 6b)
   // Where the last lookups of each per-tick query landed, so the next starts there (O(1) per tick
   // instead of a binary search over the whole plan).
   std::size_t clock_hint_ = 0;

@@ -1,6 +1,7 @@
 #include "tread/pursuit/pure_pursuit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -33,6 +34,22 @@ double approach(double x, double gain, double accel, double max, double deadband
   if (m <= deadband) return 0.0;
   const double mag = std::min({gain * m, std::sqrt(2.0 * accel * m), max});
   return x < 0.0 ? -mag : mag;
+}
+
+// The plan's peaks (speed, wheel speed, tangential and wheel acceleration) on a fine grid of its
+// states: the limits a catch-up keeps to (eq. 6b). Construction time only.
+std::array<double, 4> plan_peaks(const Trajectory& trajectory) {
+  constexpr int kSamples = 4096;
+  std::array<double, 4> peak{};
+  std::size_t hint = 0;
+  for (int k = 0; k <= kSamples; ++k) {
+    const TrajectoryState st = trajectory.sample(trajectory.duration() * k / kSamples, hint);
+    peak[0] = std::max(peak[0], std::abs(st.velocity));
+    peak[1] = std::max({peak[1], std::abs(st.left_velocity), std::abs(st.right_velocity)});
+    peak[2] = std::max(peak[2], std::abs(st.acceleration));
+    peak[3] = std::max({peak[3], std::abs(st.left_acceleration), std::abs(st.right_acceleration)});
+  }
+  return peak;
 }
 
 }  // namespace
@@ -113,6 +130,13 @@ PurePursuit::PurePursuit(Path path, Trajectory trajectory, const PurePursuitConf
   end_tangent_ = {std::cos(last.heading), std::sin(last.heading)};
   start_speed_ = std::abs(start.velocity);
   end_speed_ = std::abs(end.velocity);
+  const std::array<double, 4> peak = plan_peaks(trajectory_);
+  plan_peak_speed_ = peak[0];
+  plan_peak_wheel_speed_ = peak[1];
+  // A plan that never accelerates (a constant-speed leg) gives no rate to catch up with: the
+  // settle law's deceleration stands in.
+  plan_acceleration_ = peak[2] > 0.0 ? peak[2] : config_.settle_deceleration;
+  plan_wheel_acceleration_ = peak[3] > 0.0 ? peak[3] : plan_acceleration_;
   reset();
 }
 
@@ -123,6 +147,7 @@ void PurePursuit::reset() noexcept {
   heading_exit_.reset();
   stop_exit_.reset();
   time_ = 0.0;
+  delay_ = 0.0;
   clock_hint_ = reference_hint_ = position_hint_ = distance_hint_ = ahead_hint_ = 0;
   started_ = false;
   last_speed_ = start_speed_;
@@ -147,6 +172,40 @@ void PurePursuit::stop(PursuitFault fault) noexcept {
   finish(ExitReason::fault);
   output_.state = PursuitState::fault;
   output_.fault = fault;
+}
+
+double PurePursuit::catch_up_speed(const CatchUpInput& in, double& planned_acceleration,
+                                   std::optional<double> measured_speed, double dt) const noexcept {
+  const double planned_speed = in.planned_speed;
+  const double along_track_error = in.along_track_error;
+  // Catch up (or wait) at a speed from which the robot can still stop on schedule (eq. 6) ...
+  const double catch_up = approach(along_track_error, config_.along_track_gain, config_.settle_deceleration,
+                                   kInfinity, 0.0);
+  // ... within the plan's limits (eq. 6b): its peak speed, its peak wheel speed on this curvature,
+  // and its speed at the robot's place (a plan braking for a bend or the goal ahead is faster
+  // there than on its schedule, and no faster is safe),
+  const double wheel_factor = 1.0 + std::abs(in.curvature) * config_.track_width / 2.0;
+  const double cap = std::min({plan_peak_speed_, plan_peak_wheel_speed_ / wheel_factor, in.place_speed});
+  double speed = std::max(0.0, planned_speed + catch_up);
+  if (catch_up > 0.0) speed = std::min(speed, std::max(planned_speed, cap));
+  // ... rising no faster than its acceleration: from the last command, or, for a robot held back
+  // (more than settle_distance behind), from its measured speed: the rest of the plan is re-timed
+  // from the measured state, so a robot let go after a hold speeds up at the plan's rate.
+  // On schedule (within settle_distance) only the surplus over the plan's own speed is limited:
+  // the plan's speed is within its limits already.
+  const double rate = std::min(plan_acceleration_, plan_wheel_acceleration_ / wheel_factor);
+  double base = std::abs(last_speed_);
+  double floor = planned_speed;
+  if (along_track_error > config_.settle_distance && measured_speed && std::isfinite(*measured_speed)) {
+    base = std::min(base, std::abs(*measured_speed));
+    floor = 0.0;
+  }
+  const double ramp = std::max(base + rate * dt, floor);
+  if (catch_up > 0.0 && speed > ramp) {
+    speed = ramp;
+    if (ramp > floor) planned_acceleration = rate;  // virtual frame: speeding up along the travel
+  }
+  return speed;
 }
 
 PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
@@ -182,7 +241,17 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   out.cross_track_error = found.closest.cross_track_error;
   out.heading_error = angle_difference(closest.heading, robot.heading);
   out.distance_to_goal = distance(goal_.translation(), position);
-  out.along_track_error = trajectory_.sample(time_, clock_hint_).s - closest.s;
+  // Re-timing (eq. 6b): a robot more than kMaxLag behind its schedule (held, pushed back) moves
+  // the schedule instead of racing it: the rest of the plan runs from where the robot is, up to
+  // the plan's duration of delay in all (a robot stuck for longer still times out).
+  const double position_time = trajectory_.time_at_distance(closest.s, distance_hint_);
+  if (config_.timing == PursuitTiming::temporal) {
+    constexpr double kMaxLag = 0.25;  // s
+    const double lag = time_ - delay_ - position_time;
+    if (lag > kMaxLag) delay_ = std::min(delay_ + (lag - kMaxLag), trajectory_.duration());
+  }
+  const double schedule_time = time_ - delay_;
+  out.along_track_error = trajectory_.sample(schedule_time, clock_hint_).s - closest.s;
   const double along_to_goal = (goal_.translation() - position).dot(end_tangent_);
   // Past the goal along the final tangent, with the closest point on the last stretch of path (a
   // path whose end passes near its start must not end at the start).
@@ -195,7 +264,7 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
     stop(PursuitFault::off_path);
     return output_;
   }
-  if (time_ > duration + config_.settle_timeout) {
+  if (schedule_time > duration + config_.settle_timeout) {
     output_ = out;
     finish(ExitReason::timeout);
     return output_;
@@ -204,9 +273,8 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
   // The planned speed (eq. 5 spatial, eq. 6 temporal), in the direction of travel.
   // The command holds until the next tick: its middle is dt/2 ahead (eq. 5).
   const double lead = config_.time_lead + 0.5 * dt;
-  const double position_time = trajectory_.time_at_distance(closest.s, distance_hint_);
   const double reference_time =
-      config_.timing == PursuitTiming::spatial ? position_time + lead : time_ + lead;
+      config_.timing == PursuitTiming::spatial ? position_time + lead : schedule_time + lead;
   const TrajectoryState reference = trajectory_.sample(reference_time, reference_hint_);
   double planned_speed = std::abs(reference.velocity);
   double planned_acceleration = sign_ * reference.acceleration;
@@ -221,10 +289,17 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
     if (planned_here > 1e-3) planned_acceleration *= std::clamp(robot_speed / planned_here, 0.0, 2.0);
   }
   if (config_.timing == PursuitTiming::temporal) {
-    // Catch up (or wait) at a speed from which the robot can still stop on schedule (eq. 6).
-    const double catch_up = approach(out.along_track_error, config_.along_track_gain,
-                                     config_.settle_deceleration, kInfinity, 0.0);
-    planned_speed = std::max(0.0, planned_speed + catch_up);
+    // Off the path (beyond recovery_distance) the robot drives back by pursuit alone, not along
+    // the path there: the caps of the catch-up that belong to the robot's place on the path (its
+    // curvature, its planned speed) hold only on the path.
+    const bool on_path = std::abs(out.cross_track_error) <= config_.recovery_distance;
+    const double place_speed =
+        on_path ? std::abs(trajectory_.sample(position_time + lead, position_hint_).velocity) : kInfinity;
+    planned_speed = catch_up_speed({.planned_speed = planned_speed,
+                                    .along_track_error = out.along_track_error,
+                                    .curvature = on_path ? closest.curvature : 0.0,
+                                    .place_speed = place_speed},
+                                   planned_acceleration, measured_speed, dt);
   }
   out.reference_time = std::min(reference_time, duration);
   out.reference_velocity = reference.velocity;
@@ -240,7 +315,7 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
                               config_.max_settle_speed, 0.0) >= planned_speed;
     const bool over = (config_.timing == PursuitTiming::spatial
                            ? position_time >= duration - lead || settle_faster
-                           : time_ >= duration && near_goal) ||
+                           : schedule_time >= duration && near_goal) ||
                       passed_goal;
     if (over && end_speed_ > 1e-9 && passed_goal) {
       output_ = out;
@@ -307,6 +382,9 @@ PursuitOutput PurePursuit::update(const Pose2& pose, double dt,
     } else {
       v = approach(along_to_goal, config_.settle_gain, config_.settle_deceleration,
                    config_.max_settle_speed, 0.25 * config_.position_tolerance);
+      // The settle law never speeds up faster than the plan did (a robot that arrives late and
+      // slow is not kicked toward the goal).
+      if (v > 0.0) v = std::min(v, std::max(last_speed_, 0.0) + plan_acceleration_ * dt);
       if (!config_.settle_heading && position_ok) {
         output_ = out;
         finish(ExitReason::error_within_tolerance);

@@ -60,12 +60,9 @@ HoldRun run_with_hold(const Trajectory& plan, const Path& path) {
 
 }  // namespace
 
-// The reproducer of the open item (issue 12 part 2, catch-up re-timing): on the current temporal
-// timing it fails with a peak of 3.16 m/s commanded, 3.20 m/s at a wheel and a 316 m/s² step.
-// Disabled until the timing re-times from the measured state: a first fix (catch-up capped by
-// the plan's speed where the robot is, ramped at the plan's acceleration) broke the shove and
-// reversed-path tests (timeouts), so it was not kept.
-TEST(CatchUp, DISABLED_AHeldRobotIsNeverToldToExceedThePlansLimits) {
+// The reproducer of issue 12 part 2 (catch-up re-timing): before eq. 6b (docs/pursuit.md) it
+// failed with a peak of 3.16 m/s commanded, 3.20 m/s at a wheel and a 316 m/s² step.
+TEST(CatchUp, AHeldRobotIsNeverToldToExceedThePlansLimits) {
   const Path path = Path::quintic({{0, 0, 0}, {6, 0.5, 0}});
   const Trajectory plan = Trajectory::generate(
       path, {.max_velocity = 1.2, .max_acceleration = 2.0, .track_width = kTrack, .max_wheel_speed = 1.25});

@@ -371,7 +371,11 @@ TEST(PurePursuit, DrivesAReversedPathBackwards) {
   EXPECT_LT(tread::distance(r.final_pose.translation(), pursuit.goal().translation()), 0.006);
 }
 
-TEST(PurePursuit, TemporalTimingCatchesUpAndSpatialTimingDoesNot) {
+// Issue 12 (catch-up re-timing): this test used to expect the held robot to be 1 m behind its
+// schedule and told to go faster than the plan's 2 m/s at t = 1 s, its top speed: exactly the
+// defect (a hold on a 1.2 m/s plan measured 3.16 m/s commanded). Now the schedule is re-timed to
+// at most 0.25 s behind the robot, and the temporal catch-up stays within the plan's speed.
+TEST(PurePursuit, TemporalTimingReTimesAHeldRobotWithinThePlansSpeedAndSpatialTimingWaits) {
   const Path path = tread::pursuit_test::straight(10.0, 2001);
   const Trajectory plan = Trajectory::generate(path, {.max_velocity = 2.0, .max_acceleration = 2.0});
   PurePursuitConfig temporal = config();
@@ -381,12 +385,15 @@ TEST(PurePursuit, TemporalTimingCatchesUpAndSpatialTimingDoesNot) {
   PurePursuit b(path, plan, spatial);
   // A robot held at the start for 1 s.
   PursuitOutput out_a, out_b;
+  double fastest = 0.0;
   for (int k = 0; k <= 100; ++k) {
     out_a = a.update({0.0, 0.0, 0.0}, kDt);
     out_b = b.update({0.0, 0.0, 0.0}, kDt);
+    fastest = std::max(fastest, out_a.v);
   }
-  EXPECT_NEAR(out_a.along_track_error, plan.sample(1.0).s, 1e-9);  // 1 m behind schedule
-  EXPECT_GT(out_a.v, plan.sample(1.0).velocity);                    // and hurrying
+  EXPECT_NEAR(out_a.along_track_error, plan.sample(0.25).s, 1e-9);  // re-timed: 0.25 s of plan behind
+  EXPECT_GT(out_a.v, out_b.v);                                      // still hurrying ...
+  EXPECT_LE(fastest, 2.0);                                          // ... within the plan's speed
   EXPECT_LT(out_b.v, 0.05);  // spatial: still the plan's speed at the start
   EXPECT_NEAR(out_b.reference_time, kDt / 2, 1e-12);
 }
@@ -488,6 +495,11 @@ TEST(PurePursuit, NeverCommandsNonFiniteValues) {
   }
 }
 
+// Issue 12 (catch-up re-timing): a robot held back re-times the rest of its plan, so the timeout
+// counts from the re-timed end, and the re-timing moves it back by at most the plan's duration.
+// This test used to expect the timeout settle_timeout after the original plan's end; with that
+// clock a robot shoved back times out before its re-timed plan ends (measured: six shove tests of
+// recovery_test.cpp, PursuitRecovery.* and FollowerRecovery.*, time out).
 TEST(PurePursuit, TimesOutWhenTheRobotNeverArrives) {
   const Path path = tread::pursuit_test::straight(2.0, 401);
   const Trajectory plan = Trajectory::generate(path, kLimits);
@@ -501,7 +513,7 @@ TEST(PurePursuit, TimesOutWhenTheRobotNeverArrives) {
     ++ticks;
   }
   EXPECT_EQ(out.exit_reason, ExitReason::timeout);
-  EXPECT_NEAR(out.time, plan.duration() + 0.5, 0.02);
+  EXPECT_NEAR(out.time, 2.0 * plan.duration() + 0.5, 0.02);
 }
 
 TEST(PurePursuit, ARobotStoppedBesideTheGoalFinishesAsStopped) {
