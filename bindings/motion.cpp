@@ -266,9 +266,19 @@ void bind_motions(nb::class_<Chassis>& c) {
            "Speeds m/s, errors m; min_speed > 0 chains into the next motion.")
       .def("follow",
            [](Chassis& self, nb::handle plan, std::optional<Path> path, std::optional<double> timeout,
-              double early_exit_range) {
+              double early_exit_range, std::optional<Constraints> constraints, double start_tolerance,
+              double max_approach_distance) {
              const FollowOptions options{timeout, early_exit_range};
-             if (nb::isinstance<Trajectory>(plan)) {
+             if (nb::isinstance<Path>(plan)) {
+               if (!constraints) {
+                 throw_type("plan", "a tread.Trajectory, tread.ReferenceTracker or tread.PursuitTracker, or a "
+                            "tread.Path with constraints=", plan);
+               }
+               FollowPathOptions planned{.timeout = timeout, .early_exit_range = early_exit_range,
+                                         .start_tolerance = start_tolerance};
+               planned.approach.max_approach_distance = max_approach_distance;
+               self.follow(nb::cast<const Path&>(plan), *constraints, planned);
+             } else if (nb::isinstance<Trajectory>(plan)) {
                const Trajectory& trajectory = nb::cast<const Trajectory&>(plan);
                if (path) self.follow(*path, trajectory, options);
                else self.follow(trajectory, options);
@@ -277,12 +287,18 @@ void bind_motions(nb::class_<Chassis>& c) {
              } else if (nb::isinstance<PursuitTracker>(plan)) {
                self.follow(FollowMotion::Tracker(nb::cast<const PursuitTracker&>(plan)), options);
              } else {
-               throw_type("plan", "a tread.Trajectory, tread.ReferenceTracker or tread.PursuitTracker", plan);
+               throw_type("plan", "a tread.Path, tread.Trajectory, tread.ReferenceTracker or tread.PursuitTracker",
+                          plan);
              }
            },
            "plan"_a, "path"_a = nb::none(), "timeout"_a = nb::none(), "early_exit_range"_a = 0.0,
+           nb::kw_only(), "constraints"_a = nb::none(), "start_tolerance"_a = FollowPathOptions{}.start_tolerance,
+           "max_approach_distance"_a = ApproachOptions{}.max_approach_distance,
            "Follow a Trajectory (along path, default path_from_trajectory) with adaptive pure pursuit\n"
            "(config.drive.pursuit), or run a ReferenceTracker (LTV or Ramsete) or PursuitTracker as built.\n"
+           "A Path with constraints= is planned when it starts, from the measured pose and speed: a robot\n"
+           "farther than start_tolerance (m) from its start drives onto it first (plan_approach), up to\n"
+           "max_approach_distance (m) away (beyond: MotionExit.fault at start).\n"
            "timeout s (None: the plan's duration + 1 s); early_exit_range m: end 'chained' this close to\n"
            "the end, for the next motion to take the speed over.")
       .def("move_to_point",

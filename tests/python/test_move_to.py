@@ -97,3 +97,32 @@ def test_plan_wheel_acceleration_comes_from_the_motor_model():
     assert config.plan_wheel_acceleration == pytest.approx(expected, rel=1e-12)
     config.max_wheel_acceleration = 2.0
     assert config.plan_wheel_acceleration == 2.0
+
+
+def test_follow_a_path_from_off_it_drives_onto_it_first():
+    robot = tread.DrivetrainParams.vex_v5("blue")
+    start = tread.Pose2(0.2, -1.2, 0.3)
+    sim = tread.DrivetrainSim(robot, tread.SensorParams(), start)
+    config = tread.ChassisConfig(
+        drive=tread.FollowerConfig(track_width=robot.track_width, feedforward=tread.model_feedforward(robot),
+                                   wheel_pid=tread.PidGains(kp=2.0)),
+        max_wheel_speed=1.4, max_wheel_acceleration=5.0, max_wheel_jerk=60.0)
+    chassis = tread.Chassis(config, initial_pose=start)
+    path = tread.Path.quintic([(0.0, 0.0, 0.0), (3.0, 0.5, 0.0)])
+    limits = tread.Constraints(max_velocity=1.2, max_acceleration=2.5, track_width=robot.track_width,
+                               max_wheel_speed=1.4)
+    chassis.follow(tread.Trajectory.generate(path, limits), path=path)     # planned beforehand: faults
+    sensors = sim.step(0.0, 0.0, 0.0).sensors
+    chassis.tick_from_sensors(sensors, DT)
+    assert chassis.last_exit == tread.MotionExit.fault
+    chassis.follow(path, constraints=limits)                               # planned at start: approaches
+    while chassis.is_in_motion:
+        tick = chassis.tick_from_sensors(sensors, DT)
+        sensors = sim.step(tick.left_voltage, tick.right_voltage, DT).sensors
+    assert chassis.last_exit == tread.MotionExit.settled
+    assert math.hypot(sim.pose.x - 3.0, sim.pose.y - 0.5) < 0.02
+    assert chassis.set_pose((0.0, -1.5, 0.0))
+    chassis.follow(path, constraints=limits, max_approach_distance=1.0)   # 1.5 m off: beyond the bound
+    assert chassis.last_exit == tread.MotionExit.fault
+    with pytest.raises(TypeError, match="a tread.Path with constraints="):
+        chassis.follow(path)

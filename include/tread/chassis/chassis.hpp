@@ -18,6 +18,7 @@
 #include "tread/follow/wheel_drive.hpp"
 #include "tread/motion/drive_distance.hpp"
 #include "tread/motion/follow.hpp"
+#include "tread/motion/follow_path.hpp"
 #include "tread/motion/motion.hpp"
 #include "tread/motion/move_to.hpp"
 #include "tread/motion/turn.hpp"
@@ -175,6 +176,12 @@ class Chassis {
   void follow(Trajectory trajectory, const FollowOptions& options = {});
   /** Follows with a tracker of your choice (a ReferenceTracker with LTV or Ramsete, or a PursuitTracker). */
   void follow(FollowMotion::Tracker tracker, const FollowOptions& options = {});
+  /**
+   * start(tread::follow_path(path, constraints, options)): planned when it starts from the
+   * measured pose and speed; a robot off the path drives onto it first (plan_approach, within
+   * options.approach.max_approach_distance). @throws InvalidArgument naming the field.
+   */
+  void follow(Path path, const Constraints& constraints, const FollowPathOptions& options = {});
 
   /**
    * start(tread::move_to_point({x, y}, options)): planned from the measured pose and speed to the

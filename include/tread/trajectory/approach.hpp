@@ -28,6 +28,9 @@ struct ApproachOptions {
   double join_distance = 0.5;
   /** Tangent scale of the approach curve, in [0.1, 15/7) (PlanToPoseOptions::tangent_scale). */
   double tangent_scale = 1.2;
+
+  /** @throws InvalidArgument naming the first bad field. */
+  void validate() const;
 };
 
 /** The approach and the rest of the path as one route. */

@@ -163,6 +163,10 @@ void Chassis::follow(FollowMotion::Tracker tracker, const FollowOptions& options
   start(tread::follow(std::move(tracker), options));
 }
 
+void Chassis::follow(Path path, const Constraints& constraints, const FollowPathOptions& options) {
+  start(tread::follow_path(std::move(path), constraints, options));
+}
+
 void Chassis::move_to_point(double x, double y, const MoveOptions& options) {
   start(tread::move_to_point({x, y}, options));
 }

@@ -58,14 +58,18 @@ void validate(const Pose2& robot, double velocity, const ApproachOptions& o) {
   require_finite("robot.y", robot.y);
   require_finite("robot.heading", robot.heading);
   require_finite("velocity", velocity);
-  require_in_range("max_approach_distance", o.max_approach_distance, 1e-3, 100.0);
-  require_in_range("join_distance", o.join_distance, 1e-3, 100.0);
-  if (!(o.tangent_scale >= 0.1 && o.tangent_scale < kCuspFreeTangentScale)) {
-    throw_invalid("tangent_scale", "in [0.1, 15/7) (below 15/7 the approach cannot cusp)", o.tangent_scale);
-  }
+  o.validate();
 }
 
 }  // namespace
+
+void ApproachOptions::validate() const {
+  require_in_range("max_approach_distance", max_approach_distance, 1e-3, 100.0);
+  require_in_range("join_distance", join_distance, 1e-3, 100.0);
+  if (!(tangent_scale >= 0.1 && tangent_scale < kCuspFreeTangentScale)) {
+    throw_invalid("tangent_scale", "in [0.1, 15/7) (below 15/7 the approach cannot cusp)", tangent_scale);
+  }
+}
 
 ApproachPlan plan_approach(const Path& path, const Pose2& robot, double velocity, const Constraints& constraints,
                            const ApproachOptions& options) {

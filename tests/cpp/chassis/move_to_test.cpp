@@ -267,3 +267,81 @@ TEST(MoveToMotion, PlansBoundTheWheelAccelerationByTheMotorModel) {
   }
   EXPECT_GE(drives, 1);
 }
+
+// Real starts (issue 12): a robot 1.2 m off its path faults off_path on its first tick when it
+// follows a plan made beforehand; follow(path, constraints) plans at start and drives onto the
+// path first, within the declared bound.
+namespace {
+const tread::Path kRoute = tread::Path::quintic({{0.0, 0.0, 0.0}, {3.0, 0.5, 0.0}});
+const tread::Constraints kRouteLimits{.max_velocity = 1.2, .max_acceleration = 2.5,
+                                      .max_centripetal_acceleration = 2.0, .track_width = 0.3,
+                                      .max_wheel_speed = 1.4};
+const Pose2 kOffRoute{0.2, -1.2, 0.3};
+}  // namespace
+
+TEST(ChassisFollowPath, APlanMadeBeforehandFaultsOffPathOnItsFirstTick) {
+  ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(1), kOffRoute);
+  rig.chassis.follow(kRoute, tread::Trajectory::generate(kRoute, kRouteLimits));
+  rig.tick();
+  EXPECT_FALSE(rig.chassis.is_in_motion());
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::fault);
+}
+
+TEST(ChassisFollowPath, ARobotOffThePathDrivesOntoItFirstAndFinishes) {
+  ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(1), kOffRoute);
+  rig.chassis.follow(kRoute, kRouteLimits);
+  const auto* motion = dynamic_cast<const tread::FollowPathMotion*>(rig.chassis.motion());
+  ASSERT_NE(motion, nullptr);
+  ASSERT_TRUE(rig.chassis.is_in_motion());
+  EXPECT_TRUE(motion->approached());
+  rig.tick();
+  EXPECT_TRUE(rig.chassis.is_in_motion());  // no off_path fault on the first tick
+  rig.run_motion();
+  rig.run_for(0.3);
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::settled);
+  const Pose2 end = rig.ticks.back().truth.pose;
+  EXPECT_LT(std::hypot(end.x - 3.0, end.y - 0.5), 0.03);
+  // The joined plan has a curvature jump at the join; the chassis's wheel acceleration bound
+  // (eq. A1) keeps its wheel-speed targets from stepping there.
+  const auto* pursuit = std::get_if<tread::PursuitTracker>(&motion->follow()->tracker());
+  ASSERT_NE(pursuit, nullptr);
+  const tread::Trajectory& plan = pursuit->pursuit().trajectory();
+  const double bound = rig.chassis.context().plan_wheel_acceleration;
+  double worst = 0.0;
+  tread::TrajectoryState last = plan.sample(0.0);
+  for (double t = 1e-3; t <= plan.duration(); t += 1e-3) {
+    const tread::TrajectoryState now = plan.sample(t);
+    worst = std::max({worst, std::abs(now.left_velocity - last.left_velocity) / 1e-3,
+                      std::abs(now.right_velocity - last.right_velocity) / 1e-3});
+    last = now;
+  }
+  EXPECT_LE(worst, bound * 1.01);
+  std::printf("[ figures  ] follow from 1.2 m off the path: end %.2f mm from the goal, plan %.2f s, largest "
+              "wheel acceleration %.2f m/s^2 (bound %.2f)\n",
+              1e3 * std::hypot(end.x - 3.0, end.y - 0.5), plan.duration(), worst, bound);
+}
+
+TEST(ChassisFollowPath, OnThePathItFollowsThePathAsItIs) {
+  ChassisRig rig;
+  rig.chassis.follow(kRoute, kRouteLimits);
+  const auto* motion = dynamic_cast<const tread::FollowPathMotion*>(rig.chassis.motion());
+  ASSERT_NE(motion, nullptr);
+  EXPECT_FALSE(motion->approached());
+  rig.run_motion();
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::settled);
+}
+
+TEST(ChassisFollowPath, BeyondTheDeclaredBoundItFaultsAtStart) {
+  const Pose2 lost{0.0, -3.5, 0.0};
+  ChassisRig rig(tread::testing::v5_chassis_config(), tread::testing::v5_sensors(1), lost);
+  rig.chassis.follow(kRoute, kRouteLimits);
+  EXPECT_FALSE(rig.chassis.is_in_motion());
+  EXPECT_EQ(rig.chassis.last_exit(), MotionExit::fault);
+  // A wider bound, declared by the caller, drives it.
+  rig.chassis.follow(kRoute, kRouteLimits, {.approach = {.max_approach_distance = 4.0}});
+  EXPECT_TRUE(rig.chassis.is_in_motion());
+  EXPECT_EQ(message_of([] { tread::follow_path(kRoute, kRouteLimits, {.start_tolerance = 0.0}); }),
+            "start_tolerance must be finite and in [1e-06, 1], got 0");
+  EXPECT_EQ(message_of([] { tread::follow_path(kRoute, kRouteLimits, {.approach = {.join_distance = 0.0}}); }),
+            "join_distance must be finite and in [0.001, 100], got 0");
+}
