@@ -83,3 +83,46 @@ def test_bad_options_raise_value_error_naming_the_field():
         chassis.move_to_point(1.0, 0.0, max_speed=0.5, min_speed=0.6)
     with pytest.raises(TypeError):
         chassis.move_to_point("a", 0.0)
+
+
+def test_plan_wheel_acceleration_comes_from_the_motor_model():
+    robot = tread.DrivetrainParams.vex_v5("blue")
+    ff = tread.model_feedforward(robot)
+    config = tread.ChassisConfig(drive=tread.FollowerConfig(track_width=robot.track_width, feedforward=ff),
+                                 max_wheel_speed=1.4, max_wheel_acceleration=5.0)
+    w = robot.track_width
+    kv = max(ff["kv_linear"], 2 * ff["kv_angular"] / w)
+    ka = max(ff["ka_linear"], 2 * ff["ka_angular"] / w)
+    expected = (0.9 * 12.0 - ff["ks"] - kv * 1.4) / ka          # docs/routines.md eq. A1
+    assert config.plan_wheel_acceleration == pytest.approx(expected, rel=1e-12)
+    config.max_wheel_acceleration = 2.0
+    assert config.plan_wheel_acceleration == 2.0
+
+
+def test_follow_a_path_from_off_it_drives_onto_it_first():
+    robot = tread.DrivetrainParams.vex_v5("blue")
+    start = tread.Pose2(0.2, -1.2, 0.3)
+    sim = tread.DrivetrainSim(robot, tread.SensorParams(), start)
+    config = tread.ChassisConfig(
+        drive=tread.FollowerConfig(track_width=robot.track_width, feedforward=tread.model_feedforward(robot),
+                                   wheel_pid=tread.PidGains(kp=2.0)),
+        max_wheel_speed=1.4, max_wheel_acceleration=5.0, max_wheel_jerk=60.0)
+    chassis = tread.Chassis(config, initial_pose=start)
+    path = tread.Path.quintic([(0.0, 0.0, 0.0), (3.0, 0.5, 0.0)])
+    limits = tread.Constraints(max_velocity=1.2, max_acceleration=2.5, track_width=robot.track_width,
+                               max_wheel_speed=1.4)
+    chassis.follow(tread.Trajectory.generate(path, limits), path=path)     # planned beforehand: faults
+    sensors = sim.step(0.0, 0.0, 0.0).sensors
+    chassis.tick_from_sensors(sensors, DT)
+    assert chassis.last_exit == tread.MotionExit.fault
+    chassis.follow(path, constraints=limits)                               # planned at start: approaches
+    while chassis.is_in_motion:
+        tick = chassis.tick_from_sensors(sensors, DT)
+        sensors = sim.step(tick.left_voltage, tick.right_voltage, DT).sensors
+    assert chassis.last_exit == tread.MotionExit.settled
+    assert math.hypot(sim.pose.x - 3.0, sim.pose.y - 0.5) < 0.02
+    assert chassis.set_pose((0.0, -1.5, 0.0))
+    chassis.follow(path, constraints=limits, max_approach_distance=1.0)   # 1.5 m off: beyond the bound
+    assert chassis.last_exit == tread.MotionExit.fault
+    with pytest.raises(TypeError, match="a tread.Path with constraints="):
+        chassis.follow(path)

@@ -18,6 +18,7 @@
 #include "tread/follow/wheel_drive.hpp"
 #include "tread/motion/drive_distance.hpp"
 #include "tread/motion/follow.hpp"
+#include "tread/motion/follow_path.hpp"
 #include "tread/motion/motion.hpp"
 #include "tread/motion/move_to.hpp"
 #include "tread/motion/turn.hpp"
@@ -55,7 +56,22 @@ struct ChassisConfig {
   void validate() const;
   /** What a motion plans within (the config validated). @throws InvalidArgument naming the field. */
   MotionContext context() const;
+  /**
+   * The wheel acceleration limit of the trajectories the chassis plans (move_to_point,
+   * move_to_pose), m/s², from the drive's motor model (docs/routines.md, eq. A1): the largest A
+   * such that the feedforward's voltage for any pair of wheel speeds within max_wheel_speed and
+   * wheel accelerations within A stays within (1 - kPlanVoltageHeadroom) of the battery,
+   *     A = ((1 - h) V - ks - max_wheel_speed · max(kv_linear, 2 kv_angular / w))
+   *         / max(ka_linear, 2 ka_angular / w),
+   * and never above max_wheel_acceleration. A feedforward without acceleration gains (ka 0), or
+   * a max_wheel_speed the motors cannot hold with that headroom, gives max_wheel_acceleration.
+   * @throws InvalidArgument naming the field.
+   */
+  double plan_wheel_acceleration() const;
 };
+
+/** The fraction of the battery voltage a chassis plan leaves to the feedback loops (eq. A1). */
+inline constexpr double kPlanVoltageHeadroom = 0.1;
 
 /** Everything one Chassis tick read, estimated and commanded. */
 struct ChassisRecord {
@@ -189,6 +205,12 @@ class Chassis {
   void follow(Trajectory trajectory, const FollowOptions& options = {});
   /** Follows with a tracker of your choice (a ReferenceTracker with LTV or Ramsete, or a PursuitTracker). */
   void follow(FollowMotion::Tracker tracker, const FollowOptions& options = {});
+  /**
+   * start(tread::follow_path(path, constraints, options)): planned when it starts from the
+   * measured pose and speed; a robot off the path drives onto it first (plan_approach, within
+   * options.approach.max_approach_distance). @throws InvalidArgument naming the field.
+   */
+  void follow(Path path, const Constraints& constraints, const FollowPathOptions& options = {});
 
   /**
    * start(tread::move_to_point({x, y}, options)): planned from the measured pose and speed to the
