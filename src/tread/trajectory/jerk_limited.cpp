@@ -17,6 +17,12 @@ namespace tread::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The largest slowing of eq. 25 tried, and how many times its factor is measured again.
+constexpr double kMaxSlowing = 4.0;
+constexpr int kSlowingRounds = 3;
+// How much more than the measured factor eq. 25 slows a plan by (its average is not exactly the
+// slowed motion: the start and end speeds stay).
+constexpr double kSlowingMargin = 1.01;
 
 // For each segment k, the minimum of values[m] over the segments m that can share a moving-average
 // window with it (eq. 16): within `delta` meters, and within `tau` seconds of travel at the
@@ -163,21 +169,12 @@ struct RestEnds {
 // The creep shares tried in turn before a part is planned without rest ends (eq. 21).
 constexpr std::array<double, 3> kCreeps{0.5, 0.25, 0.1};
 
-// window_times: node times of an earlier plan on the same grid to measure the window with
-// (eq. 22), else the envelope's (eq. 16).
-// widen: the share of the window that the widening covers (eq. 16 needs 1; a narrower widening
-// is checked afterwards instead, eq. 23).
-// caps (optional, one per node): lower node bounds found by the checks of eq. 24.
-// exact_wheel: the plan keeps the wheel acceleration limit by the solver's exact rows (eq. 12)
-// instead of the reserve of eq. 17 (then too only a check afterwards holds it, eq. 23).
-Attempt plan_widened(const Path& path, const Constraints& c, double tau, RestEnds rest,
-                     const std::vector<double>* window_times = nullptr, double widen = 1.0,
-                     bool exact_wheel = false, const std::vector<double>* caps = nullptr) {
+// The grid of a jerk-limited plan: the path's, with nodes at the zones' edges and where the start
+// (end) speed is held for half a window (eq. 20).
+Grid hold_grid(const Path& path, const Constraints& c, double tau) {
   const double length = path.length();
-  const double v0 = c.start_velocity;
-  const double v1 = c.end_velocity;
-  const double hold_start = v0 * tau / 2.0;  // eq. 20
-  const double hold_end = v1 * tau / 2.0;
+  const double hold_start = c.start_velocity * tau / 2.0;  // eq. 20
+  const double hold_end = c.end_velocity * tau / 2.0;
   if (!(hold_start + hold_end < length)) {
     throw_invalid("max_jerk",
                   "large enough that start_velocity and end_velocity can each be held for half a jerk "
@@ -189,80 +186,144 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau, RestEnd
   if (hold_start > 0.0) splits.push_back(hold_start);
   if (hold_end > 0.0) splits.push_back(length - hold_end);
   sort_unique_splits(splits);
+  return build_grid(path, splits, c, kFineGridSpacing);
+}
 
-  Attempt out{build_grid(path, splits, c, kFineGridSpacing), {}, {}, {}, 0, 0};
+// A constant bound on u per segment and what it is made of (eq. 15, 17).
+struct Boxes {
+  std::vector<double> box;    // what the plan is widened with: the velocity limits, and with a
+                              // wheel acceleration limit the reserve of eq. 17
+  std::vector<double> limit;  // the velocity limits alone, which the checks of eq. 21-23 hold
+  std::vector<double> rate;   // |dκ/ds| w/2 per segment (with a wheel acceleration limit)
+};
+
+Boxes segment_boxes(const Grid& g, const Constraints& c, bool exact_wheel) {
+  const std::size_t segments = g.size() - 1;
+  const SegmentBounds bounds = segment_bounds(g, c);
+  Boxes out;
+  out.box.resize(segments);
+  for (std::size_t j = 0; j < segments; ++j) out.box[j] = std::min(bounds.start[j], bounds.end[j]);  // eq. 15
+  out.limit = out.box;
+  if (!std::isfinite(c.max_wheel_acceleration)) return out;
+  const double half = c.track_width / 2.0;
+  out.rate.resize(segments);
+  for (std::size_t j = 0; j < segments; ++j) {
+    // The chord slope of the curvature, plus how far the path's cubic may leave it (eq. 11).
+    out.rate[j] = (std::abs(g.curvature(j + 1) - g.curvature(j)) / (g.s(j + 1) - g.s(j)) + g.dmargin[j]) * half;
+    // Keep half of the wheel acceleration for the change of curvature (eq. 17).
+    if (out.rate[j] > 0.0 && !exact_wheel) {
+      out.box[j] = std::min(out.box[j], c.max_wheel_acceleration / (2.0 * out.rate[j]));
+    }
+  }
+  return out;
+}
+
+// How many segments at the start (end) of a part that starts (ends) at rest where the path nearly
+// stops the robot are left out of the widening: the window there is at rest for half its width,
+// so the average creeps over them (eq. 21) and they need not slow their neighbours; make_part()
+// checks that they hold.
+std::pair<std::size_t, std::size_t> exempt_ends(const std::vector<double>& box, const Constraints& c,
+                                                RestEnds rest) {
+  const double stop2 = rest.stop_speed * rest.stop_speed;
+  const std::size_t segments = box.size();
+  std::size_t first = 0;
+  std::size_t last = 0;
+  if (rest.start && c.start_velocity == 0.0) {
+    while (first < segments && box[first] < stop2) ++first;
+  }
+  if (rest.end && c.end_velocity == 0.0) {
+    while (last + first < segments && box[segments - 1 - last] < stop2) ++last;
+  }
+  return {first, last};
+}
+
+// Each node's bound: the smaller of its two segments' (the first and last node have one).
+std::vector<double> node_minimum(const std::vector<double>& per_segment) {
+  const std::size_t segments = per_segment.size();
+  std::vector<double> out(segments + 1);
+  out[0] = per_segment[0];
+  for (std::size_t i = 1; i < segments; ++i) out[i] = std::min(per_segment[i - 1], per_segment[i]);
+  out[segments] = per_segment[segments - 1];
+  return out;
+}
+
+// The widening of eq. 16 over a share of the window: its distance and time metric.
+struct Widening {
+  double delta = 0.0;          // m
+  double window = 0.0;         // s, in the metric of `times`
+  std::vector<double> times;   // node times the window is measured with
+
+  std::vector<double> apply(const Grid& g, const std::vector<double>& values) const {
+    return widened_min(g, values, delta, times, window);
+  }
+};
+
+// window_times: node times of an earlier plan on the same grid (eq. 22), else the envelope's.
+Widening widening(const Grid& g, const Constraints& c, double tau, const std::vector<double>& box,
+                  const std::vector<double>* window_times, double widen) {
+  const double v0 = c.start_velocity;
+  const double v1 = c.end_velocity;
+  double box_max = std::max(v0 * v0, v1 * v1);
+  for (double b : box) box_max = std::max(box_max, std::isfinite(b) ? b : 0.0);
+  const double reachable = v0 * v0 + 2.0 * c.max_acceleration * g.s(g.size() - 1);
+  const double v_cap = std::sqrt(std::max({std::min(box_max, reachable), v0 * v0, v1 * v1}));
+  Widening out;
+  out.delta = widen * v_cap * tau / 2.0;  // eq. 16
+  const bool earlier = window_times != nullptr && window_times->size() == g.size();
+  out.times = earlier ? *window_times
+                      : envelope_times(g, node_minimum(box), c.max_acceleration, c.deceleration(), v0, v1);
+  // An earlier plan is slower than the one it bounds: its times get a wider window (eq. 22).
+  out.window = widen * (window_times != nullptr ? kRefinedWindow * tau : tau);
+  return out;
+}
+
+// window_times: node times of an earlier plan on the same grid to measure the window with
+// (eq. 22), else the envelope's (eq. 16).
+// widen: the share of the window that the widening covers (eq. 16 needs 1; a narrower widening
+// is checked afterwards instead, eq. 23).
+// caps (optional, one per node): lower node bounds found by the checks of eq. 24.
+// exact_wheel: the plan keeps the wheel acceleration limit by the solver's exact rows (eq. 12)
+// instead of the reserve of eq. 17 (then too only a check afterwards holds it, eq. 23).
+Attempt plan_widened(const Path& path, const Constraints& c, double tau, RestEnds rest,
+                     const std::vector<double>* window_times = nullptr, double widen = 1.0,
+                     bool exact_wheel = false, const std::vector<double>* caps = nullptr) {
+  Attempt out{hold_grid(path, c, tau), {}, {}, {}, 0, 0};
   const Grid& g = out.grid;
   const std::size_t n = g.size();
   const std::size_t segments = n - 1;
-  const SegmentBounds bounds = segment_bounds(g, c);
-  // A constant bound per segment (eq. 15).
-  std::vector<double> box(segments);
-  for (std::size_t j = 0; j < segments; ++j) box[j] = std::min(bounds.start[j], bounds.end[j]);
-  std::vector<double> limit = box;  // the velocity limits alone, which the checks of eq. 21-23 hold
-  const bool wheel_acceleration = std::isfinite(c.max_wheel_acceleration);
-  const double half = c.track_width / 2.0;
-  std::vector<double> rate(wheel_acceleration ? segments : 0);  // |dκ/ds| w/2 per segment
-  if (wheel_acceleration) {
-    for (std::size_t j = 0; j < segments; ++j) {
-      // The chord slope of the curvature, plus how far the path's cubic may leave it (eq. 11).
-      rate[j] = (std::abs(g.curvature(j + 1) - g.curvature(j)) / (g.s(j + 1) - g.s(j)) + g.dmargin[j]) * half;
-      // Keep half of the wheel acceleration for the change of curvature (eq. 17).
-      if (rate[j] > 0.0 && !exact_wheel) box[j] = std::min(box[j], c.max_wheel_acceleration / (2.0 * rate[j]));
-    }
+  Boxes boxes = segment_boxes(g, c, exact_wheel);
+  const auto [exempt_first, exempt_last] = exempt_ends(boxes.box, c, rest);
+  const auto exempt = [&](std::size_t j) { return j < exempt_first || j >= segments - exempt_last; };
+  // The exempt segments do not slow their neighbours (eq. 21).
+  std::vector<double> box = boxes.box;
+  for (std::size_t j = 0; j < segments; ++j) {
+    if (exempt(j)) box[j] = c.max_velocity * c.max_velocity;
   }
-  // A part that starts (ends) at rest where the path nearly stops the robot: the window there is
-  // at rest for half its width, so the average creeps over those segments (eq. 21) and they need
-  // not slow their neighbours; make_part() checks that they hold.
-  const double stop2 = rest.stop_speed * rest.stop_speed;
-  std::size_t exempt_first = 0;
-  std::size_t exempt_last = 0;
-  if (rest.start && v0 == 0.0) {
-    while (exempt_first < segments && box[exempt_first] < stop2) ++exempt_first;
-  }
-  if (rest.end && v1 == 0.0) {
-    while (exempt_last + exempt_first < segments && box[segments - 1 - exempt_last] < stop2) ++exempt_last;
-  }
-  const std::vector<double> own_box = box;
-  const double u_max = c.max_velocity * c.max_velocity;
-  for (std::size_t j = 0; j < exempt_first; ++j) box[j] = u_max;
-  for (std::size_t j = segments - exempt_last; j < segments; ++j) box[j] = u_max;
-  double box_max = std::max(v0 * v0, v1 * v1);
-  for (double b : box) box_max = std::max(box_max, std::isfinite(b) ? b : 0.0);
-  const double reachable = v0 * v0 + 2.0 * c.max_acceleration * length;
-  const double v_cap = std::sqrt(std::max({std::min(box_max, reachable), v0 * v0, v1 * v1}));
-  const double delta = widen * v_cap * tau / 2.0;  // eq. 16
-  std::vector<double> box_nodes(n);
-  box_nodes[0] = box[0];
-  for (std::size_t i = 1; i + 1 < n; ++i) box_nodes[i] = std::min(box[i - 1], box[i]);
-  box_nodes[n - 1] = box[segments - 1];
-  const std::vector<double> times =
-      window_times != nullptr && window_times->size() == n
-          ? *window_times
-          : envelope_times(g, std::move(box_nodes), c.max_acceleration, c.deceleration(), v0, v1);
-  // An earlier plan is slower than the one it bounds: its times get a wider window (eq. 22).
-  const double window = widen * (window_times != nullptr ? kRefinedWindow * tau : tau);
-  const std::vector<double> widened = widened_min(g, box, delta, times, window);
+  const Widening wide = widening(g, c, tau, box, window_times, widen);
+  const std::vector<double> widened = wide.apply(g, box);
 
   SolveInput in;
   in.grid = &g;
   in.constraints = &c;
   in.path = &path;
-  in.node_bound.resize(n);
-  in.node_bound[0] = widened[0];
-  for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(widened[i - 1], widened[i]);
-  in.node_bound[n - 1] = widened[segments - 1];
+  in.node_bound = node_minimum(widened);
   // The exempt segments keep their own bound in the plan, at rest.creep of the speed, so that the
   // average, whose window reaches ahead, stays below it (only their neighbours are spared it).
   for (std::size_t j = 0; j < segments; ++j) {
-    if (j < exempt_first || j >= segments - exempt_last) {
-      const double creep = rest.creep * rest.creep * own_box[j];
-      in.node_bound[j] = std::min(in.node_bound[j], creep);
-      in.node_bound[j + 1] = std::min(in.node_bound[j + 1], creep);
-    }
+    if (!exempt(j)) continue;
+    const double creep = rest.creep * rest.creep * boxes.box[j];
+    in.node_bound[j] = std::min(in.node_bound[j], creep);
+    in.node_bound[j + 1] = std::min(in.node_bound[j + 1], creep);
   }
   if (caps != nullptr && caps->size() == n) {
     for (std::size_t i = 0; i < n; ++i) in.node_bound[i] = std::min(in.node_bound[i], (*caps)[i]);
   }
+  // The start (end) speed held for half a window (eq. 20).
+  const double v0 = c.start_velocity;
+  const double v1 = c.end_velocity;
+  const double hold_start = v0 * tau / 2.0;
+  const double hold_end = v1 * tau / 2.0;
+  const double length = g.s(n - 1);
   in.hold.assign(n, LimitKind::none);
   constexpr double kSnap = 1e-9;
   for (std::size_t i = 0; i < n; ++i) {
@@ -275,26 +336,27 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau, RestEnd
       in.hold[i] = LimitKind::jerk_hold;
     }
   }
+  const bool wheel_acceleration = std::isfinite(c.max_wheel_acceleration);
   if (wheel_acceleration && !exact_wheel) {
     // Tangential limits that leave room for the wheel-speed change of the curvature (eq. 17).
+    const double half = c.track_width / 2.0;
     std::vector<double> accel(segments);
     std::vector<double> decel(segments);
     for (std::size_t j = 0; j < segments; ++j) {
       const double kmax = std::max(std::abs(g.curvature(j)), std::abs(g.curvature(j + 1))) + g.margin[j];
-      const bool exempt = j < exempt_first || j >= segments - exempt_last;
-      const double speed2 = exempt ? own_box[j] : widened[j];
-      const double spare = (c.max_wheel_acceleration - speed2 * rate[j]) / (1.0 + kmax * half);
+      const double speed2 = exempt(j) ? boxes.box[j] : widened[j];
+      const double spare = (c.max_wheel_acceleration - speed2 * boxes.rate[j]) / (1.0 + kmax * half);
       accel[j] = std::min(c.max_acceleration, spare);
       decel[j] = std::min(c.deceleration(), spare);
     }
-    in.accel = widened_min(g, accel, delta, times, window);
-    in.decel = widened_min(g, decel, delta, times, window);
+    in.accel = wide.apply(g, accel);
+    in.decel = wide.apply(g, decel);
   }
   in.wheel_acceleration_rows = wheel_acceleration && exact_wheel;
   in.with_times = true;
   out.plan = solve(in);
-  out.box = std::move(limit);
-  out.rate = std::move(rate);
+  out.box = std::move(boxes.limit);
+  out.rate = std::move(boxes.rate);
   out.exempt_first = exempt_first;
   out.exempt_last = exempt_last;
   return out;
@@ -379,15 +441,41 @@ void dilate(std::vector<Trajectory::Segment>& pieces, double lam) {
   }
 }
 
+// A plan of eq. 23 or 24 that leaves a limit in a motion with a start or end speed, which cannot
+// be dilated (eq. 22): how it was planned, and how much slower it would have to run (eq. 25).
+struct Slowable {
+  double estimate = kInf;  // s: its duration times the dilation it needs
+  double lam = kInf;       // that dilation
+  double window = 0.0;     // s
+  double widen = 0.0;
+  bool exact_wheel = false;
+  std::vector<double> caps;   // node bounds of eq. 24 (m²/s²), empty for eq. 23
+  std::vector<double> cap_s;  // their nodes' distances, m
+
+  void offer(double duration, double needed, double tau, double share, bool exact,
+             const std::vector<double>& bounds, const std::vector<double>& at) {
+    if (!(needed > 1.0 && needed < kMaxSlowing && duration * needed < estimate)) return;
+    estimate = duration * needed;
+    lam = needed;
+    window = tau;
+    widen = share;
+    exact_wheel = exact;
+    caps = bounds;
+    cap_s = at;
+  }
+};
+
 double moving_average(const Path& path, const Constraints& c, RestEnds rest, Attempt& attempt,
                       std::vector<Trajectory::Segment>& segments);
 void average(const Attempt& attempt, const Constraints& c, double tau,
              std::vector<Trajectory::Segment>& segments);
 void try_narrower(const Path& path, const Constraints& c, RestEnds rest, double tau, Attempt& attempt,
-                  std::vector<Trajectory::Segment>& segments);
+                  std::vector<Trajectory::Segment>& segments, Slowable& slowable);
 
 void try_tightened(const Path& path, const Constraints& c, RestEnds rest, double tau, Attempt& attempt,
-                   std::vector<Trajectory::Segment>& segments);
+                   std::vector<Trajectory::Segment>& segments, Slowable& slowable);
+void try_slowed(const Path& path, const Constraints& c, RestEnds rest, const Slowable& slowable,
+                Attempt& attempt, std::vector<Trajectory::Segment>& segments);
 double jerk_dilation(const std::vector<Trajectory::Segment>& pieces, double max_jerk);
 
 // The caps of nodes at distances cap_s moved onto grid g: each node takes the cap at its own
@@ -656,13 +744,15 @@ double moving_average(const Path& path, const Constraints& c, RestEnds rest, Att
     attempt = std::move(next);
     segments = std::move(candidate);
   }
-  try_narrower(path, c, rest, tau, attempt, segments);
-  try_tightened(path, c, rest, tau, attempt, segments);
+  Slowable slowable;
+  try_narrower(path, c, rest, tau, attempt, segments, slowable);
+  try_tightened(path, c, rest, tau, attempt, segments, slowable);
+  if (slowable.estimate < segments.back().t) try_slowed(path, c, rest, slowable, attempt, segments);
   return tau;
 }
 
 void try_tightened(const Path& path, const Constraints& c, RestEnds rest, double tau, Attempt& attempt,
-                   std::vector<Trajectory::Segment>& segments) {
+                   std::vector<Trajectory::Segment>& segments, Slowable& slowable) {
   // A plan without widening whose node bounds are lowered where its average leaves a limit, by
   // the square of the excess found there, until the average holds every limit (eq. 24). The
   // checks are exact (eq. 21); a rest-to-rest motion that still leaves one after the last round
@@ -695,6 +785,7 @@ void try_tightened(const Path& path, const Constraints& c, RestEnds rest, double
     const double lam_j = jerk_dilation(candidate, c.max_jerk);
     const double lam = std::max(lam_v, lam_j);
     const bool last = round + 1 == kTightenRounds || (lam_j > 1.0 && !(tau < tau_cap));
+    if (!rest_to_rest) slowable.offer(candidate.back().t, lam, tau, 0.0, false, caps, cap_s);
     if (lam <= 1.0 || (last && rest_to_rest && lam < kInf)) {
       if (candidate.back().t * lam < segments.back().t * (1.0 - 1e-6)) {
         if (lam > 1.0) dilate(candidate, lam * (1.0 + 1e-12));
@@ -737,7 +828,7 @@ double jerk_dilation(const std::vector<Trajectory::Segment>& pieces, double max_
 }
 
 void try_narrower(const Path& path, const Constraints& c, RestEnds rest, double tau, Attempt& attempt,
-                  std::vector<Trajectory::Segment>& segments) {
+                  std::vector<Trajectory::Segment>& segments, Slowable& slowable) {
   // Plans whose widening covers only part of the window, and the first window of eq. 19 (eq. 23):
   // the exact check of eq. 21 says how much slower each must run to hold every velocity and
   // wheel acceleration limit, and its largest jerk how much slower to hold the jerk limit (jerk
@@ -762,7 +853,10 @@ void try_narrower(const Path& path, const Constraints& c, RestEnds rest, double 
       average(next, c, window, candidate);
       const double lam = std::max(needed_dilation(next, candidate, c, 0, next.grid.size() - 1),
                                   jerk_dilation(candidate, c.max_jerk));
-      if (!(lam <= 1.0 || (rest_to_rest && lam < kInf))) continue;
+      if (!(lam <= 1.0 || (rest_to_rest && lam < kInf))) {
+        slowable.offer(candidate.back().t, lam, window, widen, exact_wheel, {}, {});
+        continue;
+      }
       if (!(candidate.back().t * lam < segments.back().t * (1.0 - 1e-6))) continue;
       if (lam > 1.0) dilate(candidate, lam * (1.0 + 1e-12));
       attempt = std::move(next);
@@ -770,6 +864,66 @@ void try_narrower(const Path& path, const Constraints& c, RestEnds rest, double 
       candidate = {};
       }
     }
+  }
+}
+
+// The limits of a motion run lam times slower (eq. 25): speeds / lam, accelerations / lam², jerk
+// / lam³; the start and end speeds stay.
+Constraints slowed(const Constraints& c, double lam) {
+  Constraints out = c;
+  const double lam2 = lam * lam;
+  out.max_velocity /= lam;
+  for (VelocityZone& z : out.velocity_zones) z.max_velocity /= lam;
+  out.max_acceleration /= lam2;
+  if (out.max_deceleration) *out.max_deceleration /= lam2;
+  out.max_centripetal_acceleration /= lam2;
+  out.max_angular_velocity /= lam;
+  out.max_wheel_speed /= lam;
+  out.max_wheel_acceleration /= lam2;
+  out.max_jerk /= lam2 * lam;
+  return out;
+}
+
+void try_slowed(const Path& path, const Constraints& c, RestEnds rest, const Slowable& slowable,
+                Attempt& attempt, std::vector<Trajectory::Segment>& segments) {
+  // A motion with a start or end speed cannot be dilated (eq. 22), but the plan that left a limit
+  // by lam can be made again under every limit slowed by lam (eq. 25): its average is then close
+  // to the dilated motion, with the ends at their own speeds. Checked exactly against the
+  // request's own limits (eq. 21, 19), its factor measured again while it does not hold.
+  double lam = slowable.lam * kSlowingMargin;
+  std::vector<Trajectory::Segment> candidate;
+  for (int round = 0; round < kSlowingRounds && lam < kMaxSlowing; ++round) {
+    const Constraints slow = slowed(c, lam);
+    Attempt next;
+    try {
+      Attempt probe = plan_widened(path, slow, slowable.window * lam, rest, nullptr, slowable.widen,
+                                   slowable.exact_wheel);
+      if (slowable.caps.empty()) {
+        next = std::move(probe);
+      } else {
+        std::vector<double> caps = caps_on_grid(probe.grid, slowable.cap_s, slowable.caps);
+        for (double& u : caps) u /= lam * lam;
+        next = plan_widened(path, slow, slowable.window * lam, rest, nullptr, slowable.widen,
+                            slowable.exact_wheel, &caps);
+      }
+    } catch (const InvalidArgument&) {
+      return;  // the start or end speed is beyond the slowed limits
+    }
+    candidate.clear();
+    average(next, slow, slowable.window * lam, candidate);
+    // The velocity bounds of every segment scale as 1/lam² (eq. 2): the request's own are lam² times.
+    for (double& u : next.box) u *= lam * lam;
+    const double excess = std::max(needed_dilation(next, candidate, c, 0, next.grid.size() - 1),
+                                   jerk_dilation(candidate, c.max_jerk));
+    if (excess <= 1.0) {
+      if (candidate.back().t < segments.back().t * (1.0 - 1e-6)) {
+        attempt = std::move(next);
+        segments = std::move(candidate);
+      }
+      return;
+    }
+    if (!(excess < kInf) || !(candidate.back().t * excess < segments.back().t)) return;
+    lam *= excess * kSlowingMargin;
   }
 }
 
