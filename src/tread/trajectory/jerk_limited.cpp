@@ -1,5 +1,5 @@
 // Jerk-limited trajectories: a moving average in time of a jerk-free plan solved under widened
-// limits. Equation numbers refer to docs/derivations/time_parameterization.md (eq. 15-20).
+// limits. Equation numbers refer to docs/derivations/time_parameterization.md (eq. 15-25).
 #include <algorithm>
 #include <array>
 #include <cmath>
