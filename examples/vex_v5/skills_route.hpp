@@ -27,9 +27,15 @@ inline constexpr tread::route::PathData kPaths[] = {
      .markers = kPath0Markers,
      .planned_duration = 2.0922863578494666}};
 
+inline constexpr std::string_view kCommands[] = {
+    "intake_on",
+    "intake_off",
+};
+
 inline constexpr tread::route::RouteData kRoute{
     .source = "skills_route.json",
     .paths = kPaths,
-    .robot = {.track_width = 0.3, .wheel_radius = 0.041275, .gear_ratio = 1.3333333333333333, .motors_per_side = 3, .mass = 6.8, .moment_of_inertia = 0.16, .battery_voltage = 12.0, .max_wheel_speed = 1.9259262899112917, .wheel_kp = 2.0, .wheel_ki = 0.0, .wheel_kd = 0.0}};
+    .robot = {.track_width = 0.3, .wheel_radius = 0.041275, .gear_ratio = 1.3333333333333333, .motors_per_side = 3, .mass = 6.8, .moment_of_inertia = 0.16, .battery_voltage = 12.0, .max_wheel_speed = 1.9259262899112917, .wheel_kp = 2.0, .wheel_ki = 0.0, .wheel_kd = 0.0},
+    .commands = kCommands};
 
 }  // namespace skills_route
