@@ -266,6 +266,19 @@ inline EventMarkerSchedule marker_schedule(const PathData& data, const Trajector
 
 namespace detail {
 
+// The options every motion step shares (speeds, chaining, exit conditions), where the step gives them.
+template <class Options>
+void shared_options(Options& o, const StepData& s) {
+  if (s.max_speed) o.max_speed = *s.max_speed;
+  if (s.min_speed) o.min_speed = *s.min_speed;
+  if (s.early_exit_range) o.early_exit_range = *s.early_exit_range;
+  if (s.settle_error) o.settle_error = *s.settle_error;
+  if (s.settle_time) o.settle_time = *s.settle_time;
+  if (s.stop_speed) o.stop_speed = *s.stop_speed;
+  if (s.stop_time) o.stop_time = *s.stop_time;
+  o.timeout = s.timeout;
+}
+
 inline TurnOptions turn_options(const StepData& s) {
   TurnOptions o;
   if (s.direction) {
@@ -273,29 +286,15 @@ inline TurnOptions turn_options(const StepData& s) {
                   : *s.direction == StepDirection::kCounterClockwise ? TurnDirection::counter_clockwise
                                                                      : TurnDirection::shortest;
   }
-  if (s.max_speed) o.max_speed = *s.max_speed;
-  if (s.min_speed) o.min_speed = *s.min_speed;
-  if (s.early_exit_range) o.early_exit_range = *s.early_exit_range;
   if (s.forwards) o.forwards = *s.forwards;
-  if (s.settle_error) o.settle_error = *s.settle_error;
-  if (s.settle_time) o.settle_time = *s.settle_time;
-  if (s.stop_speed) o.stop_speed = *s.stop_speed;
-  if (s.stop_time) o.stop_time = *s.stop_time;
-  o.timeout = s.timeout;
+  shared_options(o, s);
   return o;
 }
 
 inline DriveOptions drive_options(const StepData& s) {
   DriveOptions o;
-  if (s.max_speed) o.max_speed = *s.max_speed;
-  if (s.min_speed) o.min_speed = *s.min_speed;
-  if (s.early_exit_range) o.early_exit_range = *s.early_exit_range;
   o.heading = s.heading;
-  if (s.settle_error) o.settle_error = *s.settle_error;
-  if (s.settle_time) o.settle_time = *s.settle_time;
-  if (s.stop_speed) o.stop_speed = *s.stop_speed;
-  if (s.stop_time) o.stop_time = *s.stop_time;
-  o.timeout = s.timeout;
+  shared_options(o, s);
   return o;
 }
 
@@ -303,15 +302,8 @@ inline MoveOptions move_options(const StepData& s) {
   MoveOptions o;
   if (s.forwards) o.forwards = *s.forwards;
   o.lead = s.lead;
-  if (s.max_speed) o.max_speed = *s.max_speed;
-  if (s.min_speed) o.min_speed = *s.min_speed;
-  if (s.early_exit_range) o.early_exit_range = *s.early_exit_range;
-  if (s.settle_error) o.settle_error = *s.settle_error;
   if (s.settle_heading_error) o.settle_heading_error = *s.settle_heading_error;
-  if (s.settle_time) o.settle_time = *s.settle_time;
-  if (s.stop_speed) o.stop_speed = *s.stop_speed;
-  if (s.stop_time) o.stop_time = *s.stop_time;
-  o.timeout = s.timeout;
+  shared_options(o, s);
   return o;
 }
 
