@@ -32,6 +32,9 @@ constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
 
+// Largest relative loss of a grid segment's one acceleration against the wheel rows at its ends,
+// where the wheel acceleration can bind (eq. 14c).
+constexpr double kWheelLoss = 0.0025;
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
 
@@ -325,8 +328,7 @@ double curvature_margin(double ka, double kb, double k2a, double k2b, double d) 
 
 // The step on a path segment that keeps the chord and margin losses of every limit that can bind
 // there below kGridLoss (eq. 14a).
-double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, bool wheel_refinement,
-                 WheelGrid wheel) noexcept {
+double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, bool wheel_refinement) noexcept {
   const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
   const double sag = p.ds * p.ds * k2 / 8.0;
   const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;                // |κ| bound
@@ -359,17 +361,17 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
     // the wheel acceleration at full acceleration and speed exceeds the limit. There a row
     // a (1 ∓ κ w/2) ∓ u κ' w/2 changes over a step d at constant a by d (a |κ'| + 2a |κ'| + u |κ''|) w/2
     // (u' = 2a): the factors 1 ∓ κ w/2 and the u κ' term's growth of u, 3 d |κ'| w/2 together, are
-    // kept below wheel.loss of 1 + |κ| w/2, and its κ' change d |κ''| below wheel.loss of κ' (eq. 14c).
+    // kept below kWheelLoss of 1 + |κ| w/2, and its κ' change d |κ''| below kWheelLoss of κ' (eq. 14c).
     const double half = c.track_width / 2.0;
     const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
     const double reach = std::max(c.max_acceleration, c.deceleration()) * (1.0 + k_hi * half) + u_max * slope * half;
     if (reach > c.max_wheel_acceleration) {
       const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
-      const double change = wheel.growth * slope * half;
-      if (change * step > wheel.loss * (1.0 + k_lo * half)) step = wheel.loss * (1.0 + k_lo * half) / change;
+      const double change = 3.0 * slope * half;
+      if (change * step > kWheelLoss * (1.0 + k_lo * half)) step = kWheelLoss * (1.0 + k_lo * half) / change;
       const double floor = c.max_wheel_acceleration / (u_max * half);  // |κ'| below which u κ' w/2 cannot bind
       const double scale = std::max(floor, std::min(std::abs(p.dk0), std::abs(p.dk1)));
-      if (k2 * step > wheel.loss * scale) step = wheel.loss * scale / k2;
+      if (k2 * step > kWheelLoss * scale) step = kWheelLoss * scale / k2;
     }
   }
   if (std::isfinite(c.max_centripetal_acceleration)) limit(c.max_centripetal_acceleration / u_max, 0.0, 1.0, 1);
@@ -403,8 +405,7 @@ std::vector<double> zone_splits(const Constraints& c, double length) {
   return splits;
 }
 
-Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing,
-                WheelGrid wheel) {
+Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing) {
   const PathArrays arrays(path);
   const auto ps = arrays.s;
   const double model = kBuilderReserve * path.curvature_tolerance();  // eq. 11: the builder's curve
@@ -427,7 +428,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     joints[i] = next_knot + 1 < knots.size() && std::abs(knots[next_knot] - ps[i]) <= kSnap &&
                 segments.back().ds <= kJointStepMax;
     // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
-    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0, wheel);
+    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0);
     const double ds = ps[i + 1] - ps[i];
     // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
     counts[i] = step >= ds ? (n == 2 ? std::size_t{2} : std::size_t{1})

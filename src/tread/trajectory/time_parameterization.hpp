@@ -62,20 +62,8 @@ void sort_unique_splits(std::vector<double>& splits);
  * curvature. Inserted points take the path's own interpolation, so the grid describes exactly
  * the path's curve.
  */
-/** How finely a grid follows the wheel acceleration rows where they can bind (eq. 14c): the share
- * of a segment's one acceleration its rows may cost, and how many times |κ'| d w/2 the change of
- * a row counts (3: the factors 1 ∓ κ w/2 and the growth of u in the u κ' w/2 term). */
-struct WheelGrid {
-  double loss = 0.0025;
-  double growth = 3.0;
-};
-/** The jerk mode's (eq. 15-25): its average is not near the wheel optimum, and finer steps only
- * move its heuristics (the jerk-free mode's rule made 21 of the first 300 sweep requests slower,
- * one by 4 %). */
-inline constexpr WheelGrid kJerkWheelGrid{0.005, 1.0};
-
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c,
-                double max_spacing, WheelGrid wheel = {});
+                double max_spacing);
 
 /** Which limit bounds the speed at a node (for diagnostics). */
 enum class LimitKind { none, max_velocity, velocity_zone, centripetal, angular, wheel_speed, jerk_hold };

@@ -72,7 +72,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .tangent_lengths = kPath1TangentLengths,
      .interior = tread::QuinticInterior::kWpilib,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048, .max_jerk = 50.8, .start_velocity = 0.0},
-     .planned_duration = 2.794025946467964},
+     .planned_duration = 2.7920384718393803},
     {.name = "bezier_back",
      .builder = tread::route::Builder::kBezier,
      .reversed = true,
