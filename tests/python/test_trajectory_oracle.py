@@ -187,14 +187,14 @@ def test_duration_is_within_a_tenth_of_a_percent_of_the_true_optimum(sweep, opti
 
 
 def test_duration_with_a_wheel_acceleration_limit_stays_within_two_tenths_of_a_percent(sweep, optimality):
-    # What holds today with max_wheel_acceleration (measured at 2,000 cases: 632 with it, 0.99989-1.00132),
+    # What holds today with max_wheel_acceleration (measured at 2,000 cases: 632 with it, 0.99991-1.00153),
     # held so that it cannot get worse unnoticed; the 0.1 % claim is the strict xfail below.
     bad = _outside(sweep, optimality, _wheel(sweep), 2e-3)
     assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])
 
 
-@pytest.mark.xfail(strict=True, reason="issue 9, open: with a wheel acceleration limit 4 of 632 cases (G1 Bezier "
-                   "chains, stopping at every joint) lose 0.10-0.13 % (docs/derivations/time_parameterization.md eq. 12c, 14c)")
+@pytest.mark.xfail(strict=True, reason="issue 9, open: with a wheel acceleration limit 18 of 632 cases lose "
+                   "0.1-0.16 % (one acceleration per grid segment, docs/derivations/time_parameterization.md eq. 14c)")
 def test_duration_with_a_wheel_acceleration_limit_is_within_a_tenth_of_a_percent(sweep, optimality):
     bad = _outside(sweep, optimality, _wheel(sweep), OPTIMALITY)
     assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])

@@ -64,7 +64,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .tolerance = 0.000254,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048, .end_velocity = 0.254, .velocity_zones = kPath0Zones},
      .markers = kPath0Markers,
-     .planned_duration = 2.9240530740961495},
+     .planned_duration = 2.9241426130293733},
     {.name = "wpilib_back",
      .builder = tread::route::Builder::kQuintic,
      .reversed = true,
@@ -72,13 +72,13 @@ inline constexpr tread::route::PathData kPaths[] = {
      .tangent_lengths = kPath1TangentLengths,
      .interior = tread::QuinticInterior::kWpilib,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048, .max_jerk = 50.8, .start_velocity = 0.0},
-     .planned_duration = 2.7920384718393803},
+     .planned_duration = 2.794025946467964},
     {.name = "bezier_back",
      .builder = tread::route::Builder::kBezier,
      .reversed = true,
      .points = kPath2Points,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048},
-     .planned_duration = 1.3644139247257583},
+     .planned_duration = 1.3644181602358794},
     {.name = "smooth",
      .builder = tread::route::Builder::kSmoothed,
      .reversed = false,
@@ -86,7 +86,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .max_iterations = 500,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048},
      .markers = kPath3Markers,
-     .planned_duration = 2.1957937170467825}};
+     .planned_duration = 2.195793964760363}};
 
 inline constexpr tread::route::StepData kSteps[] = {
     {.kind = tread::route::StepKind::kFollow, .name = "scaled", .timeout = 6.0, .early_exit_range = 0.0254},
