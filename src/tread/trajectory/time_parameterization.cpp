@@ -32,9 +32,9 @@ constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
 
-// Largest relative loss of a grid segment's one acceleration against the wheel rows at its ends,
-// where the wheel acceleration can bind (eq. 14c).
-constexpr double kWheelLoss = 0.0025;
+// Largest relative change of a wheel row's coefficients over one grid segment where the wheel
+// acceleration can bind (eq. 14c).
+constexpr double kWheelLoss = 0.005;
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
 
@@ -358,17 +358,15 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
   };
   if (wheel_refinement && std::isfinite(c.max_wheel_acceleration) && c.track_width > 0.0) {
     // The wheel rows (eq. 12) give one acceleration to both ends of a segment; they can bind where
-    // the wheel acceleration at full acceleration and speed exceeds the limit. There a row
-    // a (1 ∓ κ w/2) ∓ u κ' w/2 changes over a step d at constant a by d (a |κ'| + 2a |κ'| + u |κ''|) w/2
-    // (u' = 2a): the factors 1 ∓ κ w/2 and the u κ' term's growth of u, 3 d |κ'| w/2 together, are
-    // kept below kWheelLoss of 1 + |κ| w/2, and its κ' change d |κ''| below kWheelLoss of κ' (eq. 14c).
+    // the wheel acceleration at full acceleration and speed exceeds the limit. There the factors
+    // 1 ∓ κ w/2 of the two ends differ by d |κ'| w/2, and the u κ' w/2 term's κ' by d |κ''|: each
+    // is kept below kWheelLoss of what it is compared with (eq. 14c).
     const double half = c.track_width / 2.0;
     const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
     const double reach = std::max(c.max_acceleration, c.deceleration()) * (1.0 + k_hi * half) + u_max * slope * half;
     if (reach > c.max_wheel_acceleration) {
       const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
-      const double change = 3.0 * slope * half;
-      if (change * step > kWheelLoss * (1.0 + k_lo * half)) step = kWheelLoss * (1.0 + k_lo * half) / change;
+      if (slope * half * step > kWheelLoss * (1.0 + k_lo * half)) step = kWheelLoss * (1.0 + k_lo * half) / (slope * half);
       const double floor = c.max_wheel_acceleration / (u_max * half);  // |κ'| below which u κ' w/2 cannot bind
       const double scale = std::max(floor, std::min(std::abs(p.dk0), std::abs(p.dk1)));
       if (k2 * step > kWheelLoss * scale) step = kWheelLoss * scale / k2;
