@@ -292,7 +292,9 @@ Attempt plan_widened(const Path& path, const Constraints& c, double tau, RestEnd
   const std::size_t n = g.size();
   const std::size_t segments = n - 1;
   Boxes boxes = segment_boxes(g, c, exact_wheel);
-  const auto [exempt_first, exempt_last] = exempt_ends(boxes.box, c, rest);
+  const std::pair<std::size_t, std::size_t> ends = exempt_ends(boxes.box, c, rest);
+  const std::size_t exempt_first = ends.first;  // not a structured binding: clang 14 cannot capture one
+  const std::size_t exempt_last = ends.second;
   const auto exempt = [&](std::size_t j) { return j < exempt_first || j >= segments - exempt_last; };
   // The exempt segments do not slow their neighbours (eq. 21).
   std::vector<double> box = boxes.box;
