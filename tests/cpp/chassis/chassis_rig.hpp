@@ -4,6 +4,7 @@
 // (issue 12, part 5). Each tick the chassis reads the sensors from the end of the previous tick.
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "tread/chassis/chassis.hpp"
@@ -11,6 +12,13 @@
 #include "tread/sim/model_feedforward.hpp"
 
 namespace tread::testing {
+
+/** Noise seeds per target: 6, or TREAD_ROUTINE_SEEDS from the environment for a longer sweep. */
+inline std::uint64_t routine_seeds() {
+  const char* text = std::getenv("TREAD_ROUTINE_SEEDS");
+  const long long n = text ? std::atoll(text) : 0;
+  return n > 0 ? static_cast<std::uint64_t>(n) : std::uint64_t{6};
+}
 
 inline DrivetrainParams v5_drive() { return DrivetrainParams::vex_v5(V5Cartridge::blue); }
 

@@ -26,11 +26,7 @@ using tread::rad_to_deg;
 using tread::testing::ChassisRig;
 using tread::testing::message_of;
 
-const std::uint64_t kSeeds = [] {
-  const char* text = std::getenv("TREAD_ROUTINE_SEEDS");
-  const long long n = text ? std::atoll(text) : 0;
-  return n > 0 ? static_cast<std::uint64_t>(n) : std::uint64_t{6};
-}();
+const std::uint64_t kSeeds = tread::testing::routine_seeds();
 
 /** Where a move ended, against the truth. */
 struct MoveResult {
