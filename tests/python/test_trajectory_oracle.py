@@ -187,15 +187,16 @@ def test_duration_is_within_a_tenth_of_a_percent_of_the_true_optimum(sweep, opti
 
 
 def test_duration_with_a_wheel_acceleration_limit_stays_within_two_tenths_of_a_percent(sweep, optimality):
-    # What holds today with max_wheel_acceleration (measured at 2,000 cases: 632 with it, 0.99991-1.00153),
-    # held so that it cannot get worse unnoticed; the 0.1 % claim is the strict xfail below.
+    # A wider guard, so that a regression past 0.1 % shows how far it went (measured at 2,000 cases:
+    # 632 with max_wheel_acceleration, 0.99956-1.00088).
     bad = _outside(sweep, optimality, _wheel(sweep), 2e-3)
     assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])
 
 
-@pytest.mark.xfail(strict=True, reason="issue 9, open: with a wheel acceleration limit 18 of 632 cases lose "
-                   "0.1-0.16 % (one acceleration per grid segment, docs/derivations/time_parameterization.md eq. 14c)")
 def test_duration_with_a_wheel_acceleration_limit_is_within_a_tenth_of_a_percent(sweep, optimality):
+    # Every case with a wheel acceleration limit (632 of the 2,000; measured 0.99956-1.00088; 18 were
+    # beyond before the joint steps' rows of eq. 12d and the grid rule of eq. 14c,
+    # docs/derivations/time_parameterization.md).
     bad = _outside(sweep, optimality, _wheel(sweep), OPTIMALITY)
     assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])
 

@@ -186,7 +186,7 @@ Grid hold_grid(const Path& path, const Constraints& c, double tau) {
   if (hold_start > 0.0) splits.push_back(hold_start);
   if (hold_end > 0.0) splits.push_back(length - hold_end);
   sort_unique_splits(splits);
-  return build_grid(path, splits, c, kFineGridSpacing);
+  return build_grid(path, splits, c, kFineGridSpacing, kJerkWheelGrid);
 }
 
 // A constant bound on u per segment and what it is made of (eq. 15, 17).

@@ -32,9 +32,6 @@ constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
 
-// Largest relative change of a wheel row's coefficients over one grid segment where the wheel
-// acceleration can bind (eq. 14c).
-constexpr double kWheelLoss = 0.005;
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
 
@@ -196,11 +193,22 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
   const double spread = g.wslope[j] * half;
   const double lift = g.wcurve[j] * half / (2.0 * ds);
   const double limit = c.max_wheel_acceleration;
+  // κ and dκ/ds at both ends: the nodes' (the path's interpolation), or on a joint step the
+  // curve's at the sample that ends it (eq. 12d).
+  std::array<double, 2> k{g.points[j].curvature, g.points[j + 1].curvature};
+  std::array<double, 2> dk{g.points[j].dcurvature, g.points[j + 1].dcurvature};
+  if (g.joint[j] != 0) {
+    const auto it = std::upper_bound(g.joint_curves.begin(), g.joint_curves.end(), j,
+                                     [](std::size_t x, const Grid::JointCurve& r) { return x < r.first; });
+    if (it != g.joint_curves.begin() && j < std::prev(it)->last) {
+      k = {std::prev(it)->curvature, std::prev(it)->curvature};
+      dk = {std::prev(it)->dcurvature, std::prev(it)->dcurvature};
+    }
+  }
   for (const double side : {-1.0, 1.0}) {
-    for (int e = 0; e < 2; ++e) {
-      const Trajectory::GridPoint& p = g.points[j + static_cast<std::size_t>(e)];
-      const double ce = 1.0 + side * p.curvature * half;
-      const double q = side * p.dcurvature * half;
+    for (std::size_t e = 0; e < 2; ++e) {
+      const double ce = 1.0 + side * k[e] * half;
+      const double q = side * dk[e] * half;
       const double alpha = -ce / (2.0 * ds) + (e == 0 ? q : 0.0);
       const double beta = ce / (2.0 * ds) + (e == 1 ? q : 0.0);
       for (const double sign : {-1.0, 1.0}) {
@@ -305,8 +313,10 @@ struct PathPiece {
 // The path's arrays, read once.
 struct PathArrays {
   std::span<const double> s, x, y, heading, curvature, dcurvature;
+  double tolerance = 0.0;  // the builder's curvature goal (Path::curvature_tolerance)
   explicit PathArrays(const Path& p) noexcept
-      : s(p.s()), x(p.x()), y(p.y()), heading(p.heading()), curvature(p.curvature()), dcurvature(p.dcurvature()) {}
+      : s(p.s()), x(p.x()), y(p.y()), heading(p.heading()), curvature(p.curvature()), dcurvature(p.dcurvature()),
+        tolerance(p.curvature_tolerance()) {}
   PathPiece piece(std::size_t i) const noexcept {
     return {s[i], s[i + 1], x[i], y[i], x[i + 1], y[i + 1], heading[i], heading[i + 1],
             curvature[i], curvature[i + 1], dcurvature[i], dcurvature[i + 1]};
@@ -326,9 +336,24 @@ double curvature_margin(double ka, double kb, double k2a, double k2b, double d) 
   return std::max(concave, convex);
 }
 
+// A bound on |d²κ/ds²| of the curve on joint step i (eq. 12d): the step is the start of the next
+// waypoint segment, whose curve the next path step's cubic follows within the builder's bump
+// (its second derivative at most 16 times its height over the step's length squared), extended
+// back over the joint step by the cubic's third derivative. Negative where the joint step is its
+// whole waypoint segment (no next step of the same curve): its rows then keep eq. 12b's margins.
+double joint_curve_bend(const PathArrays& arrays, std::span<const double> knots, std::size_t knot, std::size_t i) noexcept {
+  if (i + 2 >= arrays.s.size() || (knot + 1 < knots.size() && knots[knot + 1] < arrays.s[i + 2] - kSnap)) return -1.0;
+  const PathPiece here = arrays.piece(i);
+  const PathPiece next = arrays.piece(i + 1);
+  const double model = kBuilderReserve * arrays.tolerance * (1.0 + std::max(std::abs(next.k0), std::abs(next.k1)));
+  const double third = std::abs(next.second1 - next.second0) / next.ds;
+  return std::max(std::abs(next.second0), std::abs(next.second1)) + third * here.ds + 16.0 * model / (next.ds * next.ds);
+}
+
 // The step on a path segment that keeps the chord and margin losses of every limit that can bind
 // there below kGridLoss (eq. 14a).
-double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, bool wheel_refinement) noexcept {
+double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, bool wheel_refinement,
+                 WheelGrid wheel) noexcept {
   const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
   const double sag = p.ds * p.ds * k2 / 8.0;
   const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;                // |κ| bound
@@ -358,18 +383,20 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
   };
   if (wheel_refinement && std::isfinite(c.max_wheel_acceleration) && c.track_width > 0.0) {
     // The wheel rows (eq. 12) give one acceleration to both ends of a segment; they can bind where
-    // the wheel acceleration at full acceleration and speed exceeds the limit. There the factors
-    // 1 ∓ κ w/2 of the two ends differ by d |κ'| w/2, and the u κ' w/2 term's κ' by d |κ''|: each
-    // is kept below kWheelLoss of what it is compared with (eq. 14c).
+    // the wheel acceleration at full acceleration and speed exceeds the limit. There a row
+    // a (1 ∓ κ w/2) ∓ u κ' w/2 changes over a step d at constant a by d (a |κ'| + 2a |κ'| + u |κ''|) w/2
+    // (u' = 2a): the factors 1 ∓ κ w/2 and the u κ' term's growth of u, 3 d |κ'| w/2 together, are
+    // kept below wheel.loss of 1 + |κ| w/2, and its κ' change d |κ''| below wheel.loss of κ' (eq. 14c).
     const double half = c.track_width / 2.0;
     const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
     const double reach = std::max(c.max_acceleration, c.deceleration()) * (1.0 + k_hi * half) + u_max * slope * half;
     if (reach > c.max_wheel_acceleration) {
       const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
-      if (slope * half * step > kWheelLoss * (1.0 + k_lo * half)) step = kWheelLoss * (1.0 + k_lo * half) / (slope * half);
+      const double change = wheel.growth * slope * half;
+      if (change * step > wheel.loss * (1.0 + k_lo * half)) step = wheel.loss * (1.0 + k_lo * half) / change;
       const double floor = c.max_wheel_acceleration / (u_max * half);  // |κ'| below which u κ' w/2 cannot bind
       const double scale = std::max(floor, std::min(std::abs(p.dk0), std::abs(p.dk1)));
-      if (k2 * step > kWheelLoss * scale) step = kWheelLoss * scale / k2;
+      if (k2 * step > wheel.loss * scale) step = wheel.loss * scale / k2;
     }
   }
   if (std::isfinite(c.max_centripetal_acceleration)) limit(c.max_centripetal_acceleration / u_max, 0.0, 1.0, 1);
@@ -403,7 +430,8 @@ std::vector<double> zone_splits(const Constraints& c, double length) {
   return splits;
 }
 
-Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing) {
+Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing,
+                WheelGrid wheel) {
   const PathArrays arrays(path);
   const auto ps = arrays.s;
   const double model = kBuilderReserve * path.curvature_tolerance();  // eq. 11: the builder's curve
@@ -426,7 +454,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     joints[i] = next_knot + 1 < knots.size() && std::abs(knots[next_knot] - ps[i]) <= kSnap &&
                 segments.back().ds <= kJointStepMax;
     // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
-    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0);
+    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0, wheel);
     const double ds = ps[i + 1] - ps[i];
     // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
     counts[i] = step >= ds ? (n == 2 ? std::size_t{2} : std::size_t{1})
@@ -470,6 +498,10 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     // speeds step at the joint: with a wheel acceleration limit the robot stops there (eq. 12c).
     if (jump > model * (1.0 + std::max(std::abs(piece.k0), std::abs(piece.k1)))) g.stops.push_back(g.size() - 1);
     const double third = wheel_margins ? std::abs(piece.second1 - piece.second0) / piece.ds : 0.0;  // |d³κ/ds³| of the cubic
+    // On a joint step the wheel rows take the curve's κ and dκ/ds at the sample that ends the
+    // step; the curve leaves them by at most |dκ/ds| Δs + K Δs²/2 and K Δs over the step (eq. 12d).
+    const double joint_bend = joint && wheel_margins ? joint_curve_bend(arrays, knots, next_knot, i) : -1.0;
+    const std::size_t first_segment = g.size() - 1;
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
     const std::size_t pieces = counts[i];
@@ -503,7 +535,14 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       // The wheel rows take κ and dκ/ds at the nodes (eq. 12b): the cubic's wheel acceleration
       // f = a (1 ∓ κ w/2) ∓ u κ' w/2 has f'' = ∓ (5 a κ'' + u κ''') w/2 (u' = 2a), so it leaves
       // the line through its end values by at most d²/8 of that; the builder's curve, a moved
-      // zero and a joint step's jump add their curvature and slope errors.
+      // zero and a joint step's jump add their curvature and slope errors. On a joint step the
+      // rows take the curve's κ_1, κ'_1 at the step's end instead (eq. 12d): what the curve
+      // leaves them by, Taylor's bound with K = joint_bend.
+      if (joint_bend >= 0.0) {
+        g.wcurve.push_back(std::abs(piece.dk1) * piece.ds + joint_bend * piece.ds * piece.ds / 2.0 + moved + builder);
+        g.wslope.push_back(joint_bend * piece.ds);
+        return;
+      }
       g.wcurve.push_back(0.625 * d * d * bend + moved + builder + jump);
       g.wslope.push_back(d * d / 8.0 * third + kSlopeFactor * builder / piece.ds);
     };
@@ -546,6 +585,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
         ++q;
       }
     }
+    if (joint_bend >= 0.0) g.joint_curves.push_back({first_segment, g.size() - 1, piece.k1, piece.dk1});
   }
   return g;
 }

@@ -25,6 +25,14 @@ struct Grid {
   std::vector<double> wcurve;   // 1/m
   std::vector<double> wslope;   // 1/m²
   std::vector<std::size_t> stops;  // sorted nodes where the curve's curvature jumps (eq. 12c)
+  // The curve on a joint step is the next waypoint segment's, which the path's cubic there does
+  // not follow: the wheel rows of the step's grid segments [first, last) take the curvature and
+  // dκ/ds of the sample that ends it, the curve's own (eq. 12d). Filled with wcurve and wslope.
+  struct JointCurve {
+    std::size_t first = 0, last = 0;
+    double curvature = 0.0, dcurvature = 0.0;
+  };
+  std::vector<JointCurve> joint_curves;  // sorted by first
   std::size_t size() const noexcept { return points.size(); }
   double s(std::size_t i) const noexcept { return points[i].s; }
   double curvature(std::size_t i) const noexcept { return points[i].curvature; }
@@ -55,15 +63,28 @@ std::vector<double> zone_splits(const Constraints& c, double length);
 /** Sort split points and drop each one within 1e-9 m of the one before it (one grid node each). */
 void sort_unique_splits(std::vector<double>& splits);
 
+/** How finely a grid follows the wheel acceleration rows where they can bind (eq. 14c): the share
+ * of a segment's one acceleration its rows may cost, and how many times |κ'| d w/2 the change of
+ * a row counts (3: the factors 1 ∓ κ w/2 and the growth of u in the u κ' w/2 term). */
+struct WheelGrid {
+  double loss = 0.0025;
+  double growth = 3.0;
+};
+/** The jerk mode's (eq. 15-25): its average is not near the wheel optimum, and finer steps only
+ * move its heuristics (the jerk-free mode's rule made 21 of the first 300 sweep requests slower,
+ * one by 4 %). */
+inline constexpr WheelGrid kJerkWheelGrid{0.005, 1.0};
+
 /**
  * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted, each
  * path segment divided evenly where a limit of c can bind so that the chord and margin losses
- * stay below kGridLoss (and into steps of at most max_spacing), and a node at every zero of the
- * curvature. Inserted points take the path's own interpolation, so the grid describes exactly
- * the path's curve.
+ * stay below kGridLoss (and into steps of at most max_spacing, and as finely as `wheel` asks
+ * where the wheel acceleration can bind, eq. 14c), and a node at every zero of the curvature.
+ * Inserted points take the path's own interpolation, so the grid describes exactly the path's
+ * curve.
  */
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c,
-                double max_spacing);
+                double max_spacing, WheelGrid wheel = {});
 
 /** Which limit bounds the speed at a node (for diagnostics). */
 enum class LimitKind { none, max_velocity, velocity_zone, centripetal, angular, wheel_speed, jerk_hold };
