@@ -134,6 +134,36 @@ def test_no_limit_is_exceeded_on_the_true_geometry(sweep):
         assert worst[name][0] > -1e-3, (name, worst[name])
 
 
+def test_no_limit_is_exceeded_across_the_joints_on_the_true_geometry(sweep):
+    # The 1 ms samples above fall on a joint's 1 um step only where the robot crawls over it, out of
+    # a stop (eq. 12c): here every joint of every case is sampled densely in time, from 2 um before
+    # it to 4 um after (measured: 5,839 joints, worst 2.3e-13). Reproducer of eq. 11c and 12d of
+    # docs/derivations/time_parameterization.md: with the path's cubic on those steps, cases 252,
+    # 1096 and 1823 left their stops up to 4.2 % over the wheel acceleration limit, and cases 5,
+    # 375, 1864 and 1939 crossed a joint up to 0.29 % over max_angular_velocity.
+    failures = []
+    worst = -math.inf
+    checked = 0
+    for case in sweep:
+        trajectory, c, curve = case["trajectory"], case["c"], case["curve"]
+        length = trajectory.length
+        for joint, *_ in curve.joints():
+            t0 = trajectory.time_at_distance(max(joint - 2e-6, 0.0))
+            t1 = trajectory.time_at_distance(min(joint + 4e-6, length))
+            samples = trajectory.sample_many(np.linspace(t0, t1, 65))
+            excess = limits_excess(samples, curve.geometry(samples["s"]), c, -1.0 if c.reversed else 1.0)
+            for name, value in excess.items():
+                if name.endswith("_fd"):
+                    continue  # differences over sub-millisecond intervals: rounding, not the limit
+                worst = max(worst, value)
+                if value > EXCESS:
+                    failures.append(f"case {case['index']} ({case['kind']}) joint at {joint:.6f} m {name} +{value:.3g}")
+            checked += 1
+    print(f"\n{checked} joints, worst relative excess across them {worst:.2e}")
+    assert checked > 1000, checked
+    assert not failures, "\n".join(failures[:20])
+
+
 @pytest.fixture(scope="module")
 def optimality(sweep):
     """The jerk-free duration / the oracle's optimum of every case, and which have a wheel limit.

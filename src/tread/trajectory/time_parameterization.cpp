@@ -81,6 +81,26 @@ std::pair<double, double> abs_curvature(double k0, double k1, double margin, boo
   return {std::abs(k0) + margin, std::abs(k1) + margin};
 }
 
+// The joint-step record of grid segment j (eq. 11c, 12d), or nullptr.
+const Grid::JointCurve* joint_curve(const Grid& g, std::size_t j) noexcept {
+  if (g.joint[j] == 0) return nullptr;
+  const auto it = std::upper_bound(g.joint_curves.begin(), g.joint_curves.end(), j,
+                                   [](std::size_t x, const Grid::JointCurve& r) { return x < r.first; });
+  if (it == g.joint_curves.begin() || j >= std::prev(it)->last) return nullptr;
+  return &*std::prev(it);
+}
+
+// |κ| at both ends of grid segment j (eq. 11, 11c): on a joint step also the curve's own |κ|
+// there, which a piece of the step next to its start does not have in the path's cubic.
+std::pair<double, double> segment_curvature(const Grid& g, std::size_t j) noexcept {
+  auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);
+  if (const Grid::JointCurve* r = joint_curve(g, j)) {
+    h0 = std::max(h0, r->reach);
+    h1 = std::max(h1, r->reach);
+  }
+  return {h0, h1};
+}
+
 struct SegmentLimits {
   Chord max_velocity, zone, centripetal, angular, wheel_speed;
   int zone_index = -1;
@@ -97,7 +117,7 @@ struct SegmentLimits {
 // Every velocity limit of segment j (diagnostics recompute this; the hot loop inlines the min).
 SegmentLimits limits_of_segment(const Grid& g, const Constraints& c, std::size_t j) {
   SegmentLimits out;
-  const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);
+  const auto [h0, h1] = segment_curvature(g, j);
   out.max_velocity = {c.max_velocity * c.max_velocity, c.max_velocity * c.max_velocity};
   out.centripetal = chord<1>(c.max_centripetal_acceleration, h0, h1);
   out.angular = chord<2>(c.max_angular_velocity * c.max_angular_velocity, h0, h1);
@@ -197,13 +217,9 @@ std::size_t segment_rows(const SolveInput& in, std::size_t j, double accel, doub
   // curve's at the sample that ends it (eq. 12d).
   std::array<double, 2> k{g.points[j].curvature, g.points[j + 1].curvature};
   std::array<double, 2> dk{g.points[j].dcurvature, g.points[j + 1].dcurvature};
-  if (g.joint[j] != 0) {
-    const auto it = std::upper_bound(g.joint_curves.begin(), g.joint_curves.end(), j,
-                                     [](std::size_t x, const Grid::JointCurve& r) { return x < r.first; });
-    if (it != g.joint_curves.begin() && j < std::prev(it)->last) {
-      k = {std::prev(it)->curvature, std::prev(it)->curvature};
-      dk = {std::prev(it)->dcurvature, std::prev(it)->dcurvature};
-    }
+  if (const Grid::JointCurve* r = joint_curve(g, j)) {
+    k = {r->curvature, r->curvature};
+    dk = {r->dcurvature, r->dcurvature};
   }
   for (const double side : {-1.0, 1.0}) {
     for (std::size_t e = 0; e < 2; ++e) {
@@ -500,7 +516,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     const double third = wheel_margins ? std::abs(piece.second1 - piece.second0) / piece.ds : 0.0;  // |d³κ/ds³| of the cubic
     // On a joint step the wheel rows take the curve's κ and dκ/ds at the sample that ends the
     // step; the curve leaves them by at most |dκ/ds| Δs + K Δs²/2 and K Δs over the step (eq. 12d).
-    const double joint_bend = joint && wheel_margins ? joint_curve_bend(arrays, knots, next_knot, i) : -1.0;
+    const double joint_bend = joint ? joint_curve_bend(arrays, knots, next_knot, i) : -1.0;
     const std::size_t first_segment = g.size() - 1;
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
@@ -585,7 +601,11 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
         ++q;
       }
     }
-    if (joint_bend >= 0.0) g.joint_curves.push_back({first_segment, g.size() - 1, piece.k1, piece.dk1});
+    if (joint_bend >= 0.0) {
+      const double reach = std::abs(piece.k1) + std::abs(piece.dk1) * piece.ds + joint_bend * piece.ds * piece.ds / 2.0 +
+                           model * (1.0 + std::abs(piece.k1));
+      g.joint_curves.push_back({first_segment, g.size() - 1, piece.k1, piece.dk1, reach});
+    }
   }
   return g;
 }
@@ -606,7 +626,7 @@ SegmentBounds segment_bounds(const Grid& g, const Constraints& c) {
   const bool with_omega = omega2 < kInf;
   const bool with_wheel = wheel2 < kInf;
   for (std::size_t j = 0; j < segments; ++j) {
-    const auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);  // eq. 11
+    const auto [h0, h1] = segment_curvature(g, j);  // eq. 11, 11c
     Chord bound{u_max, u_max};
     const auto take = [&bound](const Chord& limit) {
       bound.start = std::min(bound.start, limit.start);

@@ -26,11 +26,13 @@ struct Grid {
   std::vector<double> wslope;   // 1/m²
   std::vector<std::size_t> stops;  // sorted nodes where the curve's curvature jumps (eq. 12c)
   // The curve on a joint step is the next waypoint segment's, which the path's cubic there does
-  // not follow: the wheel rows of the step's grid segments [first, last) take the curvature and
-  // dκ/ds of the sample that ends it, the curve's own (eq. 12d). Filled with wcurve and wslope.
+  // not follow: the step's grid segments [first, last) bound |κ| by the curve's `reach` too
+  // (eq. 11c), and their wheel rows take the curvature and dκ/ds of the sample that ends the
+  // step, the curve's own (eq. 12d).
   struct JointCurve {
     std::size_t first = 0, last = 0;
     double curvature = 0.0, dcurvature = 0.0;
+    double reach = 0.0;  // |κ| of the curve on the step at most, 1/m
   };
   std::vector<JointCurve> joint_curves;  // sorted by first
   std::size_t size() const noexcept { return points.size(); }
