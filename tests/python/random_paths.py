@@ -36,10 +36,10 @@ def random_poses(rng: np.random.Generator, count: int) -> list[tuple[float, floa
 
 
 # Curves tighter than this somewhere (a radius under 5 mm: a near-cusp the builder accepts) are
-# drawn again. Inside such a spike the Path's own samples disagree with the true curve (their
-# arc length by up to ~2 µm after a near-cusp at a waypoint, their cubic curvature by up to 2 %;
-# tests/python/test_trajectory_oracle.py::test_near_cusp_paths_disagree_with_the_true_curve), so
-# the trajectory's limits there cannot be checked on the true geometry to 1e-9.
+# drawn again. Through such a spike the Path's samples are on the true curve
+# (test_trajectory_oracle.py::test_near_cusp_paths_agree_with_the_true_curve), but the
+# trajectory's limits between them hold only to ~1e-4 relative, 0.5 % for wheel acceleration
+# (the strict xfail test_near_cusp_trajectories_hold_every_limit_on_the_true_geometry), not 1e-9.
 MAX_CURVATURE = 200.0
 
 

@@ -200,13 +200,51 @@ def test_duration_with_a_wheel_acceleration_limit_is_within_a_tenth_of_a_percent
     assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])
 
 
-@pytest.mark.xfail(strict=True, reason="issue 9 finding: inside a near-cusp spike the path builder's samples "
-                   "leave the true curve (arc length, curvature); a fix belongs in src/tread/path/arc_length.cpp")
-def test_near_cusp_paths_disagree_with_the_true_curve():
-    # Case 1316 of the unfiltered sweep: a quintic spline with |kappa| ~ 2.6e3 1/m next to a
-    # waypoint. The samples' curvature should be the curve's at their arc length (docs/paths.md).
+def _near_cusp_splines():
+    """The quintic splines of 400 seeded random pose lists whose true curvature exceeds 1e3 1/m
+    somewhere (a near-cusp: |r'| dips toward 0 inside a segment; 4 of them)."""
     rng = np.random.default_rng(20261217)
+    out = []
+    for _ in range(400):
+        poses = random_poses(rng, int(rng.integers(2, 9)))
+        try:
+            spline = tread.QuinticHermiteSpline.through(poses)
+        except ValueError:
+            continue
+        curve = TrueCurve(spline.coefficients)
+        if curve.max_curvature() >= 1e3:
+            out.append((spline, curve))
+    return out
+
+
+def test_near_cusp_paths_agree_with_the_true_curve():
+    # Reproducer of an issue 9 finding: in case 1316 of the unfiltered sweep (|kappa| ~ 2.6e3 1/m
+    # next to a waypoint) the 5-point rule took a step across the spike 2.4 µm short, so every
+    # later sample sat 2.4 µm off its arc length and the curvature at one was 1.7 % off. With
+    # eq. A5 of docs/paths.md (the adaptive rule where |r'| is not smooth across a step) the
+    # samples' arc length, position and curvature are the true curve's (measured: length within
+    # 1.1e-14 m, curvature within 6.3e-11 (1 + |kappa|)).
+    splines = _near_cusp_splines()
+    assert len(splines) >= 3
     worst = 0.0
+    for spline, curve in splines:
+        path = spline.to_path()
+        assert abs(path.length - curve.length) < 1e-12 * curve.length
+        s = np.asarray(path.s)
+        g = curve.geometry(s)
+        assert float(np.max(np.hypot(g["x"] - path.x, g["y"] - path.y))) < 1e-12
+        worst = max(worst, float(np.max(np.abs(g["curvature"] - path.curvature) / (1 + np.abs(g["curvature"])))))
+    assert worst < 1e-9, worst
+
+
+@pytest.mark.xfail(strict=True, reason="issue 9 finding, open: through a near-cusp spike (radius < 1 mm) the "
+                   "trajectory's angular and wheel-speed limits hold to 9e-5 relative and its wheel acceleration "
+                   "to 0.5 % on the true curve, not 1e-9 (docs/derivations/time_parameterization.md, eq. 11)")
+def test_near_cusp_trajectories_hold_every_limit_on_the_true_geometry():
+    # 20 random requests on each near-cusp spline of 400 random pose lists, drawn from one
+    # generator (8 splines, 160 trajectories; the 0.5 % is on one of them).
+    rng = np.random.default_rng(20261217)
+    failures = []
     for _ in range(400):
         poses = random_poses(rng, int(rng.integers(2, 9)))
         try:
@@ -217,7 +255,10 @@ def test_near_cusp_paths_disagree_with_the_true_curve():
         if curve.max_curvature() < 1e3:
             continue
         path = spline.to_path()
-        s = np.asarray(path.s)
-        g = curve.geometry(s)
-        worst = max(worst, float(np.max(np.abs(g["curvature"] - path.curvature) / (1 + np.abs(g["curvature"])))))
-    assert worst < 1e-9 + 2 * tread.PATH_CURVATURE_TOLERANCE, worst
+        for _ in range(20):
+            c = random_constraints(rng, path.length, jerk=rng.uniform() < 0.25)
+            trajectory, c = generate(path, c)
+            samples = trajectory.sample_many(sample_times(trajectory.duration))
+            excess = limits_excess(samples, curve.geometry(samples["s"]), c, -1.0 if c.reversed else 1.0)
+            failures += [f"{name} +{value:.3g}: {c!r}" for name, value in excess.items() if value > EXCESS]
+    assert not failures, "\n".join(failures[:20])

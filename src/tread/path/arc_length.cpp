@@ -46,16 +46,61 @@ double gauss_legendre_5(const Speed<Curve>& f, double a, double b, NodeSpeeds& k
 }
 
 /**
- * ∫_a^b |r'| du over one sampling step. On steps up to 1/32 of a segment the 5-point rule is at
- * rounding (measured 2e-15 relative on spline segments; 1e-12 at 1/16), up to 1/8 the 8-point
- * rule (9e-15), longer ones the adaptive rule.
+ * True when a fixed rule's node speeds say |r'| is smooth enough across the step for the rule to
+ * be at rounding (docs/paths.md, eq. A5): the speed's change between the outer nodes (first) and
+ * its bend there (second: the outer pair's sum less the inner pair's, or twice the middle), each
+ * relative to the speed inside, are small. A near-cusp, where |r'| dips toward 0 within a step,
+ * fails the second, a step beside one (|r'| changing fast) the first.
+ */
+bool smooth_speed(double first, double second, double inside, double first_limit, double second_limit) noexcept {
+  return std::abs(first) <= first_limit * inside && std::abs(second) <= second_limit * inside;
+}
+
+/** The 8-point rule on [a, b], as gauss_legendre_8(), and whether its nodes pass smooth_speed(). */
+template <class Curve>
+double gauss_legendre_8_checked(const Speed<Curve>& f, double a, double b, bool& smooth) {
+  constexpr double kNodes[4] = {0.1834346424956498049394761, 0.5255324099163289858177390,
+                                0.7966664774136267395915539, 0.9602898564975362316835609};
+  constexpr double kWeights[4] = {0.3626837833783619829651504, 0.3137066458778872873379622,
+                                  0.2223810344533744705443560, 0.1012285362903762591525314};
+  const double mid = 0.5 * (a + b);
+  const double half = 0.5 * (b - a);
+  double sum = 0.0;
+  double inner = 0.0, outer = 0.0, outer_change = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const double below = f(mid - half * kNodes[i]);
+    const double above = f(mid + half * kNodes[i]);
+    sum += kWeights[i] * (below + above);
+    if (i == 0) inner = below + above;
+    if (i == 3) {
+      outer = below + above;
+      outer_change = above - below;
+    }
+  }
+  smooth = smooth_speed(outer_change, outer - inner, 0.5 * inner, 0.45, 5.4e-2);
+  return sum * half;
+}
+
+/**
+ * ∫_a^b |r'| du over one sampling step: on steps up to 1/32 of a segment the 5-point rule, up to
+ * 1/8 the 8-point rule, where their nodes show |r'| smooth (eq. A5; measured over the oracle
+ * sweep's 2,000 paths: at most 3.6e-12 relative from the exact length with the 5-point rule,
+ * 5.9e-14 with the 8-point); else, and on longer steps, the adaptive rule (1e-13 relative).
  */
 template <class Curve>
 double step_length(const Speed<Curve>& speed, double a, double b, NodeSpeeds* kept = nullptr) {
   NodeSpeeds unused;
-  if (b - a <= 1.0 / 32.0) return gauss_legendre_5(speed, a, b, kept != nullptr ? *kept : unused);
-  if (kept != nullptr) (*kept)[0] = -1.0;  // none kept
-  if (b - a <= 1.0 / 8.0) return gauss_legendre_8(speed, a, b);
+  NodeSpeeds& v = kept != nullptr ? *kept : unused;
+  if (b - a <= 1.0 / 32.0) {
+    const double length = gauss_legendre_5(speed, a, b, v);
+    if (smooth_speed(v[4] - v[0], v[0] - 2.0 * v[2] + v[4], v[2], 0.2, 1.28e-2)) return length;
+  }
+  v[0] = -1.0;  // none kept
+  if (b - a <= 1.0 / 8.0) {
+    bool smooth = false;
+    const double length = gauss_legendre_8_checked(speed, a, b, smooth);
+    if (smooth) return length;
+  }
   return integrate_gauss_legendre(speed, a, b);
 }
 

@@ -26,8 +26,8 @@ constexpr double kSnap = 1e-9;
 // whose slope is at most 3.08 / Δs times that height: 2 model / Δs bounds it (eq. 11b).
 constexpr double kSlopeFactor = 2.0;
 // How many times the builder's curvature goal the trajectory keeps in reserve (eq. 11): the goal
-// is checked at each step's middle only. (Inside a near-cusp spike, radius < 5 mm, the samples
-// themselves leave the true curve, which no reserve here can cover: an open path-builder finding.)
+// is checked at each step's middle only. (Inside a near-cusp spike, radius < 5 mm, the curve
+// between the samples can leave this reserve: an open finding, docs/derivations eq. 11.)
 constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
