@@ -134,6 +134,7 @@ struct Node {
   Vec2 position;
   Vec2 d1;  // dr/du here
   double speed = 0.0;  // |dr/du| here (0 at a stalled end)
+  double stretch = 0.0;  // (d|dr/du|/du) / |dr/du| here, per unit u (0 at a stalled end)
   CurveGeometry g;
   bool stalled = false;        // |r'| vanishes here (a control point on its anchor)
   bool heading_known = true;   // g.heading is set (a step's middle gets it only when needed)
@@ -144,6 +145,33 @@ struct Node {
       g.heading = std::atan2(d1.y, d1.x);
       heading_known = true;
     }
+  }
+
+  /**
+   * Sets g.heading, if it is not set yet, as a's heading plus the angle from r'(a) to r' here:
+   * atan(cross / dot) by its series where that is below 1/8 (almost every step; the series' error
+   * is below 3e-18 relative, the sum's rounding below 4.5e-16 rad a step), else atan2 as above.
+   * A segment's start takes atan2, so that the sum's rounding adds up over one segment at most.
+   */
+  void know_heading_from(const Node& a) noexcept {
+    if (heading_known) return;
+    const double cross = a.d1.cross(d1);
+    const double dot = a.d1.dot(d1);
+    if (a.heading_known && !a.stalled && !stalled && dot > 0.0 && std::abs(cross) <= 0.125 * dot) {
+      const double t = cross / dot;
+      const double t2 = t * t;
+      // atan t = t - t³/3 + t⁵/5 - ... to t^17 (Horner in t²); the next term is below t/3e17.
+      const double turn =
+          t * (1.0 + t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 +
+              t2 * (1.0 / 13 + t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))))));
+      double h = a.g.heading + turn;
+      if (h > kPi) h -= 2.0 * kPi;
+      if (!(h > -kPi)) h += 2.0 * kPi;
+      g.heading = h;
+      heading_known = true;
+      return;
+    }
+    know_heading();
   }
 };
 
@@ -170,6 +198,7 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
   n.stalled = !(d.d1.squared_norm() > stall * stall);
   if (!n.stalled) {
     n.speed = set_curvature(d, n.g);
+    n.stretch = d.d1.dot(d.d2) / d.d1.squared_norm();
     n.heading_known = false;
     if (with_heading) n.know_heading();
     return n;
@@ -199,6 +228,11 @@ struct Sampler {
   double stall = 0.0;       // |r'| below this is a stalled end, m per unit u
   double stall_zone = 0.0;  // the step at a stalled end, m
   std::vector<SampleRow>* out = nullptr;
+  // The last accepted step's length and its larger error of heading and curvature at its middle,
+  // as a fraction of each goal (A2, A3): both shrink like the step's fourth power, which
+  // predicted_step() uses for the next step. 0: none known.
+  mutable double quartic_ds = 0.0;
+  mutable double quartic_ratio = 0.0;
 
   void put(const Node& n) const {
     out->push_back({n.s, n.position.x, n.position.y, n.g.heading, n.g.curvature, n.g.dcurvature});
@@ -208,7 +242,8 @@ struct Sampler {
    * True when the Path's interpolation between a and b (linear position, cubic Hermite heading
    * and curvature) is within the goals at the curve's point m between them (eq. A1-A3).
    */
-  static bool close_enough(const Node& a, Node& m, const Node& b, double spacing, double tolerance) noexcept {
+  static bool close_enough(const Node& a, Node& m, const Node& b, double spacing, double tolerance,
+                           double& ratio) noexcept {
     const double ds = b.s - a.s;
     if (!(ds <= spacing * (1.0 + 1e-12))) return false;
     const double f = (m.s - a.s) / ds;
@@ -217,14 +252,19 @@ struct Sampler {
     const HermiteBasis basis(ds, f);
     const double turn = angle_difference(b.g.heading, a.g.heading);
     const double rise = basis(0.0, a.g.curvature, turn, b.g.curvature).value;  // heading change a -> m
-    const int quick = heading_within(a, m, rise);
-    if (quick == 0) return false;
+    double tangent = 0.0;
+    const int quick = heading_within(a, m, rise, tangent);
     if (quick < 0) {
       m.know_heading();
-      if (!(std::abs(angle_difference(m.g.heading, a.g.heading + rise)) <= kHeadingTolerance)) return false;
+      tangent = std::abs(angle_difference(m.g.heading, a.g.heading + rise));
+      if (!(tangent <= kHeadingTolerance)) return false;
+    } else if (quick == 0) {
+      return false;
     }
     const double k = basis(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature).value;
-    return std::abs(k - m.g.curvature) <= kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature));
+    const double goal = kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature));
+    ratio = std::max(tangent / kHeadingTolerance, std::abs(k - m.g.curvature) / goal);
+    return std::abs(k - m.g.curvature) <= goal;
   }
 
   /**
@@ -234,7 +274,7 @@ struct Sampler {
    * slopes times slack, doubled). False says nothing: the caller then decides as before.
    */
   static bool surely_close(const Node& a, const Node& m, const Node& b, double spacing, double tolerance,
-                           double slack) noexcept {
+                           double slack, double& ratio) noexcept {
     const double ds = b.s - a.s;
     if (!(ds <= spacing * (1.0 + 1e-12)) || a.stalled || m.stalled || b.stalled) return false;
     const double f = (m.s - a.s) / ds;
@@ -261,8 +301,9 @@ struct Sampler {
     const double heading_room = kHeadingTolerance - 1e-12 - 2.0 * std::abs(rise.slope) * slack;
     if (!(along > 0.0 && std::abs(across) <= heading_room * along)) return false;
     const CubicAt k = basis(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature);
-    const double curvature_room = kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature)) * (1.0 - 1e-9) -
-                                  2.0 * std::abs(k.slope) * slack;
+    const double goal = kPathCurvatureTolerance * (1.0 + std::abs(m.g.curvature));
+    const double curvature_room = goal * (1.0 - 1e-9) - 2.0 * std::abs(k.slope) * slack;
+    ratio = std::max(std::abs(across) / (along * kHeadingTolerance), std::abs(k.value - m.g.curvature) / goal);
     return std::abs(k.value - m.g.curvature) <= curvature_room;
   }
 
@@ -274,7 +315,7 @@ struct Sampler {
    * The angle from r'(a) to r'(m), minus rise, is atan2(A, B) with A, B below (r'(a) rotated by
    * rise, against r'(m)); sin and cos of rise by their series, |rise| <= 0.5 (error < 3e-17).
    */
-  static int heading_within(const Node& a, const Node& m, double rise) noexcept {
+  static int heading_within(const Node& a, const Node& m, double rise, double& tangent) noexcept {
     if (m.heading_known || a.stalled || m.stalled || !(std::abs(rise) <= 0.5)) return -1;
     const double r2 = rise * rise;
     // Taylor series to r^13 and r^14 (Horner in r²; the next terms are below 3e-17 at 0.5).
@@ -288,6 +329,7 @@ struct Sampler {
     const double dot = a.d1.dot(m.d1);
     const double along = dot * cos_rise + cross * sin_rise;   // |r'(a)| |r'(m)| cos(angle - rise)
     const double across = cross * cos_rise - dot * sin_rise;  // |r'(a)| |r'(m)| sin(angle - rise)
+    tangent = std::abs(across) / along;
     if (along > 0.0 && std::abs(across) <= kTanBelow * along) return 1;
     if (!(along > 0.0) || std::abs(across) >= kTanAbove * along) return 0;
     return -1;
@@ -301,6 +343,7 @@ struct Sampler {
   void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth, const NodeSpeeds* kept) const {
     const bool at_stall = (a.stalled || b.stalled) && b.s - a.s <= 2.0 * stall_zone;
     if (depth >= kMaxDepth || b.s - a.s <= kMinStep || at_stall) {
+      quartic_ratio = 0.0;
       put(b);
       return;
     }
@@ -314,7 +357,10 @@ struct Sampler {
       const double estimate = estimate_first_half(a.speed, *kept, b.speed, b.u - a.u, error);
       const double slack = 4.0 * error + 1e-12 * (b.s - a.s);
       m.s = a.s + estimate;
-      if (m.s > a.s && m.s < b.s && surely_close(a, m, b, spacing, tolerance, slack)) {
+      double ratio = 0.0;
+      if (m.s > a.s && m.s < b.s && surely_close(a, m, b, spacing, tolerance, slack, ratio)) {
+        quartic_ds = b.s - a.s;
+        quartic_ratio = ratio;
         put(b);
         return;
       }
@@ -329,16 +375,57 @@ struct Sampler {
       sm = left > 0.0 && right > 0.0 ? a.s + (b.s - a.s) * left / (left + right) : 0.5 * (a.s + b.s);
     }
     m.s = sm;
-    if (close_enough(a, m, b, spacing, tolerance)) {
+    double ratio = 0.0;
+    if (close_enough(a, m, b, spacing, tolerance, ratio)) {
+      quartic_ds = b.s - a.s;
+      quartic_ratio = ratio;
       put(b);
       return;
     }
-    m.know_heading();  // m ends and starts the halves
+    m.know_heading_from(a);  // m ends and starts the halves
     // The halves' arc lengths: the midpoint's from a, and b's end kept as it was.
     emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr);
     emit(curve, k, m, b, depth + 1, nullptr);
   }
 };
+
+// The fraction of the spacing a predicted step aims at, and of the position goal's length: the
+// prediction's error (the speed's change beyond linear over the step, the curvature's over it)
+// stays below the rest, so that emit() seldom has to halve a step.
+constexpr double kSpacingFill = 0.985;
+constexpr double kToleranceFill = 0.95;
+constexpr double kQuarticFill = 0.6;
+// A segment's last step takes up to this many predicted steps' length in u rather than leave a sliver.
+constexpr double kEndStretch = 1.02;
+
+/**
+ * The parameter length of the step from a: arc length min(spacing, the length whose chord stays
+ * within the tolerance, sagitta |κ| Δs² / 8, at the larger |κ| of a and of a's slope half a
+ * spacing on, the heading and curvature goals' length from the last step's error), less the fills
+ * above; in u from s(u) ~ v du + v' du² / 2 at a. (One pass, few divisions and square roots: the
+ * next step's evaluations wait for it.)
+ */
+double predicted_step(const Node& a, const Sampler& sampler) noexcept {
+  double ds = kSpacingFill * sampler.spacing;
+  const double quartic = sampler.quartic_ratio > 0.0
+                             ? sampler.quartic_ds * std::sqrt(std::sqrt(kQuarticFill / sampler.quartic_ratio))
+                             : ds;
+  ds = std::min(ds, quartic);
+  const double bend = std::max(std::abs(a.g.curvature), std::abs(a.g.curvature + 0.5 * ds * a.g.dcurvature));
+  const double fit = kToleranceFill * kToleranceFill * 8.0 * sampler.tolerance;
+  if (bend * ds * ds > fit) ds = std::sqrt(fit / bend);
+  const double du = ds / a.speed;
+  return du * std::clamp(1.0 - 0.5 * du * a.stretch, 0.5, 1.5);
+}
+
+/** The end of the step from a: predicted_step(), up to the segment's end without leaving a sliver. */
+double next_parameter(const Node& a, const Sampler& sampler) noexcept {
+  const double u = a.u + predicted_step(a, sampler);
+  // One step to the end when it is about as far as the predicted one, else two even ones.
+  if (u >= 1.0 - 1e-12 || (1.0 - a.u) <= kEndStretch * (u - a.u)) return 1.0;
+  if (1.0 - u < u - a.u) return a.u + 0.5 * (1.0 - a.u);
+  return u;
+}
 
 template <class Curve>
 Path resample(const Curve& curve, double spacing, bool reversed, double tolerance) {
@@ -401,12 +488,32 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
       a = node_at(curve, k, u0, knot_s[k] + step_length(speed, 0.0, u0), sampler.stall, sampler.stall_zone);
       sampler.put(a);
     }
-    const double u_first = a.u;
-    for (std::size_t j = 1; j <= steps; ++j) {
-      const double u = j == steps ? 1.0
-                                  : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
+    if (a.stalled || !(speed(1.0) > sampler.stall)) {
+      // A stalled end (the curvature grows without bound toward it): steps even in u, halved by
+      // emit() down to the end's stall zone, as the prediction below would crowd samples there.
+      const double u_first = a.u;
+      for (std::size_t j = 1; j <= steps; ++j) {
+        const double u = j == steps ? 1.0
+                                    : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
+        NodeSpeeds kept;
+        const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone);
+        sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr);
+        a = b;
+      }
+      sampler.quartic_ratio = 0.0;
+      knot_s[k + 1] = a.s;
+      continue;
+    }
+    // Steps predicted from the curve at their start (predicted_step()), halved by emit() as needed.
+    double u = next_parameter(a, sampler);
+    while (a.u < 1.0) {
       NodeSpeeds kept;
-      const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone);
+      Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone,
+                       false);
+      b.know_heading_from(a);
+      // The step after b, predicted before this one is checked: its evaluations then need not
+      // wait for emit() (it takes the error of the step before this one).
+      if (u < 1.0) u = next_parameter(b, sampler);
       sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr);
       a = b;
     }
