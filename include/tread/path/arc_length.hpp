@@ -117,8 +117,9 @@ double arc_length(const ParametricCurve& curve, std::size_t segment, double u0 =
 /**
  * Samples a curve into a Path, adaptively (docs/paths.md, "Adaptive sampling").
  *
- * Each segment starts as steps even in u, enough that its fastest part (|r'| at 9 points, +10 %)
- * takes steps of at most `spacing`; a step is halved (in u) until, at the curve's point in its
+ * Each step is predicted from the curve at its start (at most `spacing`, shorter where the
+ * curvature or the last step's heading and curvature errors ask; a segment with a stalled end
+ * takes steps even in u); a step is halved (in u) until, at the curve's point in its
  * middle, the Path's interpolation is within every goal: position (linear) within `tolerance`
  * meters, heading (cubic Hermite with slopes κ) within 1e-5 rad, curvature (cubic Hermite with
  * slopes dκ/ds) within kPathCurvatureTolerance (1 + |κ|) 1/m, and the step at most `spacing`
