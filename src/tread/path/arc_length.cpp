@@ -186,7 +186,9 @@ double stall_parameter(double bend, double stall_zone) noexcept {
 
 // with_heading false leaves the heading to Node::know_heading() (a step's middle needs it only
 // when the step is split, or when the quick heading test of close_enough() cannot decide).
-template <class Curve>
+// kMiddle: a step's middle, whose checks read its curvature but not dκ/ds (nor the stretch):
+// both are left 0, and with_slope() sets dκ/ds when the middle becomes a sample.
+template <bool kMiddle = false, class Curve>
 Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone,
              bool with_heading = true) noexcept {
   const CurveDerivatives d = curve.evaluate(k, u);
@@ -197,6 +199,13 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
   n.d1 = d.d1;
   n.stalled = !(d.d1.squared_norm() > stall * stall);
   if (!n.stalled) {
+    if constexpr (kMiddle) {
+      const double speed_squared = d.d1.squared_norm();
+      n.speed = std::sqrt(speed_squared);
+      n.g.curvature = d.d1.cross(d.d2) / (speed_squared * n.speed);  // as set_curvature()
+      n.heading_known = false;
+      return n;
+    }
     n.speed = set_curvature(d, n.g);
     n.stretch = d.d1.dot(d.d2) / d.d1.squared_norm();
     n.heading_known = false;
@@ -349,7 +358,7 @@ struct Sampler {
     }
     const Speed<Curve> speed{&curve, k};
     const double um = 0.5 * (a.u + b.u);
-    Node m = node_at(curve, k, um, 0.0, stall, stall_zone, false);
+    Node m = node_at<true>(curve, k, um, 0.0, stall, stall_zone, false);
     if (kept != nullptr && m.speed == (*kept)[2]) {
       // Most steps pass at once: decide with the midpoint's arc length estimated from the speeds
       // already known, when the decision cannot depend on its error (eq. A4).
@@ -383,6 +392,11 @@ struct Sampler {
       return;
     }
     m.know_heading_from(a);  // m ends and starts the halves
+    if (!m.stalled) {
+      CurveGeometry full;
+      set_curvature(curve.evaluate(k, um), full);
+      m.g.dcurvature = full.dcurvature;
+    }
     // The halves' arc lengths: the midpoint's from a, and b's end kept as it was.
     emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr);
     emit(curve, k, m, b, depth + 1, nullptr);
