@@ -39,7 +39,7 @@ def test_schedule_fires_each_marker_once_in_planned_order_on_one_jump():
 
 
 def test_schedule_rejects_a_marker_beyond_the_plan_naming_it():
-    with pytest.raises(ValueError, match=r"markers\[0\]\.value must be finite and in \[0, 5(\.0+1)?\], got 6"):
+    with pytest.raises(ValueError, match=r"markers\[0\]\.value must be finite and in \[0, 5(\.0{12,}\d)?\], got 6"):
         tread.EventMarkerSchedule([tread.EventMarker("x", tread.MarkerAnchor.time_before_end, 6.0)], straight())
     with pytest.raises(ValueError, match=r"markers\[0\]\.name must not be empty"):
         tread.EventMarkerSchedule([tread.EventMarker("", tread.MarkerAnchor.time, 1.0)], straight())
