@@ -25,7 +25,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .points = kPath0Points,
      .constraints = {.max_velocity = 1.4960629921259843, .max_acceleration = 2.54, .max_centripetal_acceleration = 2.032, .track_width = 0.3, .max_wheel_speed = 1.397},
      .markers = kPath0Markers,
-     .planned_duration = 2.0923226398724886}};
+     .planned_duration = 2.092322890985455}};
 
 inline constexpr std::string_view kCommands[] = {
     "intake_on",

@@ -420,14 +420,24 @@ constexpr double kEndStretch = 1.02;
  * next step's evaluations wait for it.)
  */
 double predicted_step(const Node& a, const Sampler& sampler) noexcept {
-  double ds = kSpacingFill * sampler.spacing;
-  const double quartic = sampler.quartic_ratio > 0.0
-                             ? sampler.quartic_ds * std::sqrt(std::sqrt(kQuarticFill / sampler.quartic_ratio))
-                             : ds;
-  ds = std::min(ds, quartic);
-  const double bend = std::max(std::abs(a.g.curvature), std::abs(a.g.curvature + 0.5 * ds * a.g.dcurvature));
+  // The spacing's and the position goal's length (never below the shortest step emit() halves to).
+  // The curvature at a, then at a's slope half that length on where it is larger.
+  double base = kSpacingFill * sampler.spacing;
   const double fit = kToleranceFill * kToleranceFill * 8.0 * sampler.tolerance;
-  if (bend * ds * ds > fit) ds = std::sqrt(fit / bend);
+  const double k0 = std::abs(a.g.curvature);
+  if (k0 * base * base > fit) base = std::sqrt(fit / k0);
+  const double bend = std::abs(a.g.curvature + 0.5 * base * a.g.dcurvature);
+  if (bend * base * base > fit) base = std::sqrt(fit / bend);
+  base = std::max(base, kMinStep);
+  double ds = base;
+  if (sampler.quartic_ratio > 0.0) {
+    // The heading and curvature goals: the last step's error scaled by the fourth power of the
+    // length. Never below the last step (an error that does not shrink with the step, e.g. at
+    // rounding, would otherwise shrink the steps geometrically, toward a limit short of the
+    // segment's end), nor below base / 8 (emit() halves from there, as it did from even steps).
+    const double grow = std::sqrt(std::sqrt(kQuarticFill / sampler.quartic_ratio));
+    ds = std::min(base, std::max(sampler.quartic_ds * std::max(grow, 1.0), 0.125 * base));
+  }
   const double du = ds / a.speed;
   return du * std::clamp(1.0 - 0.5 * du * a.stretch, 0.5, 1.5);
 }

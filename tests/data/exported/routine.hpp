@@ -32,7 +32,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .points = kPath0Points,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.286, .max_centripetal_acceleration = 1.778, .track_width = 0.30479999999999996, .max_wheel_speed = 1.397},
      .markers = kPath0Markers,
-     .planned_duration = 1.6699517751180992},
+     .planned_duration = 1.6699126981906782},
     {.name = "back",
      .builder = tread::route::Builder::kBezier,
      .reversed = true,

@@ -44,7 +44,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .points = kPath0Points,
      .constraints = {.max_velocity = 1.524, .max_acceleration = 2.54, .max_centripetal_acceleration = 2.032, .track_width = 0.30479999999999996, .max_wheel_speed = 1.651},
      .markers = kPath0Markers,
-     .planned_duration = 2.8545547353491747},
+     .planned_duration = 2.85456185211408},
     {.name = "smoothed_corner",
      .builder = tread::route::Builder::kSmoothed,
      .reversed = false,
@@ -61,7 +61,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .waypoints = kPath2Waypoints,
      .constraints = {.max_velocity = 1.524, .max_acceleration = 2.54, .max_centripetal_acceleration = 2.032, .track_width = 0.30479999999999996, .max_wheel_speed = 1.651},
      .markers = kPath2Markers,
-     .planned_duration = 1.7075477547854354}};
+     .planned_duration = 1.7075613560115763}};
 
 inline constexpr std::string_view kCommands[] = {
     "intake_on",
