@@ -64,7 +64,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .tolerance = 0.000254,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048, .end_velocity = 0.254, .velocity_zones = kPath0Zones},
      .markers = kPath0Markers,
-     .planned_duration = 2.924048946095408},
+     .planned_duration = 2.9239650709297806},
     {.name = "wpilib_back",
      .builder = tread::route::Builder::kQuintic,
      .reversed = true,
@@ -78,7 +78,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .reversed = true,
      .points = kPath2Points,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048},
-     .planned_duration = 1.3644194778344527},
+     .planned_duration = 1.3644139032813896},
     {.name = "smooth",
      .builder = tread::route::Builder::kSmoothed,
      .reversed = false,
@@ -86,7 +86,7 @@ inline constexpr tread::route::PathData kPaths[] = {
      .max_iterations = 500,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.032, .max_deceleration = 1.524, .max_centripetal_acceleration = 1.778, .max_angular_velocity = 6.981317007977318, .track_width = 0.30479999999999996, .max_wheel_speed = 1.524, .max_wheel_acceleration = 3.048},
      .markers = kPath3Markers,
-     .planned_duration = 2.195793964760363}};
+     .planned_duration = 2.1957937170467825}};
 
 inline constexpr tread::route::StepData kSteps[] = {
     {.kind = tread::route::StepKind::kFollow, .name = "scaled", .timeout = 6.0, .early_exit_range = 0.0254},
