@@ -137,7 +137,7 @@ def test_no_limit_is_exceeded_on_the_true_geometry(sweep):
 def test_no_limit_is_exceeded_across_the_joints_on_the_true_geometry(sweep):
     # The 1 ms samples above fall on a joint's 1 um step only where the robot crawls over it, out of
     # a stop (eq. 12c): here every joint of every case is sampled densely in time, from 2 um before
-    # it to 4 um after (measured: 5,839 joints, worst 2.3e-13). Reproducer of eq. 11c and 12d of
+    # it to 4 um after (measured: 5,839 joints, worst 1.9e-13). Reproducer of eq. 11c and 12d of
     # docs/derivations/time_parameterization.md: with the path's cubic on those steps, cases 252,
     # 1096 and 1823 left their stops up to 4.2 % over the wheel acceleration limit, and cases 5,
     # 375, 1864 and 1939 crossed a joint up to 0.29 % over max_angular_velocity.
@@ -218,13 +218,13 @@ def test_duration_is_within_a_tenth_of_a_percent_of_the_true_optimum(sweep, opti
 
 def test_duration_with_a_wheel_acceleration_limit_stays_within_two_tenths_of_a_percent(sweep, optimality):
     # A wider guard, so that a regression past 0.1 % shows how far it went (measured at 2,000 cases:
-    # 632 with max_wheel_acceleration, 0.99956-1.00088).
+    # 632 with max_wheel_acceleration, 0.99955-1.00086).
     bad = _outside(sweep, optimality, _wheel(sweep), 2e-3)
     assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])
 
 
 def test_duration_with_a_wheel_acceleration_limit_is_within_a_tenth_of_a_percent(sweep, optimality):
-    # Every case with a wheel acceleration limit (632 of the 2,000; measured 0.99956-1.00088; 18 were
+    # Every case with a wheel acceleration limit (632 of the 2,000; measured 0.99955-1.00086; 18 were
     # beyond before the joint steps' rows of eq. 12d and the grid rule of eq. 14c,
     # docs/derivations/time_parameterization.md).
     bad = _outside(sweep, optimality, _wheel(sweep), OPTIMALITY)
