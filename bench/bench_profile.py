@@ -23,7 +23,7 @@ from tread import _core
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
-from data_dir import scenarios  # noqa: E402
+from data_dir import scenarios, scurve_ruckig_divergences  # noqa: E402
 
 
 
@@ -126,7 +126,32 @@ def main(argv: list[str]) -> int:
     print(f"| trapezoid, C++ only | {us(med(p_cpp))} | {us(p_cpp.max())} | | | | | |")
     print()
     print("Ratios above 1 mean tread is faster. Absolute times vary between runs; compare ratios.")
+    print_divergences()
     return 0
+
+
+def print_divergences() -> None:
+    """Both libraries on the S-curve problems where their durations differ (tests/data)."""
+    import ruckig
+
+    otg, inp, traj = ruckig.Ruckig(1), ruckig.InputParameter(1), ruckig.Trajectory(1)
+    print("\n### S-curve problems where tread and Ruckig differ\n")
+    print("From tests/data/scurve_ruckig_divergences.json (found by the random sweep of "
+          "tests/python/test_profile_scurve.py, which asserts tread's side only).\n")
+    print("| group | tread duration (s) | Ruckig duration (s) | tread end - goal (m) | Ruckig end - goal (m) |")
+    print("|---|---|---|---|---|")
+    data = scurve_ruckig_divergences()
+    for group in ("not_shortest", "misses_position"):
+        for c in data[group]:
+            profile = tread.SCurveProfile(c["max_velocity"], c["max_acceleration"], c["max_jerk"],
+                                          start=(c["p0"], c["v0"], c["a0"]), goal=(c["pf"], c["vf"], c["af"]))
+            inp.current_position, inp.current_velocity, inp.current_acceleration = [c["p0"]], [c["v0"]], [c["a0"]]
+            inp.target_position, inp.target_velocity, inp.target_acceleration = [c["pf"]], [c["vf"]], [c["af"]]
+            inp.max_velocity, inp.max_acceleration, inp.max_jerk = [c["max_velocity"]], [c["max_acceleration"]], [c["max_jerk"]]
+            otg.calculate(inp, traj)
+            ours = profile.sample(profile.duration).position - c["pf"]
+            theirs = traj.at_time(traj.duration)[0][0] - c["pf"]
+            print(f"| {group} | {profile.duration:.9g} | {traj.duration:.9g} | {ours:.2e} | {theirs:.2e} |")
 
 
 if __name__ == "__main__":

@@ -17,3 +17,8 @@ REAL = DATA / "real"
 def scenarios() -> dict:
     """The reference cases of tests/data/scenarios.json (SI units)."""
     return json.loads((DATA / "scenarios.json").read_text())
+
+
+def scurve_ruckig_divergences() -> dict:
+    """S-curve problems where tread and Ruckig differ (tests/data/scurve_ruckig_divergences.json)."""
+    return json.loads((DATA / "scurve_ruckig_divergences.json").read_text())

@@ -7,6 +7,7 @@ import pytest
 import ruckig  # peer, in requirements-dev.txt
 
 import tread
+from data_dir import scurve_ruckig_divergences
 
 
 class RuckigOneDof:
@@ -171,7 +172,7 @@ def test_random_sweep_is_never_slower_than_ruckig(sweep):
 
 def test_random_sweep_where_ruckig_differs_tread_is_shorter_and_feasible(sweep):
     # check_feasible already passed for every profile of the sweep; here the divergent cases
-    # are the ones Ruckig solves with a longer profile (see the xfail test below).
+    # are the ones Ruckig solves with a longer profile (bench/bench_profile.py reports them).
     for p, ours, theirs in sweep.tread_shorter:
         assert ours < theirs
     assert len(sweep.tread_shorter) <= 10
@@ -183,57 +184,25 @@ def test_random_sweep_ruckig_failures_are_still_planned(sweep):
     assert len(sweep.ruckig_failed) <= 100
 
 
-# Problems where the durations differ by more than 1e-6 because Ruckig's profile is not the
-# shortest: it returns the first valid profile it finds for a goal at rest, and it does not
-# consider standing still when the start already is the goal.
-RUCKIG_NOT_SHORTEST = [
-    dict(p0=2.529462592671889, v0=0.0, a0=0.015850127224640922, pf=2.529462592671889, vf=0.0,
-         af=0.0, max_velocity=3.689863661987286, max_acceleration=0.03957225431214517,
-         max_jerk=194.14312932951796),
-    dict(p0=1.7380211286332177, v0=0.0, a0=0.0, pf=1.7380211286332177, vf=0.0,
-         af=0.0032792310218651144, max_velocity=0.5675810566618723,
-         max_acceleration=0.04906185203914332, max_jerk=200.77333528998142),
-    dict(p0=0.03294053386818785, v0=2.0324237503846456, a0=0.0, pf=0.03294053386818785,
-         vf=2.0324237503846456, af=0.0, max_velocity=2.0324237503846456,
-         max_acceleration=7.474698610906608, max_jerk=1.8752817350409892),
-]
+# Problems where tread and Ruckig differ by more than 1e-6 s (tests/data/scurve_ruckig_divergences.json).
+# Only tread's side is asserted here, so that a fix in Ruckig breaks nothing; the peer's side of
+# them is reported by bench/bench_profile.py.
+DIVERGENCES = scurve_ruckig_divergences()
 
 
-# A tiny problem (durations ~1e-4 s) where Ruckig returns a shorter profile that ends 1.3e-10 m
-# short of the goal position: inside Ruckig's absolute 1e-8 m tolerance, but 100 % of the
-# motion. tread solves the position equation exactly, so it takes longer here.
-RUCKIG_MISSES_POSITION = dict(
-    p0=3.2535554258446915, v0=0.0, a0=0.0006903415860974316, pf=3.2535554258446915, vf=0.0,
-    af=0.03167836689471235, max_velocity=0.3339080123064889,
-    max_acceleration=0.03167836689471235, max_jerk=409.7857533470311)
-
-
-def test_where_ruckig_is_shorter_it_misses_the_goal_position():
-    p = RUCKIG_MISSES_POSITION
-    peer = RuckigOneDof()
-    theirs = peer.duration(p)
-    ruckig_end = peer.trajectory.at_time(theirs)[0][0]
-    profile = build(p)
-    check_feasible(profile, p)
-    assert profile.duration > theirs + 1e-6
-    assert abs(profile.sample(profile.duration).position - p["pf"]) < 1e-12
-    assert abs(ruckig_end - p["pf"]) > 1e-11
-
-
-@pytest.mark.parametrize("problem", RUCKIG_NOT_SHORTEST)
-def test_known_divergences_tread_is_shorter_and_feasible(problem):
+@pytest.mark.parametrize("problem", DIVERGENCES["not_shortest"])
+def test_known_divergences_tread_is_feasible_and_never_longer_than_ruckig(problem):
     profile = build(problem)
     check_feasible(profile, problem)
-    assert profile.duration < RuckigOneDof().duration(problem) - 1e-6
+    assert profile.duration <= RuckigOneDof().duration(problem) + 1e-9
 
 
-@pytest.mark.xfail(strict=True, reason="Ruckig's profile is longer than the shortest feasible "
-                   "one (first-found profile for rest goals; no zero-length profile when the "
-                   "start is the goal), or shorter because it stops 1.3e-10 m short of the goal "
-                   "inside its 1e-8 m tolerance; tread keeps the exact shortest profile")
-@pytest.mark.parametrize("problem", RUCKIG_NOT_SHORTEST + [RUCKIG_MISSES_POSITION])
-def test_known_divergences_equal_ruckig(problem):
-    assert build(problem).duration == pytest.approx(RuckigOneDof().duration(problem), abs=1e-6)
+@pytest.mark.parametrize("problem", DIVERGENCES["misses_position"])
+def test_tiny_problem_ends_exactly_at_the_goal(problem):
+    # Durations ~1e-4 s: tread solves the position equation exactly, so it ends at the goal.
+    profile = build(problem)
+    check_feasible(profile, problem)
+    assert abs(profile.sample(profile.duration).position - problem["pf"]) < 1e-12
 
 
 def test_sample_fields_and_clamping():
