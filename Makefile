@@ -24,8 +24,11 @@ $(VENV)/.stamp: requirements-dev.txt | system
 build/release/build.ninja: CMakeLists.txt | system
 	cmake -S . -B build/release $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Release -DTREAD_BUILD_TESTS=ON
 
+# The sanitizer build at -O1 -g1 (line tables only): ASan's recommended level, and about 40 % less
+# compile time than RelWithDebInfo's -O2 -g (a chassis test file: 9.0 s against 16.2 s).
 build/asan/build.ninja: CMakeLists.txt | system
-	cmake -S . -B build/asan $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTREAD_BUILD_TESTS=ON -DTREAD_SANITIZE=ON
+	cmake -S . -B build/asan $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTREAD_BUILD_TESTS=ON -DTREAD_SANITIZE=ON \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
 
 test-cpp: build/release/build.ninja
 	cmake --build build/release -j $(JOBS)
