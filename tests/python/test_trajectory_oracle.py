@@ -231,11 +231,10 @@ def test_duration_with_a_wheel_acceleration_limit_is_within_a_tenth_of_a_percent
     assert not bad, f"{len(bad)} cases:\n" + "\n".join(bad[:20])
 
 
-def _near_cusp_splines():
-    """The quintic splines of 400 seeded random pose lists whose true curvature exceeds 1e3 1/m
-    somewhere (a near-cusp: |r'| dips toward 0 inside a segment; 4 of them)."""
-    rng = np.random.default_rng(20261217)
-    out = []
+def _near_cusp(rng: np.random.Generator):
+    """Yields (spline, TrueCurve) for each quintic spline of 400 random pose lists whose true
+    curvature exceeds 1e3 1/m somewhere (a near-cusp: |r'| dips toward 0 inside a segment).
+    Lazily, so that a caller drawing from rng between splines changes the later pose lists."""
     for _ in range(400):
         poses = random_poses(rng, int(rng.integers(2, 9)))
         try:
@@ -244,8 +243,12 @@ def _near_cusp_splines():
             continue
         curve = TrueCurve(spline.coefficients)
         if curve.max_curvature() >= 1e3:
-            out.append((spline, curve))
-    return out
+            yield spline, curve
+
+
+def _near_cusp_splines():
+    """The near-cusp splines of the seeded pose lists alone (4 of them)."""
+    return list(_near_cusp(np.random.default_rng(20261217)))
 
 
 def test_near_cusp_paths_agree_with_the_true_curve():
@@ -276,15 +279,7 @@ def test_near_cusp_trajectories_hold_every_limit_on_the_true_geometry():
     # generator (8 splines, 160 trajectories; the 0.5 % is on one of them).
     rng = np.random.default_rng(20261217)
     failures = []
-    for _ in range(400):
-        poses = random_poses(rng, int(rng.integers(2, 9)))
-        try:
-            spline = tread.QuinticHermiteSpline.through(poses)
-        except ValueError:
-            continue
-        curve = TrueCurve(spline.coefficients)
-        if curve.max_curvature() < 1e3:
-            continue
+    for spline, curve in _near_cusp(rng):
         path = spline.to_path()
         for _ in range(20):
             c = random_constraints(rng, path.length, jerk=rng.uniform() < 0.25)

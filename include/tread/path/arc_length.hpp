@@ -71,32 +71,47 @@ class ParametricCurve {
 template <class F>
 double integrate_gauss_legendre(F&& f, double a, double b, double relative_tolerance = 1e-13);
 
+namespace detail {
+/** The 8-point Gauss-Legendre rule's positive nodes on [-1, 1] and their weights. */
+inline constexpr double kGaussLegendre8Nodes[4] = {0.1834346424956498049394761, 0.5255324099163289858177390,
+                                                   0.7966664774136267395915539, 0.9602898564975362316835609};
+inline constexpr double kGaussLegendre8Weights[4] = {0.3626837833783619829651504, 0.3137066458778872873379622,
+                                                     0.2223810344533744705443560, 0.1012285362903762591525314};
+}  // namespace detail
+
 /** The fixed 8-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 15). */
 template <class F>
 double gauss_legendre_8(F&& f, double a, double b) {
-  constexpr double kNodes[4] = {0.1834346424956498049394761, 0.5255324099163289858177390,
-                                0.7966664774136267395915539, 0.9602898564975362316835609};
-  constexpr double kWeights[4] = {0.3626837833783619829651504, 0.3137066458778872873379622,
-                                  0.2223810344533744705443560, 0.1012285362903762591525314};
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
   double sum = 0.0;
   for (int i = 0; i < 4; ++i) {
-    sum += kWeights[i] * (f(mid - half * kNodes[i]) + f(mid + half * kNodes[i]));
+    const double node = half * detail::kGaussLegendre8Nodes[i];
+    sum += detail::kGaussLegendre8Weights[i] * (f(mid - node) + f(mid + node));
   }
   return sum * half;
 }
 
 namespace detail {
+// At most this many halvings per integral (each two 8-point rules): a bound on the work even where
+// the tolerance cannot be met (a kink of |r'| at a cusp, denormal speeds, rounding).
+inline constexpr int kAdaptiveBudget = 4096;
+
 template <class F>
-double integrate_adaptive(F& f, double a, double b, double whole, double tolerance, int depth) {
+double integrate_adaptive(F& f, double a, double b, double whole, double tolerance, int depth, int& budget) {
   const double mid = 0.5 * (a + b);
   const double left = gauss_legendre_8(f, a, mid);
   const double right = gauss_legendre_8(f, mid, b);
   const double both = left + right;
-  if (depth >= 30 || std::abs(both - whole) <= tolerance) return both;
-  return integrate_adaptive(f, a, mid, left, 0.5 * tolerance, depth + 1) +
-         integrate_adaptive(f, mid, b, right, 0.5 * tolerance, depth + 1);
+  // Done at the tolerance, at rounding (the halved tolerance can fall below what doubles resolve),
+  // at the depth limit or the budget's end, or on a value that is not finite (no halving makes
+  // it finite). Without the last three, every interval could be halved to depth 30: 2^30 of them.
+  const double gap = std::abs(both - whole);
+  if (depth >= 30 || --budget <= 0 || gap <= tolerance || gap <= 1e-14 * std::abs(both) || !std::isfinite(both)) {
+    return both;
+  }
+  const double first = integrate_adaptive(f, a, mid, left, 0.5 * tolerance, depth + 1, budget);
+  return first + integrate_adaptive(f, mid, b, right, 0.5 * tolerance, depth + 1, budget);
 }
 }  // namespace detail
 
@@ -105,7 +120,8 @@ double integrate_gauss_legendre(F&& f, double a, double b, double relative_toler
   const double whole = gauss_legendre_8(f, a, b);
   // Relative to the magnitude of the estimate, with an absolute floor for integrals near 0.
   const double tolerance = relative_tolerance * std::max(std::abs(whole), 1e-300);
-  return detail::integrate_adaptive(f, a, b, whole, tolerance, 0);
+  int budget = detail::kAdaptiveBudget;
+  return detail::integrate_adaptive(f, a, b, whole, tolerance, 0, budget);
 }
 
 /**

@@ -59,18 +59,15 @@ bool smooth_speed(double first, double second, double inside, double first_limit
 /** The 8-point rule on [a, b], as gauss_legendre_8(), and whether its nodes pass smooth_speed(). */
 template <class Curve>
 double gauss_legendre_8_checked(const Speed<Curve>& f, double a, double b, bool& smooth) {
-  constexpr double kNodes[4] = {0.1834346424956498049394761, 0.5255324099163289858177390,
-                                0.7966664774136267395915539, 0.9602898564975362316835609};
-  constexpr double kWeights[4] = {0.3626837833783619829651504, 0.3137066458778872873379622,
-                                  0.2223810344533744705443560, 0.1012285362903762591525314};
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
   double sum = 0.0;
   double inner = 0.0, outer = 0.0, outer_change = 0.0;
   for (int i = 0; i < 4; ++i) {
-    const double below = f(mid - half * kNodes[i]);
-    const double above = f(mid + half * kNodes[i]);
-    sum += kWeights[i] * (below + above);
+    const double node = half * detail::kGaussLegendre8Nodes[i];
+    const double below = f(mid - node);
+    const double above = f(mid + node);
+    sum += detail::kGaussLegendre8Weights[i] * (below + above);
     if (i == 0) inner = below + above;
     if (i == 3) {
       outer = below + above;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -45,6 +46,31 @@ TEST(GaussLegendre, IntegratesTheParabolaArcLengthToMachinePrecision) {
   // A hard integrand (a square-root singularity at the end) still converges adaptively.
   const double quarter = tread::integrate_gauss_legendre([](double u) { return std::sqrt(1.0 - u * u); }, 0.0, 1.0);
   EXPECT_NEAR(quarter, tread::kPi / 4.0, 1e-10);
+}
+
+TEST(GaussLegendre, AnIntegrandWhoseToleranceCannotBeMetCostsABoundedAmount) {
+  // Reproducer of a fuzz finding (fuzz/corpus/path_builders, the path_builders timeout of this
+  // release): on a step where the tolerance could not be met the rule halved every interval to
+  // depth 30, 2^30 of them. Here a staircase of denormal values (no halving resolves it to 1e-13)
+  // and a non-finite value end within the budget.
+  long calls = 0;
+  const double stairs = tread::integrate_gauss_legendre(
+      [&calls](double u) {
+        ++calls;
+        return 4.9e-324 * static_cast<double>(1 + static_cast<long>(u * 1e9) % 3);
+      },
+      0.0, 1.0);
+  EXPECT_TRUE(std::isfinite(stairs));
+  EXPECT_LE(calls, 8 + 16 * tread::detail::kAdaptiveBudget);
+  calls = 0;
+  const double spike = tread::integrate_gauss_legendre(
+      [&calls](double u) {
+        ++calls;
+        return u > 0.5 ? std::numeric_limits<double>::infinity() : 1.0;
+      },
+      0.0, 1.0);
+  EXPECT_FALSE(std::isfinite(spike));
+  EXPECT_LE(calls, 8 + 16 * tread::detail::kAdaptiveBudget);
 }
 
 TEST(CubicBezier, ParabolaArcLengthMatchesItsClosedForm) {
