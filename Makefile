@@ -64,14 +64,16 @@ test-web: web/node_modules/.stamp
 
 # --- Fuzzing (docs/reliability.md) ---------------------------------------------------------------
 # libFuzzer harnesses in fuzz/ (clang, -fsanitize=fuzzer,address,undefined) and the Hypothesis
-# fuzz tests in tests/python/test_fuzz_*.py. `make test` runs a short deterministic pass of both
+# fuzz tests in tests/python/test_fuzz_*.py. `make test` runs a short pass of both
 # (fixed seeds and run counts); `make fuzz` the long one: FUZZ_SECONDS per harness, FUZZ_EXAMPLES
 # Hypothesis examples per test.
 FUZZ_SECONDS ?= 600
 FUZZ_EXAMPLES ?= 20000
-# (clang warns of an unused constant in the core that gcc does not: a warning there, not an error)
+# (clang warns of an unused constant in the core that gcc does not: a warning there, not an error.
+# -ffile-prefix-map: the binaries do not depend on the checkout's folder. The short pass can still
+# explore slightly different inputs in two clones, see docs/reliability.md.)
 FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
-  -Wno-error=unused-const-variable
+  -Wno-error=unused-const-variable -ffile-prefix-map=$(CURDIR)=.
 
 build/fuzz/build.ninja: CMakeLists.txt fuzz/CMakeLists.txt
 	@tools/ensure-system fuzz

@@ -97,9 +97,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     SmoothingParams params{.spacing = in.mostly(0.01, 1.0), .weight_data = in.mostly(0.0, 1.0),
                            .weight_smooth = in.mostly(0.0, 1.0), .tolerance = in.mostly(1e-9, 1e-3),
                            .max_iterations = in.integer<std::size_t>(0, 2000), .reversed = reversed};
+    // The smoother takes its own spacing and tolerance: the ones drawn above are not its inputs.
+    finite_params = fuzz::all_finite({params.spacing, params.weight_data, params.weight_smooth, params.tolerance});
     for (const Vec2& p : points) finite_params = finite_params && fuzz::all_finite({p.x, p.y});
-    finite_params = finite_params && fuzz::all_finite({params.spacing, params.weight_data, params.weight_smooth,
-                                                       params.tolerance});
     fuzz::plans([&] { path = Path::smoothed(points, params); });
   }
   if (!path) return 0;

@@ -27,11 +27,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool finite = fuzz::all_finite({vmax, amax, scurve ? jmax : 0.0, p0, v0, p1, v1, a0});
   double duration = 0.0;
   double v_bound = std::max(vmax, std::abs(v0)) * (1 + 1e-6) + 1e-9;
+  // The end position's rounding grows with the largest position the motion passes: a brake from
+  // a start far beyond the limits (1e6 m/s at a jerk of 2.45 m/s³) goes out to 1e21 m and back,
+  // where one ulp is 2.6e5 m. So the goal check's scale counts the samples' reach too.
+  double reach = std::max({1.0, std::abs(p0), std::abs(p1)});
   auto check = [&](double position, double velocity, double acceleration, const char* what) {
     if (!fuzz::all_finite({position, velocity, acceleration})) fuzz::fail(what, "sample not finite");
     if (std::abs(velocity) > v_bound) fuzz::fail(what, "|velocity| above the limit");
+    reach = std::max(reach, std::abs(position));
   };
-  const double scale = 1e-6 * std::max({1.0, std::abs(p0), std::abs(p1)});
   if (scurve) {
     std::optional<SCurveProfile> profile;
     if (!fuzz::plans([&] { profile.emplace(SCurveConstraints{vmax, amax, jmax}, ProfileState{p0, v0, a0},
@@ -45,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check(s.position, s.velocity, s.acceleration, "scurve");
       fuzz::require_finite(s.jerk, "scurve jerk");
     }
-    if (std::abs(profile->sample(duration).position - p1) > scale * 100) fuzz::fail("scurve misses the goal");
+    if (std::abs(profile->sample(duration).position - p1) > 1e-4 * reach) fuzz::fail("scurve misses the goal");
   } else {
     std::optional<TrapezoidProfile> profile;
     if (!fuzz::plans([&] { profile.emplace(TrapezoidConstraints{vmax, amax}, ProfileBoundary{p0, v0},
@@ -57,7 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const ProfileState s = profile->sample(duration * k / 64.0);
       check(s.position, s.velocity, s.acceleration, "trapezoid");
     }
-    if (std::abs(profile->sample(duration).position - p1) > scale * 100) fuzz::fail("trapezoid misses the goal");
+    if (std::abs(profile->sample(duration).position - p1) > 1e-4 * reach) fuzz::fail("trapezoid misses the goal");
   }
   return 0;
 }
