@@ -34,14 +34,17 @@ constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.90617984593866
  */
 using NodeSpeeds = std::array<double, 5>;
 
-/** The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9); the speeds at its nodes land in kept. */
+/**
+ * The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9), given |r'|
+ * at its middle node; the speeds at its nodes land in kept.
+ */
 template <class Curve>
-double gauss_legendre_5(const Speed<Curve>& f, double a, double b, NodeSpeeds& kept) {
+double gauss_legendre_5(const Speed<Curve>& f, double a, double b, double middle_speed, NodeSpeeds& kept) {
   constexpr double kWeight0 = 0.5688888888888888888888889, kWeight1 = 0.4786286704993664680412915,
                    kWeight2 = 0.2369268850561890875142640;
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
-  kept = {f(mid - half * kNode2), f(mid - half * kNode1), f(mid), f(mid + half * kNode1), f(mid + half * kNode2)};
+  kept = {f(mid - half * kNode2), f(mid - half * kNode1), middle_speed, f(mid + half * kNode1), f(mid + half * kNode2)};
   return half * (kWeight0 * kept[2] + kWeight1 * (kept[1] + kept[3]) + kWeight2 * (kept[0] + kept[4]));
 }
 
@@ -83,13 +86,21 @@ double gauss_legendre_8_checked(const Speed<Curve>& f, double a, double b, bool&
  * 1/8 the 8-point rule, where their nodes show |r'| smooth (eq. A5; measured over the oracle
  * sweep's 2,000 paths: at most 3.6e-12 relative from the exact length with the 5-point rule,
  * 5.9e-14 with the 8-point); else, and on longer steps, the adaptive rule (1e-13 relative).
+ * kept: the 5-point rule's node speeds, kept[0] < 0 when another rule decided. middle: when
+ * given, receives r and its derivatives at the step's middle (which the 5-point rule takes as
+ * a node, and the sampler checks the step at).
  */
 template <class Curve>
-double step_length(const Speed<Curve>& speed, double a, double b, NodeSpeeds* kept = nullptr) {
+double step_length(const Speed<Curve>& speed, double a, double b, NodeSpeeds* kept = nullptr,
+                   CurveDerivatives* middle = nullptr) {
   NodeSpeeds unused;
   NodeSpeeds& v = kept != nullptr ? *kept : unused;
+  if (middle != nullptr) *middle = speed.curve->evaluate(speed.segment, 0.5 * (a + b));
   if (b - a <= 1.0 / 32.0) {
-    const double length = gauss_legendre_5(speed, a, b, v);
+    // |r'| at the middle as Speed computes it: sqrt of the squared norm of the same r'.
+    const double middle_speed =
+        middle != nullptr ? std::sqrt(middle->d1.squared_norm()) : speed(0.5 * (a + b));
+    const double length = gauss_legendre_5(speed, a, b, middle_speed, v);
     if (smooth_speed(v[4] - v[0], v[0] - 2.0 * v[2] + v[4], v[2], 0.2, 1.28e-2)) return length;
   }
   v[0] = -1.0;  // none kept
@@ -169,6 +180,51 @@ constexpr double kMinStep = 1e-6;
 // Where two segments meet at a kink or a curvature jump, the step that holds the jump, m.
 constexpr double kJointStep = 1e-6;
 
+/**
+ * atan t for |t| <= 1/8 by its series t - t³/3 + t⁵/5 - ... to t^17 (Horner in t²): the next
+ * term is below t / 3e17, so the error is below 3e-18 relative.
+ */
+double small_atan(double t) noexcept {
+  const double t2 = t * t;
+  return t * (1.0 + t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 +
+             t2 * (1.0 / 13 + t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))))));
+}
+
+/** sin and cos of one angle. */
+struct SinCos {
+  double sin = 0.0;
+  double cos = 1.0;
+};
+
+/**
+ * sin x and cos x for |x| <= 0.5 by their Taylor series to x^13 and x^14 (Horner in x²): the
+ * next terms are below 3e-17 at 0.5.
+ */
+SinCos small_sin_cos(double x) noexcept {
+  const double x2 = x * x;
+  return {x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
+               x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800.0))))))),
+          1.0 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 +
+                x2 * (1.0 / 479001600 + x2 * (-1.0 / 87178291200.0)))))))};
+}
+
+/** |r'(a)| |r'(m)| times the cosine (along) and the sine (across) of an angle. */
+struct TurnedOffset {
+  double along = 0.0;
+  double across = 0.0;
+};
+
+/**
+ * The angle from the tangent from, turned by rise, to the tangent to, as atan2(across, along):
+ * from rotated by rise against to, with rise's sine and cosine by small_sin_cos() (|rise| <= 0.5).
+ */
+TurnedOffset turned_offset(Vec2 from, Vec2 to, double rise) noexcept {
+  const SinCos r = small_sin_cos(rise);
+  const double cross = from.cross(to);
+  const double dot = from.dot(to);
+  return {dot * r.cos + cross * r.sin, cross * r.cos - dot * r.sin};
+}
+
 /** One sample candidate: parameter, arc length and the curve's state there. */
 struct Node {
   double u = 0.0;
@@ -191,8 +247,8 @@ struct Node {
 
   /**
    * Sets g.heading, if it is not set yet, as a's heading plus the angle from r'(a) to r' here:
-   * atan(cross / dot) by its series where that is below 1/8 (almost every step; the series' error
-   * is below 3e-18 relative, the sum's rounding below 4.5e-16 rad a step), else atan2 as above.
+   * small_atan(cross / dot) where that is below 1/8 (almost every step; the sum's rounding is
+   * below 4.5e-16 rad a step), else atan2 as above.
    * A segment's start takes atan2, so that the sum's rounding adds up over one segment at most.
    */
   void know_heading_from(const Node& a) noexcept {
@@ -200,12 +256,7 @@ struct Node {
     const double cross = a.d1.cross(d1);
     const double dot = a.d1.dot(d1);
     if (a.heading_known && !a.stalled && !stalled && dot > 0.0 && std::abs(cross) <= 0.125 * dot) {
-      const double t = cross / dot;
-      const double t2 = t * t;
-      // atan t = t - t³/3 + t⁵/5 - ... to t^17 (Horner in t²); the next term is below t/3e17.
-      const double turn =
-          t * (1.0 + t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 +
-              t2 * (1.0 / 13 + t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))))));
+      const double turn = small_atan(cross / dot);
       double h = a.g.heading + turn;
       if (h > kPi) h -= 2.0 * kPi;
       if (!(h > -kPi)) h += 2.0 * kPi;
@@ -226,14 +277,14 @@ double stall_parameter(double bend, double stall_zone) noexcept {
   return bend > 0.0 ? std::sqrt(2.0 * stall_zone / bend) : 1e-7;
 }
 
-// with_heading false leaves the heading to Node::know_heading() (a step's middle needs it only
-// when the step is split, or when the quick heading test of close_enough() cannot decide).
-// kMiddle: a step's middle, whose checks read its curvature but not dκ/ds (nor the stretch):
-// both are left 0, and with_slope() sets dκ/ds when the middle becomes a sample.
+// The node at parameter u and arc length s, from the curve's derivatives d there. with_heading
+// false leaves the heading to Node::know_heading() (a step's middle needs it only when the step
+// is split, or when the quick heading test of close_enough() cannot decide). kMiddle: a step's
+// middle, whose checks read its curvature but not dκ/ds (nor the stretch): both are left 0, and
+// emit() sets dκ/ds from the same derivatives when the middle becomes a sample.
 template <bool kMiddle = false, class Curve>
-Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone,
-             bool with_heading = true) noexcept {
-  const CurveDerivatives d = curve.evaluate(k, u);
+Node node_at(const Curve& curve, std::size_t k, double u, const CurveDerivatives& d, double s, double stall,
+             double stall_zone, bool with_heading = true) noexcept {
   Node n;
   n.u = u;
   n.s = s;
@@ -265,6 +316,13 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
   n.g.curvature = curve_geometry(curve.evaluate(k, u + inside * t)).curvature;
   n.g.dcurvature = 0.0;
   return n;
+}
+
+/** node_at() with the curve evaluated at u. */
+template <class Curve>
+Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone,
+             bool with_heading = true) noexcept {
+  return node_at(curve, k, u, curve.evaluate(k, u), s, stall, stall_zone, with_heading);
 }
 
 /** One output sample, as the sampler collects them (one append each; the arrays come at the end). */
@@ -338,17 +396,9 @@ struct Sampler {
     // The angle from r'(a) rotated by rise to r'(m) is atan2(across, along), at most
     // |across| / along (as in heading_within()); 1e-12 rad of room for rounding.
     if (!(std::abs(rise.value) <= 0.5)) return false;
-    const double r2 = rise.value * rise.value;
-    const double sin_rise =
-        rise.value * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                      r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0)))))));
-    const double cos_rise =
-        1.0 + r2 * (-1.0 / 2 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
-              r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0)))))));
-    const double cross = a.d1.cross(m.d1);
-    const double dot = a.d1.dot(m.d1);
-    const double along = dot * cos_rise + cross * sin_rise;
-    const double across = cross * cos_rise - dot * sin_rise;
+    const TurnedOffset offset = turned_offset(a.d1, m.d1, rise.value);
+    const double along = offset.along;
+    const double across = offset.across;
     const double heading_room = kHeadingTolerance - 1e-12 - 2.0 * std::abs(rise.slope) * slack;
     if (!(along > 0.0 && std::abs(across) <= heading_room * along)) return false;
     const CubicAt k = basis(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature);
@@ -363,23 +413,13 @@ struct Sampler {
    * kHeadingTolerance of a's heading + rise, 0 when it is not, -1 when this test cannot tell (a
    * stalled end, a large rise, or within 1e-12 rad of the tolerance, where rounding could decide;
    * the caller then takes atan2 as before, so the decision is always the one atan2 gives).
-   * The angle from r'(a) to r'(m), minus rise, is atan2(A, B) with A, B below (r'(a) rotated by
-   * rise, against r'(m)); sin and cos of rise by their series, |rise| <= 0.5 (error < 3e-17).
+   * The angle from r'(a) to r'(m), minus rise, is atan2(across, along) of turned_offset().
    */
   static int heading_within(const Node& a, const Node& m, double rise, double& tangent) noexcept {
     if (m.heading_known || a.stalled || m.stalled || !(std::abs(rise) <= 0.5)) return -1;
-    const double r2 = rise * rise;
-    // Taylor series to r^13 and r^14 (Horner in r²; the next terms are below 3e-17 at 0.5).
-    const double sin_rise =
-        rise * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0)))))));
-    const double cos_rise =
-        1.0 + r2 * (-1.0 / 2 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
-              r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0)))))));
-    const double cross = a.d1.cross(m.d1);
-    const double dot = a.d1.dot(m.d1);
-    const double along = dot * cos_rise + cross * sin_rise;   // |r'(a)| |r'(m)| cos(angle - rise)
-    const double across = cross * cos_rise - dot * sin_rise;  // |r'(a)| |r'(m)| sin(angle - rise)
+    const TurnedOffset offset = turned_offset(a.d1, m.d1, rise);
+    const double along = offset.along;
+    const double across = offset.across;
     tangent = std::abs(across) / along;
     if (along > 0.0 && std::abs(across) <= kTanBelow * along) return 1;
     if (!(along > 0.0) || std::abs(across) >= kTanAbove * along) return 0;
@@ -389,9 +429,11 @@ struct Sampler {
   /**
    * Emits the samples after a up to and including b, halving the step in u until it is close
    * enough. kept: |r'| at the Gauss-Legendre nodes of the step, when its length came from them.
+   * middle: r and its derivatives at the step's middle, when step_length() took them.
    */
   template <class Curve>
-  void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth, const NodeSpeeds* kept) const {
+  void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth, const NodeSpeeds* kept,
+            const CurveDerivatives* middle) const {
     const bool at_stall = (a.stalled || b.stalled) && b.s - a.s <= 2.0 * stall_zone;
     if (depth >= kMaxDepth || b.s - a.s <= kMinStep || at_stall) {
       quartic_ratio = 0.0;
@@ -400,7 +442,8 @@ struct Sampler {
     }
     const Speed<Curve> speed{&curve, k};
     const double um = 0.5 * (a.u + b.u);
-    Node m = node_at<true>(curve, k, um, 0.0, stall, stall_zone, false);
+    const CurveDerivatives dm = middle != nullptr ? *middle : curve.evaluate(k, um);
+    Node m = node_at<true>(curve, k, um, dm, 0.0, stall, stall_zone, false);
     if (kept != nullptr && m.speed == (*kept)[2]) {
       // Most steps pass at once: decide with the midpoint's arc length estimated from the speeds
       // already known, when the decision cannot depend on its error (eq. A4).
@@ -417,7 +460,8 @@ struct Sampler {
       }
     }
     NodeSpeeds left_kept;
-    const double left = step_length(speed, a.u, um, &left_kept);
+    CurveDerivatives left_middle;
+    const double left = step_length(speed, a.u, um, &left_kept, &left_middle);
     double sm = a.s + left;
     if (!(sm > a.s && sm < b.s)) {
       // The quadrature of the half disagrees with the whole's (only near a stalled end or a
@@ -435,13 +479,14 @@ struct Sampler {
     }
     m.know_heading_from(a);  // m ends and starts the halves
     if (!m.stalled) {
+      // dκ/ds from the derivatives the middle was built from (set_curvature(), as for any sample).
       CurveGeometry full;
-      set_curvature(curve.evaluate(k, um), full);
+      set_curvature(dm, full);
       m.g.dcurvature = full.dcurvature;
     }
     // The halves' arc lengths: the midpoint's from a, and b's end kept as it was.
-    emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr);
-    emit(curve, k, m, b, depth + 1, nullptr);
+    emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr, &left_middle);
+    emit(curve, k, m, b, depth + 1, nullptr, nullptr);
   }
 };
 
@@ -554,35 +599,33 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
       a = node_at(curve, k, u0, knot_s[k] + step_length(speed, 0.0, u0), sampler.stall, sampler.stall_zone);
       sampler.put(a);
     }
-    if (a.stalled || !(speed(1.0) > sampler.stall)) {
-      // A stalled end (the curvature grows without bound toward it): steps even in u, halved by
-      // emit() down to the end's stall zone, as the prediction below would crowd samples there.
-      const double u_first = a.u;
-      for (std::size_t j = 1; j <= steps; ++j) {
-        const double u = j == steps ? 1.0
-                                    : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
-        NodeSpeeds kept;
-        const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone);
-        sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr);
-        a = b;
-      }
-      sampler.quartic_ratio = 0.0;
-      knot_s[k + 1] = a.s;
-      continue;
-    }
-    // Steps predicted from the curve at their start (predicted_step()), halved by emit() as needed.
-    double u = next_parameter(a, sampler);
-    while (a.u < 1.0) {
+    // Steps predicted from the curve at their start (predicted_step()), halved by emit() as
+    // needed. A segment with a stalled end (the curvature grows without bound toward it) takes
+    // its initial steps even in u instead, halved by emit() down to the end's stall zone, as the
+    // prediction would crowd samples there.
+    const bool even = a.stalled || !(speed(1.0) > sampler.stall);
+    const double u_first = a.u;
+    const auto even_step = [&](std::size_t j) {
+      return j == steps ? 1.0 : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
+    };
+    double u = even ? even_step(1) : next_parameter(a, sampler);
+    for (std::size_t j = 1; even ? j <= steps : a.u < 1.0; ++j) {
       NodeSpeeds kept;
-      Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone,
-                       false);
-      b.know_heading_from(a);
+      CurveDerivatives middle;
+      const double s = a.s + step_length(speed, a.u, u, &kept, &middle);
+      Node b = node_at(curve, k, u, s, sampler.stall, sampler.stall_zone, false);
+      if (even) {
+        b.know_heading();
+      } else {
+        b.know_heading_from(a);
+      }
       // The step after b, predicted before this one is checked: its evaluations then need not
       // wait for emit() (it takes the error of the step before this one).
-      if (u < 1.0) u = next_parameter(b, sampler);
-      sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr);
+      if (u < 1.0) u = even ? even_step(j + 1) : next_parameter(b, sampler);
+      sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr, &middle);
       a = b;
     }
+    if (even) sampler.quartic_ratio = 0.0;
     knot_s[k + 1] = a.s;
   }
   PathSamples out;
