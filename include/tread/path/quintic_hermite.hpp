@@ -24,6 +24,33 @@
 
 namespace tread {
 
+namespace detail {
+#if defined(__GNUC__)
+/**
+ * Two doubles in one vector register (SSE2 on x86-64; the compiler splits it where there is
+ * none): a spline's x and y, or one coordinate at two parameters. Each lane is computed as
+ * plain double arithmetic would, so results are bit for bit those of the scalar code.
+ */
+typedef double Lanes __attribute__((vector_size(16)));
+#else
+/** Two doubles, lane by lane (compilers without GCC's vector extensions). */
+struct alignas(16) Lanes {
+  double x = 0.0, y = 0.0;
+  constexpr double operator[](int i) const noexcept { return i == 0 ? x : y; }
+  friend constexpr Lanes operator+(Lanes a, Lanes b) noexcept { return {a.x + b.x, a.y + b.y}; }
+  friend constexpr Lanes operator*(Lanes a, Lanes b) noexcept { return {a.x * b.x, a.y * b.y}; }
+};
+#endif
+
+/** The sum of c_j w^j by Horner's rule, c_0 + (c_1 + (... + c_{N-1} w) w) w, lane by lane. */
+template <std::size_t N>
+inline Lanes horner(const Lanes (&c)[N], Lanes w) noexcept {
+  Lanes p = c[N - 2] + c[N - 1] * w;
+  for (std::size_t j = N - 2; j-- > 0;) p = c[j] + p * w;
+  return p;
+}
+}  // namespace detail
+
 /**
  * A chain of quintic Hermite segments through poses.
  * @code
@@ -65,6 +92,11 @@ class QuinticHermiteSpline final : public ParametricCurve {
   CurveDerivatives evaluate(std::size_t segment, double u) const noexcept override;
   /** |dr/du| on segment k at u, meters per unit u (Horner on the derivative's coefficients). @pre as evaluate(). */
   double speed(std::size_t segment, double u) const noexcept override;
+  /**
+   * speed() at two parameters of segment k at once (the same values), meters per unit u.
+   * @pre as evaluate(), for u0 and u1.
+   */
+  void speeds(std::size_t segment, double u0, double u1, double& speed0, double& speed1) const noexcept;
 
   /**
    * The second derivative chosen at waypoint k, with respect to the chord-length parameter, 1/m.
@@ -90,33 +122,48 @@ class QuinticHermiteSpline final : public ParametricCurve {
   /** Monomial coefficients c_0..c_5 of r(u) = Σ c_j u^j on one segment. */
   using Coefficients = std::array<Vec2, 6>;
   std::vector<Coefficients> segments_;
-  /** Coefficients of r', r'', r''' (j c_j, j (j-1) c_j, ...), so evaluate() is plain Horner. */
-  struct DerivativeCoefficients {
-    std::array<Vec2, 5> d1;
-    std::array<Vec2, 4> d2;
-    std::array<Vec2, 3> d3;
+  /**
+   * One segment's coefficients as evaluate() and speed() read them, two lanes at a time: r, r',
+   * r'' and r''' as (x, y) (r' = sum of j c_j u^(j-1), ...), and r' once more as (x, x) and
+   * (y, y) for speeds at two parameters.
+   */
+  struct alignas(16) Horner {
+    detail::Lanes position[6];
+    detail::Lanes d1[5];
+    detail::Lanes d2[4];
+    detail::Lanes d3[3];
+    detail::Lanes d1x[5];
+    detail::Lanes d1y[5];
   };
-  std::vector<DerivativeCoefficients> derivatives_;
+  std::vector<Horner> horner_;
   std::vector<Vec2> knot_second_;  // d²r/dt² at each waypoint, t = chord-length parameter
 };
 
 // Inline so that resampling, which calls them per quadrature node, compiles to plain Horner.
 inline CurveDerivatives QuinticHermiteSpline::evaluate(std::size_t segment, double u) const noexcept {
-  const Coefficients& c = segments_[segment];
-  CurveDerivatives d;
-  d.position = c[0] + (c[1] + (c[2] + (c[3] + (c[4] + c[5] * u) * u) * u) * u) * u;
-  const DerivativeCoefficients& dc = derivatives_[segment];
-  d.d1 = dc.d1[0] + (dc.d1[1] + (dc.d1[2] + (dc.d1[3] + dc.d1[4] * u) * u) * u) * u;
-  d.d2 = dc.d2[0] + (dc.d2[1] + (dc.d2[2] + dc.d2[3] * u) * u) * u;
-  d.d3 = dc.d3[0] + (dc.d3[1] + dc.d3[2] * u) * u;
-  return d;
+  const Horner& h = horner_[segment];
+  const detail::Lanes w = {u, u};
+  const detail::Lanes p = detail::horner(h.position, w);
+  const detail::Lanes d1 = detail::horner(h.d1, w);
+  const detail::Lanes d2 = detail::horner(h.d2, w);
+  const detail::Lanes d3 = detail::horner(h.d3, w);
+  return {{p[0], p[1]}, {d1[0], d1[1]}, {d2[0], d2[1]}, {d3[0], d3[1]}};
 }
 
 inline double QuinticHermiteSpline::speed(std::size_t segment, double u) const noexcept {
-  const std::array<Vec2, 5>& c = derivatives_[segment].d1;
-  const double x = c[0].x + (c[1].x + (c[2].x + (c[3].x + c[4].x * u) * u) * u) * u;
-  const double y = c[0].y + (c[1].y + (c[2].y + (c[3].y + c[4].y * u) * u) * u) * u;
-  return std::sqrt(x * x + y * y);
+  const detail::Lanes d1 = detail::horner(horner_[segment].d1, detail::Lanes{u, u});
+  return std::sqrt(d1[0] * d1[0] + d1[1] * d1[1]);
+}
+
+inline void QuinticHermiteSpline::speeds(std::size_t segment, double u0, double u1, double& speed0,
+                                         double& speed1) const noexcept {
+  const Horner& h = horner_[segment];
+  const detail::Lanes w = {u0, u1};
+  const detail::Lanes x = detail::horner(h.d1x, w);
+  const detail::Lanes y = detail::horner(h.d1y, w);
+  const detail::Lanes squared = x * x + y * y;
+  speed0 = std::sqrt(squared[0]);
+  speed1 = std::sqrt(squared[1]);
 }
 
 }  // namespace tread

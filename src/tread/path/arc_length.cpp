@@ -23,6 +23,15 @@ struct Speed {
   std::size_t segment;
   // sqrt of the squared norm, not hypot: this is the inner loop, and |r'| never over- or underflows.
   double operator()(double u) const noexcept { return curve->speed(segment, u); }
+  /** |r'| at u0 and at u1 (in one pass for a quintic spline: QuinticHermiteSpline::speeds()). */
+  void pair(double u0, double u1, double& speed0, double& speed1) const noexcept {
+    if constexpr (std::is_same_v<Curve, QuinticHermiteSpline>) {
+      curve->speeds(segment, u0, u1, speed0, speed1);
+    } else {
+      speed0 = curve->speed(segment, u0);
+      speed1 = curve->speed(segment, u1);
+    }
+  }
 };
 
 constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.9061798459386639927976269;
@@ -44,7 +53,9 @@ double gauss_legendre_5(const Speed<Curve>& f, double a, double b, double middle
                    kWeight2 = 0.2369268850561890875142640;
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
-  kept = {f(mid - half * kNode2), f(mid - half * kNode1), middle_speed, f(mid + half * kNode1), f(mid + half * kNode2)};
+  f.pair(mid - half * kNode2, mid + half * kNode2, kept[0], kept[4]);
+  f.pair(mid - half * kNode1, mid + half * kNode1, kept[1], kept[3]);
+  kept[2] = middle_speed;
   return half * (kWeight0 * kept[2] + kWeight1 * (kept[1] + kept[3]) + kWeight2 * (kept[0] + kept[4]));
 }
 
@@ -68,8 +79,8 @@ double gauss_legendre_8_checked(const Speed<Curve>& f, double a, double b, bool&
   double inner = 0.0, outer = 0.0, outer_change = 0.0;
   for (int i = 0; i < 4; ++i) {
     const double node = half * detail::kGaussLegendre8Nodes[i];
-    const double below = f(mid - node);
-    const double above = f(mid + node);
+    double below = 0.0, above = 0.0;
+    f.pair(mid - node, mid + node, below, above);
     sum += detail::kGaussLegendre8Weights[i] * (below + above);
     if (i == 0) inner = below + above;
     if (i == 3) {

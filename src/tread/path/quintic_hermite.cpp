@@ -1,5 +1,6 @@
 #include "tread/path/quintic_hermite.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -92,7 +93,7 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
   QuinticHermiteSpline spline;
   spline.knot_second_ = a;
   spline.segments_.resize(segments);
-  spline.derivatives_.resize(segments);
+  spline.horner_.resize(segments);
   for (std::size_t k = 0; k < segments; ++k) {
     // Hermite data with respect to u = t / h on this segment (eq. 4), then monomial coefficients
     // (eq. 5).
@@ -109,10 +110,18 @@ QuinticHermiteSpline QuinticHermiteSpline::through(const std::vector<Pose2>& pos
     c[3] = p0 * -10.0 + v0 * -6.0 + a0 * -1.5 + a1 * 0.5 + v1 * -4.0 + p1 * 10.0;
     c[4] = p0 * 15.0 + v0 * 8.0 + a0 * 1.5 - a1 + v1 * 7.0 + p1 * -15.0;
     c[5] = p0 * -6.0 + v0 * -3.0 + a0 * -0.5 + a1 * 0.5 + v1 * -3.0 + p1 * 6.0;
-    DerivativeCoefficients& dc = spline.derivatives_[k];
-    dc.d1 = {c[1], c[2] * 2.0, c[3] * 3.0, c[4] * 4.0, c[5] * 5.0};
-    dc.d2 = {c[2] * 2.0, c[3] * 6.0, c[4] * 12.0, c[5] * 20.0};
-    dc.d3 = {c[3] * 6.0, c[4] * 24.0, c[5] * 60.0};
+    const std::array<Vec2, 5> d1 = {c[1], c[2] * 2.0, c[3] * 3.0, c[4] * 4.0, c[5] * 5.0};
+    const std::array<Vec2, 4> d2 = {c[2] * 2.0, c[3] * 6.0, c[4] * 12.0, c[5] * 20.0};
+    const std::array<Vec2, 3> d3 = {c[3] * 6.0, c[4] * 24.0, c[5] * 60.0};
+    Horner& lanes = spline.horner_[k];
+    for (std::size_t j = 0; j < 6; ++j) lanes.position[j] = detail::Lanes{c[j].x, c[j].y};
+    for (std::size_t j = 0; j < 5; ++j) {
+      lanes.d1[j] = detail::Lanes{d1[j].x, d1[j].y};
+      lanes.d1x[j] = detail::Lanes{d1[j].x, d1[j].x};
+      lanes.d1y[j] = detail::Lanes{d1[j].y, d1[j].y};
+    }
+    for (std::size_t j = 0; j < 4; ++j) lanes.d2[j] = detail::Lanes{d2[j].x, d2[j].y};
+    for (std::size_t j = 0; j < 3; ++j) lanes.d3[j] = detail::Lanes{d3[j].x, d3[j].y};
   }
   require_no_cusp(spline);
   return spline;
