@@ -288,14 +288,31 @@ double stall_parameter(double bend, double stall_zone) noexcept {
   return bend > 0.0 ? std::sqrt(2.0 * stall_zone / bend) : 1e-7;
 }
 
+// A zero-length control handle stops the parameterization at a segment end. The heading
+// converges there (taken a hair inside); the curvature in general grows like s^(-1/2)
+// (|r'| ~ t, r' x r'' ~ t², t the parameter distance): the curve's last stall_zone meters are
+// one step, and the curvature is taken at its far side, t = sqrt(2 stall_zone / |r''|), with a
+// zero slope. (Out of line: node_at() is in the inner loop, a stalled end is rare.)
+template <class Curve>
+[[gnu::noinline]] CurveGeometry stalled_geometry(const Curve& curve, std::size_t k, double u, const CurveDerivatives& d,
+                                                 double stall_zone) noexcept {
+  const double inside = u < 0.5 ? 1.0 : -1.0;
+  CurveGeometry g = curve_geometry(curve.evaluate(k, u + inside * 1e-7));
+  const double t = std::clamp(stall_parameter(std::sqrt(d.d2.squared_norm()), stall_zone), 1e-7, 0.01);
+  g.curvature = curve_geometry(curve.evaluate(k, u + inside * t)).curvature;
+  g.dcurvature = 0.0;
+  return g;
+}
+
 // The node at parameter u and arc length s, from the curve's derivatives d there. with_heading
 // false leaves the heading to Node::know_heading() (a step's middle needs it only when the step
 // is split, or when the quick heading test of close_enough() cannot decide). kMiddle: a step's
 // middle, whose checks read its curvature but not dκ/ds (nor the stretch): both are left 0, and
 // emit() sets dκ/ds from the same derivatives when the middle becomes a sample.
 template <bool kMiddle = false, class Curve>
-Node node_at(const Curve& curve, std::size_t k, double u, const CurveDerivatives& d, double s, double stall,
-             double stall_zone, bool with_heading = true) noexcept {
+[[gnu::always_inline]] inline Node node_at(const Curve& curve, std::size_t k, double u, const CurveDerivatives& d,
+                                           double s, double stall, double stall_zone,
+                                           bool with_heading = true) noexcept {
   Node n;
   n.u = u;
   n.s = s;
@@ -316,22 +333,13 @@ Node node_at(const Curve& curve, std::size_t k, double u, const CurveDerivatives
     if (with_heading) n.know_heading();
     return n;
   }
-  // A zero-length control handle stops the parameterization at a segment end. The heading
-  // converges there (taken a hair inside); the curvature in general grows like s^(-1/2)
-  // (|r'| ~ t, r' x r'' ~ t², t the parameter distance): the curve's last stall_zone meters are
-  // one step, and the curvature is taken at its far side, t = sqrt(2 stall_zone / |r''|), with a
-  // zero slope.
-  const double inside = u < 0.5 ? 1.0 : -1.0;
-  n.g = curve_geometry(curve.evaluate(k, u + inside * 1e-7));
-  const double t = std::clamp(stall_parameter(std::sqrt(d.d2.squared_norm()), stall_zone), 1e-7, 0.01);
-  n.g.curvature = curve_geometry(curve.evaluate(k, u + inside * t)).curvature;
-  n.g.dcurvature = 0.0;
+  n.g = stalled_geometry(curve, k, u, d, stall_zone);
   return n;
 }
 
 /** node_at() with the curve evaluated at u. */
 template <class Curve>
-Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone,
+[[gnu::always_inline]] inline Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone,
              bool with_heading = true) noexcept {
   return node_at(curve, k, u, curve.evaluate(k, u), s, stall, stall_zone, with_heading);
 }
@@ -354,7 +362,7 @@ struct Sampler {
   mutable double quartic_ds = 0.0;
   mutable double quartic_ratio = 0.0;
 
-  void put(const Node& n) const {
+  [[gnu::always_inline]] void put(const Node& n) const {
     out->push_back({n.s, n.position.x, n.position.y, n.g.heading, n.g.curvature, n.g.dcurvature});
   }
 
@@ -453,7 +461,9 @@ struct Sampler {
     }
     const Speed<Curve> speed{&curve, k};
     const double um = 0.5 * (a.u + b.u);
-    const CurveDerivatives dm = middle != nullptr ? *middle : curve.evaluate(k, um);
+    CurveDerivatives evaluated;
+    if (middle == nullptr) evaluated = curve.evaluate(k, um);
+    const CurveDerivatives& dm = middle != nullptr ? *middle : evaluated;
     Node m = node_at<true>(curve, k, um, dm, 0.0, stall, stall_zone, false);
     if (kept != nullptr && m.speed == (*kept)[2]) {
       // Most steps pass at once: decide with the midpoint's arc length estimated from the speeds
