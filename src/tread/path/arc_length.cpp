@@ -92,6 +92,13 @@ double gauss_legendre_8_checked(const Speed<Curve>& f, double a, double b, bool&
   return sum * half;
 }
 
+/** A segment's length to a few digits: gauss_legendre_8() on each half (its nodes in pairs, the same sums). */
+template <class Curve>
+double rough_length(const Speed<Curve>& speed) {
+  bool smooth = false;
+  return gauss_legendre_8_checked(speed, 0.0, 0.5, smooth) + gauss_legendre_8_checked(speed, 0.5, 1.0, smooth);
+}
+
 /**
  * ∫_a^b |r'| du over one sampling step: on steps up to 1/32 of a segment the 5-point rule, up to
  * 1/8 the 8-point rule, where their nodes show |r'| smooth (eq. A5; measured over the oracle
@@ -573,7 +580,7 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
   double total = 0.0;
   for (std::size_t k = 0; k < segments; ++k) {
     const Speed<Curve> speed{&curve, k};
-    segment_length[k] = gauss_legendre_8(speed, 0.0, 0.5) + gauss_legendre_8(speed, 0.5, 1.0);
+    segment_length[k] = rough_length(speed);
     total += segment_length[k];
   }
   // Bounded memory: at most kMaxPathSamples samples from the spacing (ranges.hpp).
@@ -590,7 +597,12 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
   for (std::size_t k = 0; k < segments; ++k) {
     const Speed<Curve> speed{&curve, k};
     double fastest = 0.0;
-    for (int q = 0; q <= 8; ++q) fastest = std::max(fastest, speed(q / 8.0));
+    for (int q = 0; q < 8; q += 2) {
+      double first = 0.0, second = 0.0;
+      speed.pair(q / 8.0, (q + 1) / 8.0, first, second);
+      fastest = std::max(std::max(fastest, first), second);
+    }
+    fastest = std::max(fastest, speed(1.0));
     initial_steps[k] = static_cast<std::size_t>(
         std::clamp(std::ceil(1.1 * fastest / spacing), 1.0, std::ceil(4.0 * segment_length[k] / spacing) + 1.0));
     expected += initial_steps[k];
@@ -729,18 +741,24 @@ template <class Curve>
 void scan_cusps(const Curve& curve) {
   for (std::size_t k = 0; k < curve.segment_count(); ++k) {
     const Speed<Curve> speed{&curve, k};
-    const double length = gauss_legendre_8(speed, 0.0, 0.5) + gauss_legendre_8(speed, 0.5, 1.0);
+    const double length = rough_length(speed);
     const double threshold = kCusp * length;
     // |r'| above kSuspect x length everywhere: the scan below would find no suspect minimum
     // (its points lie on the curve too), so it is skipped, with the same outcome.
     if (segment_speed_at_least(curve, k, kSuspect * length * (1.0 + 1e-9))) continue;
     double worst = std::numeric_limits<double>::infinity();
     double worst_u = 0.0;
-    double previous = speed(0.0);
-    double current = speed(1.0 / kScan);
+    std::array<double, kScan + 1> scanned;  // |r'| at i / kScan
+    for (int i = 0; i < kScan; i += 2) {
+      speed.pair(static_cast<double>(i) / kScan, static_cast<double>(i + 1) / kScan, scanned[static_cast<std::size_t>(i)],
+                 scanned[static_cast<std::size_t>(i + 1)]);
+    }
+    scanned[kScan] = speed(1.0);
+    double previous = scanned[0];
+    double current = scanned[1];
     for (int i = 1; i < kScan; ++i) {
       const double u = static_cast<double>(i) / kScan;
-      const double next = speed(static_cast<double>(i + 1) / kScan);
+      const double next = scanned[static_cast<std::size_t>(i + 1)];
       if (current <= previous && current <= next && current < kSuspect * length) {
         // Golden-section refinement of the local minimum in [u - 1/kScan, u + 1/kScan].
         double a = u - 1.0 / kScan;
