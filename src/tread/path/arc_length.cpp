@@ -218,7 +218,7 @@ struct SinCos {
  * sin x and cos x for |x| <= 0.5 by their Taylor series to x^13 and x^14 (Horner in x²): the
  * next terms are below 3e-17 at 0.5.
  */
-SinCos small_sin_cos(double x) noexcept {
+[[gnu::always_inline]] inline SinCos small_sin_cos(double x) noexcept {
   const double x2 = x * x;
   return {x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
                x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800.0))))))),
@@ -236,7 +236,7 @@ struct TurnedOffset {
  * The angle from the tangent from, turned by rise, to the tangent to, as atan2(across, along):
  * from rotated by rise against to, with rise's sine and cosine by small_sin_cos() (|rise| <= 0.5).
  */
-TurnedOffset turned_offset(Vec2 from, Vec2 to, double rise) noexcept {
+[[gnu::always_inline]] inline TurnedOffset turned_offset(Vec2 from, Vec2 to, double rise) noexcept {
   const SinCos r = small_sin_cos(rise);
   const double cross = from.cross(to);
   const double dot = from.dot(to);
@@ -466,7 +466,6 @@ struct Sampler {
       put(b);
       return;
     }
-    const Speed<Curve> speed{&curve, k};
     const double um = 0.5 * (a.u + b.u);
     CurveDerivatives evaluated;
     if (middle == nullptr) evaluated = curve.evaluate(k, um);
@@ -487,6 +486,19 @@ struct Sampler {
         return;
       }
     }
+    check_halves(curve, k, a, m, b, dm, depth);
+  }
+
+  /**
+   * emit() after the quick check (eq. A4) did not keep the step a -> b: the middle m's arc length
+   * by quadrature decides, else both halves are emitted. dm: the curve's derivatives at m.
+   * (Out of line, so that the quick path stays small.)
+   */
+  template <class Curve>
+  [[gnu::noinline]] void check_halves(const Curve& curve, std::size_t k, const Node& a, Node& m, const Node& b,
+                                      const CurveDerivatives& dm, int depth) const {
+    const Speed<Curve> speed{&curve, k};
+    const double um = m.u;
     NodeSpeeds left_kept;
     CurveDerivatives left_middle;
     const double left = step_length(speed, a.u, um, &left_kept, &left_middle);
