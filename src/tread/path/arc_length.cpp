@@ -710,9 +710,34 @@ constexpr double kSuspect = 0.25;
 constexpr double kCusp = 1e-3;
 
 /**
+ * True when the polynomial with the Bernstein coefficients b (degree 8, on an interval) is at
+ * least target on the whole interval: the smallest coefficient is a lower bound of it, and
+ * halving the interval (de Casteljau) tightens the bound, up to depth more times. A sufficient
+ * test only: false says nothing. Each halving only averages coefficients, so its rounding stays
+ * far below the caller's allowance.
+ */
+bool bernstein_at_least(const std::array<double, 9>& b, double target, int depth) noexcept {
+  bool all = true;
+  for (const double v : b) all = all && v >= target;
+  if (all) return true;
+  // The polynomial's values at the interval's ends are b_0 and b_8: below target there, no
+  // halving can prove the bound.
+  if (depth == 0 || !(b[0] >= target && b[8] >= target)) return false;
+  std::array<double, 9> left{}, right{};
+  std::array<double, 9> work = b;
+  for (std::size_t level = 0; level < 9; ++level) {
+    left[level] = work[0];
+    right[8 - level] = work[8 - level];
+    for (std::size_t i = 0; i + level < 8; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
+  }
+  return bernstein_at_least(left, target, depth - 1) && bernstein_at_least(right, target, depth - 1);
+}
+
+/**
  * True when |r'(u)| >= least on the whole of [0, 1] for a curve whose r' has the monomial
  * coefficients d1 (degree 4): |r'|² is a polynomial of degree 8, and the smallest of its
- * Bernstein coefficients on [0, 1] (less a bound on their rounding) is a lower bound of it.
+ * Bernstein coefficients on [0, 1] or, where that does not prove it, on its halves and their
+ * halves (bernstein_at_least(), 3 times), less a bound on their rounding, is a lower bound of it.
  * A sufficient test only: false says nothing.
  */
 bool speed_at_least(const std::array<Vec2, 5>& d1, double least) noexcept {
@@ -727,15 +752,16 @@ bool speed_at_least(const std::array<Vec2, 5>& d1, double least) noexcept {
   double scale = 0.0;
   for (const double v : p) scale += std::abs(v);
   const double target = least * least + 1e-12 * scale;
+  std::array<double, kDegree + 1> bernstein{};
   for (int j = 0; j <= kDegree; ++j) {
     if (j > 0) {
       for (int i = j; i > 0; --i) row[i] += row[i - 1];
     }
     double b = 0.0;
     for (int i = 0; i <= j; ++i) b += row[i] / kBinomial8[i] * p[static_cast<std::size_t>(i)];
-    if (!(b >= target)) return false;
+    bernstein[static_cast<std::size_t>(j)] = b;
   }
-  return true;
+  return bernstein_at_least(bernstein, target, 3);
 }
 
 /** The speed bound of speed_at_least() for a quintic segment; none for other curves. */
