@@ -32,17 +32,23 @@ constexpr unsigned bit(bool b) noexcept { return b ? 1U : 0U; }
 // True when every sample passes the checks of from_samples() below (finite, in range, s from 0
 // strictly increasing): one pass without branches, so that valid samples (every builder's) cost
 // little; otherwise from_samples() runs its checks one by one and names the first failure.
-bool samples_valid(const PathSamples& p) noexcept {
+// headings_wrapped: every heading is in (-π, π] already (every builder's), so none needs wrapping.
+// (s from 0 strictly increasing is finite but for its last value; a heading in (-π, π] is finite.)
+bool samples_valid(const PathSamples& p, bool& headings_wrapped) noexcept {
   constexpr double kMax = std::numeric_limits<double>::max();
   const Range xy = range::kCoordinate;
   const std::size_t n = p.s.size();
-  unsigned ok = bit(n >= 2 && p.s[0] == 0.0);
+  unsigned ok = bit(n >= 2 && p.s[0] == 0.0 && std::abs(p.s[n - 1]) <= kMax);
+  unsigned wrapped = 1U;
   for (std::size_t i = 0; i < n; ++i) {
-    const unsigned finite =
-        bit(std::abs(p.s[i]) <= kMax) & bit(std::abs(p.heading[i]) <= kMax) & bit(std::abs(p.dcurvature[i]) <= kMax);
     const unsigned ranged = bit(p.x[i] >= xy.min) & bit(p.x[i] <= xy.max) & bit(p.y[i] >= xy.min) &
                             bit(p.y[i] <= xy.max) & bit(p.curvature[i] >= -1e6) & bit(p.curvature[i] <= 1e6);
-    ok &= finite & ranged & bit(i == 0 || p.s[i] > p.s[i - 1]);
+    ok &= ranged & bit(std::abs(p.dcurvature[i]) <= kMax) & bit(i == 0 || p.s[i] > p.s[i - 1]);
+    wrapped &= bit(p.heading[i] > -kPi) & bit(p.heading[i] <= kPi);
+  }
+  headings_wrapped = wrapped != 0U;
+  if (!headings_wrapped) {
+    for (std::size_t i = 0; i < n; ++i) ok &= bit(std::abs(p.heading[i]) <= kMax);
   }
   return ok != 0U;
 }
@@ -66,7 +72,8 @@ Path Path::from_samples(PathSamples samples, std::vector<double> knot_s, bool re
                             " entries like samples.s, got " + std::to_string(values->size()));
     }
   }
-  if (!samples_valid(samples)) {
+  bool headings_wrapped = false;
+  if (!samples_valid(samples, headings_wrapped)) {
     require_all_finite("s", samples.s);
     for (const auto& [name, values] : arrays) require_all_finite(name, *values);
     // Ranges, not only finiteness: a 1e300 m coordinate or curvature overflows the queries'
@@ -97,8 +104,10 @@ Path Path::from_samples(PathSamples samples, std::vector<double> knot_s, bool re
                             std::to_string(i) + "] = " + format_number(knot_s[i]));
     }
   }
-  for (double& h : samples.heading) {
-    if (!(h > -kPi && h <= kPi)) h = wrap_angle(h);  // builders already give (-π, π]
+  if (!headings_wrapped) {  // builders already give (-π, π]
+    for (double& h : samples.heading) {
+      if (!(h > -kPi && h <= kPi)) h = wrap_angle(h);
+    }
   }
   Path path;
   path.samples_ = std::move(samples);
