@@ -500,8 +500,7 @@ struct Sampler {
     const Speed<Curve> speed{&curve, k};
     const double um = m.u;
     NodeSpeeds left_kept;
-    CurveDerivatives left_middle;
-    const double left = step_length(speed, a.u, um, &left_kept, &left_middle);
+    const double left = step_length(speed, a.u, um, &left_kept);
     double sm = a.s + left;
     if (!(sm > a.s && sm < b.s)) {
       // The quadrature of the half disagrees with the whole's (only near a stalled end or a
@@ -525,7 +524,7 @@ struct Sampler {
       m.g.dcurvature = full.dcurvature;
     }
     // The halves' arc lengths: the midpoint's from a, and b's end kept as it was.
-    emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr, &left_middle);
+    emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr, nullptr);
     emit(curve, k, m, b, depth + 1, nullptr, nullptr);
   }
 };
