@@ -158,9 +158,11 @@ Path curve_to_path(const QuinticHermiteSpline& curve, double spacing, bool rever
 /**
  * Throws if a segment has a cusp: a local minimum of |r'(u)| inside (0, 1) below 1e-3 × (segment
  * length), found by scanning |r'| at 129 points per segment and refining each local minimum
- * below a quarter of the segment's length by golden-section search. A speed that falls to zero at a segment end (a Bezier control point on
- * its anchor, as real path.jerryio files contain) is not a cusp: the curve is regular there and
- * curve_to_path() takes its heading and curvature as the limit from inside.
+ * below a quarter of the segment's length by golden-section search (a quintic segment whose |r'|
+ * is provably above a quarter of its length, by the Bernstein coefficients of |r'|², skips the
+ * scan: docs/paths.md, "Cusps"). A speed that falls to zero at a segment end (a Bezier control
+ * point on its anchor, as real path.jerryio files contain) is not a cusp: the curve is regular
+ * there and curve_to_path() takes its heading and curvature as the limit from inside.
  * @throws InvalidArgument "spline speed |dr/du| must be >= 1e-3 x segment length; the segment
  *         from this waypoint has a cusp near u = 0.778, got 1.9e-11 (waypoint 0)", naming the
  *         waypoint that starts the segment.

@@ -219,11 +219,20 @@ struct SinCos {
  * next terms are below 3e-17 at 0.5.
  */
 [[gnu::always_inline]] inline SinCos small_sin_cos(double x) noexcept {
+  // Both series on two lanes at once (sin's in the first, its missing x^16 coefficient 0, so
+  // that each lane is the scalar Horner sum exactly): sin x = x (1 - x²/6 + ...), cos x = 1 - x²/2 + ...
+  static constexpr detail::Lanes kSeries[8] = {
+      {1.0, 1.0},
+      {-1.0 / 6, -1.0 / 2},
+      {1.0 / 120, 1.0 / 24},
+      {-1.0 / 5040, -1.0 / 720},
+      {1.0 / 362880, 1.0 / 40320},
+      {-1.0 / 39916800, -1.0 / 3628800},
+      {1.0 / 6227020800.0, 1.0 / 479001600},
+      {0.0, -1.0 / 87178291200.0}};
   const double x2 = x * x;
-  return {x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
-               x2 * (-1.0 / 39916800 + x2 * (1.0 / 6227020800.0))))))),
-          1.0 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 +
-                x2 * (1.0 / 479001600 + x2 * (-1.0 / 87178291200.0)))))))};
+  const detail::Lanes sums = detail::horner(kSeries, detail::Lanes{x2, x2});
+  return {x * sums[0], sums[1]};
 }
 
 /** |r'(a)| |r'(m)| times the cosine (along) and the sine (across) of an angle. */
@@ -745,20 +754,27 @@ bool speed_at_least(const std::array<Vec2, 5>& d1, double least) noexcept {
   for (int i = 0; i <= 4; ++i) {
     for (int j = 0; j <= 4; ++j) p[static_cast<std::size_t>(i + j)] += d1[static_cast<std::size_t>(i)].dot(d1[static_cast<std::size_t>(j)]);
   }
-  // b_j = sum_{i <= j} C(j, i) / C(8, i) p_i.
-  constexpr double kBinomial8[kDegree + 1] = {1, 8, 28, 56, 70, 56, 28, 8, 1};
-  double row[kDegree + 1] = {1, 0, 0, 0, 0, 0, 0, 0, 0};  // C(j, i), updated row by row
+  // b_j = sum_{i <= j} C(j, i) / C(8, i) p_i; the factors C(j, i) / C(8, i), at compile time.
+  static constexpr std::array<std::array<double, kDegree + 1>, kDegree + 1> kToBernstein = [] {
+    constexpr double kBinomial8[kDegree + 1] = {1, 8, 28, 56, 70, 56, 28, 8, 1};
+    std::array<std::array<double, kDegree + 1>, kDegree + 1> factors{};
+    double row[kDegree + 1] = {1, 0, 0, 0, 0, 0, 0, 0, 0};  // C(j, i), updated row by row
+    for (int j = 0; j <= kDegree; ++j) {
+      if (j > 0) {
+        for (int i = j; i > 0; --i) row[i] += row[i - 1];
+      }
+      for (int i = 0; i <= j; ++i) factors[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = row[i] / kBinomial8[i];
+    }
+    return factors;
+  }();
   double scale = 0.0;
   for (const double v : p) scale += std::abs(v);
   const double target = least * least + 1e-12 * scale;
   std::array<double, kDegree + 1> bernstein{};
-  for (int j = 0; j <= kDegree; ++j) {
-    if (j > 0) {
-      for (int i = j; i > 0; --i) row[i] += row[i - 1];
-    }
+  for (std::size_t j = 0; j < bernstein.size(); ++j) {
     double b = 0.0;
-    for (int i = 0; i <= j; ++i) b += row[i] / kBinomial8[i] * p[static_cast<std::size_t>(i)];
-    bernstein[static_cast<std::size_t>(j)] = b;
+    for (std::size_t i = 0; i <= j; ++i) b += kToBernstein[j][i] * p[i];
+    bernstein[j] = b;
   }
   return bernstein_at_least(bernstein, target, 3);
 }
