@@ -284,11 +284,14 @@ def test_tracking_wheel_config_and_reading_are_exposed():
         ({"perpendicular_offset": math.inf}, "perpendicular_offset must be finite and in [-10, 10], got inf"),
         ({"max_wheel_step": math.nan}, "max_wheel_step must be in [1e-06, 1e+06] or inf (no check), got nan"),
         ({"pose": (0, 0, math.nan)}, "pose.heading must be finite, got nan"),
-        ({"reading": tread.TrackingWheelReading(parallel=math.nan)},
+        # (Built in the test, not at collection: an instance held by pytest until the interpreter
+        # exits outlives the extension, and nanobind reports it as leaked.)
+        ({"reading": lambda: tread.TrackingWheelReading(parallel=math.nan)},
          "reading.parallel must be finite, got nan"),
     ],
 )
 def test_tracking_wheel_construction_errors(kwargs, message):
+    kwargs = {k: v() if callable(v) else v for k, v in kwargs.items()}
     with pytest.raises(ValueError) as error:
         tread.TrackingWheelOdometry(**kwargs)
     assert str(error.value) == message
