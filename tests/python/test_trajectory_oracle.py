@@ -271,12 +271,38 @@ def test_near_cusp_paths_agree_with_the_true_curve():
     assert worst < 1e-9, worst
 
 
-@pytest.mark.xfail(strict=True, reason="issue 9 finding, open: through a near-cusp spike (radius < 1 mm) the "
-                   "trajectory's angular and wheel-speed limits hold to 9e-5 relative and its wheel acceleration "
-                   "to 0.5 % on the true curve, not 1e-9 (docs/derivations/time_parameterization.md, eq. 11)")
+# The 8th near-cusp spline of the trajectory test below: |kappa| up to 1.93e5 1/m (radius 5 µm).
+SPIKE_POSES = [(-1.987130738491821, 1.2032548940484156, -0.8626257894477507),
+               (-1.6767866604796717, -1.4441669696238484, -1.8320594221970474),
+               (-2.0881568816719778, -1.8994817914155468, -1.6106191523113147),
+               (-4.716227819218458, -0.8557131605263679, 1.7873967764658156),
+               (-5.404449763740606, -2.417928582216973, -2.708880715759788)]
+
+
+def test_a_near_cusp_spike_keeps_the_curvature_goal_between_samples():
+    # Reproducer of an issue 9 finding: the sampler halved no step below 1 µm, and across this
+    # spike (5 µm radius) steps of 0.85 µm left the path's cubic curvature 1.05e-4 (1 + |kappa|)
+    # off the true curve between samples, 5x the goal, where the trajectory's margins reserve 2x
+    # (docs/derivations/time_parameterization.md, eq. 11); its limits then failed by up to 4e-5
+    # (angular, wheel speed) and 0.11 % (wheel acceleration). Only a segment with a stalled end
+    # (where no step meets the goal) keeps the 1 µm floor now.
+    spline = tread.QuinticHermiteSpline.through([tread.Pose2(*p) for p in SPIKE_POSES])
+    curve = TrueCurve(spline.coefficients)
+    assert curve.max_curvature() > 1.9e5
+    path = spline.to_path()
+    s = np.asarray(path.s)
+    between = (s[:-1, None] + np.diff(s)[:, None] * (np.arange(1, 16) / 16.0)[None, :]).ravel()
+    true = curve.geometry(between)["curvature"]
+    ours = np.array([path.sample_at_distance(x).curvature for x in between])
+    worst = float(np.max(np.abs(true - ours) / (1.0 + np.abs(true))))
+    assert worst <= 2.0 * path.curvature_tolerance, worst
+
+
 def test_near_cusp_trajectories_hold_every_limit_on_the_true_geometry():
     # 20 random requests on each near-cusp spline of 400 random pose lists, drawn from one
-    # generator (8 splines, 160 trajectories; the 0.5 % is on one of them).
+    # generator (8 splines, 160 trajectories). Failed (a strict xfail) until the sampler halved
+    # steps below 1 µm across a spike (the test above): angular and wheel-speed limits by up to
+    # 4e-5 relative, the wheel acceleration by 0.11 %.
     rng = np.random.default_rng(20261217)
     failures = []
     for spline, curve in _near_cusp(rng):

@@ -163,9 +163,14 @@ constexpr double kHeadingTolerance = 1e-5;  // rad
 constexpr double kTanBelow = 9.999999000333333e-06;
 constexpr double kTanAbove = 1.0000001000333333e-05;
 constexpr int kMaxDepth = 40;               // halvings of one initial step
-// Steps this short are not halved again, m: next to a control point on its anchor the curvature
-// grows like s^(-1/2) toward the stalled end, so its goal cannot be met there by any step.
+// Steps this short are not halved again on a segment with a stalled end, m: next to a control
+// point on its anchor the curvature grows like s^(-1/2) toward the stalled end, so its goal
+// cannot be met there by any step.
 constexpr double kMinStep = 1e-6;
+// Elsewhere the curvature is bounded (the cusp check keeps |r'| >= 1e-3 x the segment's length),
+// and a near-cusp spike of radius r needs steps of about r / 10 to meet its goals: steps are
+// halved down to this, m, which stays above the trajectory's node snap (1e-9 m).
+constexpr double kMinSmoothStep = 1e-8;
 // Where two segments meet at a kink or a curvature jump, the step that holds the jump, m.
 constexpr double kJointStep = 1e-6;
 
@@ -278,6 +283,7 @@ struct Sampler {
   double tolerance = 0.0;
   double stall = 0.0;       // |r'| below this is a stalled end, m per unit u
   double stall_zone = 0.0;  // the step at a stalled end, m
+  double min_step = kMinStep;  // emit() halves no step shorter, m (kMinStep, kMinSmoothStep)
   std::vector<SampleRow>* out = nullptr;
   // The last accepted step's length and its larger error of heading and curvature at its middle,
   // as a fraction of each goal (A2, A3): both shrink like the step's fourth power, which
@@ -393,7 +399,7 @@ struct Sampler {
   template <class Curve>
   void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth, const NodeSpeeds* kept) const {
     const bool at_stall = (a.stalled || b.stalled) && b.s - a.s <= 2.0 * stall_zone;
-    if (depth >= kMaxDepth || b.s - a.s <= kMinStep || at_stall) {
+    if (depth >= kMaxDepth || b.s - a.s <= min_step || at_stall) {
       quartic_ratio = 0.0;
       put(b);
       return;
@@ -531,7 +537,7 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
   }
   std::vector<SampleRow> rows;
   rows.reserve(expected + expected / 2);  // room for the halved steps of bends
-  Sampler sampler{spacing, tolerance, 0.0, 0.0, &rows};
+  Sampler sampler{spacing, tolerance, 0.0, 0.0, kMinStep, &rows};
   for (std::size_t k = 0; k < segments; ++k) {
     sampler.stall = 1e-9 * std::max(segment_length[k], 1e-300);
     sampler.stall_zone = kStallZone * segment_length[k];
@@ -554,7 +560,9 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
       a = node_at(curve, k, u0, knot_s[k] + step_length(speed, 0.0, u0), sampler.stall, sampler.stall_zone);
       sampler.put(a);
     }
-    if (a.stalled || !(speed(1.0) > sampler.stall)) {
+    const bool stalled_end = a.stalled || !(speed(1.0) > sampler.stall);
+    sampler.min_step = stalled_end ? kMinStep : kMinSmoothStep;
+    if (stalled_end) {
       // A stalled end (the curvature grows without bound toward it): steps even in u, halved by
       // emit() down to the end's stall zone, as the prediction below would crowd samples there.
       const double u_first = a.u;
