@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -299,6 +300,35 @@ TEST(QuinticHermite, EverySampleSitsAtItsArcLengthUpToTheFreeEnds) {
       const double chord = std::hypot(x[i + 1] - x[i], y[i + 1] - y[i]);
       const double kappa = std::max(std::abs(k[i]), std::abs(k[i + 1])) + 0.05;
       ASSERT_NEAR(chord, ds, ds * kappa * kappa * ds * ds / 24.0 + 1e-12) << "sample " << i;
+    }
+  }
+}
+
+TEST(QuinticHermite, TwoLaneEvaluationIsTheScalarHornerSumBitForBit) {
+  // evaluate(), speed() and speeds() compute x and y (or one coordinate at two parameters) on two
+  // lanes; each lane must be exactly the scalar Horner sum of the segment's monomial coefficients.
+  const auto spline = QuinticHermiteSpline::through({{0, 0, 0}, {2, 1, 0.5}, {4, -1, -0.7}, {5, 0.5, 1.2}});
+  for (std::size_t k = 0; k < spline.segment_count(); ++k) {
+    const std::array<Vec2, 6>& c = spline.coefficients(k);
+    for (const double u : {0.0, 0.013, 0.25, 0.5, 0.77, 0.9961, 1.0}) {
+      // r = c0 + (c1 + (c2 + (c3 + (c4 + c5 u) u) u) u) u, r' = c1 + (2 c2 + (3 c3 + (4 c4 + 5 c5 u) u) u) u.
+      const auto horner = [u](double c0, double c1, double c2, double c3, double c4, double c5) {
+        return c0 + (c1 + (c2 + (c3 + (c4 + c5 * u) * u) * u) * u) * u;
+      };
+      const auto slope = [u](double c1, double c2, double c3, double c4, double c5) {
+        return c1 + (c2 * 2.0 + (c3 * 3.0 + (c4 * 4.0 + c5 * 5.0 * u) * u) * u) * u;
+      };
+      const auto d = spline.evaluate(k, u);
+      EXPECT_EQ(d.position.x, horner(c[0].x, c[1].x, c[2].x, c[3].x, c[4].x, c[5].x));
+      EXPECT_EQ(d.position.y, horner(c[0].y, c[1].y, c[2].y, c[3].y, c[4].y, c[5].y));
+      EXPECT_EQ(d.d1.x, slope(c[1].x, c[2].x, c[3].x, c[4].x, c[5].x));
+      EXPECT_EQ(d.d1.y, slope(c[1].y, c[2].y, c[3].y, c[4].y, c[5].y));
+      const double speed = std::sqrt(d.d1.x * d.d1.x + d.d1.y * d.d1.y);
+      EXPECT_EQ(spline.speed(k, u), speed);
+      double first = 0.0, second = 0.0;
+      spline.speeds(k, u, 1.0 - u, first, second);
+      EXPECT_EQ(first, speed);
+      EXPECT_EQ(second, spline.speed(k, 1.0 - u));
     }
   }
 }
