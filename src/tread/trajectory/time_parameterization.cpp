@@ -50,7 +50,7 @@ struct Chord {
 
 // (p a template argument, so that the hot loop of segment_bounds() inlines it.)
 template <int p>
-Chord chord(double c, double h0, double h1) noexcept {
+inline Chord chord(double c, double h0, double h1) noexcept {
   if (!(c < kInf)) return {};
   const double hmax = std::max(h0, h1);
   if (hmax <= 0.0) return {};
@@ -73,7 +73,7 @@ Chord chord(double c, double h0, double h1) noexcept {
 // inside the segment |κ| is not linear, so both ends take the maximum.
 // A joint step (eq. 11c) takes the larger end at both ends too: the curve there has the far
 // end's curvature from its very start.
-std::pair<double, double> abs_curvature(double k0, double k1, double margin, bool joint) noexcept {
+inline std::pair<double, double> abs_curvature(double k0, double k1, double margin, bool joint) noexcept {
   if (k0 * k1 < 0.0 || joint) {
     const double m = std::max(std::abs(k0), std::abs(k1)) + margin;
     return {m, m};
@@ -92,8 +92,10 @@ const Grid::JointCurve* joint_curve(const Grid& g, std::size_t j) noexcept {
 
 // |κ| at both ends of grid segment j (eq. 11, 11c): on a joint step also the curve's own |κ|
 // there, which a piece of the step next to its start does not have in the path's cubic.
-std::pair<double, double> segment_curvature(const Grid& g, std::size_t j) noexcept {
-  auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);
+inline std::pair<double, double> segment_curvature(const Grid& g, std::size_t j) noexcept {
+  const bool joint = g.joint[j] != 0;
+  auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], joint);
+  if (!joint) return {h0, h1};
   if (const Grid::JointCurve* r = joint_curve(g, j)) {
     h0 = std::max(h0, r->reach);
     h1 = std::max(h1, r->reach);
@@ -321,7 +323,20 @@ struct PathPiece {
     return {s0 + ds * f, x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, wrap_angle(heading0 + h.value),
             k.value, h.slope, k.slope};
   }
-  double curvature(double f) const noexcept { return cubic_hermite(k0, dk0, k1, dk1, ds, f).value; }
+  // A zero of the curvature between fractions lo and hi, where it changes sign (from the sign of
+  // k_lo at lo): bisection to the last bit of f, on the cubic's power form (the node placed there
+  // takes the path's own interpolation, and what its curvature is moved by to 0 counts, eq. 11).
+  double curvature_zero(double lo, double hi, double k_lo) const noexcept {
+    const double c1 = ds * dk0;
+    const double c2 = 3.0 * (k1 - k0) - ds * (2.0 * dk0 + dk1);
+    const double c3 = 2.0 * (k0 - k1) + ds * (dk0 + dk1);
+    for (int it = 0; it < 64; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (!(mid > lo && mid < hi)) break;
+      ((k0 + mid * (c1 + mid * (c2 + mid * c3))) * k_lo > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
   // d²κ/ds² of the cubic, linear in f.
   double second(double f) const noexcept { return second0 + (second1 - second0) * f; }
 };
@@ -343,7 +358,7 @@ struct PathArrays {
 // segment of length d, where d²κ/ds² runs linearly from k2a to k2b (eq. 11): the cubic minus the
 // chord is -∫ G κ'' with a Green's function G >= 0 of integral <= d²/8, so only the part of κ''
 // that bends |κ| down (concave) lifts |κ| above the chord, unless the curve can cross zero.
-double curvature_margin(double ka, double kb, double k2a, double k2b, double d) noexcept {
+inline double curvature_margin(double ka, double kb, double k2a, double k2b, double d) noexcept {
   const double bound = d * d / 8.0;
   const double concave = std::max({0.0, -k2a, -k2b}) * bound;  // lifts κ above the chord
   const double convex = std::max({0.0, k2a, k2b}) * bound;     // drops κ below it
@@ -424,7 +439,95 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
   return step;
 }
 
+// A lower bound on every chord bound (eq. 10, 10a) that any division of the non-joint path
+// segment p can give (eq. 14d): each chord value of a grid segment is at least C / h_max^p, and h
+// there is at most |κ|'s bound on the segment plus the largest margin of eq. 11 (the cubic's bend
+// over the whole segment, the builder's term) and what a zero node is moved by (rounding: 1e-12
+// of the curvature's scale is far above it).
+double lowest_chord(const PathPiece& p, const Constraints& c, double model) noexcept {
+  const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
+  const double sag = p.ds * p.ds * k2 / 8.0;
+  const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;
+  const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
+  const double h = k_hi + sag + model * (1.0 + k_hi) + 1e-12 * (1.0 + k_hi + p.ds * slope);
+  double lowest = kInf;
+  if (std::isfinite(c.max_centripetal_acceleration)) lowest = std::min(lowest, c.max_centripetal_acceleration / h);
+  if (std::isfinite(c.max_angular_velocity)) lowest = std::min(lowest, c.max_angular_velocity * c.max_angular_velocity / (h * h));
+  if (std::isfinite(c.max_wheel_speed)) {
+    const double wheel = 1.0 + h * c.track_width / 2.0;
+    lowest = std::min(lowest, c.max_wheel_speed * c.max_wheel_speed / (wheel * wheel));
+  }
+  return lowest;
+}
+
+// What a grid segment's wheel rows need besides its nodes (eq. 11b, 12b, 12d).
+struct WheelTerms {
+  double d;           // the grid segment's length, m
+  double bend;        // |d²κ/ds²| of the cubic on it at most, 1/m³
+  double moved;       // what its nodes' curvatures were moved by to make them 0, 1/m
+  double builder;     // the builder's curvature reserve (eq. 11), 1/m
+  double jump;        // a joint step's curvature jump, else 0, 1/m
+  double third;       // |d³κ/ds³| of the path step's cubic, 1/m⁴
+  double joint_bend;  // K of eq. 12d on a joint step with a next step, else negative
+};
+
+void add_wheel_margins(Grid& g, const PathPiece& piece, const WheelTerms& w) {
+  const double d = w.d;
+  // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
+  g.wmargin.push_back(d * d / 8.0 * w.bend + w.moved + w.builder + w.jump);
+  // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
+  // whose slope error on a path step of length piece.ds is at most kSlopeFactor model / ds.
+  g.dmargin.push_back(d * w.bend + w.moved / d + kSlopeFactor * w.builder / piece.ds);
+  // The wheel rows take κ and dκ/ds at the nodes (eq. 12b): the cubic's wheel acceleration
+  // f = a (1 ∓ κ w/2) ∓ u κ' w/2 has f'' = ∓ (5 a κ'' + u κ''') w/2 (u' = 2a), so it leaves
+  // the line through its end values by at most d²/8 of that; the builder's curve, a moved
+  // zero and a joint step's jump add their curvature and slope errors. On a joint step the
+  // rows take the curve's κ_1, κ'_1 at the step's end instead (eq. 12d): what the curve
+  // leaves them by, Taylor's bound with K = joint_bend.
+  if (w.joint_bend >= 0.0) {
+    g.wcurve.push_back(std::abs(piece.dk1) * piece.ds + w.joint_bend * piece.ds * piece.ds / 2.0 + w.moved + w.builder);
+    g.wslope.push_back(w.joint_bend * piece.ds);
+    return;
+  }
+  g.wcurve.push_back(0.625 * d * d * w.bend + w.moved + w.builder + w.jump);
+  g.wslope.push_back(d * d / 8.0 * w.third + kSlopeFactor * w.builder / piece.ds);
+}
+
 }  // namespace
+
+std::vector<double> segment_peaks(const Path& path, const Constraints& c) {
+  const std::span<const double> s = path.s();
+  const std::span<const double> kappa = path.curvature();
+  const std::size_t n = s.size();
+  const double u_max = c.max_velocity * c.max_velocity;
+  const double omega2 = c.max_angular_velocity * c.max_angular_velocity;
+  const double wheel2 = c.max_wheel_speed * c.max_wheel_speed;
+  const double half = c.track_width / 2.0;
+  const double accel = c.max_acceleration;
+  const double decel = c.deceleration();
+  // Backward (eq. 7) under the limits of eq. 2 at each sample (zones left out: a relaxation only
+  // raises the bound), then forward (eq. 8).
+  std::vector<double> u(n);
+  u[n - 1] = c.end_velocity * c.end_velocity;
+  for (std::size_t i = n - 1; i-- > 0;) {
+    const double k = std::abs(kappa[i]);
+    const double wheel = 1.0 + k * half;
+    const double limit = std::min({u_max, c.max_centripetal_acceleration / k, omega2 / (k * k), wheel2 / (wheel * wheel)});
+    u[i] = std::min(limit, u[i + 1] + 2.0 * decel * (s[i + 1] - s[i]));
+  }
+  const double tol = 1.0 + kFeasibilityTolerance;
+  const double u_start = c.start_velocity * c.start_velocity;
+  if (!(u_start <= u[0] * tol)) return {};
+  u[0] = u_start;
+  for (std::size_t i = 0; i + 1 < n; ++i) u[i + 1] = std::min(u[i + 1], u[i] + 2.0 * accel * (s[i + 1] - s[i]));
+  if (!(u[n - 1] * tol >= c.end_velocity * c.end_velocity)) return {};
+  // The peak of min(u_i + 2 a x, u_{i+1} + 2 d (Δs - x)) over the segment, in place.
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    u[i] = std::min(u_max, (decel * u[i] + accel * u[i + 1] + 2.0 * accel * decel * (s[i + 1] - s[i])) / (accel + decel));
+  }
+  u.pop_back();
+  return u;
+}
 
 void sort_unique_splits(std::vector<double>& splits) {
   std::sort(splits.begin(), splits.end());
@@ -447,7 +550,7 @@ std::vector<double> zone_splits(const Constraints& c, double length) {
 }
 
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing,
-                WheelGrid wheel) {
+                WheelGrid wheel, std::span<const double> peaks) {
   const PathArrays arrays(path);
   const auto ps = arrays.s;
   const double model = kBuilderReserve * path.curvature_tolerance();  // eq. 11: the builder's curve
@@ -469,13 +572,21 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     while (next_knot + 1 < knots.size() && knots[next_knot] < ps[i] - kSnap) ++next_knot;
     joints[i] = next_knot + 1 < knots.size() && std::abs(knots[next_knot] - ps[i]) <= kSnap &&
                 segments.back().ds <= kJointStepMax;
-    // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
-    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0, wheel);
     const double ds = ps[i + 1] - ps[i];
     // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
-    counts[i] = step >= ds ? (n == 2 ? std::size_t{2} : std::size_t{1})
-                           : static_cast<std::size_t>(std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0,
-                                                                 static_cast<double>(kMaxPiecesPerSegment)));
+    counts[i] = n == 2 ? 2 : 1;
+    // No division where no motion can come near a curvature limit (eq. 14d): there no node of
+    // a division could bind, and the plan is the same without them.
+    if (!peaks.empty() && joints[i] == 0 && lowest_chord(segments.back(), c, model) >= peaks[i] * (1.0 + 1e-9)) {
+      total += counts[i] + 1;
+      continue;
+    }
+    // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
+    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0, wheel);
+    if (step < ds) {
+      counts[i] = static_cast<std::size_t>(
+          std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0, static_cast<double>(kMaxPiecesPerSegment)));
+    }
     total += counts[i] + 1;  // and room for a zero of the curvature
   }
   if (total > kMaxGridNodes) {
@@ -529,55 +640,31 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     // a node whose curvature was set to 0 adds how far it moved to both of its segments.
     const auto put = [&](double f, const Trajectory::GridPoint& p, double forced) {
       const double k2 = f == 1.0 ? piece.second1 : piece.second(f);
-      const double d = p.s - g.points.back().s;
-      const double ka = g.points.back().curvature;
+      const Trajectory::GridPoint& before = g.points.back();
+      const double d = p.s - before.s;
+      const double ka = before.curvature;
       const double kb = p.curvature;
       const double moved = forced + forced_prev;
       const double builder = model * (1.0 + std::max(std::abs(ka), std::abs(kb)));
       g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder);
       g.joint.push_back(joint ? 1 : 0);
+      if (wheel_margins) {
+        add_wheel_margins(g, piece, {d, std::max(std::abs(k2_prev), std::abs(k2)), moved, builder, jump, third, joint_bend});
+      }
       g.points.push_back(p);
-      const double k2_before = k2_prev;
       f_prev = f;
       k2_prev = k2;
       forced_prev = forced;
-      if (!wheel_margins) return;
-      const double bend = std::max(std::abs(k2_before), std::abs(k2));
-      // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
-      g.wmargin.push_back(d * d / 8.0 * bend + moved + builder + jump);
-      // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
-      // whose slope error on a path step of length piece.ds is at most kSlopeFactor model / ds.
-      g.dmargin.push_back(d * bend + moved / d + kSlopeFactor * builder / piece.ds);
-      // The wheel rows take κ and dκ/ds at the nodes (eq. 12b): the cubic's wheel acceleration
-      // f = a (1 ∓ κ w/2) ∓ u κ' w/2 has f'' = ∓ (5 a κ'' + u κ''') w/2 (u' = 2a), so it leaves
-      // the line through its end values by at most d²/8 of that; the builder's curve, a moved
-      // zero and a joint step's jump add their curvature and slope errors. On a joint step the
-      // rows take the curve's κ_1, κ'_1 at the step's end instead (eq. 12d): what the curve
-      // leaves them by, Taylor's bound with K = joint_bend.
-      if (joint_bend >= 0.0) {
-        g.wcurve.push_back(std::abs(piece.dk1) * piece.ds + joint_bend * piece.ds * piece.ds / 2.0 + moved + builder);
-        g.wslope.push_back(joint_bend * piece.ds);
-        return;
-      }
-      g.wcurve.push_back(0.625 * d * d * bend + moved + builder + jump);
-      g.wslope.push_back(d * d / 8.0 * third + kSlopeFactor * builder / piece.ds);
     };
     // Where the curvature changes sign |κ| is not linear: a node at its zero keeps each side
-    // one-signed (eq. 14). Bisection on the cubic, then κ = 0 exactly.
+    // one-signed (eq. 14), with κ = 0 exactly.
     const auto node = [&](double f) {
       const Trajectory::GridPoint next = f == 1.0 ? Trajectory::GridPoint{s1, piece.x1, piece.y1, arrays.heading[i + 1],
                                                                           piece.k1, piece.k1, piece.dk1}
                                                   : piece.at(f);
       const double k_prev = g.points.back().curvature;
       if (k_prev * next.curvature < 0.0) {
-        double lo = f_prev;
-        double hi = f;
-        for (int it = 0; it < 64; ++it) {  // to the last bit of f
-          const double mid = 0.5 * (lo + hi);
-          if (!(mid > lo && mid < hi)) break;
-          (piece.curvature(mid) * k_prev > 0.0 ? lo : hi) = mid;
-        }
-        const double zero = 0.5 * (lo + hi);
+        const double zero = piece.curvature_zero(f_prev, f, k_prev);
         if ((zero - f_prev) * piece.ds > kSnap && (f - zero) * piece.ds > kSnap) {
           Trajectory::GridPoint p = piece.at(zero);
           const double forced = std::abs(p.curvature);
@@ -593,13 +680,15 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       const double even = static_cast<double>(q) / static_cast<double>(pieces);
       const bool split_next = k < splits.size() && splits[k] < s1 - kSnap &&
                               (q > pieces || splits[k] < s0 + (s1 - s0) * even - kSnap);
+      double f = 1.0;
       if (split_next) {
-        node((splits[k++] - s0) / (s1 - s0));
+        f = (splits[k++] - s0) / (s1 - s0);
       } else {
         if (k < splits.size() && std::abs(splits[k] - (s0 + (s1 - s0) * even)) <= kSnap) ++k;
-        node(q == pieces ? 1.0 : even);
+        if (q < pieces) f = even;
         ++q;
       }
+      node(f);
     }
     if (joint_bend >= 0.0) {
       const double reach = std::abs(piece.k1) + std::abs(piece.dk1) * piece.ds + joint_bend * piece.ds * piece.ds / 2.0 +

@@ -78,15 +78,25 @@ struct WheelGrid {
 inline constexpr WheelGrid kJerkWheelGrid{0.005, 1.0};
 
 /**
+ * The highest u = v² any motion that keeps the limits of c (without a wheel acceleration limit)
+ * can reach on each path segment (eq. 14d): the passes of eq. 7-8 on the path's samples under
+ * the velocity limits at the samples themselves (not the chords: an upper bound of the optimum
+ * there), and inside a segment the peak of accelerating from its start and braking into its end.
+ * Empty when those passes find the start or end speed infeasible.
+ */
+std::vector<double> segment_peaks(const Path& path, const Constraints& c);
+
+/**
  * The path's samples, with every point of `splits` (sorted, inside (0, length)) inserted, each
  * path segment divided evenly where a limit of c can bind so that the chord and margin losses
  * stay below kGridLoss (and into steps of at most max_spacing, and as finely as `wheel` asks
  * where the wheel acceleration can bind, eq. 14c), and a node at every zero of the curvature.
- * Inserted points take the path's own interpolation, so the grid describes exactly the path's
- * curve.
+ * With `peaks` (segment_peaks(), one per path segment), a segment whose lowest possible chord
+ * bound stays above its peak is not divided (eq. 14d). Inserted points take the path's own
+ * interpolation, so the grid describes exactly the path's curve.
  */
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c,
-                double max_spacing, WheelGrid wheel = {});
+                double max_spacing, WheelGrid wheel = {}, std::span<const double> peaks = {});
 
 /** Which limit bounds the speed at a node (for diagnostics). */
 enum class LimitKind { none, max_velocity, velocity_zone, centripetal, angular, wheel_speed, jerk_hold };

@@ -43,34 +43,10 @@ std::vector<double> speed_squared_at(const Trajectory& t, std::span<const Trajec
   return out;
 }
 
-Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool reversed) {
-  std::vector<double> splits = detail::zone_splits(c, path.length());
+// The jerk-free plan on `grid` (eq. 5-13), capped by `ceiling`'s speeds where given (eq. 14b).
+Trajectory plan_on(detail::Grid grid, const Path& path, const Constraints& c, bool reversed,
+                   const Trajectory* ceiling) {
   const bool wheel_acceleration = std::isfinite(c.max_wheel_acceleration);
-  // With wheel acceleration rows a segment's constant acceleration must serve both of its ends,
-  // so that mode keeps a fine grid; otherwise the grid is as coarse as the limits allow (eq. 14a).
-  // The fine grid is closer to the optimum, so that an extra limit never shortens the motion the
-  // fine mode is capped by the coarse mode's plan without that limit, on a grid that holds every
-  // node of it (eq. 14b).
-  std::optional<Trajectory> ceiling;
-  if (wheel_acceleration) {
-    Constraints without = c;
-    without.max_wheel_acceleration = Constraints::kNoLimit;
-    try {
-      ceiling = generate_jerk_free(path, without, reversed);
-    } catch (const InvalidArgument&) {
-      // Infeasible without the limit: the solve below names the constraint.
-    }
-    if (ceiling) {
-      const std::span<const Trajectory::GridPoint> nodes = TrajectoryBuilder::grid(*ceiling);
-      for (std::size_t i = 1; i + 1 < nodes.size(); ++i) splits.push_back(nodes[i].s);
-      std::sort(splits.begin(), splits.end());
-      splits.erase(std::unique(splits.begin(), splits.end(),
-                               [](double a, double b) { return b - a <= 1e-9; }),
-                   splits.end());
-    }
-  }
-  const double spacing = wheel_acceleration ? detail::kFineGridSpacing : std::numeric_limits<double>::infinity();
-  detail::Grid grid = detail::build_grid(path, splits, c, spacing);
   const detail::SegmentBounds bounds = detail::segment_bounds(grid, c);
   const std::size_t n = grid.size();
   detail::SolveInput in;
@@ -91,6 +67,53 @@ Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool rever
   const detail::Plan plan = detail::solve(in);
   return detail::make_trajectory(std::move(grid), plan, c, reversed,
                                  in.wheel_acceleration_rows ? nullptr : &bounds, &in.node_bound);
+}
+
+
+// `divide_everywhere`: divide every path segment where a limit can bind, even where no motion comes
+// near it (eq. 14d does not apply).
+Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool reversed, bool divide_everywhere = false) {
+  std::vector<double> splits = detail::zone_splits(c, path.length());
+  const bool wheel_acceleration = std::isfinite(c.max_wheel_acceleration);
+  // With wheel acceleration rows a segment's constant acceleration must serve both of its ends,
+  // so that mode keeps a fine grid; otherwise the grid is as coarse as the limits allow (eq. 14a).
+  // The fine grid is closer to the optimum, so that an extra limit never shortens the motion the
+  // fine mode is capped by the coarse mode's plan without that limit, on a grid that holds every
+  // node of it (eq. 14b). (Divided everywhere, as this mode's grid was before eq. 14d: the plan is
+  // the same, and its nodes are splits here.)
+  std::optional<Trajectory> ceiling;
+  if (wheel_acceleration) {
+    Constraints without = c;
+    without.max_wheel_acceleration = Constraints::kNoLimit;
+    try {
+      ceiling = generate_jerk_free(path, without, reversed, true);
+    } catch (const InvalidArgument&) {
+      // Infeasible without the limit: the solve below names the constraint.
+    }
+    if (ceiling) {
+      const std::span<const Trajectory::GridPoint> nodes = TrajectoryBuilder::grid(*ceiling);
+      for (std::size_t i = 1; i + 1 < nodes.size(); ++i) splits.push_back(nodes[i].s);
+      std::sort(splits.begin(), splits.end());
+      splits.erase(std::unique(splits.begin(), splits.end(),
+                               [](double a, double b) { return b - a <= 1e-9; }),
+                   splits.end());
+    }
+  }
+  const double spacing = wheel_acceleration ? detail::kFineGridSpacing : std::numeric_limits<double>::infinity();
+  // Without wheel rows, segments where no motion comes near a curvature limit stay whole (eq. 14d).
+  // An infeasible request is planned again on the grid divided everywhere, so that its message
+  // names the limit and distance it always has.
+  if (!wheel_acceleration && !divide_everywhere) {
+    const std::vector<double> peaks = detail::segment_peaks(path, c);
+    if (!peaks.empty()) {
+      try {
+        return plan_on(detail::build_grid(path, splits, c, spacing, {}, peaks), path, c, reversed, nullptr);
+      } catch (const InvalidArgument&) {
+      }
+    }
+  }
+  return plan_on(detail::build_grid(path, splits, c, spacing), path, c, reversed,
+                 ceiling ? &*ceiling : nullptr);
 }
 
 }  // namespace
