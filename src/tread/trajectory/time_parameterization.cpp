@@ -31,6 +31,9 @@ constexpr double kSlopeFactor = 2.0;
 constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
+// A segment whose nodes both sit at their bounds, each within this share of the segment's own
+// chord, is not refined inside (eq. 13a): the chord would lift the speed by a second-order gap.
+constexpr double kChordGap = 1e-3;
 
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
@@ -324,18 +327,24 @@ struct PathPiece {
             k.value, h.slope, k.slope};
   }
   // A zero of the curvature between fractions lo and hi, where it changes sign (from the sign of
-  // k_lo at lo): bisection to the last bit of f, on the cubic's power form (the node placed there
-  // takes the path's own interpolation, and what its curvature is moved by to 0 counts, eq. 11).
+  // k_lo at lo): Newton's method on the cubic's power form, kept inside the bracket by bisection,
+  // to the last bit of f (the node placed there takes the path's own interpolation, and what its
+  // curvature is moved by to make it 0 counts in the margins, eq. 11).
   double curvature_zero(double lo, double hi, double k_lo) const noexcept {
     const double c1 = ds * dk0;
     const double c2 = 3.0 * (k1 - k0) - ds * (2.0 * dk0 + dk1);
     const double c3 = 2.0 * (k0 - k1) + ds * (dk0 + dk1);
-    for (int it = 0; it < 64; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      if (!(mid > lo && mid < hi)) break;
-      ((k0 + mid * (c1 + mid * (c2 + mid * c3))) * k_lo > 0.0 ? lo : hi) = mid;
+    double f = 0.5 * (lo + hi);
+    for (int it = 0; it < 128; ++it) {
+      const double value = k0 + f * (c1 + f * (c2 + f * c3));
+      if (value == 0.0) break;
+      (value * k_lo > 0.0 ? lo : hi) = f;
+      double next = f - value / (c1 + f * (2.0 * c2 + 3.0 * f * c3));
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (next == f || !(next > lo && next < hi)) break;  // converged, or the bracket is two neighbours
+      f = next;
     }
-    return 0.5 * (lo + hi);
+    return f;
   }
   // d²κ/ds² of the cubic, linear in f.
   double second(double f) const noexcept { return second0 + (second1 - second0) * f; }
@@ -381,6 +390,33 @@ double joint_curve_bend(const PathArrays& arrays, std::span<const double> knots,
   return std::max(std::abs(next.second0), std::abs(next.second1)) + third * here.ds + 16.0 * model / (next.ds * next.ds);
 }
 
+// The step for a limit C / h^power with h = base + scale |κ| on path segment p, binding where |κ|
+// exceeds `binds` (k_hi, k2, sag: |κ|'s bound there, max |d²κ/ds²|, the cubic's sag): the step
+// keeps its chord and margin losses below kGridLoss (eq. 14a). The square roots are taken only
+// when the segment must be divided.
+template <int power>
+inline void limit_step(const PathPiece& p, double k_hi, double k2, double sag, double binds, double base, double scale,
+                       double& step) noexcept {
+  if (!(k_hi > binds)) return;
+  const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
+  const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;  // |dκ/ds| bound
+  const double h = base + scale * std::max(k_lo, binds);
+  // Mid-point tangent (eq. 10a): loss p(p+1)/2 r² at the ends, r = |Δh| / 2h, so the step is
+  // 2 sqrt(loss / (p(p+1)/2)) h / (scale |dκ/ds|).
+  const double chord_sq = 8.0 * kGridLoss / (power * (power + 1)) * h * h;
+  const double along = scale * slope;
+  // Compared at most at the segment's length: a step the segment fits in needs no square root.
+  const double fits = std::min(step, p.ds);
+  if (along * along * fits * fits > chord_sq) step = std::sqrt(chord_sq) / along;
+  // Margin: p d² |κ''| scale / 8 <= loss h, with only the bend that lifts |κ| (eq. 11).
+  const double bend = p.k0 >= 0.0 && p.k1 >= 0.0   ? std::max({0.0, -p.second0, -p.second1})
+                      : p.k0 <= 0.0 && p.k1 <= 0.0 ? std::max({0.0, p.second0, p.second1})
+                                                   : k2;
+  const double margin_sq = 8.0 * kGridLoss * h / (power * scale * bend);
+  const double fits_too = std::min(step, p.ds);
+  if (bend > 0.0 && fits_too * fits_too > margin_sq) step = std::sqrt(margin_sq);
+}
+
 // The step on a path segment that keeps the chord and margin losses of every limit that can bind
 // there below kGridLoss (eq. 14a).
 double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, bool wheel_refinement,
@@ -390,28 +426,6 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
   const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;                // |κ| bound
   const double u_max = c.max_velocity * c.max_velocity;
   double step = max_spacing;
-  // A limit C / h^p with h = base + scale |κ|, binding where |κ| exceeds `binds`. The square
-  // roots are taken only when the segment must be divided.
-  const auto limit = [&](double binds, double base, double scale, int power) {
-    if (!(k_hi > binds)) return;
-    const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
-    const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;  // |dκ/ds| bound
-    const double h = base + scale * std::max(k_lo, binds);
-    // Mid-point tangent (eq. 10a): loss p(p+1)/2 r² at the ends, r = |Δh| / 2h, so the step is
-    // 2 sqrt(loss / (p(p+1)/2)) h / (scale |dκ/ds|).
-    const double chord_sq = 8.0 * kGridLoss / (power * (power + 1)) * h * h;
-    const double along = scale * slope;
-    // Compared at most at the segment's length: a step the segment fits in needs no square root.
-    const double fits = std::min(step, p.ds);
-    if (along * along * fits * fits > chord_sq) step = std::sqrt(chord_sq) / along;
-    // Margin: p d² |κ''| scale / 8 <= loss h, with only the bend that lifts |κ| (eq. 11).
-    const double bend = p.k0 >= 0.0 && p.k1 >= 0.0   ? std::max({0.0, -p.second0, -p.second1})
-                        : p.k0 <= 0.0 && p.k1 <= 0.0 ? std::max({0.0, p.second0, p.second1})
-                                                     : k2;
-    const double margin_sq = 8.0 * kGridLoss * h / (power * scale * bend);
-    const double fits_too = std::min(step, p.ds);
-    if (bend > 0.0 && fits_too * fits_too > margin_sq) step = std::sqrt(margin_sq);
-  };
   if (wheel_refinement && std::isfinite(c.max_wheel_acceleration) && c.track_width > 0.0) {
     // The wheel rows (eq. 12) give one acceleration to both ends of a segment; they can bind where
     // the wheel acceleration at full acceleration and speed exceeds the limit. There a row
@@ -430,32 +444,48 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
       if (k2 * step > wheel.loss * scale) step = wheel.loss * scale / k2;
     }
   }
-  if (std::isfinite(c.max_centripetal_acceleration)) limit(c.max_centripetal_acceleration / u_max, 0.0, 1.0, 1);
-  if (std::isfinite(c.max_angular_velocity)) limit(c.max_angular_velocity / c.max_velocity, 0.0, 1.0, 2);
+  if (std::isfinite(c.max_centripetal_acceleration)) {
+    limit_step<1>(p, k_hi, k2, sag, c.max_centripetal_acceleration / u_max, 0.0, 1.0, step);
+  }
+  if (std::isfinite(c.max_angular_velocity)) limit_step<2>(p, k_hi, k2, sag, c.max_angular_velocity / c.max_velocity, 0.0, 1.0, step);
   if (std::isfinite(c.max_wheel_speed) && c.track_width > 0.0) {
     const double half = c.track_width / 2.0;
-    limit((c.max_wheel_speed / c.max_velocity - 1.0) / half, 1.0, half, 2);
+    limit_step<2>(p, k_hi, k2, sag, (c.max_wheel_speed / c.max_velocity - 1.0) / half, 1.0, half, step);
   }
   return step;
 }
 
 // A lower bound on every chord bound (eq. 10, 10a) that any division of the non-joint path
-// segment p can give (eq. 14d): each chord value of a grid segment is at least C / h_max^p, and h
-// there is at most |κ|'s bound on the segment plus the largest margin of eq. 11 (the cubic's bend
-// over the whole segment, the builder's term) and what a zero node is moved by (rounding: 1e-12
-// of the curvature's scale is far above it).
+// segment p can give (eq. 14d). On a grid segment h is at most H: |κ|'s bound on the path segment
+// plus the largest margin of eq. 11 there (the cubic's bend over the whole segment, the builder's
+// term) and what a zero node is moved by (rounding: 1e-12 of the curvature's scale is far above
+// it). The tangent at the end with the larger h (eq. 10) is at least C / H^p at both ends; the
+// tangent at the middle (eq. 10a) misses C / h_max^p at the larger-h end by the factor
+// (1 - r)(1 + r) for p = 1 and (1 - 2r)(1 + r)² for p = 2, with r = |Δh| / 2 h_mid at most
+// scale |dκ/ds| Δs / 2 h_lo and at most kMidTangent / p; both factors fall with r.
 double lowest_chord(const PathPiece& p, const Constraints& c, double model) noexcept {
   const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
   const double sag = p.ds * p.ds * k2 / 8.0;
   const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;
+  // |κ| at least (0 where the curvature can change sign)
+  const double k_lo = p.k0 * p.k1 > 0.0 ? std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0) : 0.0;
   const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
   const double h = k_hi + sag + model * (1.0 + k_hi) + 1e-12 * (1.0 + k_hi + p.ds * slope);
+  const double change = slope * p.ds / 2.0;  // |Δh| / 2 at most, per unit of scale
   double lowest = kInf;
-  if (std::isfinite(c.max_centripetal_acceleration)) lowest = std::min(lowest, c.max_centripetal_acceleration / h);
-  if (std::isfinite(c.max_angular_velocity)) lowest = std::min(lowest, c.max_angular_velocity * c.max_angular_velocity / (h * h));
+  if (std::isfinite(c.max_centripetal_acceleration)) {
+    const double r = change < kMidTangent * k_lo ? change / k_lo : kMidTangent;
+    lowest = std::min(lowest, c.max_centripetal_acceleration / h * ((1.0 - r) * (1.0 + r)));
+  }
+  if (std::isfinite(c.max_angular_velocity)) {
+    const double r = change < kMidTangent / 2.0 * k_lo ? change / k_lo : kMidTangent / 2.0;
+    lowest = std::min(lowest, c.max_angular_velocity * c.max_angular_velocity / (h * h) * ((1.0 - 2.0 * r) * (1.0 + r) * (1.0 + r)));
+  }
   if (std::isfinite(c.max_wheel_speed)) {
-    const double wheel = 1.0 + h * c.track_width / 2.0;
-    lowest = std::min(lowest, c.max_wheel_speed * c.max_wheel_speed / (wheel * wheel));
+    const double half = c.track_width / 2.0;
+    const double wheel = 1.0 + h * half;
+    const double r = std::min(half * change / (1.0 + half * k_lo), kMidTangent / 2.0);
+    lowest = std::min(lowest, c.max_wheel_speed * c.max_wheel_speed / (wheel * wheel) * ((1.0 - 2.0 * r) * (1.0 + r) * (1.0 + r)));
   }
   return lowest;
 }
@@ -577,7 +607,10 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     counts[i] = n == 2 ? 2 : 1;
     // No division where no motion can come near a curvature limit (eq. 14d): there no node of
     // a division could bind, and the plan is the same without them.
-    if (!peaks.empty() && joints[i] == 0 && lowest_chord(segments.back(), c, model) >= peaks[i] * (1.0 + 1e-9)) {
+    // (With a reserve of 2 kChordGap: the nodes of such a segment are then never within kChordGap
+    // of its chord, so that inside it the exact optimum of eq. 13a is placed as on the division.)
+    if (!peaks.empty() && joints[i] == 0 &&
+        lowest_chord(segments.back(), c, model) >= peaks[i] * (1.0 + 2.0 * kChordGap)) {
       total += counts[i] + 1;
       continue;
     }
@@ -620,6 +653,25 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const PathPiece& piece = segments[i];
     const bool joint = joints[i] != 0;
+    const double s0 = ps[i];
+    const double s1 = ps[i + 1];
+    const std::size_t pieces = counts[i];
+    while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
+    // Most path segments are one grid segment: no split inside, no zero of the curvature between
+    // its samples, not a joint step. The node is the sample, the margins as put() below has them.
+    if (pieces == 1 && !joint && !(piece.k0 * piece.k1 < 0.0) && !(k < splits.size() && splits[k] < s1 - kSnap)) {
+      if (k < splits.size() && std::abs(splits[k] - (s0 + (s1 - s0))) <= kSnap) ++k;
+      const double builder = model * (1.0 + std::max(std::abs(piece.k0), std::abs(piece.k1)));
+      g.margin.push_back(curvature_margin(piece.k0, piece.k1, piece.second0, piece.second1, piece.ds) + builder);
+      g.joint.push_back(0);
+      if (wheel_margins) {
+        const double third = std::abs(piece.second1 - piece.second0) / piece.ds;
+        add_wheel_margins(g, piece, {piece.ds, std::max(std::abs(piece.second0), std::abs(piece.second1)), 0.0, builder,
+                                     0.0, third, -1.0});
+      }
+      g.points.push_back({s1, piece.x1, piece.y1, arrays.heading[i + 1], piece.k1, piece.k1, piece.dk1});
+      continue;
+    }
     const double jump = joint ? std::abs(piece.k1 - piece.k0) : 0.0;
     // Where the builder's curve itself jumps in curvature (beyond its curvature goal), its wheel
     // speeds step at the joint: with a wheel acceleration limit the robot stops there (eq. 12c).
@@ -629,10 +681,6 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     // step; the curve leaves them by at most |dκ/ds| Δs + K Δs²/2 and K Δs over the step (eq. 12d).
     const double joint_bend = joint ? joint_curve_bend(arrays, knots, next_knot, i) : -1.0;
     const std::size_t first_segment = g.size() - 1;
-    const double s0 = ps[i];
-    const double s1 = ps[i + 1];
-    const std::size_t pieces = counts[i];
-    while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     double f_prev = 0.0;
     double k2_prev = piece.second0;
     double forced_prev = 0.0;  // |κ| the previous node's curvature was moved by to make it 0
@@ -938,8 +986,7 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
     // (Riding the limit from node bound to node bound, the chord would lift the speed only by
     // the second-order gap between the chords of neighbouring segments: not worth a piece. Not
     // so where a node's bound is well below this segment's chord, as at a zone's edge: the robot
-    // must then brake or accelerate inside the segment.)
-    constexpr double kChordGap = 1e-3;
+    // must then brake or accelerate inside the segment. kChordGap.)
     if (u1 >= (u0 + 2.0 * accel * ds) * kTight || u0 >= (u1 + 2.0 * decel * ds) * kTight ||
         (u0 >= (*node_bound)[j] * kTight && u1 >= (*node_bound)[j + 1] * kTight &&
          (*node_bound)[j] >= bounds->start[j] * (1.0 - kChordGap) &&
