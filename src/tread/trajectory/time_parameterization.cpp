@@ -949,16 +949,16 @@ Plan solve(const SolveInput& in) {
   return plan;
 }
 
-Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bool reversed,
-                           const SegmentBounds* bounds, const std::vector<double>* node_bound) {
-  const std::size_t n = grid.size();
+namespace {
+
+// The constant-acceleration pieces of a trajectory, appended in order (eq. 4).
+struct PieceWriter {
   std::vector<Trajectory::Segment> segments;
-  segments.reserve(n + n / 2 + 16);
-  const double accel = c.max_acceleration;
-  const double decel = c.deceleration();
+  double accel = 0.0, decel = 0.0;
   double t = 0.0;
-  // Appends the constant-acceleration piece from (s0, u0) to (s1, u1) starting at time t (eq. 4).
-  const auto append = [&](double s0, double v0, double s1, double v1, std::size_t j) {
+
+  // The piece from (s0, v0) to (s1, v1) on grid segment j, starting at time t.
+  void append(double s0, double v0, double s1, double v1, std::size_t j) {
     const double dt = 2.0 * (s1 - s0) / (v0 + v1);
     // On a very short segment (a 1 µm joint step) the rounding of u = v² at the nodes is a
     // noticeable share of its change: keep the acceleration within its limits to the last bit
@@ -966,37 +966,18 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
     const double a = std::clamp((v1 - v0) / dt, -decel, accel);
     segments.push_back({t, s0, v0, a, 0.0, j});
     t += dt;
-  };
-  for (std::size_t j = 0; j + 1 < n; ++j) {
-    const double s0 = grid.s(j);
-    const double s1 = grid.s(j + 1);
-    const double v0 = plan.v[j];
-    const double v1 = plan.v[j + 1];
-    if (bounds == nullptr) {
-      append(s0, v0, s1, v1, j);
-      continue;
-    }
-    // Inside the segment the exact optimum is the lowest of three lines in u = v² (eq. 13a):
-    // accelerating from the start, braking into the end, and the chord bound.
+  }
+
+  // Grid segment j from (s0, v0) to (s1, v1), with u = v², as the exact optimum inside it: the
+  // lowest of three lines in u (eq. 13a), accelerating from the start, braking into the end, and
+  // the chord bound from c_start to c_end.
+  void append_envelope(double s0, double v0, double s1, double v1, double c_start, double c_end, std::size_t j) {
     const double ds = s1 - s0;
     const double u0 = v0 * v0;
     const double u1 = v1 * v1;
-    // Most segments accelerate or brake at the limit, or ride the chord: nothing to refine.
-    constexpr double kTight = 1.0 - 1e-12;
-    // (Riding the limit from node bound to node bound, the chord would lift the speed only by
-    // the second-order gap between the chords of neighbouring segments: not worth a piece. Not
-    // so where a node's bound is well below this segment's chord, as at a zone's edge: the robot
-    // must then brake or accelerate inside the segment. kChordGap.)
-    if (u1 >= (u0 + 2.0 * accel * ds) * kTight || u0 >= (u1 + 2.0 * decel * ds) * kTight ||
-        (u0 >= (*node_bound)[j] * kTight && u1 >= (*node_bound)[j + 1] * kTight &&
-         (*node_bound)[j] >= bounds->start[j] * (1.0 - kChordGap) &&
-         (*node_bound)[j + 1] >= bounds->end[j] * (1.0 - kChordGap))) {
-      append(s0, v0, s1, v1, j);
-      continue;
-    }
     const double f0 = u0, fs = 2.0 * accel;                 // F(σ) = f0 + fs σ
     const double b0 = u1 + 2.0 * decel * ds, bs = -2.0 * decel;  // B(σ)
-    const double c0 = bounds->start[j], cs = (bounds->end[j] - bounds->start[j]) / ds;  // C(σ)
+    const double c0 = c_start, cs = (c_end - c_start) / ds;  // C(σ)
     const auto lowest = [&](double x) { return std::min({f0 + fs * x, b0 + bs * x, c0 + cs * x}); };
     std::array<double, 3> cross{};
     std::size_t count = 0;
@@ -1033,10 +1014,51 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
     }
     append(s_prev, v_prev, s1, v1, j);
   }
-  const double a_last = segments.back().a;
-  segments.push_back({t, grid.s(n - 1), plan.v[n - 1], a_last, 0.0, n - 1});
-  return TrajectoryBuilder::single(std::move(grid.points), std::move(segments), reversed,
-                                   c.track_width, t);
+};
+
+}  // namespace
+
+Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bool reversed,
+                           const SegmentBounds* bounds, const std::vector<double>* node_bound) {
+  const std::size_t n = grid.size();
+  PieceWriter out;
+  out.segments.reserve(n + n / 2 + 16);
+  out.accel = c.max_acceleration;
+  out.decel = c.deceleration();
+  const double accel = out.accel;
+  const double decel = out.decel;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const double s0 = grid.s(j);
+    const double s1 = grid.s(j + 1);
+    const double v0 = plan.v[j];
+    const double v1 = plan.v[j + 1];
+    if (bounds == nullptr) {
+      out.append(s0, v0, s1, v1, j);
+      continue;
+    }
+    // Inside the segment the exact optimum is the lowest of three lines in u = v² (eq. 13a).
+    const double ds = s1 - s0;
+    const double u0 = v0 * v0;
+    const double u1 = v1 * v1;
+    // Most segments accelerate or brake at the limit, or ride the chord: nothing to refine.
+    constexpr double kTight = 1.0 - 1e-12;
+    // (Riding the limit from node bound to node bound, the chord would lift the speed only by
+    // the second-order gap between the chords of neighbouring segments: not worth a piece. Not
+    // so where a node's bound is well below this segment's chord, as at a zone's edge: the robot
+    // must then brake or accelerate inside the segment. kChordGap.)
+    if (u1 >= (u0 + 2.0 * accel * ds) * kTight || u0 >= (u1 + 2.0 * decel * ds) * kTight ||
+        (u0 >= (*node_bound)[j] * kTight && u1 >= (*node_bound)[j + 1] * kTight &&
+         (*node_bound)[j] >= bounds->start[j] * (1.0 - kChordGap) &&
+         (*node_bound)[j + 1] >= bounds->end[j] * (1.0 - kChordGap))) {
+      out.append(s0, v0, s1, v1, j);
+    } else {
+      out.append_envelope(s0, v0, s1, v1, bounds->start[j], bounds->end[j], j);
+    }
+  }
+  const double a_last = out.segments.back().a;
+  out.segments.push_back({out.t, grid.s(n - 1), plan.v[n - 1], a_last, 0.0, n - 1});
+  return TrajectoryBuilder::single(std::move(grid.points), std::move(out.segments), reversed,
+                                   c.track_width, out.t);
 }
 
 }  // namespace tread::detail
