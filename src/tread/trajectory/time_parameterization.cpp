@@ -587,21 +587,21 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
   const std::span<const double> knots = path.knot_s();
   std::size_t next_knot = 1;
   const std::size_t n = path.size();
-  // Each path segment's interpolation and how many pieces it gets, first, so the grid's storage
-  // is reserved once (it can be large).
-  std::vector<PathPiece> segments;
-  segments.reserve(n - 1);
+  // How many pieces each path segment gets, first, so the grid's storage is reserved once (it can
+  // be large); and its cubic's d²κ/ds² at both ends, which the nodes' margins read (eq. 11).
   std::vector<std::size_t> counts(n - 1);
+  std::vector<std::array<double, 2>> seconds(n - 1);
   // A joint step (a short step from an interior waypoint, where the builder confines a kink or a
   // curvature jump): the curve there is the next segment's, whose curvature the cubic from the
   // previous segment's end does not follow, so both curvatures count on it (eq. 11c).
   std::vector<unsigned char> joints(n - 1, 0);
   std::size_t total = splits.size() + 16;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    segments.push_back(arrays.piece(i));
+    const PathPiece piece = arrays.piece(i);
+    seconds[i] = {piece.second0, piece.second1};
     while (next_knot + 1 < knots.size() && knots[next_knot] < ps[i] - kSnap) ++next_knot;
     joints[i] = next_knot + 1 < knots.size() && std::abs(knots[next_knot] - ps[i]) <= kSnap &&
-                segments.back().ds <= kJointStepMax;
+                piece.ds <= kJointStepMax;
     const double ds = ps[i + 1] - ps[i];
     // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
     counts[i] = n == 2 ? 2 : 1;
@@ -610,12 +610,12 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     // (With a reserve of 2 kChordGap: the nodes of such a segment are then never within kChordGap
     // of its chord, so that inside it the exact optimum of eq. 13a is placed as on the division.)
     if (!peaks.empty() && joints[i] == 0 &&
-        lowest_chord(segments.back(), c, model) >= peaks[i] * (1.0 + 2.0 * kChordGap)) {
+        lowest_chord(piece, c, model) >= peaks[i] * (1.0 + 2.0 * kChordGap)) {
       total += counts[i] + 1;
       continue;
     }
     // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
-    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0, wheel);
+    const double step = grid_step(piece, c, max_spacing, joints[i] == 0, wheel);
     if (step < ds) {
       counts[i] = static_cast<std::size_t>(
           std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0, static_cast<double>(kMaxPiecesPerSegment)));
@@ -646,12 +646,9 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     g.wslope.reserve(total);
   }
   std::size_t k = 0;
-  {
-    const PathPiece& first = segments.front();
-    g.points.push_back({first.s0, first.x0, first.y0, first.heading0, first.k0, first.k0, first.dk0});
-  }
+  g.points.push_back({ps[0], arrays.x[0], arrays.y[0], arrays.heading[0], arrays.curvature[0], arrays.curvature[0],
+                      arrays.dcurvature[0]});
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const PathPiece& piece = segments[i];
     const bool joint = joints[i] != 0;
     const double s0 = ps[i];
     const double s1 = ps[i + 1];
@@ -659,19 +656,23 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     // Most path segments are one grid segment: no split inside, no zero of the curvature between
     // its samples, not a joint step. The node is the sample, the margins as put() below has them.
-    if (pieces == 1 && !joint && !(piece.k0 * piece.k1 < 0.0) && !(k < splits.size() && splits[k] < s1 - kSnap)) {
+    const double k0 = arrays.curvature[i];
+    const double k1 = arrays.curvature[i + 1];
+    if (pieces == 1 && !joint && !(k0 * k1 < 0.0) && !(k < splits.size() && splits[k] < s1 - kSnap)) {
       if (k < splits.size() && std::abs(splits[k] - (s0 + (s1 - s0))) <= kSnap) ++k;
-      const double builder = model * (1.0 + std::max(std::abs(piece.k0), std::abs(piece.k1)));
-      g.margin.push_back(curvature_margin(piece.k0, piece.k1, piece.second0, piece.second1, piece.ds) + builder);
+      const double ds = s1 - s0;
+      const auto [second0, second1] = seconds[i];
+      const double builder = model * (1.0 + std::max(std::abs(k0), std::abs(k1)));
+      g.margin.push_back(curvature_margin(k0, k1, second0, second1, ds) + builder);
       g.joint.push_back(0);
       if (wheel_margins) {
-        const double third = std::abs(piece.second1 - piece.second0) / piece.ds;
-        add_wheel_margins(g, piece, {piece.ds, std::max(std::abs(piece.second0), std::abs(piece.second1)), 0.0, builder,
-                                     0.0, third, -1.0});
+        const double third = std::abs(second1 - second0) / ds;
+        add_wheel_margins(g, arrays.piece(i), {ds, std::max(std::abs(second0), std::abs(second1)), 0.0, builder, 0.0, third, -1.0});
       }
-      g.points.push_back({s1, piece.x1, piece.y1, arrays.heading[i + 1], piece.k1, piece.k1, piece.dk1});
+      g.points.push_back({s1, arrays.x[i + 1], arrays.y[i + 1], arrays.heading[i + 1], k1, k1, arrays.dcurvature[i + 1]});
       continue;
     }
+    const PathPiece piece = arrays.piece(i);
     const double jump = joint ? std::abs(piece.k1 - piece.k0) : 0.0;
     // Where the builder's curve itself jumps in curvature (beyond its curvature goal), its wheel
     // speeds step at the joint: with a wheel acceleration limit the robot stops there (eq. 12c).
