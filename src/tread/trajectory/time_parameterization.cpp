@@ -530,6 +530,7 @@ std::vector<double> segment_peaks(const Path& path, const Constraints& c) {
   const std::span<const double> kappa = path.curvature();
   const std::size_t n = s.size();
   const double u_max = c.max_velocity * c.max_velocity;
+  const double lateral = c.max_centripetal_acceleration;
   const double omega2 = c.max_angular_velocity * c.max_angular_velocity;
   const double wheel2 = c.max_wheel_speed * c.max_wheel_speed;
   const double half = c.track_width / 2.0;
@@ -542,8 +543,11 @@ std::vector<double> segment_peaks(const Path& path, const Constraints& c) {
   for (std::size_t i = n - 1; i-- > 0;) {
     const double k = std::abs(kappa[i]);
     const double wheel = 1.0 + k * half;
-    const double limit = std::min({u_max, c.max_centripetal_acceleration / k, omega2 / (k * k), wheel2 / (wheel * wheel)});
-    u[i] = std::min(limit, u[i + 1] + 2.0 * decel * (s[i + 1] - s[i]));
+    double limit = std::min(u_max, u[i + 1] + 2.0 * decel * (s[i + 1] - s[i]));
+    if (lateral < kInf) limit = std::min(limit, lateral / k);
+    if (omega2 < kInf) limit = std::min(limit, omega2 / (k * k));
+    if (wheel2 < kInf) limit = std::min(limit, wheel2 / (wheel * wheel));
+    u[i] = limit;
   }
   const double tol = 1.0 + kFeasibilityTolerance;
   const double u_start = c.start_velocity * c.start_velocity;
@@ -552,8 +556,9 @@ std::vector<double> segment_peaks(const Path& path, const Constraints& c) {
   for (std::size_t i = 0; i + 1 < n; ++i) u[i + 1] = std::min(u[i + 1], u[i] + 2.0 * accel * (s[i + 1] - s[i]));
   if (!(u[n - 1] * tol >= c.end_velocity * c.end_velocity)) return {};
   // The peak of min(u_i + 2 a x, u_{i+1} + 2 d (Δs - x)) over the segment, in place.
+  const double share = 1.0 / (accel + decel);
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    u[i] = std::min(u_max, (decel * u[i] + accel * u[i + 1] + 2.0 * accel * decel * (s[i + 1] - s[i])) / (accel + decel));
+    u[i] = std::min(u_max, (decel * u[i] + accel * u[i + 1] + 2.0 * accel * decel * (s[i + 1] - s[i])) * share);
   }
   u.pop_back();
   return u;
@@ -830,7 +835,11 @@ Plan solve(const SolveInput& in) {
   std::vector<double> h(n);
   h[last] = std::min(bound[last], u_end);
   Rows rows{};
-  if (!in.wheel_acceleration_rows) {
+  if (!in.wheel_acceleration_rows && !per_segment) {
+    for (std::size_t j = last; j-- > 0;) {
+      h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel0 * (g.s(j + 1) - g.s(j)));
+    }
+  } else if (!in.wheel_acceleration_rows) {
     for (std::size_t j = last; j-- > 0;) {
       h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel(j) * (g.s(j + 1) - g.s(j)));
     }
@@ -900,7 +909,11 @@ Plan solve(const SolveInput& in) {
   // Forward pass: the greedy largest reachable u at every node (eq. 8).
   std::vector<double> u(n);
   u[0] = u_start;
-  if (!in.wheel_acceleration_rows) {
+  if (!in.wheel_acceleration_rows && !per_segment) {
+    for (std::size_t j = 0; j < last; ++j) {
+      u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * accel0 * (g.s(j + 1) - g.s(j)));
+    }
+  } else if (!in.wheel_acceleration_rows) {
     for (std::size_t j = 0; j < last; ++j) {
       u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * accel(j) * (g.s(j + 1) - g.s(j)));
     }
