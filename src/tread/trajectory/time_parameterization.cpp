@@ -610,18 +610,14 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     const double ds = ps[i + 1] - ps[i];
     // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
     counts[i] = n == 2 ? 2 : 1;
-    // No division where no motion can come near a curvature limit (eq. 14d): there no node of
-    // a division could bind, and the plan is the same without them.
-    // (With a reserve of 2 kChordGap: the nodes of such a segment are then never within kChordGap
-    // of its chord, so that inside it the exact optimum of eq. 13a is placed as on the division.)
-    if (!peaks.empty() && joints[i] == 0 &&
-        lowest_chord(piece, c, model) >= peaks[i] * (1.0 + 2.0 * kChordGap)) {
-      total += counts[i] + 1;
-      continue;
-    }
     // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
     const double step = grid_step(piece, c, max_spacing, joints[i] == 0, wheel);
-    if (step < ds) {
+    // No division where no motion can come near a curvature limit (eq. 14d): there no node of
+    // a division could bind, and the plan is the same without them. (With a reserve of
+    // 2 kChordGap: the nodes of such a segment are then never within kChordGap of its chord, so
+    // that inside it the exact optimum of eq. 13a is placed as on the division.)
+    if (step < ds && !(!peaks.empty() && joints[i] == 0 &&
+                       lowest_chord(piece, c, model) >= peaks[i] * (1.0 + 2.0 * kChordGap))) {
       counts[i] = static_cast<std::size_t>(
           std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0, static_cast<double>(kMaxPiecesPerSegment)));
     }
