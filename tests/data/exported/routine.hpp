@@ -32,13 +32,13 @@ inline constexpr tread::route::PathData kPaths[] = {
      .points = kPath0Points,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.286, .max_centripetal_acceleration = 1.778, .track_width = 0.30479999999999996, .max_wheel_speed = 1.397},
      .markers = kPath0Markers,
-     .planned_duration = 1.6699126981906782},
+     .planned_duration = 1.6699126981906784},
     {.name = "back",
      .builder = tread::route::Builder::kBezier,
      .reversed = true,
      .points = kPath1Points,
      .constraints = {.max_velocity = 1.27, .max_acceleration = 2.286, .max_centripetal_acceleration = 1.778, .track_width = 0.30479999999999996, .max_wheel_speed = 1.397},
-     .planned_duration = 1.3214811320077269}};
+     .planned_duration = 1.321481132007727}};
 
 inline constexpr tread::route::StepData kSteps[] = {
     {.kind = tread::route::StepKind::kFollow, .name = "sweep"},
