@@ -26,8 +26,8 @@ constexpr double kSnap = 1e-9;
 // whose slope is at most 3.08 / Δs times that height: 2 model / Δs bounds it (eq. 11b).
 constexpr double kSlopeFactor = 2.0;
 // How many times the builder's curvature goal the trajectory keeps in reserve (eq. 11): the goal
-// is checked at each step's middle only. (Inside a near-cusp spike, radius < 5 mm, the curve
-// between the samples can leave this reserve: an open finding, docs/derivations eq. 11.)
+// is checked at each step's middle only (inside near-cusp spikes too: the sampler halves their
+// steps down to 1e-8 m, docs/paths.md).
 constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
@@ -647,6 +647,7 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     g.wslope.reserve(total);
   }
   std::size_t k = 0;
+  std::size_t knot = 1;  // as next_knot above: the first waypoint at or after the segment's start
   g.points.push_back({ps[0], arrays.x[0], arrays.y[0], arrays.heading[0], arrays.curvature[0], arrays.curvature[0],
                       arrays.dcurvature[0]});
   for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -681,7 +682,8 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     const double third = wheel_margins ? std::abs(piece.second1 - piece.second0) / piece.ds : 0.0;  // |d³κ/ds³| of the cubic
     // On a joint step the wheel rows take the curve's κ and dκ/ds at the sample that ends the
     // step; the curve leaves them by at most |dκ/ds| Δs + K Δs²/2 and K Δs over the step (eq. 12d).
-    const double joint_bend = joint ? joint_curve_bend(arrays, knots, next_knot, i) : -1.0;
+    while (knot + 1 < knots.size() && knots[knot] < s0 - kSnap) ++knot;
+    const double joint_bend = joint ? joint_curve_bend(arrays, knots, knot, i) : -1.0;
     const std::size_t first_segment = g.size() - 1;
     double f_prev = 0.0;
     double k2_prev = piece.second0;

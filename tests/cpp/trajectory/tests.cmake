@@ -8,4 +8,5 @@ target_sources(tread_tests PRIVATE
   tests/cpp/trajectory/trajectory_zone_boundaries_test.cpp
   tests/cpp/trajectory/symmetry_test.cpp
   tests/cpp/trajectory/plan_to_pose_test.cpp
-  tests/cpp/trajectory/undivided_segments_test.cpp)
+  tests/cpp/trajectory/undivided_segments_test.cpp
+  tests/cpp/trajectory/joint_step_test.cpp)
