@@ -26,11 +26,14 @@ constexpr double kSnap = 1e-9;
 // whose slope is at most 3.08 / Δs times that height: 2 model / Δs bounds it (eq. 11b).
 constexpr double kSlopeFactor = 2.0;
 // How many times the builder's curvature goal the trajectory keeps in reserve (eq. 11): the goal
-// is checked at each step's middle only. (Inside a near-cusp spike, radius < 5 mm, the curve
-// between the samples can leave this reserve: an open finding, docs/derivations eq. 11.)
+// is checked at each step's middle only (inside near-cusp spikes too: the sampler halves their
+// steps down to 1e-8 m, docs/paths.md).
 constexpr double kBuilderReserve = 2.0;
 // The longest step the builders put after a joint (1 µm, or a stalled end's zone), m.
 constexpr double kJointStepMax = 1e-3;
+// A segment whose nodes both sit at their bounds, each within this share of the segment's own
+// chord, is not refined inside (eq. 13a): the chord would lift the speed by a second-order gap.
+constexpr double kChordGap = 1e-3;
 
 
 // ---- Velocity limits as chords under convex curves (eq. 9-11) --------------------------------
@@ -50,7 +53,7 @@ struct Chord {
 
 // (p a template argument, so that the hot loop of segment_bounds() inlines it.)
 template <int p>
-Chord chord(double c, double h0, double h1) noexcept {
+inline Chord chord(double c, double h0, double h1) noexcept {
   if (!(c < kInf)) return {};
   const double hmax = std::max(h0, h1);
   if (hmax <= 0.0) return {};
@@ -73,7 +76,7 @@ Chord chord(double c, double h0, double h1) noexcept {
 // inside the segment |κ| is not linear, so both ends take the maximum.
 // A joint step (eq. 11c) takes the larger end at both ends too: the curve there has the far
 // end's curvature from its very start.
-std::pair<double, double> abs_curvature(double k0, double k1, double margin, bool joint) noexcept {
+inline std::pair<double, double> abs_curvature(double k0, double k1, double margin, bool joint) noexcept {
   if (k0 * k1 < 0.0 || joint) {
     const double m = std::max(std::abs(k0), std::abs(k1)) + margin;
     return {m, m};
@@ -92,8 +95,10 @@ const Grid::JointCurve* joint_curve(const Grid& g, std::size_t j) noexcept {
 
 // |κ| at both ends of grid segment j (eq. 11, 11c): on a joint step also the curve's own |κ|
 // there, which a piece of the step next to its start does not have in the path's cubic.
-std::pair<double, double> segment_curvature(const Grid& g, std::size_t j) noexcept {
-  auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], g.joint[j] != 0);
+inline std::pair<double, double> segment_curvature(const Grid& g, std::size_t j) noexcept {
+  const bool joint = g.joint[j] != 0;
+  auto [h0, h1] = abs_curvature(g.curvature(j), g.curvature(j + 1), g.margin[j], joint);
+  if (!joint) return {h0, h1};
   if (const Grid::JointCurve* r = joint_curve(g, j)) {
     h0 = std::max(h0, r->reach);
     h1 = std::max(h1, r->reach);
@@ -321,7 +326,26 @@ struct PathPiece {
     return {s0 + ds * f, x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, wrap_angle(heading0 + h.value),
             k.value, h.slope, k.slope};
   }
-  double curvature(double f) const noexcept { return cubic_hermite(k0, dk0, k1, dk1, ds, f).value; }
+  // A zero of the curvature between fractions lo and hi, where it changes sign (from the sign of
+  // k_lo at lo): Newton's method on the cubic's power form, kept inside the bracket by bisection,
+  // to the last bit of f (the node placed there takes the path's own interpolation, and what its
+  // curvature is moved by to make it 0 counts in the margins, eq. 11).
+  double curvature_zero(double lo, double hi, double k_lo) const noexcept {
+    const double c1 = ds * dk0;
+    const double c2 = 3.0 * (k1 - k0) - ds * (2.0 * dk0 + dk1);
+    const double c3 = 2.0 * (k0 - k1) + ds * (dk0 + dk1);
+    double f = 0.5 * (lo + hi);
+    for (int it = 0; it < 128; ++it) {
+      const double value = k0 + f * (c1 + f * (c2 + f * c3));
+      if (value == 0.0) break;
+      (value * k_lo > 0.0 ? lo : hi) = f;
+      double next = f - value / (c1 + f * (2.0 * c2 + 3.0 * f * c3));
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (next == f || !(next > lo && next < hi)) break;  // converged, or the bracket is two neighbours
+      f = next;
+    }
+    return f;
+  }
   // d²κ/ds² of the cubic, linear in f.
   double second(double f) const noexcept { return second0 + (second1 - second0) * f; }
 };
@@ -343,7 +367,7 @@ struct PathArrays {
 // segment of length d, where d²κ/ds² runs linearly from k2a to k2b (eq. 11): the cubic minus the
 // chord is -∫ G κ'' with a Green's function G >= 0 of integral <= d²/8, so only the part of κ''
 // that bends |κ| down (concave) lifts |κ| above the chord, unless the curve can cross zero.
-double curvature_margin(double ka, double kb, double k2a, double k2b, double d) noexcept {
+inline double curvature_margin(double ka, double kb, double k2a, double k2b, double d) noexcept {
   const double bound = d * d / 8.0;
   const double concave = std::max({0.0, -k2a, -k2b}) * bound;  // lifts κ above the chord
   const double convex = std::max({0.0, k2a, k2b}) * bound;     // drops κ below it
@@ -366,6 +390,33 @@ double joint_curve_bend(const PathArrays& arrays, std::span<const double> knots,
   return std::max(std::abs(next.second0), std::abs(next.second1)) + third * here.ds + 16.0 * model / (next.ds * next.ds);
 }
 
+// The step for a limit C / h^power with h = base + scale |κ| on path segment p, binding where |κ|
+// exceeds `binds` (k_hi, k2, sag: |κ|'s bound there, max |d²κ/ds²|, the cubic's sag): the step
+// keeps its chord and margin losses below kGridLoss (eq. 14a). The square roots are taken only
+// when the segment must be divided.
+template <int power>
+inline void limit_step(const PathPiece& p, double k_hi, double k2, double sag, double binds, double base, double scale,
+                       double& step) noexcept {
+  if (!(k_hi > binds)) return;
+  const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
+  const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;  // |dκ/ds| bound
+  const double h = base + scale * std::max(k_lo, binds);
+  // Mid-point tangent (eq. 10a): loss p(p+1)/2 r² at the ends, r = |Δh| / 2h, so the step is
+  // 2 sqrt(loss / (p(p+1)/2)) h / (scale |dκ/ds|).
+  const double chord_sq = 8.0 * kGridLoss / (power * (power + 1)) * h * h;
+  const double along = scale * slope;
+  // Compared at most at the segment's length: a step the segment fits in needs no square root.
+  const double fits = std::min(step, p.ds);
+  if (along * along * fits * fits > chord_sq) step = std::sqrt(chord_sq) / along;
+  // Margin: p d² |κ''| scale / 8 <= loss h, with only the bend that lifts |κ| (eq. 11).
+  const double bend = p.k0 >= 0.0 && p.k1 >= 0.0   ? std::max({0.0, -p.second0, -p.second1})
+                      : p.k0 <= 0.0 && p.k1 <= 0.0 ? std::max({0.0, p.second0, p.second1})
+                                                   : k2;
+  const double margin_sq = 8.0 * kGridLoss * h / (power * scale * bend);
+  const double fits_too = std::min(step, p.ds);
+  if (bend > 0.0 && fits_too * fits_too > margin_sq) step = std::sqrt(margin_sq);
+}
+
 // The step on a path segment that keeps the chord and margin losses of every limit that can bind
 // there below kGridLoss (eq. 14a).
 double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, bool wheel_refinement,
@@ -375,28 +426,6 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
   const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;                // |κ| bound
   const double u_max = c.max_velocity * c.max_velocity;
   double step = max_spacing;
-  // A limit C / h^p with h = base + scale |κ|, binding where |κ| exceeds `binds`. The square
-  // roots are taken only when the segment must be divided.
-  const auto limit = [&](double binds, double base, double scale, int power) {
-    if (!(k_hi > binds)) return;
-    const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
-    const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;  // |dκ/ds| bound
-    const double h = base + scale * std::max(k_lo, binds);
-    // Mid-point tangent (eq. 10a): loss p(p+1)/2 r² at the ends, r = |Δh| / 2h, so the step is
-    // 2 sqrt(loss / (p(p+1)/2)) h / (scale |dκ/ds|).
-    const double chord_sq = 8.0 * kGridLoss / (power * (power + 1)) * h * h;
-    const double along = scale * slope;
-    // Compared at most at the segment's length: a step the segment fits in needs no square root.
-    const double fits = std::min(step, p.ds);
-    if (along * along * fits * fits > chord_sq) step = std::sqrt(chord_sq) / along;
-    // Margin: p d² |κ''| scale / 8 <= loss h, with only the bend that lifts |κ| (eq. 11).
-    const double bend = p.k0 >= 0.0 && p.k1 >= 0.0   ? std::max({0.0, -p.second0, -p.second1})
-                        : p.k0 <= 0.0 && p.k1 <= 0.0 ? std::max({0.0, p.second0, p.second1})
-                                                     : k2;
-    const double margin_sq = 8.0 * kGridLoss * h / (power * scale * bend);
-    const double fits_too = std::min(step, p.ds);
-    if (bend > 0.0 && fits_too * fits_too > margin_sq) step = std::sqrt(margin_sq);
-  };
   if (wheel_refinement && std::isfinite(c.max_wheel_acceleration) && c.track_width > 0.0) {
     // The wheel rows (eq. 12) give one acceleration to both ends of a segment; they can bind where
     // the wheel acceleration at full acceleration and speed exceeds the limit. There a row
@@ -415,16 +444,125 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
       if (k2 * step > wheel.loss * scale) step = wheel.loss * scale / k2;
     }
   }
-  if (std::isfinite(c.max_centripetal_acceleration)) limit(c.max_centripetal_acceleration / u_max, 0.0, 1.0, 1);
-  if (std::isfinite(c.max_angular_velocity)) limit(c.max_angular_velocity / c.max_velocity, 0.0, 1.0, 2);
+  if (std::isfinite(c.max_centripetal_acceleration)) {
+    limit_step<1>(p, k_hi, k2, sag, c.max_centripetal_acceleration / u_max, 0.0, 1.0, step);
+  }
+  if (std::isfinite(c.max_angular_velocity)) limit_step<2>(p, k_hi, k2, sag, c.max_angular_velocity / c.max_velocity, 0.0, 1.0, step);
   if (std::isfinite(c.max_wheel_speed) && c.track_width > 0.0) {
     const double half = c.track_width / 2.0;
-    limit((c.max_wheel_speed / c.max_velocity - 1.0) / half, 1.0, half, 2);
+    limit_step<2>(p, k_hi, k2, sag, (c.max_wheel_speed / c.max_velocity - 1.0) / half, 1.0, half, step);
   }
   return step;
 }
 
+// A lower bound on every chord bound (eq. 10, 10a) that any division of the non-joint path
+// segment p can give (eq. 14d). On a grid segment h is at most H: |κ|'s bound on the path segment
+// plus the largest margin of eq. 11 there (the cubic's bend over the whole segment, the builder's
+// term) and what a zero node is moved by (rounding: 1e-12 of the curvature's scale is far above
+// it). The tangent at the end with the larger h (eq. 10) is at least C / H^p at both ends; the
+// tangent at the middle (eq. 10a) misses C / h_max^p at the larger-h end by the factor
+// (1 - r)(1 + r) for p = 1 and (1 - 2r)(1 + r)² for p = 2, with r = |Δh| / 2 h_mid at most
+// scale |dκ/ds| Δs / 2 h_lo and at most kMidTangent / p; both factors fall with r.
+double lowest_chord(const PathPiece& p, const Constraints& c, double model) noexcept {
+  const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
+  const double sag = p.ds * p.ds * k2 / 8.0;
+  const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;
+  // |κ| at least (0 where the curvature can change sign)
+  const double k_lo = p.k0 * p.k1 > 0.0 ? std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0) : 0.0;
+  const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
+  const double h = k_hi + sag + model * (1.0 + k_hi) + 1e-12 * (1.0 + k_hi + p.ds * slope);
+  const double change = slope * p.ds / 2.0;  // |Δh| / 2 at most, per unit of scale
+  double lowest = kInf;
+  if (std::isfinite(c.max_centripetal_acceleration)) {
+    const double r = change < kMidTangent * k_lo ? change / k_lo : kMidTangent;
+    lowest = std::min(lowest, c.max_centripetal_acceleration / h * ((1.0 - r) * (1.0 + r)));
+  }
+  if (std::isfinite(c.max_angular_velocity)) {
+    const double r = change < kMidTangent / 2.0 * k_lo ? change / k_lo : kMidTangent / 2.0;
+    lowest = std::min(lowest, c.max_angular_velocity * c.max_angular_velocity / (h * h) * ((1.0 - 2.0 * r) * (1.0 + r) * (1.0 + r)));
+  }
+  if (std::isfinite(c.max_wheel_speed)) {
+    const double half = c.track_width / 2.0;
+    const double wheel = 1.0 + h * half;
+    const double r = std::min(half * change / (1.0 + half * k_lo), kMidTangent / 2.0);
+    lowest = std::min(lowest, c.max_wheel_speed * c.max_wheel_speed / (wheel * wheel) * ((1.0 - 2.0 * r) * (1.0 + r) * (1.0 + r)));
+  }
+  return lowest;
+}
+
+// What a grid segment's wheel rows need besides its nodes (eq. 11b, 12b, 12d).
+struct WheelTerms {
+  double d;           // the grid segment's length, m
+  double bend;        // |d²κ/ds²| of the cubic on it at most, 1/m³
+  double moved;       // what its nodes' curvatures were moved by to make them 0, 1/m
+  double builder;     // the builder's curvature reserve (eq. 11), 1/m
+  double jump;        // a joint step's curvature jump, else 0, 1/m
+  double third;       // |d³κ/ds³| of the path step's cubic, 1/m⁴
+  double joint_bend;  // K of eq. 12d on a joint step with a next step, else negative
+};
+
+void add_wheel_margins(Grid& g, const PathPiece& piece, const WheelTerms& w) {
+  const double d = w.d;
+  // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
+  g.wmargin.push_back(d * d / 8.0 * w.bend + w.moved + w.builder + w.jump);
+  // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
+  // whose slope error on a path step of length piece.ds is at most kSlopeFactor model / ds.
+  g.dmargin.push_back(d * w.bend + w.moved / d + kSlopeFactor * w.builder / piece.ds);
+  // The wheel rows take κ and dκ/ds at the nodes (eq. 12b): the cubic's wheel acceleration
+  // f = a (1 ∓ κ w/2) ∓ u κ' w/2 has f'' = ∓ (5 a κ'' + u κ''') w/2 (u' = 2a), so it leaves
+  // the line through its end values by at most d²/8 of that; the builder's curve, a moved
+  // zero and a joint step's jump add their curvature and slope errors. On a joint step the
+  // rows take the curve's κ_1, κ'_1 at the step's end instead (eq. 12d): what the curve
+  // leaves them by, Taylor's bound with K = joint_bend.
+  if (w.joint_bend >= 0.0) {
+    g.wcurve.push_back(std::abs(piece.dk1) * piece.ds + w.joint_bend * piece.ds * piece.ds / 2.0 + w.moved + w.builder);
+    g.wslope.push_back(w.joint_bend * piece.ds);
+    return;
+  }
+  g.wcurve.push_back(0.625 * d * d * w.bend + w.moved + w.builder + w.jump);
+  g.wslope.push_back(d * d / 8.0 * w.third + kSlopeFactor * w.builder / piece.ds);
+}
+
 }  // namespace
+
+std::vector<double> segment_peaks(const Path& path, const Constraints& c) {
+  const std::span<const double> s = path.s();
+  const std::span<const double> kappa = path.curvature();
+  const std::size_t n = s.size();
+  const double u_max = c.max_velocity * c.max_velocity;
+  const double lateral = c.max_centripetal_acceleration;
+  const double omega2 = c.max_angular_velocity * c.max_angular_velocity;
+  const double wheel2 = c.max_wheel_speed * c.max_wheel_speed;
+  const double half = c.track_width / 2.0;
+  const double accel = c.max_acceleration;
+  const double decel = c.deceleration();
+  // Backward (eq. 7) under the limits of eq. 2 at each sample (zones left out: a relaxation only
+  // raises the bound), then forward (eq. 8).
+  std::vector<double> u(n);
+  u[n - 1] = c.end_velocity * c.end_velocity;
+  for (std::size_t i = n - 1; i-- > 0;) {
+    const double k = std::abs(kappa[i]);
+    const double wheel = 1.0 + k * half;
+    double limit = std::min(u_max, u[i + 1] + 2.0 * decel * (s[i + 1] - s[i]));
+    if (lateral < kInf) limit = std::min(limit, lateral / k);
+    if (omega2 < kInf) limit = std::min(limit, omega2 / (k * k));
+    if (wheel2 < kInf) limit = std::min(limit, wheel2 / (wheel * wheel));
+    u[i] = limit;
+  }
+  const double tol = 1.0 + kFeasibilityTolerance;
+  const double u_start = c.start_velocity * c.start_velocity;
+  if (!(u_start <= u[0] * tol)) return {};
+  u[0] = u_start;
+  for (std::size_t i = 0; i + 1 < n; ++i) u[i + 1] = std::min(u[i + 1], u[i] + 2.0 * accel * (s[i + 1] - s[i]));
+  if (!(u[n - 1] * tol >= c.end_velocity * c.end_velocity)) return {};
+  // The peak of min(u_i + 2 a x, u_{i+1} + 2 d (Δs - x)) over the segment, in place.
+  const double share = 1.0 / (accel + decel);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    u[i] = std::min(u_max, (decel * u[i] + accel * u[i + 1] + 2.0 * accel * decel * (s[i + 1] - s[i])) * share);
+  }
+  u.pop_back();
+  return u;
+}
 
 void sort_unique_splits(std::vector<double>& splits) {
   std::sort(splits.begin(), splits.end());
@@ -447,35 +585,42 @@ std::vector<double> zone_splits(const Constraints& c, double length) {
 }
 
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c, double max_spacing,
-                WheelGrid wheel) {
+                WheelGrid wheel, std::span<const double> peaks) {
   const PathArrays arrays(path);
   const auto ps = arrays.s;
   const double model = kBuilderReserve * path.curvature_tolerance();  // eq. 11: the builder's curve
   const std::span<const double> knots = path.knot_s();
   std::size_t next_knot = 1;
   const std::size_t n = path.size();
-  // Each path segment's interpolation and how many pieces it gets, first, so the grid's storage
-  // is reserved once (it can be large).
-  std::vector<PathPiece> segments;
-  segments.reserve(n - 1);
+  // How many pieces each path segment gets, first, so the grid's storage is reserved once (it can
+  // be large); and its cubic's d²κ/ds² at both ends, which the nodes' margins read (eq. 11).
   std::vector<std::size_t> counts(n - 1);
+  std::vector<std::array<double, 2>> seconds(n - 1);
   // A joint step (a short step from an interior waypoint, where the builder confines a kink or a
   // curvature jump): the curve there is the next segment's, whose curvature the cubic from the
   // previous segment's end does not follow, so both curvatures count on it (eq. 11c).
   std::vector<unsigned char> joints(n - 1, 0);
   std::size_t total = splits.size() + 16;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    segments.push_back(arrays.piece(i));
+    const PathPiece piece = arrays.piece(i);
+    seconds[i] = {piece.second0, piece.second1};
     while (next_knot + 1 < knots.size() && knots[next_knot] < ps[i] - kSnap) ++next_knot;
     joints[i] = next_knot + 1 < knots.size() && std::abs(knots[next_knot] - ps[i]) <= kSnap &&
-                segments.back().ds <= kJointStepMax;
-    // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
-    const double step = grid_step(segments.back(), c, max_spacing, joints[i] == 0, wheel);
+                piece.ds <= kJointStepMax;
     const double ds = ps[i + 1] - ps[i];
     // (A path of one segment gets at least two pieces: a rest-to-rest move needs a node between.)
-    counts[i] = step >= ds ? (n == 2 ? std::size_t{2} : std::size_t{1})
-                           : static_cast<std::size_t>(std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0,
-                                                                 static_cast<double>(kMaxPiecesPerSegment)));
+    counts[i] = n == 2 ? 2 : 1;
+    // (No wheel refinement on a joint step: the robot stops or crawls there, eq. 12b.)
+    const double step = grid_step(piece, c, max_spacing, joints[i] == 0, wheel);
+    // No division where no motion can come near a curvature limit (eq. 14d): there no node of
+    // a division could bind, and the plan is the same without them. (With a reserve of
+    // 2 kChordGap: the nodes of such a segment are then never within kChordGap of its chord, so
+    // that inside it the exact optimum of eq. 13a is placed as on the division.)
+    if (step < ds && !(!peaks.empty() && joints[i] == 0 &&
+                       lowest_chord(piece, c, model) >= peaks[i] * (1.0 + 2.0 * kChordGap))) {
+      counts[i] = static_cast<std::size_t>(
+          std::clamp(std::ceil(ds / step * (1.0 - 1e-12)), 1.0, static_cast<double>(kMaxPiecesPerSegment)));
+    }
     total += counts[i] + 1;  // and room for a zero of the curvature
   }
   if (total > kMaxGridNodes) {
@@ -502,13 +647,34 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     g.wslope.reserve(total);
   }
   std::size_t k = 0;
-  {
-    const PathPiece& first = segments.front();
-    g.points.push_back({first.s0, first.x0, first.y0, first.heading0, first.k0, first.k0, first.dk0});
-  }
+  std::size_t knot = 1;  // as next_knot above: the first waypoint at or after the segment's start
+  g.points.push_back({ps[0], arrays.x[0], arrays.y[0], arrays.heading[0], arrays.curvature[0], arrays.curvature[0],
+                      arrays.dcurvature[0]});
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const PathPiece& piece = segments[i];
     const bool joint = joints[i] != 0;
+    const double s0 = ps[i];
+    const double s1 = ps[i + 1];
+    const std::size_t pieces = counts[i];
+    while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
+    // Most path segments are one grid segment: no split inside, no zero of the curvature between
+    // its samples, not a joint step. The node is the sample, the margins as put() below has them.
+    const double k0 = arrays.curvature[i];
+    const double k1 = arrays.curvature[i + 1];
+    if (pieces == 1 && !joint && !(k0 * k1 < 0.0) && !(k < splits.size() && splits[k] < s1 - kSnap)) {
+      if (k < splits.size() && std::abs(splits[k] - (s0 + (s1 - s0))) <= kSnap) ++k;
+      const double ds = s1 - s0;
+      const auto [second0, second1] = seconds[i];
+      const double builder = model * (1.0 + std::max(std::abs(k0), std::abs(k1)));
+      g.margin.push_back(curvature_margin(k0, k1, second0, second1, ds) + builder);
+      g.joint.push_back(0);
+      if (wheel_margins) {
+        const double third = std::abs(second1 - second0) / ds;
+        add_wheel_margins(g, arrays.piece(i), {ds, std::max(std::abs(second0), std::abs(second1)), 0.0, builder, 0.0, third, -1.0});
+      }
+      g.points.push_back({s1, arrays.x[i + 1], arrays.y[i + 1], arrays.heading[i + 1], k1, k1, arrays.dcurvature[i + 1]});
+      continue;
+    }
+    const PathPiece piece = arrays.piece(i);
     const double jump = joint ? std::abs(piece.k1 - piece.k0) : 0.0;
     // Where the builder's curve itself jumps in curvature (beyond its curvature goal), its wheel
     // speeds step at the joint: with a wheel acceleration limit the robot stops there (eq. 12c).
@@ -516,12 +682,9 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     const double third = wheel_margins ? std::abs(piece.second1 - piece.second0) / piece.ds : 0.0;  // |d³κ/ds³| of the cubic
     // On a joint step the wheel rows take the curve's κ and dκ/ds at the sample that ends the
     // step; the curve leaves them by at most |dκ/ds| Δs + K Δs²/2 and K Δs over the step (eq. 12d).
-    const double joint_bend = joint ? joint_curve_bend(arrays, knots, next_knot, i) : -1.0;
+    while (knot + 1 < knots.size() && knots[knot] < s0 - kSnap) ++knot;
+    const double joint_bend = joint ? joint_curve_bend(arrays, knots, knot, i) : -1.0;
     const std::size_t first_segment = g.size() - 1;
-    const double s0 = ps[i];
-    const double s1 = ps[i + 1];
-    const std::size_t pieces = counts[i];
-    while (k < splits.size() && splits[k] <= s0 + kSnap) ++k;
     double f_prev = 0.0;
     double k2_prev = piece.second0;
     double forced_prev = 0.0;  // |κ| the previous node's curvature was moved by to make it 0
@@ -529,55 +692,31 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
     // a node whose curvature was set to 0 adds how far it moved to both of its segments.
     const auto put = [&](double f, const Trajectory::GridPoint& p, double forced) {
       const double k2 = f == 1.0 ? piece.second1 : piece.second(f);
-      const double d = p.s - g.points.back().s;
-      const double ka = g.points.back().curvature;
+      const Trajectory::GridPoint& before = g.points.back();
+      const double d = p.s - before.s;
+      const double ka = before.curvature;
       const double kb = p.curvature;
       const double moved = forced + forced_prev;
       const double builder = model * (1.0 + std::max(std::abs(ka), std::abs(kb)));
       g.margin.push_back(curvature_margin(ka, kb, k2_prev, k2, d) + moved + builder);
       g.joint.push_back(joint ? 1 : 0);
+      if (wheel_margins) {
+        add_wheel_margins(g, piece, {d, std::max(std::abs(k2_prev), std::abs(k2)), moved, builder, jump, third, joint_bend});
+      }
       g.points.push_back(p);
-      const double k2_before = k2_prev;
       f_prev = f;
       k2_prev = k2;
       forced_prev = forced;
-      if (!wheel_margins) return;
-      const double bend = std::max(std::abs(k2_before), std::abs(k2));
-      // Both sides (eq. 11b): the cubic's bend either way, the moved zero, the builder's curve.
-      g.wmargin.push_back(d * d / 8.0 * bend + moved + builder + jump);
-      // The slope: the cubic's, the moved zero spread over the segment, and the builder's curve,
-      // whose slope error on a path step of length piece.ds is at most kSlopeFactor model / ds.
-      g.dmargin.push_back(d * bend + moved / d + kSlopeFactor * builder / piece.ds);
-      // The wheel rows take κ and dκ/ds at the nodes (eq. 12b): the cubic's wheel acceleration
-      // f = a (1 ∓ κ w/2) ∓ u κ' w/2 has f'' = ∓ (5 a κ'' + u κ''') w/2 (u' = 2a), so it leaves
-      // the line through its end values by at most d²/8 of that; the builder's curve, a moved
-      // zero and a joint step's jump add their curvature and slope errors. On a joint step the
-      // rows take the curve's κ_1, κ'_1 at the step's end instead (eq. 12d): what the curve
-      // leaves them by, Taylor's bound with K = joint_bend.
-      if (joint_bend >= 0.0) {
-        g.wcurve.push_back(std::abs(piece.dk1) * piece.ds + joint_bend * piece.ds * piece.ds / 2.0 + moved + builder);
-        g.wslope.push_back(joint_bend * piece.ds);
-        return;
-      }
-      g.wcurve.push_back(0.625 * d * d * bend + moved + builder + jump);
-      g.wslope.push_back(d * d / 8.0 * third + kSlopeFactor * builder / piece.ds);
     };
     // Where the curvature changes sign |κ| is not linear: a node at its zero keeps each side
-    // one-signed (eq. 14). Bisection on the cubic, then κ = 0 exactly.
+    // one-signed (eq. 14), with κ = 0 exactly.
     const auto node = [&](double f) {
       const Trajectory::GridPoint next = f == 1.0 ? Trajectory::GridPoint{s1, piece.x1, piece.y1, arrays.heading[i + 1],
                                                                           piece.k1, piece.k1, piece.dk1}
                                                   : piece.at(f);
       const double k_prev = g.points.back().curvature;
       if (k_prev * next.curvature < 0.0) {
-        double lo = f_prev;
-        double hi = f;
-        for (int it = 0; it < 64; ++it) {  // to the last bit of f
-          const double mid = 0.5 * (lo + hi);
-          if (!(mid > lo && mid < hi)) break;
-          (piece.curvature(mid) * k_prev > 0.0 ? lo : hi) = mid;
-        }
-        const double zero = 0.5 * (lo + hi);
+        const double zero = piece.curvature_zero(f_prev, f, k_prev);
         if ((zero - f_prev) * piece.ds > kSnap && (f - zero) * piece.ds > kSnap) {
           Trajectory::GridPoint p = piece.at(zero);
           const double forced = std::abs(p.curvature);
@@ -593,13 +732,15 @@ Grid build_grid(const Path& path, std::span<const double> splits, const Constrai
       const double even = static_cast<double>(q) / static_cast<double>(pieces);
       const bool split_next = k < splits.size() && splits[k] < s1 - kSnap &&
                               (q > pieces || splits[k] < s0 + (s1 - s0) * even - kSnap);
+      double f = 1.0;
       if (split_next) {
-        node((splits[k++] - s0) / (s1 - s0));
+        f = (splits[k++] - s0) / (s1 - s0);
       } else {
         if (k < splits.size() && std::abs(splits[k] - (s0 + (s1 - s0) * even)) <= kSnap) ++k;
-        node(q == pieces ? 1.0 : even);
+        if (q < pieces) f = even;
         ++q;
       }
+      node(f);
     }
     if (joint_bend >= 0.0) {
       const double reach = std::abs(piece.k1) + std::abs(piece.dk1) * piece.ds + joint_bend * piece.ds * piece.ds / 2.0 +
@@ -692,7 +833,11 @@ Plan solve(const SolveInput& in) {
   std::vector<double> h(n);
   h[last] = std::min(bound[last], u_end);
   Rows rows{};
-  if (!in.wheel_acceleration_rows) {
+  if (!in.wheel_acceleration_rows && !per_segment) {
+    for (std::size_t j = last; j-- > 0;) {
+      h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel0 * (g.s(j + 1) - g.s(j)));
+    }
+  } else if (!in.wheel_acceleration_rows) {
     for (std::size_t j = last; j-- > 0;) {
       h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel(j) * (g.s(j + 1) - g.s(j)));
     }
@@ -762,7 +907,11 @@ Plan solve(const SolveInput& in) {
   // Forward pass: the greedy largest reachable u at every node (eq. 8).
   std::vector<double> u(n);
   u[0] = u_start;
-  if (!in.wheel_acceleration_rows) {
+  if (!in.wheel_acceleration_rows && !per_segment) {
+    for (std::size_t j = 0; j < last; ++j) {
+      u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * accel0 * (g.s(j + 1) - g.s(j)));
+    }
+  } else if (!in.wheel_acceleration_rows) {
     for (std::size_t j = 0; j < last; ++j) {
       u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * accel(j) * (g.s(j + 1) - g.s(j)));
     }
@@ -812,16 +961,16 @@ Plan solve(const SolveInput& in) {
   return plan;
 }
 
-Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bool reversed,
-                           const SegmentBounds* bounds, const std::vector<double>* node_bound) {
-  const std::size_t n = grid.size();
+namespace {
+
+// The constant-acceleration pieces of a trajectory, appended in order (eq. 4).
+struct PieceWriter {
   std::vector<Trajectory::Segment> segments;
-  segments.reserve(n + n / 2 + 16);
-  const double accel = c.max_acceleration;
-  const double decel = c.deceleration();
+  double accel = 0.0, decel = 0.0;
   double t = 0.0;
-  // Appends the constant-acceleration piece from (s0, u0) to (s1, u1) starting at time t (eq. 4).
-  const auto append = [&](double s0, double v0, double s1, double v1, std::size_t j) {
+
+  // The piece from (s0, v0) to (s1, v1) on grid segment j, starting at time t.
+  void append(double s0, double v0, double s1, double v1, std::size_t j) {
     const double dt = 2.0 * (s1 - s0) / (v0 + v1);
     // On a very short segment (a 1 µm joint step) the rounding of u = v² at the nodes is a
     // noticeable share of its change: keep the acceleration within its limits to the last bit
@@ -829,38 +978,18 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
     const double a = std::clamp((v1 - v0) / dt, -decel, accel);
     segments.push_back({t, s0, v0, a, 0.0, j});
     t += dt;
-  };
-  for (std::size_t j = 0; j + 1 < n; ++j) {
-    const double s0 = grid.s(j);
-    const double s1 = grid.s(j + 1);
-    const double v0 = plan.v[j];
-    const double v1 = plan.v[j + 1];
-    if (bounds == nullptr) {
-      append(s0, v0, s1, v1, j);
-      continue;
-    }
-    // Inside the segment the exact optimum is the lowest of three lines in u = v² (eq. 13a):
-    // accelerating from the start, braking into the end, and the chord bound.
+  }
+
+  // Grid segment j from (s0, v0) to (s1, v1), with u = v², as the exact optimum inside it: the
+  // lowest of three lines in u (eq. 13a), accelerating from the start, braking into the end, and
+  // the chord bound from c_start to c_end.
+  void append_envelope(double s0, double v0, double s1, double v1, double c_start, double c_end, std::size_t j) {
     const double ds = s1 - s0;
     const double u0 = v0 * v0;
     const double u1 = v1 * v1;
-    // Most segments accelerate or brake at the limit, or ride the chord: nothing to refine.
-    constexpr double kTight = 1.0 - 1e-12;
-    // (Riding the limit from node bound to node bound, the chord would lift the speed only by
-    // the second-order gap between the chords of neighbouring segments: not worth a piece. Not
-    // so where a node's bound is well below this segment's chord, as at a zone's edge: the robot
-    // must then brake or accelerate inside the segment.)
-    constexpr double kChordGap = 1e-3;
-    if (u1 >= (u0 + 2.0 * accel * ds) * kTight || u0 >= (u1 + 2.0 * decel * ds) * kTight ||
-        (u0 >= (*node_bound)[j] * kTight && u1 >= (*node_bound)[j + 1] * kTight &&
-         (*node_bound)[j] >= bounds->start[j] * (1.0 - kChordGap) &&
-         (*node_bound)[j + 1] >= bounds->end[j] * (1.0 - kChordGap))) {
-      append(s0, v0, s1, v1, j);
-      continue;
-    }
     const double f0 = u0, fs = 2.0 * accel;                 // F(σ) = f0 + fs σ
     const double b0 = u1 + 2.0 * decel * ds, bs = -2.0 * decel;  // B(σ)
-    const double c0 = bounds->start[j], cs = (bounds->end[j] - bounds->start[j]) / ds;  // C(σ)
+    const double c0 = c_start, cs = (c_end - c_start) / ds;  // C(σ)
     const auto lowest = [&](double x) { return std::min({f0 + fs * x, b0 + bs * x, c0 + cs * x}); };
     std::array<double, 3> cross{};
     std::size_t count = 0;
@@ -897,10 +1026,51 @@ Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bo
     }
     append(s_prev, v_prev, s1, v1, j);
   }
-  const double a_last = segments.back().a;
-  segments.push_back({t, grid.s(n - 1), plan.v[n - 1], a_last, 0.0, n - 1});
-  return TrajectoryBuilder::single(std::move(grid.points), std::move(segments), reversed,
-                                   c.track_width, t);
+};
+
+}  // namespace
+
+Trajectory make_trajectory(Grid grid, const Plan& plan, const Constraints& c, bool reversed,
+                           const SegmentBounds* bounds, const std::vector<double>* node_bound) {
+  const std::size_t n = grid.size();
+  PieceWriter out;
+  out.segments.reserve(n + n / 2 + 16);
+  out.accel = c.max_acceleration;
+  out.decel = c.deceleration();
+  const double accel = out.accel;
+  const double decel = out.decel;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const double s0 = grid.s(j);
+    const double s1 = grid.s(j + 1);
+    const double v0 = plan.v[j];
+    const double v1 = plan.v[j + 1];
+    if (bounds == nullptr) {
+      out.append(s0, v0, s1, v1, j);
+      continue;
+    }
+    // Inside the segment the exact optimum is the lowest of three lines in u = v² (eq. 13a).
+    const double ds = s1 - s0;
+    const double u0 = v0 * v0;
+    const double u1 = v1 * v1;
+    // Most segments accelerate or brake at the limit, or ride the chord: nothing to refine.
+    constexpr double kTight = 1.0 - 1e-12;
+    // (Riding the limit from node bound to node bound, the chord would lift the speed only by
+    // the second-order gap between the chords of neighbouring segments: not worth a piece. Not
+    // so where a node's bound is well below this segment's chord, as at a zone's edge: the robot
+    // must then brake or accelerate inside the segment. kChordGap.)
+    if (u1 >= (u0 + 2.0 * accel * ds) * kTight || u0 >= (u1 + 2.0 * decel * ds) * kTight ||
+        (u0 >= (*node_bound)[j] * kTight && u1 >= (*node_bound)[j + 1] * kTight &&
+         (*node_bound)[j] >= bounds->start[j] * (1.0 - kChordGap) &&
+         (*node_bound)[j + 1] >= bounds->end[j] * (1.0 - kChordGap))) {
+      out.append(s0, v0, s1, v1, j);
+    } else {
+      out.append_envelope(s0, v0, s1, v1, bounds->start[j], bounds->end[j], j);
+    }
+  }
+  const double a_last = out.segments.back().a;
+  out.segments.push_back({out.t, grid.s(n - 1), plan.v[n - 1], a_last, 0.0, n - 1});
+  return TrajectoryBuilder::single(std::move(grid.points), std::move(out.segments), reversed,
+                                   c.track_width, out.t);
 }
 
 }  // namespace tread::detail
