@@ -23,6 +23,15 @@ struct Speed {
   std::size_t segment;
   // sqrt of the squared norm, not hypot: this is the inner loop, and |r'| never over- or underflows.
   double operator()(double u) const noexcept { return curve->speed(segment, u); }
+  /** |r'| at u0 and at u1 (in one pass for a quintic spline: QuinticHermiteSpline::speeds()). */
+  void pair(double u0, double u1, double& speed0, double& speed1) const noexcept {
+    if constexpr (std::is_same_v<Curve, QuinticHermiteSpline>) {
+      curve->speeds(segment, u0, u1, speed0, speed1);
+    } else {
+      speed0 = curve->speed(segment, u0);
+      speed1 = curve->speed(segment, u1);
+    }
+  }
 };
 
 constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.9061798459386639927976269;
@@ -34,14 +43,19 @@ constexpr double kNode1 = 0.5384693101056830910363144, kNode2 = 0.90617984593866
  */
 using NodeSpeeds = std::array<double, 5>;
 
-/** The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9); the speeds at its nodes land in kept. */
+/**
+ * The fixed 5-point Gauss-Legendre rule on [a, b] (exact for polynomials of degree 9), given |r'|
+ * at its middle node; the speeds at its nodes land in kept.
+ */
 template <class Curve>
-double gauss_legendre_5(const Speed<Curve>& f, double a, double b, NodeSpeeds& kept) {
+double gauss_legendre_5(const Speed<Curve>& f, double a, double b, double middle_speed, NodeSpeeds& kept) {
   constexpr double kWeight0 = 0.5688888888888888888888889, kWeight1 = 0.4786286704993664680412915,
                    kWeight2 = 0.2369268850561890875142640;
   const double mid = 0.5 * (a + b);
   const double half = 0.5 * (b - a);
-  kept = {f(mid - half * kNode2), f(mid - half * kNode1), f(mid), f(mid + half * kNode1), f(mid + half * kNode2)};
+  f.pair(mid - half * kNode2, mid + half * kNode2, kept[0], kept[4]);
+  f.pair(mid - half * kNode1, mid + half * kNode1, kept[1], kept[3]);
+  kept[2] = middle_speed;
   return half * (kWeight0 * kept[2] + kWeight1 * (kept[1] + kept[3]) + kWeight2 * (kept[0] + kept[4]));
 }
 
@@ -65,8 +79,8 @@ double gauss_legendre_8_checked(const Speed<Curve>& f, double a, double b, bool&
   double inner = 0.0, outer = 0.0, outer_change = 0.0;
   for (int i = 0; i < 4; ++i) {
     const double node = half * detail::kGaussLegendre8Nodes[i];
-    const double below = f(mid - node);
-    const double above = f(mid + node);
+    double below = 0.0, above = 0.0;
+    f.pair(mid - node, mid + node, below, above);
     sum += detail::kGaussLegendre8Weights[i] * (below + above);
     if (i == 0) inner = below + above;
     if (i == 3) {
@@ -78,18 +92,33 @@ double gauss_legendre_8_checked(const Speed<Curve>& f, double a, double b, bool&
   return sum * half;
 }
 
+/** A segment's length to a few digits: gauss_legendre_8() on each half (its nodes in pairs, the same sums). */
+template <class Curve>
+double rough_length(const Speed<Curve>& speed) {
+  bool smooth = false;
+  return gauss_legendre_8_checked(speed, 0.0, 0.5, smooth) + gauss_legendre_8_checked(speed, 0.5, 1.0, smooth);
+}
+
 /**
  * ∫_a^b |r'| du over one sampling step: on steps up to 1/32 of a segment the 5-point rule, up to
  * 1/8 the 8-point rule, where their nodes show |r'| smooth (eq. A5; measured over the oracle
  * sweep's 2,000 paths: at most 3.6e-12 relative from the exact length with the 5-point rule,
  * 5.9e-14 with the 8-point); else, and on longer steps, the adaptive rule (1e-13 relative).
+ * kept: the 5-point rule's node speeds, kept[0] < 0 when another rule decided. middle: when
+ * given, receives r and its derivatives at the step's middle (which the 5-point rule takes as
+ * a node, and the sampler checks the step at).
  */
 template <class Curve>
-double step_length(const Speed<Curve>& speed, double a, double b, NodeSpeeds* kept = nullptr) {
+double step_length(const Speed<Curve>& speed, double a, double b, NodeSpeeds* kept = nullptr,
+                   CurveDerivatives* middle = nullptr) {
   NodeSpeeds unused;
   NodeSpeeds& v = kept != nullptr ? *kept : unused;
+  if (middle != nullptr) *middle = speed.curve->evaluate(speed.segment, 0.5 * (a + b));
   if (b - a <= 1.0 / 32.0) {
-    const double length = gauss_legendre_5(speed, a, b, v);
+    // |r'| at the middle as Speed computes it: sqrt of the squared norm of the same r'.
+    const double middle_speed =
+        middle != nullptr ? std::sqrt(middle->d1.squared_norm()) : speed(0.5 * (a + b));
+    const double length = gauss_legendre_5(speed, a, b, middle_speed, v);
     if (smooth_speed(v[4] - v[0], v[0] - 2.0 * v[2] + v[4], v[2], 0.2, 1.28e-2)) return length;
   }
   v[0] = -1.0;  // none kept
@@ -174,6 +203,60 @@ constexpr double kMinSmoothStep = 1e-8;
 // Where two segments meet at a kink or a curvature jump, the step that holds the jump, m.
 constexpr double kJointStep = 1e-6;
 
+/**
+ * atan t for |t| <= 1/8 by its series t - t³/3 + t⁵/5 - ... to t^17 (Horner in t²): the next
+ * term is below t / 3e17, so the error is below 3e-18 relative.
+ */
+double small_atan(double t) noexcept {
+  const double t2 = t * t;
+  return t * (1.0 + t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 +
+             t2 * (1.0 / 13 + t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))))));
+}
+
+/** sin and cos of one angle. */
+struct SinCos {
+  double sin = 0.0;
+  double cos = 1.0;
+};
+
+/**
+ * sin x and cos x for |x| <= 0.5 by their Taylor series to x^13 and x^14 (Horner in x²): the
+ * next terms are below 3e-17 at 0.5.
+ */
+[[gnu::always_inline]] inline SinCos small_sin_cos(double x) noexcept {
+  // Both series on two lanes at once (sin's in the first, its missing x^16 coefficient 0, so
+  // that each lane is the scalar Horner sum exactly): sin x = x (1 - x²/6 + ...), cos x = 1 - x²/2 + ...
+  static constexpr detail::Lanes kSeries[8] = {
+      {1.0, 1.0},
+      {-1.0 / 6, -1.0 / 2},
+      {1.0 / 120, 1.0 / 24},
+      {-1.0 / 5040, -1.0 / 720},
+      {1.0 / 362880, 1.0 / 40320},
+      {-1.0 / 39916800, -1.0 / 3628800},
+      {1.0 / 6227020800.0, 1.0 / 479001600},
+      {0.0, -1.0 / 87178291200.0}};
+  const double x2 = x * x;
+  const detail::Lanes sums = detail::horner(kSeries, detail::Lanes{x2, x2});
+  return {x * sums[0], sums[1]};
+}
+
+/** |r'(a)| |r'(m)| times the cosine (along) and the sine (across) of an angle. */
+struct TurnedOffset {
+  double along = 0.0;
+  double across = 0.0;
+};
+
+/**
+ * The angle from the tangent from, turned by rise, to the tangent to, as atan2(across, along):
+ * from rotated by rise against to, with rise's sine and cosine by small_sin_cos() (|rise| <= 0.5).
+ */
+[[gnu::always_inline]] inline TurnedOffset turned_offset(Vec2 from, Vec2 to, double rise) noexcept {
+  const SinCos r = small_sin_cos(rise);
+  const double cross = from.cross(to);
+  const double dot = from.dot(to);
+  return {dot * r.cos + cross * r.sin, cross * r.cos - dot * r.sin};
+}
+
 /** One sample candidate: parameter, arc length and the curve's state there. */
 struct Node {
   double u = 0.0;
@@ -196,8 +279,8 @@ struct Node {
 
   /**
    * Sets g.heading, if it is not set yet, as a's heading plus the angle from r'(a) to r' here:
-   * atan(cross / dot) by its series where that is below 1/8 (almost every step; the series' error
-   * is below 3e-18 relative, the sum's rounding below 4.5e-16 rad a step), else atan2 as above.
+   * small_atan(cross / dot) where that is below 1/8 (almost every step; the sum's rounding is
+   * below 4.5e-16 rad a step), else atan2 as above.
    * A segment's start takes atan2, so that the sum's rounding adds up over one segment at most.
    */
   void know_heading_from(const Node& a) noexcept {
@@ -205,12 +288,7 @@ struct Node {
     const double cross = a.d1.cross(d1);
     const double dot = a.d1.dot(d1);
     if (a.heading_known && !a.stalled && !stalled && dot > 0.0 && std::abs(cross) <= 0.125 * dot) {
-      const double t = cross / dot;
-      const double t2 = t * t;
-      // atan t = t - t³/3 + t⁵/5 - ... to t^17 (Horner in t²); the next term is below t/3e17.
-      const double turn =
-          t * (1.0 + t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 +
-              t2 * (1.0 / 13 + t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))))));
+      const double turn = small_atan(cross / dot);
       double h = a.g.heading + turn;
       if (h > kPi) h -= 2.0 * kPi;
       if (!(h > -kPi)) h += 2.0 * kPi;
@@ -231,14 +309,31 @@ double stall_parameter(double bend, double stall_zone) noexcept {
   return bend > 0.0 ? std::sqrt(2.0 * stall_zone / bend) : 1e-7;
 }
 
-// with_heading false leaves the heading to Node::know_heading() (a step's middle needs it only
-// when the step is split, or when the quick heading test of close_enough() cannot decide).
-// kMiddle: a step's middle, whose checks read its curvature but not dκ/ds (nor the stretch):
-// both are left 0, and with_slope() sets dκ/ds when the middle becomes a sample.
+// A zero-length control handle stops the parameterization at a segment end. The heading
+// converges there (taken a hair inside); the curvature in general grows like s^(-1/2)
+// (|r'| ~ t, r' x r'' ~ t², t the parameter distance): the curve's last stall_zone meters are
+// one step, and the curvature is taken at its far side, t = sqrt(2 stall_zone / |r''|), with a
+// zero slope. (Out of line: node_at() is in the inner loop, a stalled end is rare.)
+template <class Curve>
+[[gnu::noinline]] CurveGeometry stalled_geometry(const Curve& curve, std::size_t k, double u, const CurveDerivatives& d,
+                                                 double stall_zone) noexcept {
+  const double inside = u < 0.5 ? 1.0 : -1.0;
+  CurveGeometry g = curve_geometry(curve.evaluate(k, u + inside * 1e-7));
+  const double t = std::clamp(stall_parameter(std::sqrt(d.d2.squared_norm()), stall_zone), 1e-7, 0.01);
+  g.curvature = curve_geometry(curve.evaluate(k, u + inside * t)).curvature;
+  g.dcurvature = 0.0;
+  return g;
+}
+
+// The node at parameter u and arc length s, from the curve's derivatives d there. with_heading
+// false leaves the heading to Node::know_heading() (a step's middle needs it only when the step
+// is split, or when the quick heading test of close_enough() cannot decide). kMiddle: a step's
+// middle, whose checks read its curvature but not dκ/ds (nor the stretch): both are left 0, and
+// emit() sets dκ/ds from the same derivatives when the middle becomes a sample.
 template <bool kMiddle = false, class Curve>
-Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone,
-             bool with_heading = true) noexcept {
-  const CurveDerivatives d = curve.evaluate(k, u);
+[[gnu::always_inline]] inline Node node_at(const Curve& curve, std::size_t k, double u, const CurveDerivatives& d,
+                                           double s, double stall, double stall_zone,
+                                           bool with_heading = true) noexcept {
   Node n;
   n.u = u;
   n.s = s;
@@ -259,17 +354,15 @@ Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall
     if (with_heading) n.know_heading();
     return n;
   }
-  // A zero-length control handle stops the parameterization at a segment end. The heading
-  // converges there (taken a hair inside); the curvature in general grows like s^(-1/2)
-  // (|r'| ~ t, r' x r'' ~ t², t the parameter distance): the curve's last stall_zone meters are
-  // one step, and the curvature is taken at its far side, t = sqrt(2 stall_zone / |r''|), with a
-  // zero slope.
-  const double inside = u < 0.5 ? 1.0 : -1.0;
-  n.g = curve_geometry(curve.evaluate(k, u + inside * 1e-7));
-  const double t = std::clamp(stall_parameter(std::sqrt(d.d2.squared_norm()), stall_zone), 1e-7, 0.01);
-  n.g.curvature = curve_geometry(curve.evaluate(k, u + inside * t)).curvature;
-  n.g.dcurvature = 0.0;
+  n.g = stalled_geometry(curve, k, u, d, stall_zone);
   return n;
+}
+
+/** node_at() with the curve evaluated at u. */
+template <class Curve>
+[[gnu::always_inline]] inline Node node_at(const Curve& curve, std::size_t k, double u, double s, double stall, double stall_zone,
+             bool with_heading = true) noexcept {
+  return node_at(curve, k, u, curve.evaluate(k, u), s, stall, stall_zone, with_heading);
 }
 
 /** One output sample, as the sampler collects them (one append each; the arrays come at the end). */
@@ -291,7 +384,7 @@ struct Sampler {
   mutable double quartic_ds = 0.0;
   mutable double quartic_ratio = 0.0;
 
-  void put(const Node& n) const {
+  [[gnu::always_inline]] void put(const Node& n) const {
     out->push_back({n.s, n.position.x, n.position.y, n.g.heading, n.g.curvature, n.g.dcurvature});
   }
 
@@ -344,17 +437,9 @@ struct Sampler {
     // The angle from r'(a) rotated by rise to r'(m) is atan2(across, along), at most
     // |across| / along (as in heading_within()); 1e-12 rad of room for rounding.
     if (!(std::abs(rise.value) <= 0.5)) return false;
-    const double r2 = rise.value * rise.value;
-    const double sin_rise =
-        rise.value * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                      r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0)))))));
-    const double cos_rise =
-        1.0 + r2 * (-1.0 / 2 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
-              r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0)))))));
-    const double cross = a.d1.cross(m.d1);
-    const double dot = a.d1.dot(m.d1);
-    const double along = dot * cos_rise + cross * sin_rise;
-    const double across = cross * cos_rise - dot * sin_rise;
+    const TurnedOffset offset = turned_offset(a.d1, m.d1, rise.value);
+    const double along = offset.along;
+    const double across = offset.across;
     const double heading_room = kHeadingTolerance - 1e-12 - 2.0 * std::abs(rise.slope) * slack;
     if (!(along > 0.0 && std::abs(across) <= heading_room * along)) return false;
     const CubicAt k = basis(a.g.curvature, a.g.dcurvature, b.g.curvature, b.g.dcurvature);
@@ -369,23 +454,13 @@ struct Sampler {
    * kHeadingTolerance of a's heading + rise, 0 when it is not, -1 when this test cannot tell (a
    * stalled end, a large rise, or within 1e-12 rad of the tolerance, where rounding could decide;
    * the caller then takes atan2 as before, so the decision is always the one atan2 gives).
-   * The angle from r'(a) to r'(m), minus rise, is atan2(A, B) with A, B below (r'(a) rotated by
-   * rise, against r'(m)); sin and cos of rise by their series, |rise| <= 0.5 (error < 3e-17).
+   * The angle from r'(a) to r'(m), minus rise, is atan2(across, along) of turned_offset().
    */
   static int heading_within(const Node& a, const Node& m, double rise, double& tangent) noexcept {
     if (m.heading_known || a.stalled || m.stalled || !(std::abs(rise) <= 0.5)) return -1;
-    const double r2 = rise * rise;
-    // Taylor series to r^13 and r^14 (Horner in r²; the next terms are below 3e-17 at 0.5).
-    const double sin_rise =
-        rise * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0)))))));
-    const double cos_rise =
-        1.0 + r2 * (-1.0 / 2 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
-              r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0)))))));
-    const double cross = a.d1.cross(m.d1);
-    const double dot = a.d1.dot(m.d1);
-    const double along = dot * cos_rise + cross * sin_rise;   // |r'(a)| |r'(m)| cos(angle - rise)
-    const double across = cross * cos_rise - dot * sin_rise;  // |r'(a)| |r'(m)| sin(angle - rise)
+    const TurnedOffset offset = turned_offset(a.d1, m.d1, rise);
+    const double along = offset.along;
+    const double across = offset.across;
     tangent = std::abs(across) / along;
     if (along > 0.0 && std::abs(across) <= kTanBelow * along) return 1;
     if (!(along > 0.0) || std::abs(across) >= kTanAbove * along) return 0;
@@ -395,18 +470,22 @@ struct Sampler {
   /**
    * Emits the samples after a up to and including b, halving the step in u until it is close
    * enough. kept: |r'| at the Gauss-Legendre nodes of the step, when its length came from them.
+   * middle: r and its derivatives at the step's middle, when step_length() took them.
    */
   template <class Curve>
-  void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth, const NodeSpeeds* kept) const {
+  void emit(const Curve& curve, std::size_t k, const Node& a, const Node& b, int depth, const NodeSpeeds* kept,
+            const CurveDerivatives* middle) const {
     const bool at_stall = (a.stalled || b.stalled) && b.s - a.s <= 2.0 * stall_zone;
     if (depth >= kMaxDepth || b.s - a.s <= min_step || at_stall) {
       quartic_ratio = 0.0;
       put(b);
       return;
     }
-    const Speed<Curve> speed{&curve, k};
     const double um = 0.5 * (a.u + b.u);
-    Node m = node_at<true>(curve, k, um, 0.0, stall, stall_zone, false);
+    CurveDerivatives evaluated;
+    if (middle == nullptr) evaluated = curve.evaluate(k, um);
+    const CurveDerivatives& dm = middle != nullptr ? *middle : evaluated;
+    Node m = node_at<true>(curve, k, um, dm, 0.0, stall, stall_zone, false);
     if (kept != nullptr && m.speed == (*kept)[2]) {
       // Most steps pass at once: decide with the midpoint's arc length estimated from the speeds
       // already known, when the decision cannot depend on its error (eq. A4).
@@ -422,6 +501,19 @@ struct Sampler {
         return;
       }
     }
+    check_halves(curve, k, a, m, b, dm, depth);
+  }
+
+  /**
+   * emit() after the quick check (eq. A4) did not keep the step a -> b: the middle m's arc length
+   * by quadrature decides, else both halves are emitted. dm: the curve's derivatives at m.
+   * (Out of line, so that the quick path stays small.)
+   */
+  template <class Curve>
+  [[gnu::noinline]] void check_halves(const Curve& curve, std::size_t k, const Node& a, Node& m, const Node& b,
+                                      const CurveDerivatives& dm, int depth) const {
+    const Speed<Curve> speed{&curve, k};
+    const double um = m.u;
     NodeSpeeds left_kept;
     const double left = step_length(speed, a.u, um, &left_kept);
     double sm = a.s + left;
@@ -441,13 +533,14 @@ struct Sampler {
     }
     m.know_heading_from(a);  // m ends and starts the halves
     if (!m.stalled) {
+      // dκ/ds from the derivatives the middle was built from (set_curvature(), as for any sample).
       CurveGeometry full;
-      set_curvature(curve.evaluate(k, um), full);
+      set_curvature(dm, full);
       m.g.dcurvature = full.dcurvature;
     }
     // The halves' arc lengths: the midpoint's from a, and b's end kept as it was.
-    emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr);
-    emit(curve, k, m, b, depth + 1, nullptr);
+    emit(curve, k, a, m, depth + 1, left_kept[0] >= 0.0 && sm == a.s + left ? &left_kept : nullptr, nullptr);
+    emit(curve, k, m, b, depth + 1, nullptr, nullptr);
   }
 };
 
@@ -513,7 +606,7 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
   double total = 0.0;
   for (std::size_t k = 0; k < segments; ++k) {
     const Speed<Curve> speed{&curve, k};
-    segment_length[k] = gauss_legendre_8(speed, 0.0, 0.5) + gauss_legendre_8(speed, 0.5, 1.0);
+    segment_length[k] = rough_length(speed);
     total += segment_length[k];
   }
   // Bounded memory: at most kMaxPathSamples samples from the spacing (ranges.hpp).
@@ -530,7 +623,12 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
   for (std::size_t k = 0; k < segments; ++k) {
     const Speed<Curve> speed{&curve, k};
     double fastest = 0.0;
-    for (int q = 0; q <= 8; ++q) fastest = std::max(fastest, speed(q / 8.0));
+    for (int q = 0; q < 8; q += 2) {
+      double first = 0.0, second = 0.0;
+      speed.pair(q / 8.0, (q + 1) / 8.0, first, second);
+      fastest = std::max(std::max(fastest, first), second);
+    }
+    fastest = std::max(fastest, speed(1.0));
     initial_steps[k] = static_cast<std::size_t>(
         std::clamp(std::ceil(1.1 * fastest / spacing), 1.0, std::ceil(4.0 * segment_length[k] / spacing) + 1.0));
     expected += initial_steps[k];
@@ -560,37 +658,34 @@ Path resample(const Curve& curve, double spacing, bool reversed, double toleranc
       a = node_at(curve, k, u0, knot_s[k] + step_length(speed, 0.0, u0), sampler.stall, sampler.stall_zone);
       sampler.put(a);
     }
-    const bool stalled_end = a.stalled || !(speed(1.0) > sampler.stall);
-    sampler.min_step = stalled_end ? kMinStep : kMinSmoothStep;
-    if (stalled_end) {
-      // A stalled end (the curvature grows without bound toward it): steps even in u, halved by
-      // emit() down to the end's stall zone, as the prediction below would crowd samples there.
-      const double u_first = a.u;
-      for (std::size_t j = 1; j <= steps; ++j) {
-        const double u = j == steps ? 1.0
-                                    : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
-        NodeSpeeds kept;
-        const Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone);
-        sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr);
-        a = b;
-      }
-      sampler.quartic_ratio = 0.0;
-      knot_s[k + 1] = a.s;
-      continue;
-    }
-    // Steps predicted from the curve at their start (predicted_step()), halved by emit() as needed.
-    double u = next_parameter(a, sampler);
-    while (a.u < 1.0) {
+    // Steps predicted from the curve at their start (predicted_step()), halved by emit() as
+    // needed. A segment with a stalled end (the curvature grows without bound toward it) takes
+    // its initial steps even in u instead, halved by emit() down to the end's stall zone, as the
+    // prediction would crowd samples there.
+    const bool even = a.stalled || !(speed(1.0) > sampler.stall);
+    sampler.min_step = even ? kMinStep : kMinSmoothStep;
+    const double u_first = a.u;
+    const auto even_step = [&](std::size_t j) {
+      return j == steps ? 1.0 : u_first + (1.0 - u_first) * static_cast<double>(j) / static_cast<double>(steps);
+    };
+    double u = even ? even_step(1) : next_parameter(a, sampler);
+    for (std::size_t j = 1; even ? j <= steps : a.u < 1.0; ++j) {
       NodeSpeeds kept;
-      Node b = node_at(curve, k, u, a.s + step_length(speed, a.u, u, &kept), sampler.stall, sampler.stall_zone,
-                       false);
-      b.know_heading_from(a);
+      CurveDerivatives middle;
+      const double s = a.s + step_length(speed, a.u, u, &kept, &middle);
+      Node b = node_at(curve, k, u, s, sampler.stall, sampler.stall_zone, false);
+      if (even) {
+        b.know_heading();
+      } else {
+        b.know_heading_from(a);
+      }
       // The step after b, predicted before this one is checked: its evaluations then need not
       // wait for emit() (it takes the error of the step before this one).
-      if (u < 1.0) u = next_parameter(b, sampler);
-      sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr);
+      if (u < 1.0) u = even ? even_step(j + 1) : next_parameter(b, sampler);
+      sampler.emit(curve, k, a, b, 0, kept[0] >= 0.0 ? &kept : nullptr, &middle);
       a = b;
     }
+    if (even) sampler.quartic_ratio = 0.0;
     knot_s[k + 1] = a.s;
   }
   PathSamples out;
@@ -630,9 +725,34 @@ constexpr double kSuspect = 0.25;
 constexpr double kCusp = 1e-3;
 
 /**
+ * True when the polynomial with the Bernstein coefficients b (degree 8, on an interval) is at
+ * least target on the whole interval: the smallest coefficient is a lower bound of it, and
+ * halving the interval (de Casteljau) tightens the bound, up to depth more times. A sufficient
+ * test only: false says nothing. Each halving only averages coefficients, so its rounding stays
+ * far below the caller's allowance.
+ */
+bool bernstein_at_least(const std::array<double, 9>& b, double target, int depth) noexcept {
+  bool all = true;
+  for (const double v : b) all = all && v >= target;
+  if (all) return true;
+  // The polynomial's values at the interval's ends are b_0 and b_8: below target there, no
+  // halving can prove the bound.
+  if (depth == 0 || !(b[0] >= target && b[8] >= target)) return false;
+  std::array<double, 9> left{}, right{};
+  std::array<double, 9> work = b;
+  for (std::size_t level = 0; level < 9; ++level) {
+    left[level] = work[0];
+    right[8 - level] = work[8 - level];
+    for (std::size_t i = 0; i + level < 8; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
+  }
+  return bernstein_at_least(left, target, depth - 1) && bernstein_at_least(right, target, depth - 1);
+}
+
+/**
  * True when |r'(u)| >= least on the whole of [0, 1] for a curve whose r' has the monomial
  * coefficients d1 (degree 4): |r'|² is a polynomial of degree 8, and the smallest of its
- * Bernstein coefficients on [0, 1] (less a bound on their rounding) is a lower bound of it.
+ * Bernstein coefficients on [0, 1] or, where that does not prove it, on its halves and their
+ * halves (bernstein_at_least(), 3 times), less a bound on their rounding, is a lower bound of it.
  * A sufficient test only: false says nothing.
  */
 bool speed_at_least(const std::array<Vec2, 5>& d1, double least) noexcept {
@@ -641,21 +761,29 @@ bool speed_at_least(const std::array<Vec2, 5>& d1, double least) noexcept {
   for (int i = 0; i <= 4; ++i) {
     for (int j = 0; j <= 4; ++j) p[static_cast<std::size_t>(i + j)] += d1[static_cast<std::size_t>(i)].dot(d1[static_cast<std::size_t>(j)]);
   }
-  // b_j = sum_{i <= j} C(j, i) / C(8, i) p_i.
-  constexpr double kBinomial8[kDegree + 1] = {1, 8, 28, 56, 70, 56, 28, 8, 1};
-  double row[kDegree + 1] = {1, 0, 0, 0, 0, 0, 0, 0, 0};  // C(j, i), updated row by row
+  // b_j = sum_{i <= j} C(j, i) / C(8, i) p_i; the factors C(j, i) / C(8, i), at compile time.
+  static constexpr std::array<std::array<double, kDegree + 1>, kDegree + 1> kToBernstein = [] {
+    constexpr double kBinomial8[kDegree + 1] = {1, 8, 28, 56, 70, 56, 28, 8, 1};
+    std::array<std::array<double, kDegree + 1>, kDegree + 1> factors{};
+    double row[kDegree + 1] = {1, 0, 0, 0, 0, 0, 0, 0, 0};  // C(j, i), updated row by row
+    for (int j = 0; j <= kDegree; ++j) {
+      if (j > 0) {
+        for (int i = j; i > 0; --i) row[i] += row[i - 1];
+      }
+      for (int i = 0; i <= j; ++i) factors[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = row[i] / kBinomial8[i];
+    }
+    return factors;
+  }();
   double scale = 0.0;
   for (const double v : p) scale += std::abs(v);
   const double target = least * least + 1e-12 * scale;
-  for (int j = 0; j <= kDegree; ++j) {
-    if (j > 0) {
-      for (int i = j; i > 0; --i) row[i] += row[i - 1];
-    }
+  std::array<double, kDegree + 1> bernstein{};
+  for (std::size_t j = 0; j < bernstein.size(); ++j) {
     double b = 0.0;
-    for (int i = 0; i <= j; ++i) b += row[i] / kBinomial8[i] * p[static_cast<std::size_t>(i)];
-    if (!(b >= target)) return false;
+    for (std::size_t i = 0; i <= j; ++i) b += kToBernstein[j][i] * p[i];
+    bernstein[j] = b;
   }
-  return true;
+  return bernstein_at_least(bernstein, target, 3);
 }
 
 /** The speed bound of speed_at_least() for a quintic segment; none for other curves. */
@@ -673,18 +801,24 @@ template <class Curve>
 void scan_cusps(const Curve& curve) {
   for (std::size_t k = 0; k < curve.segment_count(); ++k) {
     const Speed<Curve> speed{&curve, k};
-    const double length = gauss_legendre_8(speed, 0.0, 0.5) + gauss_legendre_8(speed, 0.5, 1.0);
+    const double length = rough_length(speed);
     const double threshold = kCusp * length;
     // |r'| above kSuspect x length everywhere: the scan below would find no suspect minimum
     // (its points lie on the curve too), so it is skipped, with the same outcome.
     if (segment_speed_at_least(curve, k, kSuspect * length * (1.0 + 1e-9))) continue;
     double worst = std::numeric_limits<double>::infinity();
     double worst_u = 0.0;
-    double previous = speed(0.0);
-    double current = speed(1.0 / kScan);
+    std::array<double, kScan + 1> scanned;  // |r'| at i / kScan
+    for (int i = 0; i < kScan; i += 2) {
+      speed.pair(static_cast<double>(i) / kScan, static_cast<double>(i + 1) / kScan, scanned[static_cast<std::size_t>(i)],
+                 scanned[static_cast<std::size_t>(i + 1)]);
+    }
+    scanned[kScan] = speed(1.0);
+    double previous = scanned[0];
+    double current = scanned[1];
     for (int i = 1; i < kScan; ++i) {
       const double u = static_cast<double>(i) / kScan;
-      const double next = speed(static_cast<double>(i + 1) / kScan);
+      const double next = scanned[static_cast<std::size_t>(i + 1)];
       if (current <= previous && current <= next && current < kSuspect * length) {
         // Golden-section refinement of the local minimum in [u - 1/kScan, u + 1/kScan].
         double a = u - 1.0 / kScan;
