@@ -488,7 +488,8 @@ struct Sampler {
     Node m = node_at<true>(curve, k, um, dm, 0.0, stall, stall_zone, false);
     if (kept != nullptr && m.speed == (*kept)[2]) {
       // Most steps pass at once: decide with the midpoint's arc length estimated from the speeds
-      // already known, when the decision cannot depend on its error (eq. A4).
+      // already known, when the decision cannot depend on its estimated error (eq. A4: an
+      // estimate, not a proven bound).
       double error = 0.0;
       const double estimate = estimate_first_half(a.speed, *kept, b.speed, b.u - a.u, error);
       const double slack = 4.0 * error + 1e-12 * (b.s - a.s);
