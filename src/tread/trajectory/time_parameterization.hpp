@@ -98,6 +98,14 @@ std::vector<double> segment_peaks(const Path& path, const Constraints& c);
 Grid build_grid(const Path& path, std::span<const double> splits, const Constraints& c,
                 double max_spacing, WheelGrid wheel = {}, std::span<const double> peaks = {});
 
+/**
+ * The jerk-free plan on `grid` (eq. 5-13) as a Trajectory, capped by `ceiling`'s speeds where
+ * given (eq. 14b; not at the ends), with the wheel acceleration rows when c has that limit.
+ * @throws InvalidArgument when the request is infeasible on this grid (the solve names the limit).
+ */
+Trajectory plan_on_grid(Grid grid, const Path& path, const Constraints& c, bool reversed,
+                        const Trajectory* ceiling = nullptr);
+
 /** Which limit bounds the speed at a node (for diagnostics). */
 enum class LimitKind { none, max_velocity, velocity_zone, centripetal, angular, wheel_speed, jerk_hold };
 

@@ -43,33 +43,6 @@ std::vector<double> speed_squared_at(const Trajectory& t, std::span<const Trajec
   return out;
 }
 
-// The jerk-free plan on `grid` (eq. 5-13), capped by `ceiling`'s speeds where given (eq. 14b).
-Trajectory plan_on(detail::Grid grid, const Path& path, const Constraints& c, bool reversed,
-                   const Trajectory* ceiling) {
-  const bool wheel_acceleration = std::isfinite(c.max_wheel_acceleration);
-  const detail::SegmentBounds bounds = detail::segment_bounds(grid, c);
-  const std::size_t n = grid.size();
-  detail::SolveInput in;
-  in.grid = &grid;
-  in.constraints = &c;
-  in.path = &path;
-  in.node_bound.resize(n);
-  // A node is bounded by the chords of both segments that meet there (eq. 10).
-  in.node_bound[0] = bounds.start[0];
-  for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(bounds.end[i - 1], bounds.start[i]);
-  in.node_bound[n - 1] = bounds.end[n - 2];
-  if (ceiling) {
-    const std::vector<double> cap = speed_squared_at(*ceiling, grid.points);
-    // (Not at the ends: their speeds are the requested ones.)
-    for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(in.node_bound[i], cap[i]);
-  }
-  in.wheel_acceleration_rows = wheel_acceleration;
-  const detail::Plan plan = detail::solve(in);
-  return detail::make_trajectory(std::move(grid), plan, c, reversed,
-                                 in.wheel_acceleration_rows ? nullptr : &bounds, &in.node_bound);
-}
-
-
 // `divide_everywhere`: divide every path segment where a limit can bind, even where no motion comes
 // near it (eq. 14d does not apply).
 Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool reversed, bool divide_everywhere = false) {
@@ -107,16 +80,46 @@ Trajectory generate_jerk_free(const Path& path, const Constraints& c, bool rever
     const std::vector<double> peaks = detail::segment_peaks(path, c);
     if (!peaks.empty()) {
       try {
-        return plan_on(detail::build_grid(path, splits, c, spacing, {}, peaks), path, c, reversed, nullptr);
+        return detail::plan_on_grid(detail::build_grid(path, splits, c, spacing, {}, peaks), path, c, reversed, nullptr);
       } catch (const InvalidArgument&) {
       }
     }
   }
-  return plan_on(detail::build_grid(path, splits, c, spacing), path, c, reversed,
-                 ceiling ? &*ceiling : nullptr);
+  return detail::plan_on_grid(detail::build_grid(path, splits, c, spacing), path, c, reversed,
+                              ceiling ? &*ceiling : nullptr);
 }
 
 }  // namespace
+
+namespace detail {
+
+// The jerk-free plan on `grid` (eq. 5-13), capped by `ceiling`'s speeds where given (eq. 14b).
+Trajectory plan_on_grid(Grid grid, const Path& path, const Constraints& c, bool reversed,
+                        const Trajectory* ceiling) {
+  const bool wheel_acceleration = std::isfinite(c.max_wheel_acceleration);
+  const SegmentBounds bounds = segment_bounds(grid, c);
+  const std::size_t n = grid.size();
+  SolveInput in;
+  in.grid = &grid;
+  in.constraints = &c;
+  in.path = &path;
+  in.node_bound.resize(n);
+  // A node is bounded by the chords of both segments that meet there (eq. 10).
+  in.node_bound[0] = bounds.start[0];
+  for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(bounds.end[i - 1], bounds.start[i]);
+  in.node_bound[n - 1] = bounds.end[n - 2];
+  if (ceiling) {
+    const std::vector<double> cap = speed_squared_at(*ceiling, grid.points);
+    // (Not at the ends: their speeds are the requested ones.)
+    for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(in.node_bound[i], cap[i]);
+  }
+  in.wheel_acceleration_rows = wheel_acceleration;
+  const Plan plan = solve(in);
+  return make_trajectory(std::move(grid), plan, c, reversed, in.wheel_acceleration_rows ? nullptr : &bounds,
+                         &in.node_bound);
+}
+
+}  // namespace detail
 
 Trajectory TrajectoryBuilder::single(std::vector<Trajectory::GridPoint> grid,
                                      std::vector<Trajectory::Segment> segments, bool reversed,

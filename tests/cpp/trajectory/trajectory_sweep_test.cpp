@@ -50,33 +50,6 @@ Path random_path(std::mt19937_64& rng) {
   return make_path(list, spacing, {between(-2, 2), between(-2, 2), between(-3, 3)}, unit(rng) < 0.15);
 }
 
-Constraints random_constraints(std::mt19937_64& rng, double length, bool wheel_acceleration) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
-  Constraints c;
-  c.max_velocity = between(0.5, 4.0);
-  c.max_acceleration = between(0.5, 4.0);
-  if (unit(rng) < 0.5) c.max_deceleration = between(0.5, 5.0);
-  if (unit(rng) < 0.8) c.max_centripetal_acceleration = between(0.5, 4.0);
-  if (unit(rng) < 0.3) c.max_angular_velocity = between(1.0, 6.0);
-  if (unit(rng) < 0.7) {
-    c.track_width = between(0.2, 0.8);
-    c.max_wheel_speed = between(0.8, 4.0);
-  }
-  if (wheel_acceleration) {
-    c.track_width = between(0.2, 0.8);
-    c.max_wheel_acceleration = between(1.0, 6.0);
-  }
-  if (unit(rng) < 0.3) {
-    const double a = between(0.0, length * 0.8);
-    c.velocity_zones.push_back({a, a + between(0.05, length * 0.5), between(0.2, 2.0)});
-  }
-  if (unit(rng) < 0.3) c.start_velocity = between(0.0, 0.4);
-  if (unit(rng) < 0.3) c.end_velocity = between(0.0, 0.4);
-  c.reversed = unit(rng) < 0.15;
-  return c;
-}
-
 void expect_endpoints(const Trajectory& trajectory, const Path& path, const Constraints& c,
                       const std::string& label) {
   const double sign = (c.reversed || path.reversed()) ? -1.0 : 1.0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -230,6 +231,37 @@ std::string message_of(Call&& call) {
     return e.what();
   }
   return "no exception";
+}
+
+// Seeded random limits of every kind for a path of `length` m (the sweeps' request generator):
+// a wheel acceleration limit when asked, a velocity zone, start and end speeds up to end_speed,
+// sometimes reversed.
+inline Constraints random_constraints(std::mt19937_64& rng, double length, bool wheel_acceleration,
+                                      double end_speed = 0.4) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  Constraints c;
+  c.max_velocity = between(0.5, 4.0);
+  c.max_acceleration = between(0.5, 4.0);
+  if (unit(rng) < 0.5) c.max_deceleration = between(0.5, 5.0);
+  if (unit(rng) < 0.8) c.max_centripetal_acceleration = between(0.5, 4.0);
+  if (unit(rng) < 0.3) c.max_angular_velocity = between(1.0, 6.0);
+  if (unit(rng) < 0.7) {
+    c.track_width = between(0.2, 0.8);
+    c.max_wheel_speed = between(0.8, 4.0);
+  }
+  if (wheel_acceleration) {
+    c.track_width = between(0.2, 0.8);
+    c.max_wheel_acceleration = between(1.0, 6.0);
+  }
+  if (unit(rng) < 0.3) {
+    const double a = between(0.0, length * 0.8);
+    c.velocity_zones.push_back({a, a + between(0.05, length * 0.5), between(0.2, 2.0)});
+  }
+  if (unit(rng) < 0.3) c.start_velocity = between(0.0, end_speed);
+  if (unit(rng) < 0.3) c.end_velocity = between(0.0, end_speed);
+  c.reversed = unit(rng) < 0.15;
+  return c;
 }
 
 }  // namespace tread::testing

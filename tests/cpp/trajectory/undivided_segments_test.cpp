@@ -22,22 +22,10 @@ using namespace tread::testing;
 
 namespace {
 
-// The jerk-free plan on a grid, as Trajectory::generate makes it without a wheel acceleration
-// limit; nullopt where the request is infeasible.
+// The jerk-free plan on a grid (Trajectory::generate's); nullopt where the request is infeasible.
 std::optional<Trajectory> plan_on(detail::Grid grid, const Path& path, const Constraints& c) {
-  const detail::SegmentBounds bounds = detail::segment_bounds(grid, c);
-  const std::size_t n = grid.size();
-  detail::SolveInput in;
-  in.grid = &grid;
-  in.constraints = &c;
-  in.path = &path;
-  in.node_bound.resize(n);
-  in.node_bound[0] = bounds.start[0];
-  for (std::size_t i = 1; i + 1 < n; ++i) in.node_bound[i] = std::min(bounds.end[i - 1], bounds.start[i]);
-  in.node_bound[n - 1] = bounds.end[n - 2];
   try {
-    const detail::Plan plan = detail::solve(in);
-    return detail::make_trajectory(std::move(grid), plan, c, false, &bounds, &in.node_bound);
+    return detail::plan_on_grid(std::move(grid), path, c, c.reversed);
   } catch (const InvalidArgument&) {
     return std::nullopt;
   }
@@ -79,29 +67,12 @@ Path random_request_path(std::mt19937_64& rng) {
 
 TEST(UndividedSegments, GiveThePlanOfTheGridDividedEverywhere) {
   std::mt19937_64 rng(914);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
   constexpr double kSpacing = std::numeric_limits<double>::infinity();
   std::size_t nodes_divided = 0, nodes_undivided = 0;
   int planned = 0;
   for (int i = 0; i < 400; ++i) {
     const Path path = random_request_path(rng);
-    Constraints c;
-    c.max_velocity = between(0.5, 4.0);
-    c.max_acceleration = between(0.5, 4.0);
-    if (unit(rng) < 0.5) c.max_deceleration = between(0.5, 5.0);
-    if (unit(rng) < 0.8) c.max_centripetal_acceleration = between(0.5, 4.0);
-    if (unit(rng) < 0.3) c.max_angular_velocity = between(1.0, 6.0);
-    if (unit(rng) < 0.7) {
-      c.track_width = between(0.2, 0.8);
-      c.max_wheel_speed = between(0.8, 4.0);
-    }
-    if (unit(rng) < 0.3) {
-      const double a = between(0.0, path.length() * 0.8);
-      c.velocity_zones.push_back({a, a + between(0.05, path.length() * 0.5), between(0.2, 2.0)});
-    }
-    if (unit(rng) < 0.3) c.start_velocity = between(0.0, 2.0);
-    if (unit(rng) < 0.3) c.end_velocity = between(0.0, 2.0);
+    const Constraints c = random_constraints(rng, path.length(), false, 2.0);
     const std::string label = "case " + std::to_string(i);
     const std::vector<double> splits = detail::zone_splits(c, path.length());
     const std::vector<double> peaks = detail::segment_peaks(path, c);
