@@ -390,28 +390,41 @@ double joint_curve_bend(const PathArrays& arrays, std::span<const double> knots,
   return std::max(std::abs(next.second0), std::abs(next.second1)) + third * here.ds + 16.0 * model / (next.ds * next.ds);
 }
 
+// What the cubic of path segment p says of its curvature over the segment, for the grid's steps
+// (eq. 14a, 14c) and the undivided-segment rule (eq. 14d).
+struct CurvatureBounds {
+  double k2;     // |d²κ/ds²| at most (it is linear over the segment), 1/m³
+  double sag;    // how far |κ| can leave the larger or smaller end value, d² k2 / 8, 1/m
+  double k_hi;   // |κ| at most, 1/m
+  double k_lo;   // the smaller end's |κ| less the sag, at least 0 (the sign is not looked at), 1/m
+  double slope;  // |dκ/ds| at most, 1/m²
+  explicit CurvatureBounds(const PathPiece& p) noexcept
+      : k2(std::max(std::abs(p.second0), std::abs(p.second1))),
+        sag(p.ds * p.ds * k2 / 8.0),
+        k_hi(std::max(std::abs(p.k0), std::abs(p.k1)) + sag),
+        k_lo(std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0)),
+        slope(std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0) {}
+};
+
 // The step for a limit C / h^power with h = base + scale |κ| on path segment p, binding where |κ|
-// exceeds `binds` (k_hi, k2, sag: |κ|'s bound there, max |d²κ/ds²|, the cubic's sag): the step
-// keeps its chord and margin losses below kGridLoss (eq. 14a). The square roots are taken only
-// when the segment must be divided.
+// exceeds `binds` (b: p's curvature bounds): the step keeps its chord and margin losses below
+// kGridLoss (eq. 14a). The square roots are taken only when the segment must be divided.
 template <int power>
-inline void limit_step(const PathPiece& p, double k_hi, double k2, double sag, double binds, double base, double scale,
+inline void limit_step(const PathPiece& p, const CurvatureBounds& b, double binds, double base, double scale,
                        double& step) noexcept {
-  if (!(k_hi > binds)) return;
-  const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
-  const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;  // |dκ/ds| bound
-  const double h = base + scale * std::max(k_lo, binds);
+  if (!(b.k_hi > binds)) return;
+  const double h = base + scale * std::max(b.k_lo, binds);
   // Mid-point tangent (eq. 10a): loss p(p+1)/2 r² at the ends, r = |Δh| / 2h, so the step is
   // 2 sqrt(loss / (p(p+1)/2)) h / (scale |dκ/ds|).
   const double chord_sq = 8.0 * kGridLoss / (power * (power + 1)) * h * h;
-  const double along = scale * slope;
+  const double along = scale * b.slope;
   // Compared at most at the segment's length: a step the segment fits in needs no square root.
   const double fits = std::min(step, p.ds);
   if (along * along * fits * fits > chord_sq) step = std::sqrt(chord_sq) / along;
   // Margin: p d² |κ''| scale / 8 <= loss h, with only the bend that lifts |κ| (eq. 11).
   const double bend = p.k0 >= 0.0 && p.k1 >= 0.0   ? std::max({0.0, -p.second0, -p.second1})
                       : p.k0 <= 0.0 && p.k1 <= 0.0 ? std::max({0.0, p.second0, p.second1})
-                                                   : k2;
+                                                   : b.k2;
   const double margin_sq = 8.0 * kGridLoss * h / (power * scale * bend);
   const double fits_too = std::min(step, p.ds);
   if (bend > 0.0 && fits_too * fits_too > margin_sq) step = std::sqrt(margin_sq);
@@ -421,9 +434,7 @@ inline void limit_step(const PathPiece& p, double k_hi, double k2, double sag, d
 // there below kGridLoss (eq. 14a).
 double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, bool wheel_refinement,
                  WheelGrid wheel) noexcept {
-  const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
-  const double sag = p.ds * p.ds * k2 / 8.0;
-  const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;                // |κ| bound
+  const CurvatureBounds b(p);
   const double u_max = c.max_velocity * c.max_velocity;
   double step = max_spacing;
   if (wheel_refinement && std::isfinite(c.max_wheel_acceleration) && c.track_width > 0.0) {
@@ -433,24 +444,22 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
     // (u' = 2a): the factors 1 ∓ κ w/2 and the u κ' term's growth of u, 3 d |κ'| w/2 together, are
     // kept below wheel.loss of 1 + |κ| w/2, and its κ' change d |κ''| below wheel.loss of κ' (eq. 14c).
     const double half = c.track_width / 2.0;
-    const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
-    const double reach = std::max(c.max_acceleration, c.deceleration()) * (1.0 + k_hi * half) + u_max * slope * half;
+    const double reach = std::max(c.max_acceleration, c.deceleration()) * (1.0 + b.k_hi * half) + u_max * b.slope * half;
     if (reach > c.max_wheel_acceleration) {
-      const double k_lo = std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0);
-      const double change = wheel.growth * slope * half;
-      if (change * step > wheel.loss * (1.0 + k_lo * half)) step = wheel.loss * (1.0 + k_lo * half) / change;
+      const double change = wheel.growth * b.slope * half;
+      if (change * step > wheel.loss * (1.0 + b.k_lo * half)) step = wheel.loss * (1.0 + b.k_lo * half) / change;
       const double floor = c.max_wheel_acceleration / (u_max * half);  // |κ'| below which u κ' w/2 cannot bind
       const double scale = std::max(floor, std::min(std::abs(p.dk0), std::abs(p.dk1)));
-      if (k2 * step > wheel.loss * scale) step = wheel.loss * scale / k2;
+      if (b.k2 * step > wheel.loss * scale) step = wheel.loss * scale / b.k2;
     }
   }
   if (std::isfinite(c.max_centripetal_acceleration)) {
-    limit_step<1>(p, k_hi, k2, sag, c.max_centripetal_acceleration / u_max, 0.0, 1.0, step);
+    limit_step<1>(p, b, c.max_centripetal_acceleration / u_max, 0.0, 1.0, step);
   }
-  if (std::isfinite(c.max_angular_velocity)) limit_step<2>(p, k_hi, k2, sag, c.max_angular_velocity / c.max_velocity, 0.0, 1.0, step);
+  if (std::isfinite(c.max_angular_velocity)) limit_step<2>(p, b, c.max_angular_velocity / c.max_velocity, 0.0, 1.0, step);
   if (std::isfinite(c.max_wheel_speed) && c.track_width > 0.0) {
     const double half = c.track_width / 2.0;
-    limit_step<2>(p, k_hi, k2, sag, (c.max_wheel_speed / c.max_velocity - 1.0) / half, 1.0, half, step);
+    limit_step<2>(p, b, (c.max_wheel_speed / c.max_velocity - 1.0) / half, 1.0, half, step);
   }
   return step;
 }
@@ -464,14 +473,10 @@ double grid_step(const PathPiece& p, const Constraints& c, double max_spacing, b
 // (1 - r)(1 + r) for p = 1 and (1 - 2r)(1 + r)² for p = 2, with r = |Δh| / 2 h_mid at most
 // scale |dκ/ds| Δs / 2 h_lo and at most kMidTangent / p; both factors fall with r.
 double lowest_chord(const PathPiece& p, const Constraints& c, double model) noexcept {
-  const double k2 = std::max(std::abs(p.second0), std::abs(p.second1));
-  const double sag = p.ds * p.ds * k2 / 8.0;
-  const double k_hi = std::max(std::abs(p.k0), std::abs(p.k1)) + sag;
-  // |κ| at least (0 where the curvature can change sign)
-  const double k_lo = p.k0 * p.k1 > 0.0 ? std::max(std::min(std::abs(p.k0), std::abs(p.k1)) - sag, 0.0) : 0.0;
-  const double slope = std::max(std::abs(p.dk0), std::abs(p.dk1)) + p.ds * k2 / 2.0;
-  const double h = k_hi + sag + model * (1.0 + k_hi) + 1e-12 * (1.0 + k_hi + p.ds * slope);
-  const double change = slope * p.ds / 2.0;  // |Δh| / 2 at most, per unit of scale
+  const CurvatureBounds b(p);
+  const double k_lo = p.k0 * p.k1 > 0.0 ? b.k_lo : 0.0;  // |κ| at least (0 where the curvature can change sign)
+  const double h = b.k_hi + b.sag + model * (1.0 + b.k_hi) + 1e-12 * (1.0 + b.k_hi + p.ds * b.slope);
+  const double change = b.slope * p.ds / 2.0;  // |Δh| / 2 at most, per unit of scale
   double lowest = kInf;
   if (std::isfinite(c.max_centripetal_acceleration)) {
     const double r = change < kMidTangent * k_lo ? change / k_lo : kMidTangent;
@@ -810,6 +815,10 @@ Plan solve(const SolveInput& in) {
   const bool per_segment = !in.accel.empty();
   const auto accel = [&](std::size_t j) { return per_segment ? in.accel[j] : accel0; };
   const auto decel = [&](std::size_t j) { return per_segment ? in.decel[j] : decel0; };
+  // The passes without wheel rows take rate(j) for segment j: one instance with the constant
+  // limits, so that the common case reads no per-segment arrays, one with the segments' own.
+  const auto constant_accel = [accel0](std::size_t) { return accel0; };
+  const auto constant_decel = [decel0](std::size_t) { return decel0; };
   const double v0 = c.start_velocity;
   const double v1 = c.end_velocity;
   const double u_start = v0 * v0;
@@ -833,13 +842,14 @@ Plan solve(const SolveInput& in) {
   std::vector<double> h(n);
   h[last] = std::min(bound[last], u_end);
   Rows rows{};
-  if (!in.wheel_acceleration_rows && !per_segment) {
-    for (std::size_t j = last; j-- > 0;) {
-      h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel0 * (g.s(j + 1) - g.s(j)));
-    }
-  } else if (!in.wheel_acceleration_rows) {
-    for (std::size_t j = last; j-- > 0;) {
-      h[j] = std::min(bound[j], h[j + 1] + 2.0 * decel(j) * (g.s(j + 1) - g.s(j)));
+  const auto backward = [&](const auto& rate) {
+    for (std::size_t j = last; j-- > 0;) h[j] = std::min(bound[j], h[j + 1] + 2.0 * rate(j) * (g.s(j + 1) - g.s(j)));
+  };
+  if (!in.wheel_acceleration_rows) {
+    if (per_segment) {
+      backward(decel);
+    } else {
+      backward(constant_decel);
     }
   } else {
     std::size_t stop = g.stops.size();  // the stops (sorted) at or after node j + 1
@@ -907,13 +917,14 @@ Plan solve(const SolveInput& in) {
   // Forward pass: the greedy largest reachable u at every node (eq. 8).
   std::vector<double> u(n);
   u[0] = u_start;
-  if (!in.wheel_acceleration_rows && !per_segment) {
-    for (std::size_t j = 0; j < last; ++j) {
-      u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * accel0 * (g.s(j + 1) - g.s(j)));
-    }
-  } else if (!in.wheel_acceleration_rows) {
-    for (std::size_t j = 0; j < last; ++j) {
-      u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * accel(j) * (g.s(j + 1) - g.s(j)));
+  const auto forward = [&](const auto& rate) {
+    for (std::size_t j = 0; j < last; ++j) u[j + 1] = std::min(h[j + 1], u[j] + 2.0 * rate(j) * (g.s(j + 1) - g.s(j)));
+  };
+  if (!in.wheel_acceleration_rows) {
+    if (per_segment) {
+      forward(accel);
+    } else {
+      forward(constant_accel);
     }
   } else {
     for (std::size_t j = 0; j < last; ++j) {
